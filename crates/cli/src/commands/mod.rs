@@ -1,0 +1,5 @@
+//! One module per top-level subcommand.
+
+pub mod mesh;
+pub mod series;
+pub mod validate;

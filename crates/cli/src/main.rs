@@ -1,0 +1,50 @@
+//! `janus`: the command line of the Janus validation suite.
+//!
+//! Conventions (the public contract): particle radius a = 1, lengths in a; velocities in units of U0
+//! (U0 may be negative), Omega in U0 / a; concentration in C0 = a Q_e / D; alpha is the paper's
+//! alpha-tilde; angles in radians; R-hat points from the singularity to the particle centre;
+//! d-hat = cos(Theta) R-hat + sin(Theta) phi-hat; Omega_z is about z-hat = R-hat x phi-hat.
+//!
+//! Only this crate prints; the libraries return typed errors.
+
+mod commands;
+mod output;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Validation suite for phoretic Janus particles near a point source or sink.
+#[derive(Debug, Parser)]
+#[command(name = "janus", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// The analytic Legendre-series solution (paper Eq. 7, SI A5-B23).
+    #[command(subcommand)]
+    Series(commands::series::SeriesCommand),
+    /// Triangulated surfaces: generation, STL input/output, validation.
+    #[command(subcommand)]
+    Mesh(commands::mesh::MeshCommand),
+    /// The default validation run: closed forms against the independent quadrature reference.
+    Validate(commands::validate::ValidateArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Series(cmd) => commands::series::run(cmd),
+        Command::Mesh(cmd) => commands::mesh::run(cmd),
+        Command::Validate(args) => commands::validate::run(args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Closed triangulated surfaces (placeholder: issue 3 fills this crate).
