@@ -1,1 +1,35 @@
-//! Closed triangulated surfaces (placeholder: issue 3 fills this crate).
+//! `janus-mesh`: closed triangulated surfaces for the boundary-element validation suite.
+//!
+//! Conventions, used by every module:
+//! - Lengths in particle radii: the particle is the unit sphere centred at the origin.
+//! - The Janus axis `d-hat` is `+z`; the balance `chi` lies in `(-1, 1)`; the rim is the circle `z = -chi`;
+//!   the emitting cap is `z > -chi` ([`Cap::Emitting`]), the absorbing cap `z < -chi` ([`Cap::Absorbing`]).
+//! - Triangles are counter-clockwise seen from outside: the normal `(b - a) x (c - a)` points OUT of the
+//!   body, and the signed enclosed volume is positive.
+//! - 6-node triangles use Gmsh's node order (corners, then mid-edge nodes of `0-1`, `1-2`, `2-0`).
+//! - Generators are deterministic: the same options give the same mesh bit for bit.
+//! - Library code returns [`MeshError`]; it never panics on bad input and never prints.
+//!
+//! Main entry points: [`sphere()`], [`janus_sphere`], [`spheroid()`], [`refine_near_point`],
+//! [`QuadMesh::from_flat`], [`read_stl`], [`write_stl`], [`write_msh`], [`read_msh`], [`validate()`],
+//! [`fix_orientation`].
+
+pub mod error;
+pub mod geometry;
+pub mod janus;
+pub mod quadratic;
+pub mod quadrature;
+pub mod quality;
+mod rings;
+pub mod shape;
+pub mod sphere;
+pub mod spheroid;
+pub mod surface;
+
+pub use error::MeshError;
+pub use janus::{exact_cap_area, janus_sphere, JanusOptions};
+pub use quality::QualityStats;
+pub use shape::Shape;
+pub use sphere::{sphere, SphereKind, SphereOptions};
+pub use spheroid::{spheroid, spheroid_area, SpheroidOptions};
+pub use surface::{Cap, QuadMesh, TriMesh};

@@ -1,0 +1,157 @@
+//! The one error type of the crate, [`MeshError`].
+//!
+//! Every variant carries the data a user needs to find the problem: the triangle, edge or vertex index
+//! (0-based, in the order of the file or of [`crate::TriMesh::triangles`]) and the offending value.
+//! Validation ([`crate::validate()`]) collects many of these at once; readers and generators return the
+//! first one they meet.
+
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// Everything that can go wrong when generating, reading, validating or writing a mesh.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MeshError {
+    /// The file could not be opened, read or written.
+    #[error("{path}: cannot access file: {message}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's message.
+        message: String,
+    },
+    /// The file (or byte buffer) holds no triangles at all.
+    #[error("empty mesh: the input holds no triangles")]
+    Empty,
+    /// A binary STL shorter than its 84-byte header.
+    #[error("truncated binary STL: {len} bytes, shorter than the 84-byte header")]
+    TruncatedHeader {
+        /// File length in bytes.
+        len: usize,
+    },
+    /// A binary STL whose triangle count in the header does not match the file length.
+    #[error(
+        "inconsistent binary STL: header declares {declared} triangles ({expected_len} bytes) but the file has {actual_len} bytes"
+    )]
+    BinaryCountMismatch {
+        /// Triangle count in the header.
+        declared: u32,
+        /// Length implied by the header: 84 + 50 * declared.
+        expected_len: u64,
+        /// Actual length.
+        actual_len: u64,
+    },
+    /// An ASCII STL (or a Gmsh file) that cannot be parsed.
+    #[error("parse error{}: {message}", line.map(|l| format!(" at line {l}")).unwrap_or_default())]
+    Parse {
+        /// 1-based line, where known.
+        line: Option<usize>,
+        /// What was wrong.
+        message: String,
+    },
+    /// A triangle refers to a vertex that does not exist.
+    #[error(
+        "triangle {triangle}: vertex index {index} out of range (mesh has {vertices} vertices)"
+    )]
+    IndexOutOfRange {
+        /// Triangle index.
+        triangle: usize,
+        /// The bad vertex index.
+        index: usize,
+        /// Number of vertices.
+        vertices: usize,
+    },
+    /// The per-triangle cap tags do not match the triangle count.
+    #[error("cap tags: {tags} tags for {triangles} triangles")]
+    CapCountMismatch {
+        /// Number of tags.
+        tags: usize,
+        /// Number of triangles.
+        triangles: usize,
+    },
+    /// A NaN or infinite coordinate.
+    #[error("triangle {triangle}: vertex {vertex} has a non-finite coordinate {value}")]
+    NonFiniteCoordinate {
+        /// First triangle that uses the vertex.
+        triangle: usize,
+        /// Vertex index.
+        vertex: usize,
+        /// The coordinate value (NaN or +-inf).
+        value: f64,
+    },
+    /// A triangle of (numerically) zero area, or with a repeated vertex.
+    #[error("triangle {triangle}: degenerate, area {area:e}")]
+    DegenerateTriangle {
+        /// Triangle index.
+        triangle: usize,
+        /// Its area.
+        area: f64,
+    },
+    /// A triangle with the same three vertices as an earlier one.
+    #[error("triangle {triangle}: duplicate of triangle {first}")]
+    DuplicateTriangle {
+        /// The later triangle.
+        triangle: usize,
+        /// The earlier one with the same vertices.
+        first: usize,
+    },
+    /// An edge used by one triangle only: the surface has a hole.
+    #[error("edge ({}, {}): open boundary, used only by triangle {triangle}", edge[0], edge[1])]
+    OpenEdge {
+        /// The edge's vertex indices, smaller first.
+        edge: [usize; 2],
+        /// The one triangle that uses it.
+        triangle: usize,
+    },
+    /// An edge used by three or more triangles.
+    #[error("edge ({}, {}): non-manifold, used by {uses} triangles", edge[0], edge[1])]
+    NonManifoldEdge {
+        /// The edge's vertex indices, smaller first.
+        edge: [usize; 2],
+        /// How many triangles use it.
+        uses: usize,
+    },
+    /// A triangle whose orientation disagrees with its neighbours (it is flipped).
+    #[error("triangle {triangle}: orientation inconsistent with its neighbours (flipped)")]
+    InconsistentOrientation {
+        /// Triangle index.
+        triangle: usize,
+    },
+    /// No consistent orientation exists (a Moebius-like surface).
+    #[error("edge ({}, {}): the surface is not orientable", edge[0], edge[1])]
+    NonOrientable {
+        /// An edge where the orientation propagation met itself with the wrong sign.
+        edge: [usize; 2],
+    },
+    /// A consistently oriented closed surface whose normals point inward.
+    #[error("normals point inward: signed volume {volume:e} < 0")]
+    InwardNormals {
+        /// The signed enclosed volume.
+        volume: f64,
+    },
+    /// More connected components than expected.
+    #[error("{components} connected components, expected 1")]
+    MultipleComponents {
+        /// Number of components.
+        components: usize,
+    },
+    /// A generator or operation option out of range.
+    #[error("invalid option {name} = {value}: {reason}")]
+    InvalidOption {
+        /// Option name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The allowed range.
+        reason: &'static str,
+    },
+}
+
+impl MeshError {
+    /// An [`MeshError::Io`] from a path and an I/O error.
+    pub fn io(path: impl Into<PathBuf>, err: &std::io::Error) -> Self {
+        MeshError::Io {
+            path: path.into(),
+            message: err.to_string(),
+        }
+    }
+}

@@ -1,0 +1,130 @@
+//! Janus-conforming unit spheres: the rim `z = -chi` is a ring of mesh edges.
+//!
+//! Conventions: radius 1, Janus axis `+z`, balance `chi` in `(-1, 1)`; the rim is the circle `z = -chi`,
+//! the emitting cap `z > -chi` (tagged [`Cap::Emitting`]), the absorbing cap `z < -chi` (tagged
+//! [`Cap::Absorbing`]). Rim vertices have `z = -chi` exactly and `x, y` on the circle of radius
+//! `sqrt(1 - chi^2)`; both caps share them. Every triangle lies in one cap (its vertices on one side or on
+//! the rim). Normals point outward. Cap areas of the exact sphere: `2 pi (1 + chi)` (emitting) and
+//! `2 pi (1 - chi)` (absorbing).
+//!
+//! Method: each cap is meshed in rings of constant polar angle (see `rings.rs`) with the rim as the
+//! shared last ring, target edge length `H = 1.2 / 2^level` (about the icosphere's triangle count at the
+//! same level), and optional grading: the edge length on the rim is `H / grading`, growing by
+//! `grading_rate` per unit arc length away from it. On a small rim the rim edge length is further capped
+//! at `2 pi sqrt(1 - chi^2) / 6`, so a small cap is at least a six-triangle fan.
+
+use crate::rings::{ring_mesh, Meridian, Rim};
+use crate::{Cap, MeshError, TriMesh};
+
+/// The deepest level accepted by the ring generators.
+pub const MAX_RING_LEVEL: u32 = 8;
+
+/// Target edge length of the ring generators at `level`: `1.2 / 2^level`.
+pub fn ring_edge_length(level: u32) -> f64 {
+    1.2 / f64::from(1u32 << level.min(30))
+}
+
+/// Options for [`janus_sphere`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JanusOptions {
+    /// Janus balance `chi` in `(-1, 1)`; the rim is `z = -chi`.
+    pub chi: f64,
+    /// Refinement level `0..=MAX_RING_LEVEL`: target edge length `1.2 / 2^level`.
+    pub level: u32,
+    /// Ratio of the edge length away from the rim to the edge length on the rim, `>= 1` (1: uniform).
+    pub grading: f64,
+    /// Growth of the target edge length per unit arc length away from the rim, in `(0, 2]`.
+    pub grading_rate: f64,
+}
+
+impl Default for JanusOptions {
+    fn default() -> Self {
+        JanusOptions {
+            chi: 0.0,
+            level: 3,
+            grading: 1.0,
+            grading_rate: 0.3,
+        }
+    }
+}
+
+impl JanusOptions {
+    /// Options for balance `chi` at `level`, uniform (no grading).
+    pub fn new(chi: f64, level: u32) -> Self {
+        JanusOptions {
+            chi,
+            level,
+            ..Default::default()
+        }
+    }
+
+    /// Set the grading toward the rim (see [`JanusOptions::grading`]).
+    pub fn with_grading(mut self, grading: f64) -> Self {
+        self.grading = grading;
+        self
+    }
+
+    pub(crate) fn check(&self) -> Result<(), MeshError> {
+        if !(self.chi > -1.0 && self.chi < 1.0) {
+            return Err(MeshError::InvalidOption {
+                name: "chi",
+                value: self.chi,
+                reason: "Janus balance must be in (-1, 1)",
+            });
+        }
+        if self.level > MAX_RING_LEVEL {
+            return Err(MeshError::InvalidOption {
+                name: "level",
+                value: f64::from(self.level),
+                reason: "level must be in 0..=8",
+            });
+        }
+        if !(self.grading >= 1.0 && self.grading <= 1e6) {
+            return Err(MeshError::InvalidOption {
+                name: "grading",
+                value: self.grading,
+                reason: "grading must be in [1, 1e6]",
+            });
+        }
+        if !(self.grading_rate > 0.0 && self.grading_rate <= 2.0) {
+            return Err(MeshError::InvalidOption {
+                name: "grading_rate",
+                value: self.grading_rate,
+                reason: "grading rate must be in (0, 2]",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A Janus-conforming unit sphere with cap tags (see the module doc).
+pub fn janus_sphere(opts: &JanusOptions) -> Result<TriMesh, MeshError> {
+    opts.check()?;
+    let chi = opts.chi;
+    let h = ring_edge_length(opts.level);
+    let rho = (1.0 - chi * chi).sqrt();
+    let rim = Rim {
+        t: (-chi).acos(),
+        r: rho,
+        z: -chi,
+        h: (h / opts.grading).min(2.0 * std::f64::consts::PI * rho / 6.0),
+        rate: opts.grading_rate,
+    };
+    let point = |t: f64| (t.sin(), t.cos());
+    let speed = |_t: f64| 1.0;
+    let m = Meridian {
+        point: &point,
+        speed: &speed,
+    };
+    let rm = ring_mesh(&m, h, Some(&rim));
+    let caps = rm.caps.unwrap_or_default();
+    TriMesh::new(rm.vertices, rm.triangles)?.with_caps(caps)
+}
+
+/// Exact cap area on the unit sphere: `2 pi (1 + chi)` emitting, `2 pi (1 - chi)` absorbing.
+pub fn exact_cap_area(cap: Cap, chi: f64) -> f64 {
+    match cap {
+        Cap::Emitting => 2.0 * std::f64::consts::PI * (1.0 + chi),
+        Cap::Absorbing => 2.0 * std::f64::consts::PI * (1.0 - chi),
+    }
+}

@@ -1,0 +1,103 @@
+//! The exact surfaces the generators approximate, [`Shape`], and how new nodes are put on them.
+//!
+//! New nodes (mid-edge nodes of 6-node triangles, vertices created by local refinement) are placed
+//! exactly on the shape:
+//! - [`Shape::Sphere`]: the chord midpoint projected radially (the great-circle midpoint).
+//! - [`Shape::JanusSphere`]: the point at the mean polar angle and the mean azimuth of the two ends, so the
+//!   new node's `z` lies between the ends' `z`: a node between two rim vertices lies exactly on the rim
+//!   (`z = -chi` set exactly, `x, y` scaled to `sqrt(1 - chi^2)`), and a node never crosses to the other
+//!   cap. Edges that end at a pole are meridians: radial projection.
+//! - [`Shape::Spheroid`]: the chord midpoint scaled radially onto `(x^2 + y^2)/a^2 + z^2/c^2 = 1`.
+
+use nalgebra::{Point3, Vector3};
+
+/// Points closer than this (in `z`) to the rim plane count as rim points.
+pub const RIM_TOLERANCE: f64 = 1e-12;
+
+/// An exact surface: the unit sphere, the unit sphere with a Janus rim, or a spheroid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// The unit sphere.
+    Sphere,
+    /// The unit sphere with the rim circle `z = -chi`, `chi` in `(-1, 1)`.
+    JanusSphere {
+        /// Janus balance.
+        chi: f64,
+    },
+    /// The spheroid `(x^2 + y^2)/a^2 + z^2/c^2 = 1` (axis `z`).
+    Spheroid {
+        /// Equatorial semi-axis `a`.
+        equatorial: f64,
+        /// Polar semi-axis `c`.
+        polar: f64,
+    },
+}
+
+impl Shape {
+    /// The radial projection of `p` onto the shape (`p` must not be the origin).
+    pub fn project(&self, p: &Point3<f64>) -> Point3<f64> {
+        match *self {
+            Shape::Sphere | Shape::JanusSphere { .. } => {
+                let n = p.coords.norm();
+                Point3::from(p.coords / n)
+            }
+            Shape::Spheroid { equatorial, polar } => {
+                let s = ((p.x * p.x + p.y * p.y) / (equatorial * equatorial)
+                    + p.z * p.z / (polar * polar))
+                    .sqrt();
+                Point3::from(p.coords / s)
+            }
+        }
+    }
+
+    /// A node on the shape "halfway" between `a` and `b` (see the module doc for the rule per shape).
+    pub fn midpoint(&self, a: &Point3<f64>, b: &Point3<f64>) -> Point3<f64> {
+        let m = Point3::from((a.coords + b.coords) * 0.5);
+        match *self {
+            Shape::JanusSphere { chi } => {
+                janus_midpoint(chi, a, b).unwrap_or_else(|| self.project(&m))
+            }
+            _ => self.project(&m),
+        }
+    }
+
+    /// Whether `p` lies on the rim (Janus sphere only).
+    pub fn on_rim(&self, p: &Point3<f64>) -> bool {
+        match *self {
+            Shape::JanusSphere { chi } => (p.z + chi).abs() <= RIM_TOLERANCE,
+            _ => false,
+        }
+    }
+}
+
+/// The rim point at azimuth `phi`: `z = -chi` exactly, `x, y` on the circle of radius `sqrt(1 - chi^2)`.
+pub(crate) fn rim_point(chi: f64, phi: f64) -> Point3<f64> {
+    let rho = (1.0 - chi * chi).sqrt();
+    Point3::new(rho * phi.cos(), rho * phi.sin(), -chi)
+}
+
+/// Mean-polar-angle, mean-azimuth midpoint; `None` when an end is at a pole (azimuth undefined) or the
+/// ends are antipodal in azimuth.
+fn janus_midpoint(chi: f64, a: &Point3<f64>, b: &Point3<f64>) -> Option<Point3<f64>> {
+    let ra = a.x.hypot(a.y);
+    let rb = b.x.hypot(b.y);
+    if ra < 1e-9 || rb < 1e-9 {
+        return None;
+    }
+    // Mean azimuth: direction of the sum of the horizontal unit vectors.
+    let h = Vector3::new(a.x / ra + b.x / rb, a.y / ra + b.y / rb, 0.0);
+    let hn = h.norm();
+    if hn < 1e-9 {
+        return None;
+    }
+    let rim = |p: &Point3<f64>| (p.z + chi).abs() <= RIM_TOLERANCE;
+    if rim(a) && rim(b) {
+        let rho = (1.0 - chi * chi).sqrt();
+        return Some(Point3::new(rho * h.x / hn, rho * h.y / hn, -chi));
+    }
+    let ta = a.z.clamp(-1.0, 1.0).acos();
+    let tb = b.z.clamp(-1.0, 1.0).acos();
+    let t = 0.5 * (ta + tb);
+    let (s, c) = t.sin_cos();
+    Some(Point3::new(s * h.x / hn, s * h.y / hn, c))
+}
