@@ -1,0 +1,69 @@
+//! Typed errors of the series crate. Every variant carries the offending value.
+
+use thiserror::Error;
+
+/// What can go wrong when evaluating the analytic solution.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SeriesError {
+    /// A parameter is NaN or infinite.
+    #[error("parameter `{name}` must be finite, got {value}")]
+    NonFinite {
+        /// Name of the parameter, as in the CLI.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The Janus balance must lie strictly inside (-1, 1).
+    #[error("Janus balance chi must lie in (-1, 1), got {value}")]
+    JanusBalanceOutOfRange {
+        /// The value given.
+        value: f64,
+    },
+    /// The singularity must lie outside the particle: R / a > 1.
+    #[error("the singularity must lie outside the particle (R > 1), got R = {value}")]
+    SingularityNotOutside {
+        /// The centre-to-singularity distance given.
+        value: f64,
+    },
+    /// A field point must lie in the fluid or on the surface: r_p >= 1 from the particle centre.
+    #[error("field point must lie outside the particle (r_p >= 1), got r_p = {value}")]
+    PointInsideParticle {
+        /// Distance of the point from the particle centre.
+        value: f64,
+    },
+    /// A field point coincides with the point singularity.
+    #[error("field point coincides with the singularity (distance {distance})")]
+    PointAtSingularity {
+        /// Distance between the point and the singularity.
+        distance: f64,
+    },
+    /// The surface gradient (and the slip) is log-singular on the Janus rim n.d = -chi.
+    #[error("the surface gradient is singular on the Janus rim: polar angle {theta_s} is the rim angle")]
+    OnRim {
+        /// The polar angle of the requested point (from d-hat).
+        theta_s: f64,
+    },
+    /// A tolerance must be in (0, 1).
+    #[error("tolerance must lie in (0, 1), got {value}")]
+    BadTolerance {
+        /// The value given.
+        value: f64,
+    },
+    /// A fixed number of terms must be at least 1 and at most the cap.
+    #[error("number of terms must lie in 1..={max}, got {value}")]
+    BadTermCount {
+        /// The value given.
+        value: usize,
+        /// The largest number of terms allowed.
+        max: usize,
+    },
+}
+
+/// Check that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, SeriesError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(SeriesError::NonFinite { name, value })
+    }
+}

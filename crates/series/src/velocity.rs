@@ -1,0 +1,369 @@
+//! Rigid-body velocities of the Janus particle near a point singularity (main text Eq. 7).
+//!
+//!   U_R / U0     = Gamma cos(Theta) - alpha (2 rho^2 - (1 - beta) M)                       (7a)
+//!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N)                                  (7b)
+//!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega                                 (7c)
+//!
+//! with rho = a / R, Gamma = 1 + chi - (1 - beta) B[chi] (B from `janus_balance.rs`).
+//!
+//! # Derivation used here (the "corrected" forms)
+//! With b = 1 - (1 - beta) 1_abs and the surface singular field C_s = alpha sum_n s_n P_n(R-hat . n),
+//! s_n = (-1)^n (2n+1)/(n+1) rho^(n+1), Eq. 3 gives U = (1/2pi) int b grad_s C dS (units of U0). Over the
+//! whole sphere int grad_s P_1 = (8 pi/3) R-hat gives the -2 alpha rho^2 term; the absorbing cap's part
+//! is done with the surface divergence theorem, int_cap grad_s f = int_cap 2 f n dS + oint f nu dl, and
+//! the addition theorem (only m = 0, 1 survive). In terms of the chi-only coefficients Z_n, E_n
+//! (`janus_balance.rs`), X_n = 2 Z_n + E_n and c = cos(Theta):
+//!
+//!   M     = -sum_{n>=1} s_n [ (1 - c^2) P_n'(c) X_n / (n(n+1)) + c P_n(c) Z_n ]
+//!   N     =  sum_{n>=1} s_n [ -c P_n'(c) X_n / (n(n+1)) + P_n(c) Z_n ]
+//!   omega = (1 - chi) sum_{n>=1} (-1)^n rho^(n+1) K_n P_n'(c) / (n+1).
+//!
+//! Omega comes from Omega = (3/4pi) int b n x grad_s C dS = -(1-beta)(3/4pi) oint_rim C t dl (Stokes'
+//! theorem on the absorbing cap), with dl = sqrt(1 - chi^2) d phi on the rim.
+//!
+//! The printed forms (SI Eqs. B15a, B15b, B23) are kept in `printed.rs`; `docs/errata.md` records where
+//! they differ and the evidence (the reference quadrature of `reference.rs` decides).
+//!
+//! # Truncation bounds
+//! With A = (1 - chi)(3 + chi) >= |Z_n|, |E_n| <= 2 n |chi|, |(1 - c^2) P_n'| <= 2n,
+//! |sin(Theta) P_n'(c)| <= n (Bernstein), |P_n'| <= n(n+1)/2 and (1 - chi)|K_n| <= 2, the coefficient of
+//! rho^(n+1) is bounded by 6A + 8|chi| in M, 4A + 4|chi| in sin(Theta) N, 4A + 2n|chi| in N, 2 in
+//! sin(Theta) omega and n in omega; `truncation::linear_geometric_tail` sums those bounds exactly.
+
+use crate::error::{finite, SeriesError};
+use crate::geometry::sin_cos_exact;
+use crate::janus_balance::JanusBalance;
+use crate::legendre::LegendreIter;
+use crate::printed;
+use crate::truncation::{linear_geometric_tail, Certified, Truncation, MAX_TERMS};
+use serde::Serialize;
+
+/// Which transcription of the SI's closed forms to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formula {
+    /// The forms derived and verified in this crate (see the module docs and `docs/errata.md`).
+    #[default]
+    Corrected,
+    /// The SI's Eqs. B15a, B15b and B23 as printed.
+    Printed,
+}
+
+/// Options for every series evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SeriesOptions {
+    /// Tolerance or fixed number of terms.
+    pub truncation: Truncation,
+    /// Corrected or printed closed forms.
+    pub formula: Formula,
+}
+
+/// M, N and omega at one (chi, R, Theta), with bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShapeFunctions {
+    /// M[chi, R, Theta].
+    pub m: Certified,
+    /// N[chi, R, Theta].
+    pub n: Certified,
+    /// omega[chi, R, Theta].
+    pub omega: Certified,
+}
+
+/// The three velocity components of Eq. 7.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Velocity {
+    /// U . R-hat, in units of U0.
+    pub u_r: f64,
+    /// U . phi-hat, in units of U0.
+    pub u_phi: f64,
+    /// Omega . z-hat, in units of U0 / a.
+    pub omega_z: f64,
+    /// Bound on the absolute error of every component (truncation bound plus the B[chi] estimate).
+    pub err_bound: f64,
+    /// Terms summed in the M, N, omega series (0 when no series was needed).
+    pub terms: usize,
+    /// Whether the requested tolerance was reached (always true in fixed-term mode).
+    pub converged: bool,
+}
+
+/// Running partial sums of M, N, omega and the bounds on their tails.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Partial {
+    pub terms: usize,
+    pub m: f64,
+    pub n: f64,
+    pub omega: f64,
+    /// Tail bounds for M, sin(Theta) N, sin(Theta) omega, N, omega beyond the current term.
+    pub tail_m: f64,
+    pub tail_sin_n: f64,
+    pub tail_sin_omega: f64,
+    pub tail_n: f64,
+    pub tail_omega: f64,
+}
+
+/// Validated (R, Theta).
+pub(crate) fn check_position(r: f64, theta: f64) -> Result<(f64, f64), SeriesError> {
+    let r = finite("r", r)?;
+    let theta = finite("theta", theta)?;
+    if r <= 1.0 {
+        return Err(SeriesError::SingularityNotOutside { value: r });
+    }
+    Ok((r, theta))
+}
+
+/// Coefficient bounds (constant and linear parts) shared by both formulas' tail estimates.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Bounds {
+    pub m: f64,
+    pub sin_n: f64,
+    pub n_a: f64,
+    pub n_b: f64,
+    pub sin_omega: f64,
+    pub omega_b: f64,
+}
+
+impl Bounds {
+    fn corrected(chi: f64) -> Self {
+        let a = (1.0 - chi) * (3.0 + chi);
+        let ac = chi.abs();
+        Self {
+            m: 6.0 * a + 8.0 * ac,
+            sin_n: 4.0 * a + 4.0 * ac,
+            n_a: 4.0 * a,
+            n_b: 2.0 * ac,
+            sin_omega: 2.0,
+            omega_b: 1.0,
+        }
+    }
+
+    pub(crate) fn tails(&self, rho: f64, next: usize, p: &mut Partial) {
+        p.tail_m = linear_geometric_tail(self.m, 0.0, rho, next);
+        p.tail_sin_n = linear_geometric_tail(self.sin_n, 0.0, rho, next);
+        p.tail_n = linear_geometric_tail(self.n_a, self.n_b, rho, next);
+        p.tail_sin_omega = linear_geometric_tail(self.sin_omega, 0.0, rho, next);
+        p.tail_omega = linear_geometric_tail(0.0, self.omega_b, rho, next);
+    }
+}
+
+/// Sum the corrected M, N, omega series until `stop` says enough (or `max_terms`).
+pub(crate) fn sum_corrected<S: FnMut(&Partial) -> bool>(
+    balance: JanusBalance,
+    r: f64,
+    theta: f64,
+    max_terms: usize,
+    mut stop: S,
+) -> Partial {
+    let chi = balance.chi();
+    let rho = 1.0 / r;
+    let (_, c) = sin_cos_exact(theta);
+    let one_minus_c2 = (1.0 - c) * (1.0 + c);
+    let bounds = Bounds::corrected(chi);
+    let mut leg = LegendreIter::new(c);
+    leg.advance();
+    let mut p = Partial::default();
+    let mut rho_pow = rho * rho; // rho^(n+1)
+    let mut sign = -1.0; // (-1)^n
+    for coef in balance.coefficients().take(max_terms) {
+        let nf = coef.n as f64;
+        let (pn, dpn) = (leg.p(), leg.dp());
+        let s_n = sign * (2.0 * nf + 1.0) / (nf + 1.0) * rho_pow;
+        let x_n = 2.0 * coef.z + coef.e;
+        let xr = x_n / (nf * (nf + 1.0));
+        p.m -= s_n * (one_minus_c2 * dpn * xr + c * pn * coef.z);
+        p.n += s_n * (-c * dpn * xr + pn * coef.z);
+        p.omega += (1.0 - chi) * sign * rho_pow * coef.k * dpn / (nf + 1.0);
+        p.terms = coef.n;
+        bounds.tails(rho, coef.n + 1, &mut p);
+        if stop(&p) {
+            break;
+        }
+        leg.advance();
+        rho_pow *= rho;
+        sign = -sign;
+    }
+    p
+}
+
+/// M, N and omega at (chi, R, Theta), each to the requested relative tolerance of its natural scale
+/// rho^2 (or with the given number of terms).
+pub fn shape_functions(
+    balance: JanusBalance,
+    r: f64,
+    theta: f64,
+    options: &SeriesOptions,
+) -> Result<ShapeFunctions, SeriesError> {
+    let (r, theta) = check_position(r, theta)?;
+    let truncation = options.truncation.validate()?;
+    let rho2 = 1.0 / (r * r);
+    let (max_terms, tol) = match truncation {
+        Truncation::Tolerance(t) => (MAX_TERMS, t),
+        Truncation::Terms(n) => (n, 0.0),
+    };
+    let stop = |p: &Partial| {
+        tol > 0.0
+            && p.tail_m <= tol * p.m.abs().max(rho2)
+            && p.tail_n <= tol * p.n.abs().max(rho2)
+            && p.tail_omega <= tol * p.omega.abs().max(rho2)
+    };
+    let p = match options.formula {
+        Formula::Corrected => sum_corrected(balance, r, theta, max_terms, stop),
+        Formula::Printed => printed::sum_printed(balance, r, theta, max_terms, stop),
+    };
+    let cert = |value: f64, err: f64| Certified {
+        value,
+        err_bound: err.max(f64::EPSILON * value.abs()),
+        terms: p.terms,
+    };
+    Ok(ShapeFunctions {
+        m: cert(p.m, p.tail_m),
+        n: cert(p.n, p.tail_n),
+        omega: cert(p.omega, p.tail_omega),
+    })
+}
+
+/// A Janus particle: balance chi, mobility ratio beta = b_a / b_e and characteristic velocity U0, with
+/// its free-space factor B[chi] computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JanusParticle {
+    balance: JanusBalance,
+    beta: f64,
+    u0: f64,
+    b: Certified,
+}
+
+impl JanusParticle {
+    /// Validate the parameters and compute B[chi] from its integral representation.
+    pub fn new(chi: f64, beta: f64, u0: f64) -> Result<Self, SeriesError> {
+        let balance = JanusBalance::new(chi)?;
+        let beta = finite("beta", beta)?;
+        let u0 = finite("u0", u0)?;
+        Ok(Self {
+            balance,
+            beta,
+            u0,
+            b: balance.b_integral(),
+        })
+    }
+
+    /// The Janus balance.
+    pub fn balance(&self) -> JanusBalance {
+        self.balance
+    }
+
+    /// beta = b_a / b_e.
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    /// U0.
+    pub fn u0(&self) -> f64 {
+        self.u0
+    }
+
+    /// B[chi] (integral representation).
+    pub fn b(&self) -> Certified {
+        self.b
+    }
+
+    /// B[chi] as the truncation asks: the integral in tolerance mode, the B9 partial sum with the
+    /// given number of terms in fixed-term mode.
+    fn b_for(&self, truncation: Truncation) -> Certified {
+        match truncation {
+            Truncation::Tolerance(_) => self.b,
+            Truncation::Terms(n) => Certified {
+                value: self.balance.b_series(n),
+                // The B9 tail decays like 1/N; the difference to the integral is its size.
+                err_bound: (self.balance.b_series(n) - self.b.value).abs() + self.b.err_bound,
+                terms: n,
+            },
+        }
+    }
+
+    /// Gamma[chi, beta] = 1 + chi - (1 - beta) B[chi]: the free-space speed in units of U0.
+    pub fn gamma(&self) -> Certified {
+        let omb = 1.0 - self.beta;
+        Certified {
+            value: 1.0 + self.balance.chi() - omb * self.b.value,
+            err_bound: omb.abs() * self.b.err_bound,
+            terms: 0,
+        }
+    }
+
+    /// U_R, U_phi and Omega_z of Eq. 7 for a singularity of strength alpha (the paper's alpha-tilde) at
+    /// distance R, with the particle at orientation Theta.
+    pub fn velocity(
+        &self,
+        alpha: f64,
+        r: f64,
+        theta: f64,
+        options: &SeriesOptions,
+    ) -> Result<Velocity, SeriesError> {
+        let alpha = finite("alpha", alpha)?;
+        let (r, theta) = check_position(r, theta)?;
+        let truncation = options.truncation.validate()?;
+        let (sin_t, cos_t) = sin_cos_exact(theta);
+        let chi = self.balance.chi();
+        let omb = 1.0 - self.beta;
+        let u0 = self.u0;
+        let rho2 = 1.0 / (r * r);
+        let b = self.b_for(truncation);
+        let gamma = 1.0 + chi - omb * b.value;
+        let err_b = omb.abs() * b.err_bound * u0.abs();
+
+        let free_r = gamma * cos_t;
+        let free_phi = gamma * sin_t;
+        // Exact zeros: no singularity, or equal mobilities (then M, N, omega are multiplied by 0).
+        if alpha == 0.0 || omb == 0.0 {
+            return Ok(Velocity {
+                u_r: u0 * (free_r - 2.0 * alpha * rho2),
+                u_phi: u0 * free_phi,
+                omega_z: 0.0,
+                err_bound: err_b,
+                terms: 0,
+                converged: true,
+            });
+        }
+        let coupling = alpha * omb; // multiplies M, N, omega
+        let scale = u0.abs() * gamma.abs().max(alpha.abs() * rho2 * omb.abs().max(1.0));
+        let assemble = |p: &Partial| {
+            let u_r = u0 * (free_r - alpha * 2.0 * rho2 + coupling * p.m);
+            let u_phi = u0 * sin_t * (gamma - coupling * p.n);
+            let omega_z = -1.5 * u0 * coupling * sin_t * p.omega;
+            let err = (u0 * coupling).abs()
+                * p.tail_m
+                    .max(p.tail_sin_n.min(p.tail_n * sin_t.abs()))
+                    .max(1.5 * p.tail_sin_omega.min(p.tail_omega * sin_t.abs()));
+            (u_r, u_phi, omega_z, err)
+        };
+        let (max_terms, tol) = match truncation {
+            Truncation::Tolerance(t) => (MAX_TERMS, t),
+            Truncation::Terms(n) => (n, 0.0),
+        };
+        let stop = |p: &Partial| {
+            if tol == 0.0 {
+                return false;
+            }
+            let (u_r, u_phi, om, err) = assemble(p);
+            let mag = scale.max(u_r.abs()).max(u_phi.abs()).max(om.abs());
+            err + err_b <= tol * mag
+        };
+        let p = match options.formula {
+            Formula::Corrected => sum_corrected(self.balance, r, theta, max_terms, stop),
+            Formula::Printed => printed::sum_printed(self.balance, r, theta, max_terms, stop),
+        };
+        let (u_r, u_phi, omega_z, err) = assemble(&p);
+        let mag = scale.max(u_r.abs()).max(u_phi.abs()).max(omega_z.abs());
+        let err_bound = err + err_b + 4.0 * f64::EPSILON * mag;
+        let converged = match truncation {
+            Truncation::Tolerance(t) => err_bound <= t * mag * (1.0 + 1e-9) + 4.0 * f64::EPSILON * mag,
+            Truncation::Terms(_) => true,
+        };
+        Ok(Velocity {
+            u_r,
+            u_phi,
+            omega_z,
+            err_bound,
+            terms: p.terms,
+            converged,
+        })
+    }
+}
