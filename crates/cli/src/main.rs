@@ -29,6 +29,9 @@ enum Command {
     /// Triangulated surfaces: generation, STL input/output, validation.
     #[command(subcommand)]
     Mesh(commands::mesh::MeshCommand),
+    /// Trajectories, fixed points, phase portraits and state diagrams (paper Eq. 1, Figs. 3-6).
+    #[command(subcommand)]
+    Dynamics(commands::dynamics::DynamicsCommand),
     /// The default validation run: closed forms against the independent quadrature reference.
     Validate(commands::validate::ValidateArgs),
 }
@@ -38,6 +41,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Series(cmd) => commands::series::run(cmd),
         Command::Mesh(cmd) => commands::mesh::run(cmd),
+        Command::Dynamics(cmd) => commands::dynamics::run(cmd),
         Command::Validate(args) => commands::validate::run(args),
     };
     match result {

@@ -1,0 +1,1 @@
+//! Particle dynamics (placeholder: issue 8 fills this crate).
