@@ -153,7 +153,7 @@ pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
     let mut caps = Vec::new();
     for k in 0..nr - 1 {
         let cap = match rim_index {
-            Some(ri) if k + 1 <= ri => Cap::Emitting,
+            Some(ri) if k < ri => Cap::Emitting,
             _ => Cap::Absorbing,
         };
         let before = triangles.len();
@@ -163,7 +163,7 @@ pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
             (ring_start[k + 1], ring_count[k + 1]),
             &mut triangles,
         );
-        caps.extend(std::iter::repeat_n(cap, triangles.len() - before));
+        caps.resize(caps.len() + triangles.len() - before, cap);
     }
     // 4. Outward orientation (the surface is star-shaped about the origin).
     for tri in &mut triangles {

@@ -70,12 +70,6 @@ impl Shape {
     }
 }
 
-/// The rim point at azimuth `phi`: `z = -chi` exactly, `x, y` on the circle of radius `sqrt(1 - chi^2)`.
-pub(crate) fn rim_point(chi: f64, phi: f64) -> Point3<f64> {
-    let rho = (1.0 - chi * chi).sqrt();
-    Point3::new(rho * phi.cos(), rho * phi.sin(), -chi)
-}
-
 /// Mean-polar-angle, mean-azimuth midpoint; `None` when an end is at a pole (azimuth undefined) or the
 /// ends are antipodal in azimuth.
 fn janus_midpoint(chi: f64, a: &Point3<f64>, b: &Point3<f64>) -> Option<Point3<f64>> {

@@ -21,6 +21,9 @@ pub enum Cap {
     Absorbing,
 }
 
+/// Vertices, triangles and cap tags of a [`TriMesh`].
+pub(crate) type Parts = (Vec<Point3<f64>>, Vec<[usize; 3]>, Option<Vec<Cap>>);
+
 /// A surface of flat 3-node triangles.
 ///
 /// Invariants (checked by [`TriMesh::new`]): every vertex index is in range, and cap tags, when present,
@@ -112,7 +115,7 @@ impl TriMesh {
     }
 
     /// Split into parts (crate use: orientation fixing rewrites triangles).
-    pub(crate) fn into_parts(self) -> (Vec<Point3<f64>>, Vec<[usize; 3]>, Option<Vec<Cap>>) {
+    pub(crate) fn into_parts(self) -> Parts {
         (self.vertices, self.triangles, self.caps)
     }
 

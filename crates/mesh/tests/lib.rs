@@ -1,0 +1,674 @@
+//! Integration tests of `janus-mesh` (one binary, one module per concern).
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+use janus_mesh::*;
+use std::f64::consts::PI;
+
+const CHIS: [f64; 5] = [-0.9, -0.5, 0.0, 0.3, 0.9];
+
+/// Observed orders log2(e_L / e_{L+1}) of a sequence of errors on meshes halving h per level.
+fn orders(errors: &[f64]) -> Vec<f64> {
+    errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
+}
+
+fn cap_area(areas: &[f64], m: &TriMesh, cap: Cap) -> f64 {
+    areas
+        .iter()
+        .enumerate()
+        .filter(|(t, _)| m.cap(*t) == Some(cap))
+        .map(|(_, a)| a)
+        .sum()
+}
+
+mod convergence {
+    use super::*;
+
+    #[test]
+    fn flat_and_quadratic_subdivided_spheres_converge_at_orders_2_and_4() {
+        for kind in [SphereKind::Icosahedron, SphereKind::Octahedron] {
+            let meshes: Vec<TriMesh> = (3..=6)
+                .map(|level| sphere(&SphereOptions { kind, level }).unwrap())
+                .collect();
+            let quads: Vec<QuadMesh> = meshes
+                .iter()
+                .map(|m| QuadMesh::from_flat(m, &Shape::Sphere).unwrap())
+                .collect();
+            let fa: Vec<f64> = meshes.iter().map(|m| 4.0 * PI - m.area()).collect();
+            let fv: Vec<f64> = meshes.iter().map(|m| 4.0 * PI / 3.0 - m.volume()).collect();
+            let qa: Vec<f64> = quads.iter().map(|q| 4.0 * PI - q.area()).collect();
+            let qv: Vec<f64> = quads.iter().map(|q| 4.0 * PI / 3.0 - q.volume()).collect();
+            // Inscribed flat triangles always underestimate.
+            assert!(fa.iter().chain(&fv).all(|&e| e > 0.0));
+            for p in orders(&fa).into_iter().chain(orders(&fv)) {
+                assert!((1.93..=2.01).contains(&p), "{kind:?} flat order {p}");
+            }
+            for p in orders(&qa).into_iter().chain(orders(&qv)) {
+                assert!((3.93..=4.01).contains(&p), "{kind:?} quadratic order {p}");
+            }
+        }
+    }
+
+    #[test]
+    fn janus_spheres_and_caps_converge_at_the_mesh_order() {
+        for chi in CHIS {
+            let shape = Shape::JanusSphere { chi };
+            let meshes: Vec<TriMesh> = (4..=6)
+                .map(|l| janus_sphere(&JanusOptions::new(chi, l)).unwrap())
+                .collect();
+            let mut flat = [Vec::new(), Vec::new(), Vec::new()];
+            let mut quad = [Vec::new(), Vec::new(), Vec::new()];
+            for m in &meshes {
+                let q = QuadMesh::from_flat(m, &shape).unwrap();
+                let (fa, qa) = (m.triangle_areas(), q.triangle_areas());
+                flat[0].push(4.0 * PI - m.area());
+                quad[0].push(4.0 * PI - q.area());
+                for (k, cap) in [(1, Cap::Emitting), (2, Cap::Absorbing)] {
+                    let exact = exact_cap_area(cap, chi);
+                    flat[k].push(exact - cap_area(&fa, m, cap));
+                    quad[k].push((exact - cap_area(&qa, m, cap)).abs());
+                }
+            }
+            for e in &flat {
+                for p in orders(e) {
+                    assert!(
+                        (1.9..=2.1).contains(&p),
+                        "chi {chi}: flat order {p} ({e:?})"
+                    );
+                }
+            }
+            for e in &quad {
+                for p in orders(e) {
+                    assert!(
+                        (3.6..=3.9).contains(&p),
+                        "chi {chi}: quadratic order {p} ({e:?})"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn spheroid_area_converges_at_order_2() {
+        let exact = spheroid_area(1.0, 2.0);
+        let e: Vec<f64> = (3..=5)
+            .map(|level| {
+                exact
+                    - spheroid(&SpheroidOptions {
+                        level,
+                        ..Default::default()
+                    })
+                    .unwrap()
+                    .area()
+            })
+            .collect();
+        for p in orders(&e) {
+            assert!((1.9..=2.1).contains(&p), "spheroid order {p}");
+        }
+    }
+}
+
+mod topology {
+    use super::*;
+
+    fn check_closed_outward(m: &TriMesh, what: &str) {
+        assert_eq!(m.euler_characteristic(), 2, "{what}");
+        let mut counts = std::collections::HashMap::new();
+        for t in m.triangles() {
+            for k in 0..3 {
+                let (i, j) = (t[k], t[(k + 1) % 3]);
+                *counts.entry((i.min(j), i.max(j))).or_insert(0) += 1;
+            }
+        }
+        assert!(
+            counts.values().all(|&c| c == 2),
+            "{what}: edge not shared by two"
+        );
+        let r = validate(m, &ValidateOptions::default());
+        assert!(r.is_valid(), "{what}: {:?}", r.errors);
+        assert!(r.closed && r.oriented && r.outward && r.components == 1);
+        // Every normal points away from the centre.
+        for (t, n) in m.normals().iter().enumerate() {
+            let [a, b, c] = m.triangle_points(t).unwrap();
+            assert!(
+                n.dot(&(a.coords + b.coords + c.coords)) > 0.0,
+                "{what}: triangle {t}"
+            );
+        }
+    }
+
+    #[test]
+    fn generated_meshes_are_closed_genus_zero_and_outward() {
+        for kind in [SphereKind::Icosahedron, SphereKind::Octahedron] {
+            for level in 0..=5 {
+                check_closed_outward(&sphere(&SphereOptions { kind, level }).unwrap(), "sphere");
+            }
+        }
+        for chi in CHIS {
+            for level in 0..=5 {
+                let m = janus_sphere(&JanusOptions::new(chi, level)).unwrap();
+                check_closed_outward(&m, &format!("janus chi {chi} level {level}"));
+            }
+        }
+        for level in 0..=4 {
+            let m = spheroid(&SpheroidOptions {
+                level,
+                ..Default::default()
+            })
+            .unwrap();
+            check_closed_outward(&m, "spheroid");
+        }
+    }
+
+    #[test]
+    fn subdivision_counts_and_quality() {
+        for level in 0..=6 {
+            let m = sphere(&SphereOptions {
+                kind: SphereKind::Icosahedron,
+                level,
+            })
+            .unwrap();
+            assert_eq!(m.num_triangles(), 20 * 4usize.pow(level));
+            assert_eq!(m.num_vertices(), 10 * 4usize.pow(level) + 2);
+            assert!(m.min_angle_deg() > 50.0);
+            for p in m.vertices() {
+                assert!((p.coords.norm() - 1.0).abs() < 1e-15);
+            }
+        }
+        assert!(sphere(&SphereOptions {
+            kind: SphereKind::Octahedron,
+            level: 9
+        })
+        .is_err());
+    }
+
+    #[test]
+    fn geometry_queries_are_consistent() {
+        let m = sphere(&SphereOptions::default()).unwrap();
+        assert_eq!(m.edges().len(), 30);
+        assert_eq!(m.vertex_triangles().iter().map(Vec::len).sum::<usize>(), 60);
+        assert!(m.centroid().coords.norm() < 1e-15);
+        assert!(m.surface_centroid().coords.norm() < 1e-15);
+        let a: f64 = m.area_vectors().iter().map(|v| v.norm()).sum();
+        assert!((a - m.area()).abs() < 1e-14);
+    }
+}
+
+mod janus {
+    use super::*;
+
+    #[test]
+    fn rim_is_exact_and_no_triangle_straddles_it() {
+        for chi in CHIS {
+            for level in 0..=5 {
+                let m = janus_sphere(&JanusOptions::new(chi, level)).unwrap();
+                let caps = m.caps().unwrap();
+                let rho = (1.0 - chi * chi).sqrt();
+                let mut rim = 0;
+                for p in m.vertices() {
+                    if (p.z + chi).abs() < 1e-9 {
+                        rim += 1;
+                        assert!((p.z + chi).abs() <= 1e-14, "rim z {}", p.z);
+                        assert!((p.x.hypot(p.y) - rho).abs() <= 1e-14);
+                    }
+                    assert!((p.coords.norm() - 1.0).abs() < 1e-14);
+                }
+                assert!(rim >= 4);
+                for (t, tri) in m.triangles().iter().enumerate() {
+                    for &i in tri {
+                        let z = m.vertices()[i].z + chi;
+                        match caps[t] {
+                            Cap::Emitting => assert!(z >= -1e-14, "chi {chi} t {t}"),
+                            Cap::Absorbing => assert!(z <= 1e-14, "chi {chi} t {t}"),
+                        }
+                    }
+                }
+                let q = m.quality();
+                assert!(q.min_angle_deg > 20.0, "chi {chi} level {level}: {q:?}");
+                assert!(q.max_aspect_ratio < 1.5);
+            }
+        }
+    }
+
+    #[test]
+    fn quadratic_rim_nodes_stay_on_the_rim_and_caps_on_their_side() {
+        for chi in CHIS {
+            let m = janus_sphere(&JanusOptions::new(chi, 1)).unwrap();
+            let q = QuadMesh::from_flat(&m, &Shape::JanusSphere { chi }).unwrap();
+            for (t, tri) in q.triangles().iter().enumerate() {
+                let z: Vec<f64> = tri.iter().map(|&i| q.nodes()[i].z + chi).collect();
+                for k in 0..3 {
+                    let on_rim = z[k].abs() < 1e-14 && z[(k + 1) % 3].abs() < 1e-14;
+                    if on_rim {
+                        assert!(z[3 + k].abs() <= 1e-14);
+                    }
+                }
+                match q.cap(t).unwrap() {
+                    Cap::Emitting => assert!(z.iter().all(|&v| v >= -1e-14)),
+                    Cap::Absorbing => assert!(z.iter().all(|&v| v <= 1e-14)),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn grading_refines_the_rim_and_keeps_quality() {
+        let plain = janus_sphere(&JanusOptions::new(0.3, 3)).unwrap();
+        let graded = janus_sphere(&JanusOptions::new(0.3, 3).with_grading(4.0)).unwrap();
+        let rim_count = |m: &TriMesh| {
+            m.vertices()
+                .iter()
+                .filter(|p| (p.z + 0.3).abs() < 1e-14)
+                .count()
+        };
+        assert!(rim_count(&graded) >= 3 * rim_count(&plain));
+        assert!(graded.min_angle_deg() > 30.0);
+        assert!(janus_sphere(&JanusOptions::new(1.0, 3)).is_err());
+        assert!(janus_sphere(&JanusOptions::new(0.0, 3).with_grading(0.5)).is_err());
+    }
+
+    #[test]
+    fn generation_is_deterministic() {
+        let a = janus_sphere(&JanusOptions::new(0.3, 4).with_grading(2.0)).unwrap();
+        let b = janus_sphere(&JanusOptions::new(0.3, 4).with_grading(2.0)).unwrap();
+        assert_eq!(
+            stl_bytes(&a, StlFormat::Binary).unwrap(),
+            stl_bytes(&b, StlFormat::Binary).unwrap()
+        );
+        let bits = |m: &TriMesh| -> Vec<u64> {
+            m.vertices()
+                .iter()
+                .flat_map(|p| p.coords.iter().map(|c| c.to_bits()).collect::<Vec<_>>())
+                .collect()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(a, b);
+        let s1 = sphere(&SphereOptions {
+            kind: SphereKind::Octahedron,
+            level: 4,
+        })
+        .unwrap();
+        let s2 = sphere(&SphereOptions {
+            kind: SphereKind::Octahedron,
+            level: 4,
+        })
+        .unwrap();
+        assert_eq!(bits(&s1), bits(&s2));
+        let q1 = msh_string(&QuadMesh::from_flat(&a, &Shape::JanusSphere { chi: 0.3 }).unwrap());
+        let q2 = msh_string(&QuadMesh::from_flat(&b, &Shape::JanusSphere { chi: 0.3 }).unwrap());
+        assert_eq!(q1, q2);
+    }
+}
+
+mod refine {
+    use super::*;
+    use nalgebra::Point3;
+
+    #[test]
+    fn local_refinement_keeps_a_valid_conforming_mesh() {
+        let chi = 0.3;
+        let m = janus_sphere(&JanusOptions::new(chi, 2)).unwrap();
+        let theta: f64 = 1.9; // a point on the emitting side near the rim
+        let center = Point3::new(theta.sin(), 0.0, theta.cos());
+        let opts = RefineOptions {
+            center,
+            radius: 0.6,
+            levels: 3,
+        };
+        let r = refine_near_point(&m, &Shape::JanusSphere { chi }, &opts).unwrap();
+        assert!(r.num_triangles() > m.num_triangles());
+        let rep = validate(&r, &ValidateOptions::default());
+        assert!(rep.is_valid(), "{:?}", rep.errors);
+        assert_eq!(r.euler_characteristic(), 2);
+        let q = r.quality();
+        // Green closure bisects some triangles once: angles may halve, never more.
+        assert!(q.min_angle_deg > 15.0, "{q:?}");
+        // Edge length near the centre shrinks by about 2^3.
+        let near = |m: &TriMesh| {
+            m.triangles()
+                .iter()
+                .filter(|t| (m.vertices()[t[0]] - center).norm() < 0.05)
+                .map(|t| (m.vertices()[t[0]] - m.vertices()[t[1]]).norm())
+                .fold(0.0f64, f64::max)
+        };
+        let h0 = m.quality().max_edge;
+        assert!(near(&r) < h0 / 5.0, "{} vs {}", near(&r), h0);
+        // Caps still conform.
+        for (t, tri) in r.triangles().iter().enumerate() {
+            for &i in tri {
+                let z = r.vertices()[i].z + chi;
+                match r.cap(t).unwrap() {
+                    Cap::Emitting => assert!(z >= -1e-14),
+                    Cap::Absorbing => assert!(z <= 1e-14),
+                }
+                assert!((r.vertices()[i].coords.norm() - 1.0).abs() < 1e-14);
+            }
+        }
+    }
+}
+
+mod stl_corpus {
+    use super::*;
+    use nalgebra::Point3;
+
+    fn binary(tris: &[[[f32; 3]; 3]]) -> Vec<u8> {
+        let mut b = vec![0u8; 80];
+        b.extend_from_slice(&(tris.len() as u32).to_le_bytes());
+        for t in tris {
+            b.extend_from_slice(&[0u8; 12]);
+            for v in t {
+                for c in v {
+                    b.extend_from_slice(&c.to_le_bytes());
+                }
+            }
+            b.extend_from_slice(&[0u8; 2]);
+        }
+        b
+    }
+
+    fn soup(m: &TriMesh) -> Vec<[[f32; 3]; 3]> {
+        (0..m.num_triangles())
+            .map(|t| {
+                m.triangle_points(t)
+                    .unwrap()
+                    .map(|p| [p.x as f32, p.y as f32, p.z as f32])
+            })
+            .collect()
+    }
+
+    fn errors_of(bytes: &[u8]) -> Vec<MeshError> {
+        match read_stl_bytes(bytes, &StlReadOptions::default()) {
+            Err(e) => vec![e],
+            Ok(m) => validate(&m, &ValidateOptions::default()).errors,
+        }
+    }
+
+    fn base() -> Vec<[[f32; 3]; 3]> {
+        soup(
+            &sphere(&SphereOptions {
+                kind: SphereKind::Icosahedron,
+                level: 1,
+            })
+            .unwrap(),
+        )
+    }
+
+    #[test]
+    fn valid_file_has_no_errors() {
+        assert!(errors_of(&binary(&base())).is_empty());
+    }
+
+    #[test]
+    fn empty_and_truncated_files() {
+        assert_eq!(errors_of(&[]), vec![MeshError::Empty]);
+        assert_eq!(errors_of(&binary(&[])), vec![MeshError::Empty]);
+        assert_eq!(
+            errors_of(b"solid empty\nendsolid empty\n"),
+            vec![MeshError::Empty]
+        );
+        assert_eq!(
+            errors_of(&[7u8; 40]),
+            vec![MeshError::TruncatedHeader { len: 40 }]
+        );
+        let mut b = binary(&base());
+        b.truncate(b.len() - 30);
+        assert!(matches!(
+            errors_of(&b)[..],
+            [MeshError::BinaryCountMismatch {
+                declared: 80,
+                expected_len: 4084,
+                actual_len: 4054
+            }]
+        ));
+        // A huge declared count with a short file.
+        let mut b = binary(&base());
+        b[80..84].copy_from_slice(&u32::MAX.to_le_bytes());
+        assert!(matches!(
+            errors_of(&b)[..],
+            [MeshError::BinaryCountMismatch { .. }]
+        ));
+    }
+
+    #[test]
+    fn nan_and_inf_coordinates() {
+        let mut t = base();
+        t[5][1][2] = f32::NAN;
+        let e = errors_of(&binary(&t));
+        assert!(e.iter().any(|e| matches!(e, MeshError::NonFiniteCoordinate { triangle: 5, value, .. } if value.is_nan())), "{e:?}");
+        // ASCII with inf: stl_io refuses it, the reader carries it through to validation.
+        let m = sphere(&SphereOptions {
+            kind: SphereKind::Octahedron,
+            level: 0,
+        })
+        .unwrap();
+        let text = String::from_utf8(stl_bytes(&m, StlFormat::Ascii).unwrap()).unwrap();
+        let bad = text.replacen("vertex 1 0 0", "vertex inf 0 0", 1);
+        let e = errors_of(bad.as_bytes());
+        assert!(e.iter().any(|e| matches!(e, MeshError::NonFiniteCoordinate { triangle: 0, value, .. } if value.is_infinite())), "{e:?}");
+    }
+
+    #[test]
+    fn open_surface() {
+        let mut t = base();
+        t.remove(7);
+        let e = errors_of(&binary(&t));
+        assert_eq!(e.len(), 3, "{e:?}");
+        assert!(e.iter().all(|e| matches!(e, MeshError::OpenEdge { .. })));
+    }
+
+    #[test]
+    fn one_flipped_triangle() {
+        let mut t = base();
+        t[11].swap(1, 2);
+        let e = errors_of(&binary(&t));
+        assert_eq!(e, vec![MeshError::InconsistentOrientation { triangle: 11 }]);
+        // fix_orientation repairs exactly that triangle.
+        let m = read_stl_bytes(&binary(&t), &StlReadOptions::default()).unwrap();
+        let fix = fix_orientation(&m).unwrap();
+        assert_eq!(fix.flipped, vec![11]);
+        assert!(validate(&fix.mesh, &ValidateOptions::default()).is_valid());
+    }
+
+    #[test]
+    fn all_flipped_is_inward() {
+        let t: Vec<_> = base()
+            .into_iter()
+            .map(|mut t| {
+                t.swap(1, 2);
+                t
+            })
+            .collect();
+        let e = errors_of(&binary(&t));
+        assert!(
+            matches!(e[..], [MeshError::InwardNormals { volume }] if volume < 0.0),
+            "{e:?}"
+        );
+        let m = read_stl_bytes(&binary(&t), &StlReadOptions::default()).unwrap();
+        let fix = fix_orientation(&m).unwrap();
+        assert_eq!(fix.flipped.len(), m.num_triangles());
+        assert!(fix.mesh.volume() > 0.0);
+    }
+
+    #[test]
+    fn non_manifold_edge() {
+        let mut t = base();
+        // A fin: a new triangle on an existing edge.
+        let [a, b, _] = t[0];
+        t.push([b, a, [3.0, 3.0, 3.0]]);
+        let e = errors_of(&binary(&t));
+        assert!(
+            e.iter()
+                .any(|e| matches!(e, MeshError::NonManifoldEdge { uses: 3, .. })),
+            "{e:?}"
+        );
+        let m = read_stl_bytes(&binary(&t), &StlReadOptions::default()).unwrap();
+        assert!(matches!(
+            fix_orientation(&m),
+            Err(MeshError::NonManifoldEdge { .. })
+        ));
+    }
+
+    #[test]
+    fn duplicated_triangle() {
+        let mut t = base();
+        t.push(t[3]);
+        let e = errors_of(&binary(&t));
+        assert_eq!(
+            e,
+            vec![MeshError::DuplicateTriangle {
+                triangle: 80,
+                first: 3
+            }]
+        );
+    }
+
+    #[test]
+    fn degenerate_triangle() {
+        let mut t = base();
+        let [a, b, _] = t[0];
+        t.push([a, b, a]);
+        t.push([[1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [3.0, 0.0, 0.0]]);
+        let e = errors_of(&binary(&t));
+        assert!(
+            e.iter()
+                .any(|e| matches!(e, MeshError::DegenerateTriangle { triangle: 80, .. })),
+            "{e:?}"
+        );
+        assert!(
+            e.iter()
+                .any(|e| matches!(e, MeshError::DegenerateTriangle { triangle: 81, .. })),
+            "{e:?}"
+        );
+    }
+
+    #[test]
+    fn two_components() {
+        let mut t = base();
+        let shifted: Vec<_> = base()
+            .into_iter()
+            .map(|t| t.map(|v| [v[0] + 5.0, v[1], v[2]]))
+            .collect();
+        t.extend(shifted);
+        let e = errors_of(&binary(&t));
+        assert_eq!(e, vec![MeshError::MultipleComponents { components: 2 }]);
+    }
+
+    #[test]
+    fn every_problem_is_collected() {
+        let mut t = base();
+        t[2].swap(1, 2);
+        t.remove(40);
+        t.push(t[0]);
+        let e = errors_of(&binary(&t));
+        assert!(e.iter().any(|e| matches!(e, MeshError::OpenEdge { .. })));
+        assert!(e
+            .iter()
+            .any(|e| matches!(e, MeshError::DuplicateTriangle { .. })));
+        assert!(e
+            .iter()
+            .any(|e| matches!(e, MeshError::InconsistentOrientation { triangle: 2 })));
+    }
+
+    #[test]
+    fn garbage_never_panics() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for len in [1usize, 83, 84, 85, 134, 200, 1000] {
+            for _ in 0..20 {
+                let bytes: Vec<u8> = (0..len)
+                    .map(|_| {
+                        state ^= state << 13;
+                        state ^= state >> 7;
+                        state ^= state << 17;
+                        state as u8
+                    })
+                    .collect();
+                let _ = errors_of(&bytes);
+                let mut s = b"solid x\n".to_vec();
+                s.extend(bytes.iter().map(|b| b % 96 + 32));
+                let _ = errors_of(&s);
+            }
+        }
+        let _ = errors_of(b"solid\nfacet normal 0 0 0\nouter loop\nvertex 1 2\n");
+        let _ = errors_of(b"solid");
+    }
+
+    #[test]
+    fn welding_merges_within_tolerance_only() {
+        let t = vec![
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            [[1.0e-8, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
+        ];
+        let m = read_stl_bytes(&binary(&t), &StlReadOptions::default()).unwrap();
+        assert_eq!(m.num_vertices(), 4);
+        let m = read_stl_bytes(
+            &binary(&t),
+            &StlReadOptions {
+                weld_tolerance: 0.0,
+            },
+        )
+        .unwrap();
+        assert_eq!(m.num_vertices(), 5);
+        assert_eq!(m.vertices()[0], Point3::new(0.0, 0.0, 0.0));
+    }
+}
+
+mod roundtrip {
+    use super::*;
+
+    #[test]
+    fn stl_write_read_round_trip_binary_and_ascii() {
+        let dir = tempfile::tempdir().unwrap();
+        let m = janus_sphere(&JanusOptions::new(0.3, 2)).unwrap();
+        for format in [StlFormat::Binary, StlFormat::Ascii] {
+            let path = dir.path().join(format!("{format:?}.stl"));
+            write_stl(&path, &m, format).unwrap();
+            let r = read_stl(&path, &StlReadOptions::default()).unwrap();
+            assert_eq!(r.num_vertices(), m.num_vertices());
+            assert_eq!(r.triangles(), m.triangles());
+            for (p, q) in r.vertices().iter().zip(m.vertices()) {
+                // f32 storage: half an ulp of f32 at |x| <= 1.
+                assert!((p - q).amax() <= 6e-8, "{p} {q}");
+            }
+            assert!(validate(&r, &ValidateOptions::default()).is_valid());
+        }
+    }
+
+    #[test]
+    fn msh_round_trip_is_exact_and_keeps_caps() {
+        let dir = tempfile::tempdir().unwrap();
+        let chi = -0.5;
+        let m = janus_sphere(&JanusOptions::new(chi, 2)).unwrap();
+        let q = QuadMesh::from_flat(&m, &Shape::JanusSphere { chi }).unwrap();
+        let path = dir.path().join("j.msh");
+        write_msh(&path, &q).unwrap();
+        let r = read_msh(&path).unwrap();
+        assert_eq!(r, q);
+        assert_eq!(r.area(), q.area());
+        let plain =
+            QuadMesh::from_flat(&sphere(&SphereOptions::default()).unwrap(), &Shape::Sphere)
+                .unwrap();
+        let r = parse_msh(&msh_string(&plain)).unwrap();
+        assert_eq!(r, plain);
+        assert!(r.caps().is_none());
+        assert_eq!(r.flat(), plain.flat());
+        assert_eq!(plain.flat().num_triangles(), 20);
+    }
+
+    #[test]
+    fn bad_msh_is_an_error_not_a_panic() {
+        let good = msh_string(
+            &QuadMesh::from_flat(&sphere(&SphereOptions::default()).unwrap(), &Shape::Sphere)
+                .unwrap(),
+        );
+        for cut in [0, 10, 40, 200, good.len() / 2, good.len() - 20] {
+            assert!(parse_msh(&good[..cut]).is_err(), "cut {cut}");
+        }
+        assert!(matches!(
+            parse_msh(&good.replace("4.1 0 8", "2.2 0 8")),
+            Err(MeshError::Parse { .. })
+        ));
+        assert!(matches!(
+            parse_msh(&good.replacen(" 9 ", " 99 ", 1)),
+            Err(_)
+        ));
+    }
+}
