@@ -9,6 +9,7 @@
 
 mod commands;
 mod output;
+mod table;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -215,7 +215,11 @@ mod tests {
                 let tau = 1.0 / 1.5;
                 let g = concentration(b, theta, tau);
                 let (s, _) = series(b, theta, tau, 150);
-                assert!((g.value - s).abs() < 2e-14, "chi={chi} theta={theta}: {} vs {s}", g.value);
+                assert!(
+                    (g.value - s).abs() < 2e-14,
+                    "chi={chi} theta={theta}: {} vs {s}",
+                    g.value
+                );
             }
         }
     }
@@ -227,7 +231,11 @@ mod tests {
         for &theta in &[0.5, 2.5] {
             let g = surface_concentration(b, theta);
             let (s, _) = series(b, theta, 1.0, 20_000);
-            assert!((g.value - s).abs() < 1e-7, "theta={theta}: {} vs {s}", g.value);
+            assert!(
+                (g.value - s).abs() < 1e-7,
+                "theta={theta}: {} vs {s}",
+                g.value
+            );
         }
     }
 
@@ -245,7 +253,10 @@ mod tests {
                     / (2.0 * h);
                 let g = surface_dtheta(b, theta).value;
                 // Central difference error ~ h^2 C''' ~ 1e-8.
-                assert!((g - fd).abs() < 1e-7, "chi={chi} theta={theta}: {g} vs {fd}");
+                assert!(
+                    (g - fd).abs() < 1e-7,
+                    "chi={chi} theta={theta}: {g} vs {fd}"
+                );
             }
         }
     }

@@ -187,7 +187,8 @@ pub fn surface_field(
     })?;
     let truncation = truncation.validate()?;
     let mu = point.theta_s.cos();
-    let rim_gap = (point.theta_s.rem_euclid(2.0 * std::f64::consts::PI) - balance.rim_angle()).abs();
+    let rim_gap =
+        (point.theta_s.rem_euclid(2.0 * std::f64::consts::PI) - balance.rim_angle()).abs();
     if rim_gap < 1e-13 {
         return Err(SeriesError::OnRim { theta_s });
     }

@@ -38,7 +38,9 @@ pub enum SeriesError {
         distance: f64,
     },
     /// The surface gradient (and the slip) is log-singular on the Janus rim n.d = -chi.
-    #[error("the surface gradient is singular on the Janus rim: polar angle {theta_s} is the rim angle")]
+    #[error(
+        "the surface gradient is singular on the Janus rim: polar angle {theta_s} is the rim angle"
+    )]
     OnRim {
         /// The polar angle of the requested point (from d-hat).
         theta_s: f64,

@@ -27,7 +27,11 @@ pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
 
 /// a * s + b * t.
 pub fn lin(a: Vec3, s: f64, b: Vec3, t: f64) -> Vec3 {
-    [a[0] * s + b[0] * t, a[1] * s + b[1] * t, a[2] * s + b[2] * t]
+    [
+        a[0] * s + b[0] * t,
+        a[1] * s + b[1] * t,
+        a[2] * s + b[2] * t,
+    ]
 }
 
 /// (sin, cos) of an angle, exact at 0 and pi so that the symmetric configurations give exact zeros.

@@ -11,8 +11,9 @@
 //!       = (1 - chi^2) P_n(x0) + 2 int_{-1}^{x0} u P_n(u) du (the bracket of SI Eq. B9).
 //! - E_n = chi (1 - chi^2) P_n'(x0) (the rim term of the cap integrals in `velocity.rs`).
 //!
-//! B[chi] of SI Eq. B9 is sum_n K_n Z_n / (n+1); its terms decay only like n^-2 (error ~ 1/N after N
-//! terms, about 1e-3 after the paper's 400), so in tolerance mode B is computed from the integral
+//! B[chi] of SI Eq. B9 is sum_n K_n Z_n / (n+1); it converges only algebraically (oscillating terms,
+//! partial sums within ~N^-2 of the limit: about 1e-6 after the paper's 400 terms, 1e-12 would need
+//! ~10^6), so in tolerance mode B is computed from the integral
 //! representation B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
 //! B = int_{-1}^{x0} (1 - u^2) C_a'(u) du), with the isolated-particle surface concentration C_a from the
 //! sphere's Neumann Green's function (`activity_field.rs`).

@@ -39,4 +39,6 @@ pub use concentration::{FieldPoint, SurfaceField};
 pub use error::SeriesError;
 pub use janus_balance::JanusBalance;
 pub use truncation::{Certified, Truncation};
-pub use velocity::{shape_functions, Formula, JanusParticle, SeriesOptions, ShapeFunctions, Velocity};
+pub use velocity::{
+    shape_functions, Formula, JanusParticle, SeriesOptions, ShapeFunctions, Velocity,
+};

@@ -183,7 +183,10 @@ mod tests {
                 } else {
                     2.0 / (deg as f64 + 1.0)
                 };
-                assert!((num - exact).abs() < 1e-14, "n={n} deg={deg}: {num} vs {exact}");
+                assert!(
+                    (num - exact).abs() < 1e-14,
+                    "n={n} deg={deg}: {num} vs {exact}"
+                );
             }
         }
     }

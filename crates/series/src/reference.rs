@@ -152,7 +152,11 @@ pub fn velocity(
         }
     }
     let err_estimate = (0..6)
-        .map(|i| (acc[0][i] - acc[1][i]).abs().max((acc[0][i] - acc[2][i]).abs()))
+        .map(|i| {
+            (acc[0][i] - acc[1][i])
+                .abs()
+                .max((acc[0][i] - acc[2][i]).abs())
+        })
         .fold(0.0, f64::max);
     Ok(ReferenceVelocity {
         u: [acc[0][0], acc[0][1], acc[0][2]],

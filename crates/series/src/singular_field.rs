@@ -74,8 +74,14 @@ mod tests {
             for &x in &[-1.0, -0.999, -0.5, 0.0, 0.7, 1.0] {
                 let (c, dc) = surface(r, x);
                 let (cs, dcs) = surface_series(r, x, 400);
-                assert!((c - cs).abs() < 4e-15 * c.abs().max(1.0), "r={r} x={x}: {c} vs {cs}");
-                assert!((dc - dcs).abs() < 1e-14 * dc.abs().max(1.0), "r={r} x={x}: {dc} vs {dcs}");
+                assert!(
+                    (c - cs).abs() < 4e-15 * c.abs().max(1.0),
+                    "r={r} x={x}: {c} vs {cs}"
+                );
+                assert!(
+                    (dc - dcs).abs() < 1e-14 * dc.abs().max(1.0),
+                    "r={r} x={x}: {dc} vs {dcs}"
+                );
             }
         }
     }

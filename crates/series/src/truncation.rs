@@ -6,7 +6,8 @@
 //!   sum_{k >= m} (A + B k) rho^(k+1) = rho^(m+1) [ A / (1 - rho) + B (m / (1 - rho) + rho / (1 - rho)^2) ],
 //!
 //! which is the rigorous tail bound used here. Series that converge only algebraically (the free-space
-//! Janus balance B and the isolated-particle concentration C_a, whose terms decay like n^-2) are not summed
+//! Janus balance B, partial sums ~N^-2 from the limit, and the isolated-particle surface concentration
+//! C_a and its gradient, whose terms decay like n^-2 and n^-1) are not summed
 //! in tolerance mode: they are replaced by integral representations (see `activity_field.rs`).
 
 use crate::error::SeriesError;
@@ -77,7 +78,10 @@ mod tests {
                 .map(|k| (a + b * k as f64) * rho.powi(k as i32 + 1))
                 .sum();
             let t = linear_geometric_tail(a, b, rho, m);
-            assert!((t - direct).abs() < 1e-12 * direct, "m={m}: {t} vs {direct}");
+            assert!(
+                (t - direct).abs() < 1e-12 * direct,
+                "m={m}: {t} vs {direct}"
+            );
         }
     }
 }

@@ -354,7 +354,9 @@ impl JanusParticle {
         let mag = scale.max(u_r.abs()).max(u_phi.abs()).max(omega_z.abs());
         let err_bound = err + err_b + 4.0 * f64::EPSILON * mag;
         let converged = match truncation {
-            Truncation::Tolerance(t) => err_bound <= t * mag * (1.0 + 1e-9) + 4.0 * f64::EPSILON * mag,
+            Truncation::Tolerance(t) => {
+                err_bound <= t * mag * (1.0 + 1e-9) + 4.0 * f64::EPSILON * mag
+            }
             Truncation::Terms(_) => true,
         };
         Ok(Velocity {

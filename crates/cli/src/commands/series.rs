@@ -1,17 +1,307 @@
-//! `janus series ...` (placeholder).
+//! `janus series velocity|concentration|shape`: the analytic solution from the command line.
+//!
+//! Single cases print a line (or JSON with `--json`); batch cases read a CSV and write a CSV. Columns:
+//! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms`;
+//! - concentration: in `chi,alpha,r,theta,theta_s,phi_s`, out adds `c,err_bound` (surface points;
+//!   an optional `r_p` column gives exterior points).
+//!
+//! Malformed or invalid rows are reported with their line number; the other rows are still computed;
+//! the exit status is 1 if any row failed.
 
-use anyhow::Result;
-use clap::Subcommand;
+use crate::output::write_atomic;
+use crate::table::{num, read_rows};
+use anyhow::{bail, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use janus_series::concentration::{concentration, FieldPoint, Placement};
+use janus_series::{Formula, JanusBalance, JanusParticle, SeriesOptions, Truncation};
+use std::collections::HashMap;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Series subcommands.
 #[derive(Debug, Subcommand)]
 pub enum SeriesCommand {
-    /// Not yet available.
-    Velocity,
+    /// U_R, U_phi, Omega_z of Eq. 7 for one case or a CSV of cases.
+    Velocity(VelocityArgs),
+    /// (C - C_inf) / C0 on the surface or in the fluid (Eq. A9) for a CSV of points.
+    Concentration(ConcentrationArgs),
+}
+
+/// Which printed or corrected closed forms to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormulaArg {
+    /// The forms verified against the reference quadrature (default).
+    Corrected,
+    /// The SI's Eqs. B15 and B23 as printed (see docs/errata.md).
+    Printed,
+}
+
+/// Truncation flags shared by the series commands.
+#[derive(Debug, Clone, Args)]
+pub struct TruncationArgs {
+    /// Relative tolerance of every series (default 1e-12).
+    #[arg(long, conflicts_with = "terms")]
+    pub tol: Option<f64>,
+    /// Sum exactly this many terms of every printed series (the paper uses 400).
+    #[arg(long)]
+    pub terms: Option<usize>,
+}
+
+impl TruncationArgs {
+    fn truncation(&self) -> Truncation {
+        match (self.tol, self.terms) {
+            (_, Some(n)) => Truncation::Terms(n),
+            (Some(t), None) => Truncation::Tolerance(t),
+            (None, None) => Truncation::default(),
+        }
+    }
+}
+
+/// Arguments of `janus series velocity`.
+#[derive(Debug, Args)]
+pub struct VelocityArgs {
+    /// Janus balance chi in (-1, 1).
+    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    pub chi: Option<f64>,
+    /// Mobility ratio beta = b_a / b_e.
+    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    pub beta: Option<f64>,
+    /// Singularity strength (the paper's alpha-tilde); 0 for free space.
+    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    pub alpha: Option<f64>,
+    /// Characteristic velocity U0 (may be negative).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
+    pub u0: f64,
+    /// Distance R / a from the singularity to the particle centre (> 1).
+    #[arg(long, required_unless_present = "cases")]
+    pub r: Option<f64>,
+    /// Orientation Theta (radians) from R-hat to d-hat.
+    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    pub theta: Option<f64>,
+    #[command(flatten)]
+    pub truncation: TruncationArgs,
+    /// Closed forms to evaluate.
+    #[arg(long, value_enum, default_value_t = FormulaArg::Corrected)]
+    pub formula: FormulaArg,
+    /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms).
+    #[arg(long)]
+    pub json: bool,
+    /// Batch input CSV with header chi,beta,alpha,u0,r,theta.
+    #[arg(long, requires = "out")]
+    pub cases: Option<PathBuf>,
+    /// Batch output CSV.
+    #[arg(long, requires = "cases")]
+    pub out: Option<PathBuf>,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Arguments of `janus series concentration`.
+#[derive(Debug, Args)]
+pub struct ConcentrationArgs {
+    /// Input CSV with header chi,alpha,r,theta,theta_s,phi_s (optional column r_p).
+    #[arg(long)]
+    pub cases: PathBuf,
+    /// Output CSV: the input columns plus c, err_bound.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub truncation: TruncationArgs,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Run a series subcommand.
-pub fn run(_cmd: SeriesCommand) -> Result<ExitCode> {
-    Ok(ExitCode::SUCCESS)
+pub fn run(cmd: SeriesCommand) -> Result<ExitCode> {
+    match cmd {
+        SeriesCommand::Velocity(args) => velocity(args),
+        SeriesCommand::Concentration(args) => concentration_batch(args),
+    }
+}
+
+fn options(t: &TruncationArgs, formula: FormulaArg) -> SeriesOptions {
+    SeriesOptions {
+        truncation: t.truncation(),
+        formula: match formula {
+            FormulaArg::Corrected => Formula::Corrected,
+            FormulaArg::Printed => Formula::Printed,
+        },
+    }
+}
+
+/// Particles keyed by the bits of (chi, beta, u0), so that B[chi] is computed once per particle.
+#[derive(Default)]
+struct ParticleCache(HashMap<[u64; 3], JanusParticle>);
+
+impl ParticleCache {
+    fn get(
+        &mut self,
+        chi: f64,
+        beta: f64,
+        u0: f64,
+    ) -> Result<JanusParticle, janus_series::SeriesError> {
+        let key = [chi.to_bits(), beta.to_bits(), u0.to_bits()];
+        if let Some(p) = self.0.get(&key) {
+            return Ok(*p);
+        }
+        let p = JanusParticle::new(chi, beta, u0)?;
+        self.0.insert(key, p);
+        Ok(p)
+    }
+}
+
+fn velocity(args: VelocityArgs) -> Result<ExitCode> {
+    let opts = options(&args.truncation, args.formula);
+    if let (Some(cases), Some(out)) = (&args.cases, &args.out) {
+        return velocity_batch(cases, out, &opts, args.force);
+    }
+    let (Some(chi), Some(beta), Some(alpha), Some(r), Some(theta)) =
+        (args.chi, args.beta, args.alpha, args.r, args.theta)
+    else {
+        bail!("give --chi --beta --alpha --r --theta, or --cases IN.csv --out OUT.csv");
+    };
+    let p = JanusParticle::new(chi, beta, args.u0)?;
+    let v = p.velocity(alpha, r, theta, &opts)?;
+    if args.json {
+        println!(
+            "{}",
+            serde_json::json!({
+                "u_r": v.u_r, "u_phi": v.u_phi, "omega_z": v.omega_z,
+                "err_bound": v.err_bound, "terms": v.terms, "converged": v.converged,
+            })
+        );
+    } else {
+        println!(
+            "U_R = {:.15e}  U_phi = {:.15e}  Omega_z = {:.15e}  (err_bound {:.2e}, {} terms{})",
+            v.u_r,
+            v.u_phi,
+            v.omega_z,
+            v.err_bound,
+            v.terms,
+            if v.converged {
+                ""
+            } else {
+                ", TOLERANCE NOT REACHED"
+            }
+        );
+    }
+    Ok(if v.converged {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn velocity_batch(
+    cases: &std::path::Path,
+    out: &std::path::Path,
+    opts: &SeriesOptions,
+    force: bool,
+) -> Result<ExitCode> {
+    if out.exists() && !force {
+        bail!(
+            "output file {} exists; pass --force to overwrite it",
+            out.display()
+        );
+    }
+    let (rows, mut errors) = read_rows(cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
+    let mut cache = ParticleCache::default();
+    let mut text = String::from("chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms\n");
+    for row in &rows {
+        let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
+            continue;
+        };
+        let result = cache
+            .get(chi, beta, u0)
+            .and_then(|p| p.velocity(alpha, r, theta, opts));
+        match result {
+            Ok(v) => {
+                if !v.converged {
+                    errors.push(format!(
+                        "line {}: tolerance not reached (err_bound {:e} after {} terms)",
+                        row.line, v.err_bound, v.terms
+                    ));
+                }
+                let cells = [
+                    chi,
+                    beta,
+                    alpha,
+                    u0,
+                    r,
+                    theta,
+                    v.u_r,
+                    v.u_phi,
+                    v.omega_z,
+                    v.err_bound,
+                ];
+                let joined: Vec<String> = cells.iter().map(|&x| num(x)).collect();
+                text.push_str(&format!("{},{}\n", joined.join(","), v.terms));
+            }
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
+        }
+    }
+    write_atomic(out, text.as_bytes(), force)?;
+    report(text.lines().count() - 1, &errors)
+}
+
+fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
+    if args.out.exists() && !args.force {
+        bail!(
+            "output file {} exists; pass --force to overwrite it",
+            args.out.display()
+        );
+    }
+    let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
+    let has_rp = header
+        .lines()
+        .next()
+        .is_some_and(|h| h.split(',').any(|c| c.trim() == "r_p"));
+    let mut cols = vec!["chi", "alpha", "r", "theta", "theta_s", "phi_s"];
+    if has_rp {
+        cols.push("r_p");
+    }
+    let (rows, mut errors) = read_rows(&args.cases, &cols)?;
+    let truncation = args.truncation.truncation();
+    let mut text = format!("{},c,err_bound\n", cols.join(","));
+    for row in &rows {
+        let v = &row.values;
+        let point = FieldPoint {
+            r_p: if has_rp { v[6] } else { 1.0 },
+            theta_s: v[4],
+            phi_s: v[5],
+        };
+        let placement = Placement {
+            alpha: v[1],
+            r: v[2],
+            theta: v[3],
+        };
+        let result =
+            JanusBalance::new(v[0]).and_then(|b| concentration(b, placement, point, truncation));
+        match result {
+            Ok(c) => {
+                let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
+                cells.push(num(c.value));
+                cells.push(num(c.err_bound));
+                text.push_str(&cells.join(","));
+                text.push('\n');
+            }
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
+        }
+    }
+    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    report(text.lines().count() - 1, &errors)
+}
+
+fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
+    for e in errors {
+        eprintln!("{e}");
+    }
+    if errors.is_empty() {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{} row(s) failed; {written} row(s) written", errors.len());
+        Ok(ExitCode::from(1))
+    }
 }

@@ -1,0 +1,120 @@
+//! Minimal CSV tables for the batch commands: a required header, numeric cells, errors with line numbers.
+//!
+//! Input rows that fail to parse are reported (line number and reason) and skipped; the caller writes an
+//! output row for every good input row and exits non-zero if any row failed.
+
+use anyhow::{bail, Context, Result};
+use std::path::Path;
+
+/// One parsed data row: its 1-based line number in the file and its values in header order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Line number in the input file (the header is line 1).
+    pub line: usize,
+    /// The numeric cells, in the order of the required columns.
+    pub values: Vec<f64>,
+}
+
+/// The rows of a CSV file with exactly the `required` columns (any order, extra columns ignored), and the
+/// per-line errors.
+pub fn read_rows(path: &Path, required: &[&str]) -> Result<(Vec<Row>, Vec<String>)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    parse_rows(&text, required).with_context(|| format!("in {}", path.display()))
+}
+
+/// [`read_rows`] on text.
+pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String>)> {
+    let mut lines = text.lines().enumerate();
+    let header = loop {
+        match lines.next() {
+            Some((_, l)) if l.trim().is_empty() => continue,
+            Some((_, l)) => break l,
+            None => bail!(
+                "the file is empty: expected the header {}",
+                required.join(",")
+            ),
+        }
+    };
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let mut index = Vec::with_capacity(required.len());
+    for want in required {
+        match names.iter().position(|n| n == want) {
+            Some(i) => index.push(i),
+            None => bail!(
+                "header `{header}` lacks the column `{want}` (required: {})",
+                required.join(",")
+            ),
+        }
+    }
+    let mut rows = Vec::new();
+    let mut errors = Vec::new();
+    for (i, line) in lines {
+        let line_no = i + 1;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        if cells.len() != names.len() {
+            errors.push(format!(
+                "line {line_no}: expected {} cells, found {}",
+                names.len(),
+                cells.len()
+            ));
+            continue;
+        }
+        let mut values = Vec::with_capacity(required.len());
+        let mut bad = None;
+        for (k, &ci) in index.iter().enumerate() {
+            match cells[ci].parse::<f64>() {
+                Ok(v) => values.push(v),
+                Err(_) => {
+                    bad = Some(format!(
+                        "line {line_no}: column `{}` is not a number: `{}`",
+                        required[k], cells[ci]
+                    ));
+                    break;
+                }
+            }
+        }
+        match bad {
+            Some(e) => errors.push(e),
+            None => rows.push(Row {
+                line: line_no,
+                values,
+            }),
+        }
+    }
+    Ok((rows, errors))
+}
+
+/// Format a float so that it reads back to the same bits.
+pub fn num(x: f64) -> String {
+    format!("{x:e}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_and_reports_bad_lines() {
+        let text = "b,a\n1,2\n3,x\n\n4\n5,6\n";
+        let (rows, errors) = parse_rows(text, &["a", "b"]).unwrap();
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[0].values, vec![2.0, 1.0]);
+        assert_eq!(rows[1].line, 6);
+        assert_eq!(errors.len(), 2);
+        assert!(errors[0].starts_with("line 3"));
+        assert!(errors[1].starts_with("line 5"));
+        assert!(parse_rows("a\n1\n", &["a", "b"]).is_err());
+        assert!(parse_rows("", &["a"]).is_err());
+    }
+
+    #[test]
+    fn numbers_round_trip() {
+        for x in [0.1, -1e-300, 123456.789, f64::MIN_POSITIVE] {
+            assert_eq!(num(x).parse::<f64>().unwrap(), x);
+        }
+    }
+}

@@ -1,0 +1,6 @@
+//! The analytic series against exact answers and the independent reference quadrature.
+
+mod concentration;
+mod inputs;
+mod truncation;
+mod velocity;
