@@ -666,9 +666,6 @@ mod roundtrip {
             parse_msh(&good.replace("4.1 0 8", "2.2 0 8")),
             Err(MeshError::Parse { .. })
         ));
-        assert!(matches!(
-            parse_msh(&good.replacen(" 9 ", " 99 ", 1)),
-            Err(_)
-        ));
+        assert!(parse_msh(&good.replacen(" 9 ", " 99 ", 1)).is_err());
     }
 }

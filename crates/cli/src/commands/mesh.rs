@@ -1,19 +1,349 @@
-//! `janus mesh ...` (placeholder: issue 3 fills this module).
+//! `janus mesh sphere|spheroid|info`: generate meshes, and inspect or repair STL files.
+//!
+//! Conventions (those of `janus-mesh`): radius 1, Janus axis `+z`, rim `z = -chi`, normals point out of
+//! the body. Output files are written atomically and never over an existing file without `--force`.
+//! `info` exits 0 for a valid closed outward mesh, 1 when the file has problems (one line per problem
+//! on stderr, or all of them in the `errors` array with `--json`; also when `--fix-orientation` repaired
+//! it, since the status describes the input), 2 on usage errors and unreadable files.
 
-use anyhow::{bail, Result};
-use clap::Subcommand;
+use crate::output::write_atomic;
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use janus_mesh::{
+    fix_orientation, janus_sphere, msh_string, read_stl, sphere, spheroid, stl_bytes, validate,
+    JanusOptions, MeshError, QuadMesh, Shape, SphereKind, SphereOptions, SpheroidOptions,
+    StlFormat, StlReadOptions, TriMesh, ValidateOptions,
+};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Mesh subcommands.
 #[derive(Debug, Subcommand)]
 pub enum MeshCommand {
-    /// Not yet available.
-    Info,
+    /// A unit sphere: subdivided icosahedron/octahedron, or Janus-conforming with --janus-chi.
+    Sphere(SphereArgs),
+    /// A spheroid (default: prolate, semi-axes 1, 1, 2).
+    Spheroid(SpheroidArgs),
+    /// Size, geometry, quality and validity of an STL file.
+    Info(InfoArgs),
+}
+
+/// Base solid of a subdivided sphere.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KindArg {
+    /// Regular icosahedron.
+    Icosahedron,
+    /// Regular octahedron.
+    Octahedron,
+}
+
+/// Output options shared by the generators.
+#[derive(Debug, Clone, Args)]
+pub struct OutputArgs {
+    /// Curved 6-node triangles: a .msh output gets Gmsh 4.1 (type 9), any other the STL of the corners.
+    #[arg(long)]
+    pub quadratic: bool,
+    /// ASCII STL instead of binary.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Output file (.stl, or .msh with --quadratic).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// `janus mesh sphere`.
+#[derive(Debug, Clone, Args)]
+pub struct SphereArgs {
+    /// Refinement level (0..=8).
+    #[arg(long, default_value_t = 3)]
+    pub level: u32,
+    /// Base solid of a plain (non-Janus) sphere [default: icosahedron].
+    #[arg(long, value_enum)]
+    pub kind: Option<KindArg>,
+    /// Janus balance chi in (-1, 1): a Janus-conforming mesh with its rim at z = -chi.
+    #[arg(long, allow_negative_numbers = true)]
+    pub janus_chi: Option<f64>,
+    /// Grading toward the rim (>= 1): edge length away from the rim over that on the rim.
+    #[arg(long)]
+    pub grading: Option<f64>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `janus mesh spheroid`.
+#[derive(Debug, Clone, Args)]
+pub struct SpheroidArgs {
+    /// Refinement level (0..=8).
+    #[arg(long, default_value_t = 3)]
+    pub level: u32,
+    /// Equatorial semi-axis a (x and y).
+    #[arg(long, default_value_t = 1.0)]
+    pub equatorial: f64,
+    /// Polar semi-axis c (z).
+    #[arg(long, default_value_t = 2.0)]
+    pub polar: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `janus mesh info`.
+#[derive(Debug, Clone, Args)]
+pub struct InfoArgs {
+    /// The STL file (ASCII or binary).
+    pub file: PathBuf,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Reorient the surface consistently and outward, and write it to --out.
+    #[arg(long, requires = "out")]
+    pub fix_orientation: bool,
+    /// Output of --fix-orientation (binary STL, or ASCII with --ascii).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// ASCII STL for --out.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Overwrite an existing --out file.
+    #[arg(long)]
+    pub force: bool,
+    /// Relative weld tolerance (times the bounding-box diagonal).
+    #[arg(long, default_value_t = 1e-6)]
+    pub weld_tolerance: f64,
+    /// Accept more than one connected component.
+    #[arg(long)]
+    pub allow_components: bool,
 }
 
 /// Run a mesh subcommand.
 pub fn run(cmd: MeshCommand) -> Result<ExitCode> {
     match cmd {
-        MeshCommand::Info => bail!("janus mesh is not implemented yet"),
+        MeshCommand::Sphere(a) => run_sphere(&a),
+        MeshCommand::Spheroid(a) => run_spheroid(&a),
+        MeshCommand::Info(a) => run_info(&a),
+    }
+}
+
+fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
+    let (mesh, shape) = match a.janus_chi {
+        Some(chi) => {
+            if a.kind.is_some() {
+                bail!(
+                    "--kind applies to plain spheres; a Janus-conforming sphere is meshed in rings"
+                );
+            }
+            let mut opts = JanusOptions::new(chi, a.level);
+            if let Some(g) = a.grading {
+                opts = opts.with_grading(g);
+            }
+            (janus_sphere(&opts)?, Shape::JanusSphere { chi })
+        }
+        None => {
+            if a.grading.is_some() {
+                bail!("--grading needs --janus-chi (grading is toward the rim)");
+            }
+            let kind = match a.kind.unwrap_or(KindArg::Icosahedron) {
+                KindArg::Icosahedron => SphereKind::Icosahedron,
+                KindArg::Octahedron => SphereKind::Octahedron,
+            };
+            (
+                sphere(&SphereOptions {
+                    kind,
+                    level: a.level,
+                })?,
+                Shape::Sphere,
+            )
+        }
+    };
+    write_mesh(&mesh, &shape, &a.output)
+}
+
+fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
+    let mesh = spheroid(&SpheroidOptions {
+        equatorial: a.equatorial,
+        polar: a.polar,
+        level: a.level,
+    })?;
+    let shape = Shape::Spheroid {
+        equatorial: a.equatorial,
+        polar: a.polar,
+    };
+    write_mesh(&mesh, &shape, &a.output)
+}
+
+fn is_msh(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("msh"))
+}
+
+fn write_mesh(mesh: &TriMesh, shape: &Shape, out: &OutputArgs) -> Result<ExitCode> {
+    let format = if out.ascii {
+        StlFormat::Ascii
+    } else {
+        StlFormat::Binary
+    };
+    let bytes = if is_msh(&out.out) {
+        if !out.quadratic {
+            bail!("a .msh output holds 6-node triangles: pass --quadratic");
+        }
+        if out.ascii {
+            bail!("--ascii applies to STL output (msh is always ASCII)");
+        }
+        msh_string(&QuadMesh::from_flat(mesh, shape)?).into_bytes()
+    } else {
+        stl_bytes(mesh, format)?
+    };
+    write_atomic(&out.out, &bytes, out.force)?;
+    let q = mesh.quality();
+    println!(
+        "wrote {}: {} vertices, {} triangles, min angle {:.2} deg, max aspect ratio {:.3}",
+        out.out.display(),
+        mesh.num_vertices(),
+        mesh.num_triangles(),
+        q.min_angle_deg,
+        q.max_aspect_ratio
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The JSON printed by `janus mesh info --json`.
+#[derive(Debug, Serialize)]
+struct InfoJson {
+    file: String,
+    vertices: usize,
+    triangles: usize,
+    area: Option<f64>,
+    volume: Option<f64>,
+    min_angle_deg: Option<f64>,
+    max_aspect_ratio: Option<f64>,
+    euler_characteristic: Option<i64>,
+    closed: bool,
+    oriented: bool,
+    outward: bool,
+    components: usize,
+    errors: Vec<String>,
+    fixed: Option<FixedJson>,
+}
+
+#[derive(Debug, Serialize)]
+struct FixedJson {
+    out: String,
+    flipped: usize,
+    errors: Vec<String>,
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+fn run_info(a: &InfoArgs) -> Result<ExitCode> {
+    let vopts = ValidateOptions {
+        expect_single_component: !a.allow_components,
+        ..Default::default()
+    };
+    let ropts = StlReadOptions {
+        weld_tolerance: a.weld_tolerance,
+    };
+    let mut info = InfoJson {
+        file: a.file.display().to_string(),
+        vertices: 0,
+        triangles: 0,
+        area: None,
+        volume: None,
+        min_angle_deg: None,
+        max_aspect_ratio: None,
+        euler_characteristic: None,
+        closed: false,
+        oriented: false,
+        outward: false,
+        components: 0,
+        errors: Vec::new(),
+        fixed: None,
+    };
+    let mesh = match read_stl(&a.file, &ropts) {
+        Ok(m) => Some(m),
+        Err(e @ MeshError::Io { .. }) if !a.json => return Err(e.into()),
+        Err(e) => {
+            info.errors.push(e.to_string());
+            None
+        }
+    };
+    if let Some(mesh) = &mesh {
+        let report = validate(mesh, &vopts);
+        let q = mesh.quality();
+        info.vertices = mesh.num_vertices();
+        info.triangles = mesh.num_triangles();
+        info.area = finite(mesh.area());
+        info.volume = finite(mesh.volume());
+        info.min_angle_deg = finite(q.min_angle_deg);
+        info.max_aspect_ratio = finite(q.max_aspect_ratio);
+        info.euler_characteristic = Some(mesh.euler_characteristic());
+        info.closed = report.closed;
+        info.oriented = report.oriented;
+        info.outward = report.outward;
+        info.components = report.components;
+        info.errors = report.errors.iter().map(ToString::to_string).collect();
+        if a.fix_orientation {
+            let out = a.out.as_deref().context("--fix-orientation needs --out")?;
+            let fix = fix_orientation(mesh)?;
+            let format = if a.ascii {
+                StlFormat::Ascii
+            } else {
+                StlFormat::Binary
+            };
+            write_atomic(out, &stl_bytes(&fix.mesh, format)?, a.force)?;
+            let after = validate(&fix.mesh, &vopts);
+            info.fixed = Some(FixedJson {
+                out: out.display().to_string(),
+                flipped: fix.flipped.len(),
+                errors: after.errors.iter().map(ToString::to_string).collect(),
+            });
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        print_text(&info);
+    }
+    // The exit status describes the input file; the repaired file's status is in `fixed`.
+    Ok(if info.errors.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn print_text(info: &InfoJson) {
+    let f = |x: Option<f64>, p: usize| x.map_or("n/a".to_string(), |v| format!("{v:.p$}"));
+    println!("file:             {}", info.file);
+    println!("vertices:         {}", info.vertices);
+    println!("triangles:        {}", info.triangles);
+    println!("area:             {}", f(info.area, 9));
+    println!("volume:           {}", f(info.volume, 9));
+    println!("min angle (deg):  {}", f(info.min_angle_deg, 3));
+    println!("max aspect ratio: {}", f(info.max_aspect_ratio, 4));
+    println!(
+        "euler:            {}",
+        info.euler_characteristic
+            .map_or("n/a".to_string(), |e| e.to_string())
+    );
+    println!("closed:           {}", info.closed);
+    println!("oriented:         {}", info.oriented);
+    println!("outward:          {}", info.outward);
+    println!("components:       {}", info.components);
+    if let Some(fx) = &info.fixed {
+        println!(
+            "fixed:            {} ({} triangles flipped)",
+            fx.out, fx.flipped
+        );
+        for e in &fx.errors {
+            eprintln!("error (after fix): {e}");
+        }
+    }
+    for e in &info.errors {
+        eprintln!("error: {e}");
     }
 }
