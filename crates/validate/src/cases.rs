@@ -1,0 +1,150 @@
+//! The case matrix: one scene per line, `name,chi,beta,alpha,u0,r,theta`.
+//!
+//! Lines starting with `#` are comments. Angles are radians and may be written with pi: `pi`, `pi/2`,
+//! `0.3pi`, `2pi/3`.
+
+use crate::error::ValidateError;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The default matrix, versioned with the code.
+pub const DEFAULT_CASES: &str = include_str!("../data/default-cases.csv");
+
+/// One scene.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Case {
+    /// A short unique name.
+    pub name: String,
+    /// Janus balance chi.
+    pub chi: f64,
+    /// Mobility ratio beta.
+    pub beta: f64,
+    /// Singularity strength alpha (alpha-tilde).
+    pub alpha: f64,
+    /// U0.
+    pub u0: f64,
+    /// R / a.
+    pub r: f64,
+    /// Theta (radians).
+    pub theta: f64,
+}
+
+/// Parse a number that may carry a factor of pi (`pi`, `pi/2`, `0.3pi`, `2pi/3`).
+pub fn parse_angle(text: &str) -> Option<f64> {
+    let t = text.trim();
+    if let Some(pos) = t.find("pi") {
+        let (coef, rest) = (&t[..pos], &t[pos + 2..]);
+        let c = if coef.is_empty() {
+            1.0
+        } else {
+            coef.trim().parse::<f64>().ok()?
+        };
+        let d = if rest.is_empty() {
+            1.0
+        } else {
+            rest.strip_prefix('/')?.trim().parse::<f64>().ok()?
+        };
+        Some(c * PI / d)
+    } else {
+        t.parse().ok()
+    }
+}
+
+/// Parse a case matrix.
+pub fn parse_cases(text: &str) -> Result<Vec<Case>, ValidateError> {
+    const HEADER: &str = "name,chi,beta,alpha,u0,r,theta";
+    let mut cases = Vec::new();
+    let mut seen_header = false;
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let l = raw.trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        if !seen_header {
+            let h: String = l.chars().filter(|c| !c.is_whitespace()).collect();
+            if h != HEADER {
+                return Err(ValidateError::BadLine {
+                    line,
+                    reason: format!("expected the header `{HEADER}`, found `{l}`"),
+                });
+            }
+            seen_header = true;
+            continue;
+        }
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        if cells.len() != 7 {
+            return Err(ValidateError::BadLine {
+                line,
+                reason: format!("expected 7 cells, found {}", cells.len()),
+            });
+        }
+        let mut v = [0.0; 6];
+        for (k, cell) in cells[1..].iter().enumerate() {
+            v[k] = parse_angle(cell).ok_or_else(|| ValidateError::BadLine {
+                line,
+                reason: format!("cell {} is not a number: `{cell}`", k + 2),
+            })?;
+        }
+        cases.push(Case {
+            name: cells[0].to_string(),
+            chi: v[0],
+            beta: v[1],
+            alpha: v[2],
+            u0: v[3],
+            r: v[4],
+            theta: v[5],
+        });
+    }
+    if cases.is_empty() {
+        return Err(ValidateError::Empty);
+    }
+    Ok(cases)
+}
+
+/// The embedded default matrix.
+pub fn default_cases() -> Vec<Case> {
+    parse_cases(DEFAULT_CASES).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_with_pi() {
+        assert_eq!(parse_angle("pi"), Some(PI));
+        assert_eq!(parse_angle("pi/2"), Some(PI / 2.0));
+        assert_eq!(parse_angle("0.3pi"), Some(0.3 * PI));
+        assert_eq!(parse_angle("2pi/3"), Some(2.0 * PI / 3.0));
+        assert_eq!(parse_angle("1e-8"), Some(1e-8));
+        assert_eq!(parse_angle("x"), None);
+        assert_eq!(parse_angle("pi/"), None);
+    }
+
+    #[test]
+    fn default_matrix_parses_and_covers_the_axes() {
+        let c = default_cases();
+        assert!(c.len() >= 25);
+        for chi in [-0.9, -0.5, 0.0, 0.3, 0.9] {
+            assert!(c.iter().any(|k| k.chi == chi), "chi {chi}");
+        }
+        for beta in [-15.0, -2.0, 0.0, 1.0, 5.0, 10.0] {
+            assert!(c.iter().any(|k| k.beta == beta), "beta {beta}");
+        }
+        for alpha in [-10.0, -1.0, 0.0, 1.0, 10.0] {
+            assert!(c.iter().any(|k| k.alpha == alpha), "alpha {alpha}");
+        }
+        assert!(c.iter().any(|k| k.r == 1.05) && c.iter().any(|k| k.r == 8.0));
+        assert!(c.iter().any(|k| k.theta == 0.0) && c.iter().any(|k| k.theta == PI));
+    }
+
+    #[test]
+    fn malformed_lines_are_reported_with_their_number() {
+        let e = parse_cases("name,chi,beta,alpha,u0,r,theta\na,0,1,2,3\n").unwrap_err();
+        assert!(matches!(e, ValidateError::BadLine { line: 2, .. }));
+        let e = parse_cases("# c\nname,chi\n").unwrap_err();
+        assert!(matches!(e, ValidateError::BadLine { line: 2, .. }));
+        assert_eq!(parse_cases("# only\n").unwrap_err(), ValidateError::Empty);
+    }
+}

@@ -1,0 +1,167 @@
+//! One scene: the series against the reference quadrature and the printed forms.
+//!
+//! Verdict: `Agree` when the series and the reference differ by no more than their combined error
+//! (three times the series bound plus the reference's measured error, floored at 1e-12 of the velocity
+//! scale); `Disagree` beyond that; `Unresolved` when the reference itself has not converged to 1e-7 of
+//! the scale (then nothing can be said).
+
+use crate::cases::Case;
+use crate::error::ValidateError;
+use janus_series::reference::{velocity as reference, ReferenceOptions};
+use janus_series::{Formula, JanusParticle, SeriesOptions, Truncation, Velocity};
+use serde::Serialize;
+use std::time::Instant;
+
+/// The verdict of one comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Verdict {
+    /// Within the combined error.
+    Agree,
+    /// Beyond the combined error.
+    Disagree,
+    /// The reference did not converge well enough to decide.
+    Unresolved,
+}
+
+/// Everything measured for one scene.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseResult {
+    /// The scene.
+    pub case: Case,
+    /// Series (corrected forms, tolerance 1e-12).
+    pub series: Velocity,
+    /// Wall time of the series evaluation (s), B[chi] excluded (computed once per particle).
+    pub series_time_s: f64,
+    /// Reference quadrature: U_R, U_phi, Omega_z.
+    pub reference: [f64; 3],
+    /// The reference's error estimate (its two resolutions, and full against half resolution).
+    pub reference_err: f64,
+    /// Wall time of the reference (s).
+    pub reference_time_s: f64,
+    /// Largest |series - reference| over the three components.
+    pub discrepancy: f64,
+    /// Largest |printed - reference| over the three components.
+    pub printed_discrepancy: f64,
+    /// The velocity scale used for relative statements.
+    pub scale: f64,
+    /// Verdict for the corrected series.
+    pub verdict: Verdict,
+}
+
+/// Resolution of the reference for a scene: the singular slip is peaked over a width ~ R - 1 around the
+/// point nearest the singularity, so the azimuthal rule must resolve that.
+pub fn reference_options(r: f64) -> [ReferenceOptions; 2] {
+    let base = (16.0 / (r - 1.0)).max(64.0);
+    let phi = (base / 32.0).ceil() as usize * 32;
+    let level = if r < 1.3 { 7 } else { 6 };
+    [
+        ReferenceOptions {
+            theta_level: level,
+            phi_points: phi,
+        },
+        ReferenceOptions {
+            theta_level: level + 1,
+            phi_points: 2 * phi,
+        },
+    ]
+}
+
+/// Run one scene.
+pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
+    let wrap = |source| ValidateError::Series {
+        name: case.name.clone(),
+        source,
+    };
+    let particle = JanusParticle::new(case.chi, case.beta, case.u0).map_err(wrap)?;
+    let opts = SeriesOptions {
+        truncation: Truncation::Tolerance(1e-12),
+        formula: Formula::Corrected,
+    };
+    let t0 = Instant::now();
+    let series = particle
+        .velocity(case.alpha, case.r, case.theta, &opts)
+        .map_err(wrap)?;
+    let series_time_s = t0.elapsed().as_secs_f64();
+    let printed = particle
+        .velocity(
+            case.alpha,
+            case.r,
+            case.theta,
+            &SeriesOptions {
+                formula: Formula::Printed,
+                ..opts
+            },
+        )
+        .map_err(wrap)?;
+    let t1 = Instant::now();
+    let [coarse, fine] = reference_options(case.r);
+    let run = |o: &ReferenceOptions| {
+        reference(
+            particle.balance(),
+            case.beta,
+            case.alpha,
+            case.r,
+            case.theta,
+            o,
+        )
+        .map(|q| {
+            (
+                q,
+                [case.u0 * q.u[0], case.u0 * q.u[1], case.u0 * q.omega[2]],
+            )
+        })
+        .map_err(wrap)
+    };
+    let (qc, vc) = run(&coarse)?;
+    let (qf, vf) = run(&fine)?;
+    let reference_time_s = t1.elapsed().as_secs_f64();
+    let max_diff =
+        |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+    let sv = [series.u_r, series.u_phi, series.omega_z];
+    let pv = [printed.u_r, printed.u_phi, printed.omega_z];
+    // Conservative: the coarse-to-fine change bounds the fine result's error in practice, and the fine
+    // rule's own full-against-half estimate is kept if larger.
+    let _ = qc;
+    let reference_err = max_diff(vc, vf).max(qf.err_estimate * case.u0.abs());
+    let scale = sv
+        .iter()
+        .fold(particle.gamma().value.abs() * case.u0.abs(), |m, x| {
+            m.max(x.abs())
+        });
+    let discrepancy = max_diff(sv, vf);
+    let verdict = if reference_err > 1e-7 * scale.max(1e-300) {
+        Verdict::Unresolved
+    } else if discrepancy <= 3.0 * series.err_bound + reference_err + 1e-12 * scale {
+        Verdict::Agree
+    } else {
+        Verdict::Disagree
+    };
+    Ok(CaseResult {
+        case: case.clone(),
+        series,
+        series_time_s,
+        reference: vf,
+        reference_err,
+        reference_time_s,
+        discrepancy,
+        printed_discrepancy: max_diff(pv, vf),
+        scale,
+        verdict,
+    })
+}
+
+/// Run every case in parallel (rayon), calling `on_done` after each; results keep the input order.
+pub fn run_cases<F: Fn() + Sync>(
+    cases: &[Case],
+    on_done: F,
+) -> Vec<Result<CaseResult, ValidateError>> {
+    use rayon::prelude::*;
+    cases
+        .par_iter()
+        .map(|c| {
+            let r = check_case(c);
+            on_done();
+            r
+        })
+        .collect()
+}
