@@ -1,1 +1,36 @@
-//! Particle dynamics (placeholder: issue 8 fills this crate).
+//! # janus-dynamics: trajectories, fixed points and phase portraits of a phoretic Janus particle
+//!
+//! A Janus particle of radius a = 1 near a point source (alpha > 0) or sink (alpha < 0) of solute moves
+//! in the plane through the singularity (paper Eq. 1):
+//!
+//!   dR/dt = U_R,   dphi/dt = U_phi / R,   dgamma/dt = Omega_z,   Theta = gamma - phi,
+//!
+//! where (U_R, U_phi, Omega_z) depend on (R, Theta) only (paper Eq. 7). Conventions are those of
+//! `janus-series`: lengths in a, velocities in U0 (may be negative), rates in U0 / a, time in a / U0,
+//! R-hat from the singularity to the centre, d-hat = cos(Theta) R-hat + sin(Theta) phi-hat.
+//!
+//! - [`field`]: the [`VelocityField`] trait (the plug-in point for a BEM solver) and [`SeriesField`].
+//! - [`integrate`]: the paper's explicit Euler (Methods Eq. D1) and adaptive Dormand-Prince 5(4), with
+//!   events (contact, escape, fixed point, time/step budget).
+//! - [`fixed_points`]: stationary (Theta = 0, pi) and orbiting (0 < Theta < pi) states, the Jacobian of
+//!   (dR/dt, dTheta/dt), eigenvalues and the type.
+//! - [`portrait`]: the (R, Theta) direction field (tops of paper Figs. 4-6).
+//! - [`diagram`]: which fixed points exist over an (alpha, beta) grid (paper Fig. 3), in parallel.
+//!
+//! Library code returns `Result<_, DynamicsError>` and never prints.
+
+pub mod diagram;
+pub mod error;
+pub mod field;
+pub mod fixed_points;
+pub mod integrate;
+pub mod portrait;
+
+pub use diagram::{state_diagram, DiagramCell, DiagramOptions, OrientationClass};
+pub use error::DynamicsError;
+pub use field::{FieldVelocity, SeriesField, VelocityField, VelocitySource};
+pub use fixed_points::{
+    classify, find_fixed_points, jacobian, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
+};
+pub use integrate::{integrate, EndReason, Method, Sample, State, Trajectory, TrajectoryOptions};
+pub use portrait::{direction_field, FieldSample, PortraitGrid};

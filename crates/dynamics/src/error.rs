@@ -1,0 +1,99 @@
+//! Typed errors of the dynamics crate. Every variant carries the offending value.
+
+use janus_series::SeriesError;
+use thiserror::Error;
+
+/// What can go wrong when integrating trajectories or searching for fixed points.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DynamicsError {
+    /// The velocity source rejected its input.
+    #[error(transparent)]
+    Series(#[from] SeriesError),
+    /// A parameter or initial value is NaN or infinite.
+    #[error("`{name}` must be finite, got {value}")]
+    NonFinite {
+        /// Name of the parameter, as in the CLI.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A parameter is outside its allowed range.
+    #[error("`{name}` = {value} is not allowed: {requirement}")]
+    OutOfRange {
+        /// Name of the parameter, as in the CLI.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// What the value must satisfy.
+        requirement: &'static str,
+    },
+    /// A range whose lower end is not below its upper end.
+    #[error("range `{name}` must satisfy lo < hi, got [{lo}, {hi}]")]
+    EmptyRange {
+        /// Name of the range.
+        name: &'static str,
+        /// Lower end.
+        lo: f64,
+        /// Upper end.
+        hi: f64,
+    },
+    /// A grid needs more points.
+    #[error("grid `{name}` needs at least {min} points, got {value}")]
+    GridTooSmall {
+        /// Name of the grid.
+        name: &'static str,
+        /// Points given.
+        value: usize,
+        /// Minimum.
+        min: usize,
+    },
+    /// The requested velocity source is not implemented yet.
+    #[error("velocity source `{name}` is not available yet: {detail}")]
+    SourceUnavailable {
+        /// The source's name.
+        name: &'static str,
+        /// What is missing.
+        detail: &'static str,
+    },
+    /// The velocity source returned a non-finite velocity.
+    #[error("non-finite velocity at R = {r}, Theta = {theta}")]
+    NonFiniteVelocity {
+        /// Distance.
+        r: f64,
+        /// Orientation.
+        theta: f64,
+    },
+    /// The adaptive step size fell below the resolvable limit.
+    #[error("step size underflow at t = {t} (h = {h}, R = {r})")]
+    StepSizeUnderflow {
+        /// Time reached.
+        t: f64,
+        /// Step size tried.
+        h: f64,
+        /// Distance reached.
+        r: f64,
+    },
+}
+
+/// Check that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, DynamicsError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(DynamicsError::NonFinite { name, value })
+    }
+}
+
+/// Check that `value` is finite and strictly positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, DynamicsError> {
+    let v = finite(name, value)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(DynamicsError::OutOfRange {
+            name,
+            value,
+            requirement: "must be > 0",
+        })
+    }
+}

@@ -1,0 +1,156 @@
+//! Velocity sources: anything that gives (U_R, U_phi, Omega_z) at (R, Theta).
+//!
+//! The particle's rigid-body motion depends only on its distance R from the singularity and its
+//! orientation Theta (the angle from R-hat to d-hat), paper Eq. 7:
+//!
+//!   U_R / U0     = Gamma cos(Theta) - alpha (2 a^2/R^2 - (1 - beta) M[chi, R, Theta])   (7a)
+//!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N[chi, R, Theta])              (7b)
+//!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega[chi, R, Theta]             (7c)
+//!
+//! [`VelocityField`] is the seam where another solver plugs in: [`SeriesField`] wraps the analytic
+//! series of `janus-series`; a boundary-element source will implement the same trait (its `velocity`
+//! solves, or interpolates a table of, the Laplace + Stokes problems at (R, Theta)) and everything in
+//! this crate (trajectories, fixed points, portraits, diagrams) works with it unchanged.
+//!
+//! Units: lengths in a (the particle radius, a = 1), velocities in U0 (which may be negative), rates
+//! in U0 / a. The mirror symmetry Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
+
+use crate::error::{finite, DynamicsError};
+use janus_series::{JanusParticle, SeriesOptions};
+
+/// The three rigid-body velocity components at one configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FieldVelocity {
+    /// U . R-hat (units of U0).
+    pub u_r: f64,
+    /// U . phi-hat (units of U0).
+    pub u_phi: f64,
+    /// Omega . z-hat (units of U0 / a).
+    pub omega_z: f64,
+}
+
+impl FieldVelocity {
+    /// dTheta/dt = Omega_z - U_phi / R (paper, text after Eq. 1).
+    pub fn theta_rate(&self, r: f64) -> f64 {
+        self.omega_z - self.u_phi / r
+    }
+}
+
+/// A source of rigid-body velocities at (R, Theta). Must be usable from several threads.
+pub trait VelocityField: Sync {
+    /// (U_R, U_phi, Omega_z) at distance `r` > 1 and orientation `theta` (radians, any real value).
+    fn velocity(&self, r: f64, theta: f64) -> Result<FieldVelocity, DynamicsError>;
+
+    /// A typical speed (units of U0), used to make tolerances relative. Default 1.
+    fn speed_scale(&self) -> f64 {
+        1.0
+    }
+
+    /// A short description for logs and file headers.
+    fn describe(&self) -> String {
+        "velocity field".to_string()
+    }
+}
+
+/// The analytic series (paper Eq. 7 via `janus-series`) for one particle and singularity strength.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeriesField {
+    particle: JanusParticle,
+    alpha: f64,
+    options: SeriesOptions,
+}
+
+impl SeriesField {
+    /// Janus balance `chi` in (-1, 1), mobility ratio `beta`, singularity strength `alpha` (the paper's
+    /// alpha-tilde; > 0 source, < 0 sink) and characteristic velocity `u0`; default series options
+    /// (tolerance 1e-12, corrected formulas).
+    pub fn new(chi: f64, beta: f64, alpha: f64, u0: f64) -> Result<Self, DynamicsError> {
+        let particle = JanusParticle::new(chi, beta, u0)?;
+        Self::from_particle(particle, alpha, SeriesOptions::default())
+    }
+
+    /// Reuse an existing particle (B[chi] is computed once per particle).
+    pub fn from_particle(
+        particle: JanusParticle,
+        alpha: f64,
+        options: SeriesOptions,
+    ) -> Result<Self, DynamicsError> {
+        let alpha = finite("alpha", alpha)?;
+        options.truncation.validate()?;
+        Ok(Self {
+            particle,
+            alpha,
+            options,
+        })
+    }
+
+    /// The particle.
+    pub fn particle(&self) -> &JanusParticle {
+        &self.particle
+    }
+
+    /// The singularity strength alpha.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+}
+
+impl VelocityField for SeriesField {
+    fn velocity(&self, r: f64, theta: f64) -> Result<FieldVelocity, DynamicsError> {
+        let v = self
+            .particle
+            .velocity(self.alpha, r, theta, &self.options)?;
+        if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
+            return Err(DynamicsError::NonFiniteVelocity { r, theta });
+        }
+        Ok(FieldVelocity {
+            u_r: v.u_r,
+            u_phi: v.u_phi,
+            omega_z: v.omega_z,
+        })
+    }
+
+    fn speed_scale(&self) -> f64 {
+        let g = self.particle.gamma().value.abs();
+        self.particle.u0().abs() * g.max(1e-3)
+    }
+
+    fn describe(&self) -> String {
+        format!(
+            "series: chi = {}, beta = {}, alpha = {}, U0 = {}",
+            self.particle.balance().chi(),
+            self.particle.beta(),
+            self.alpha,
+            self.particle.u0()
+        )
+    }
+}
+
+/// Which velocity source to use (the CLI's `--velocity`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VelocitySource {
+    /// The analytic series (paper Eq. 7).
+    #[default]
+    Series,
+    /// The boundary-element solver (not yet available).
+    Bem,
+}
+
+impl VelocitySource {
+    /// Build the field for one parameter set.
+    pub fn build(
+        self,
+        chi: f64,
+        beta: f64,
+        alpha: f64,
+        u0: f64,
+    ) -> Result<Box<dyn VelocityField>, DynamicsError> {
+        match self {
+            VelocitySource::Series => Ok(Box::new(SeriesField::new(chi, beta, alpha, u0)?)),
+            VelocitySource::Bem => Err(DynamicsError::SourceUnavailable {
+                name: "bem",
+                detail: "the Stokes boundary-element solver has not landed; use --velocity series",
+            }),
+        }
+    }
+}
