@@ -7,8 +7,8 @@
 //!   (1 - x^2) P_n' = n(n+1)/(2n+1) (P_{n-1} - P_{n+1}) gives the cancellation-free form used here,
 //!   K_n = (2n+1) (1 + chi) P_n'(x0) / (n (n+1)).
 //! - h_k = int_{-1}^{x0} P_k(u) du = -(1 - x0^2) P_k'(x0) / (k (k+1)) (k >= 1), h_0 = 1 - chi.
-//! - Z_n = int_{-1}^{x0} (1 - u^2) P_n'(u) du = n(n+1)/(2n+1) (h_{n-1} - h_{n+1})
-//!       = (1 - chi^2) P_n(x0) + 2 int_{-1}^{x0} u P_n(u) du (the bracket of SI Eq. B9).
+//! - Z_n = int_{-1}^{x0} (1 - u^2) P_n'(u) du = n(n+1)/(2n+1) (h_{n-1} - h_{n+1}), which by parts is
+//!   (1 - chi^2) P_n(x0) + 2 int_{-1}^{x0} u P_n(u) du (the bracket of SI Eq. B9).
 //! - E_n = chi (1 - chi^2) P_n'(x0) (the rim term of the cap integrals in `velocity.rs`).
 //!
 //! B[chi] of SI Eq. B9 is sum_n K_n Z_n / (n+1); it converges only algebraically (oscillating terms,

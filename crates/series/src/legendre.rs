@@ -1,12 +1,28 @@
 //! Legendre polynomials P_n(x) and their derivatives P_n'(x) by three-term recurrences.
 //!
-//! - Bonnet: (n+1) P_{n+1} = (2n+1) x P_n - n P_{n-1}, with P_0 = 1, P_1 = x.
+//! - Bonnet: (n+1) P_{n+1} = (2n+1) x P_n - n P_{n-1}, with P_0 = 1, P_1 = x, evaluated as
+//!   P_{n+1} = x P_n + n/(n+1) (x P_n - P_{n-1}).
 //! - Derivative: P'_{n+1} = P'_{n-1} + (2n+1) P_n, with P'_0 = 0, P'_1 = 1.
 //!
 //! The derivative recurrence never divides by 1 - x^2, so it is exact at x = +-1
 //! (P_n'(1) = n(n+1)/2, P_n'(-1) = (-1)^(n+1) n(n+1)/2 in exact arithmetic, reproduced to rounding), and
 //! both recurrences are forward-stable for |x| <= 1: |P_n| <= 1 and |P_n'| <= n(n+1)/2, so nothing
 //! overflows for n up to 10^4 and beyond.
+
+/// Degrees whose Bonnet factor n/(n+1) is tabulated at compile time (saves a division per step).
+const BONNET_TABLE: usize = 128;
+
+const fn bonnet_table() -> [f64; BONNET_TABLE] {
+    let mut t = [0.0; BONNET_TABLE];
+    let mut n = 0;
+    while n < BONNET_TABLE {
+        t[n] = n as f64 / (n as f64 + 1.0);
+        n += 1;
+    }
+    t
+}
+
+static BONNET: [f64; BONNET_TABLE] = bonnet_table();
 
 /// Streams (n, P_n(x), P_n'(x)) for n = 0, 1, 2, ... by the recurrences above.
 #[derive(Debug, Clone)]
@@ -51,7 +67,11 @@ impl LegendreIter {
     /// Move from degree n to n + 1.
     pub fn advance(&mut self) {
         let n = self.n as f64;
-        let p_next = ((2.0 * n + 1.0) * self.x * self.p - n * self.p_prev) / (n + 1.0);
+        // Bonnet in the form P_{n+1} = x P_n + n/(n+1) (x P_n - P_{n-1}), exact at x = +-1 where the
+        // bracket vanishes identically.
+        let ratio = BONNET.get(self.n).copied().unwrap_or(n / (n + 1.0));
+        let xp = self.x * self.p;
+        let p_next = xp + ratio * (xp - self.p_prev);
         let dp_next = if self.n == 0 {
             1.0
         } else {

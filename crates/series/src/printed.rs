@@ -75,11 +75,15 @@ pub(crate) fn sum_printed<S: FnMut(&Partial) -> bool>(
         }
         p.omega += root * omc * sign * rho_pow * dp[n] * k[n] / (nf + 1.0);
         p.terms = n;
-        bounds.tails(rho, n + 1, &mut p);
+        rho_pow *= rho;
+        bounds.tails(rho, n + 1, rho_pow, &mut p);
         if stop(&p) {
             break;
         }
-        rho_pow *= rho;
+        if rho_pow < f64::MIN_POSITIVE {
+            p.terms = max_terms;
+            break;
+        }
     }
     p
 }

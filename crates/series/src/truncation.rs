@@ -61,9 +61,13 @@ pub struct Certified {
 
 /// Tail of sum_{k >= m} (a + b k) rho^(k+1), for 0 <= rho < 1.
 pub fn linear_geometric_tail(a: f64, b: f64, rho: f64, m: usize) -> f64 {
+    linear_geometric_tail_from(a, b, rho, m, rho.powi(m as i32 + 1))
+}
+
+/// [`linear_geometric_tail`] with rho^(m+1) supplied (the summation loops carry it).
+pub fn linear_geometric_tail_from(a: f64, b: f64, rho: f64, m: usize, rho_pow: f64) -> f64 {
     let q = 1.0 - rho;
-    let mf = m as f64;
-    rho.powi(m as i32 + 1) * (a / q + b * (mf / q + rho / (q * q)))
+    rho_pow * (a / q + b * (m as f64 / q + rho / (q * q)))
 }
 
 #[cfg(test)]

@@ -35,7 +35,7 @@ use crate::geometry::sin_cos_exact;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::printed;
-use crate::truncation::{linear_geometric_tail, Certified, Truncation, MAX_TERMS};
+use crate::truncation::{linear_geometric_tail_from, Certified, Truncation, MAX_TERMS};
 use serde::Serialize;
 
 /// Which transcription of the SI's closed forms to evaluate.
@@ -135,24 +135,59 @@ impl Bounds {
         }
     }
 
-    pub(crate) fn tails(&self, rho: f64, next: usize, p: &mut Partial) {
-        p.tail_m = linear_geometric_tail(self.m, 0.0, rho, next);
-        p.tail_sin_n = linear_geometric_tail(self.sin_n, 0.0, rho, next);
-        p.tail_n = linear_geometric_tail(self.n_a, self.n_b, rho, next);
-        p.tail_sin_omega = linear_geometric_tail(self.sin_omega, 0.0, rho, next);
-        p.tail_omega = linear_geometric_tail(0.0, self.omega_b, rho, next);
+    /// Set the tail bounds of the sums from term `next` on; `rho_pow` = rho^(next+1).
+    pub(crate) fn tails(&self, rho: f64, next: usize, rho_pow: f64, p: &mut Partial) {
+        let geo = linear_geometric_tail_from(1.0, 0.0, rho, next, rho_pow);
+        p.tail_m = self.m * geo;
+        p.tail_sin_n = self.sin_n * geo;
+        p.tail_sin_omega = self.sin_omega * geo;
+        p.tail_n = linear_geometric_tail_from(self.n_a, self.n_b, rho, next, rho_pow);
+        p.tail_omega = linear_geometric_tail_from(0.0, self.omega_b, rho, next, rho_pow);
     }
 }
 
-/// Sum the corrected M, N, omega series until `stop` says enough (or `max_terms`).
-pub(crate) fn sum_corrected<S: FnMut(&Partial) -> bool>(
-    balance: JanusBalance,
+/// The per-degree factors of the corrected series, which depend on chi only.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct TermCoef {
+    /// (2n+1)/(n+1).
+    s: f64,
+    /// Z_n.
+    z: f64,
+    /// X_n / (n(n+1)).
+    xr: f64,
+    /// (1 - chi) K_n / (n+1).
+    k_omega: f64,
+}
+
+impl TermCoef {
+    pub(crate) fn new(chi: f64, c: &crate::janus_balance::Coefficient) -> Self {
+        let nf = c.n as f64;
+        Self {
+            s: (2.0 * nf + 1.0) / (nf + 1.0),
+            z: c.z,
+            xr: (2.0 * c.z + c.e) / (nf * (nf + 1.0)),
+            k_omega: (1.0 - chi) * c.k / (nf + 1.0),
+        }
+    }
+}
+
+/// Degrees whose factors a [`JanusParticle`] keeps precomputed (enough for 1e-12 at R/a >= 2).
+pub(crate) const TABLE_TERMS: usize = 64;
+
+/// Sum the corrected M, N, omega series over the given per-degree factors (n = 1, 2, ...) until `stop`
+/// says enough (or `max_terms`).
+pub(crate) fn sum_corrected<I, S>(
+    chi: f64,
+    factors: I,
     r: f64,
     theta: f64,
     max_terms: usize,
     mut stop: S,
-) -> Partial {
-    let chi = balance.chi();
+) -> Partial
+where
+    I: Iterator<Item = TermCoef>,
+    S: FnMut(&Partial) -> bool,
+{
     let rho = 1.0 / r;
     let (_, c) = sin_cos_exact(theta);
     let one_minus_c2 = (1.0 - c) * (1.0 + c);
@@ -162,25 +197,34 @@ pub(crate) fn sum_corrected<S: FnMut(&Partial) -> bool>(
     let mut p = Partial::default();
     let mut rho_pow = rho * rho; // rho^(n+1)
     let mut sign = -1.0; // (-1)^n
-    for coef in balance.coefficients().take(max_terms) {
-        let nf = coef.n as f64;
+    for (i, f) in factors.take(max_terms).enumerate() {
+        let n = i + 1;
         let (pn, dpn) = (leg.p(), leg.dp());
-        let s_n = sign * (2.0 * nf + 1.0) / (nf + 1.0) * rho_pow;
-        let x_n = 2.0 * coef.z + coef.e;
-        let xr = x_n / (nf * (nf + 1.0));
-        p.m -= s_n * (one_minus_c2 * dpn * xr + c * pn * coef.z);
-        p.n += s_n * (-c * dpn * xr + pn * coef.z);
-        p.omega += (1.0 - chi) * sign * rho_pow * coef.k * dpn / (nf + 1.0);
-        p.terms = coef.n;
-        bounds.tails(rho, coef.n + 1, &mut p);
+        let s_n = sign * f.s * rho_pow;
+        p.m -= s_n * (one_minus_c2 * dpn * f.xr + c * pn * f.z);
+        p.n += s_n * (pn * f.z - c * dpn * f.xr);
+        p.omega += sign * rho_pow * f.k_omega * dpn;
+        p.terms = n;
+        rho_pow *= rho;
+        bounds.tails(rho, n + 1, rho_pow, &mut p);
         if stop(&p) {
             break;
         }
+        if rho_pow < f64::MIN_POSITIVE {
+            // Every further term is below the smallest normal number: the sum is final.
+            p.terms = max_terms;
+            break;
+        }
         leg.advance();
-        rho_pow *= rho;
         sign = -sign;
     }
     p
+}
+
+/// The corrected factors streamed from the chi-only coefficients.
+fn streamed(balance: JanusBalance) -> impl Iterator<Item = TermCoef> {
+    let chi = balance.chi();
+    balance.coefficients().map(move |c| TermCoef::new(chi, &c))
 }
 
 /// M, N and omega at (chi, R, Theta), each to the requested relative tolerance of its natural scale
@@ -205,7 +249,9 @@ pub fn shape_functions(
             && p.tail_omega <= tol * p.omega.abs().max(rho2)
     };
     let p = match options.formula {
-        Formula::Corrected => sum_corrected(balance, r, theta, max_terms, stop),
+        Formula::Corrected => {
+            sum_corrected(balance.chi(), streamed(balance), r, theta, max_terms, stop)
+        }
         Formula::Printed => printed::sum_printed(balance, r, theta, max_terms, stop),
     };
     let cert = |value: f64, err: f64| Certified {
@@ -221,13 +267,14 @@ pub fn shape_functions(
 }
 
 /// A Janus particle: balance chi, mobility ratio beta = b_a / b_e and characteristic velocity U0, with
-/// its free-space factor B[chi] computed once.
+/// its free-space factor B[chi] and the first series factors computed once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JanusParticle {
     balance: JanusBalance,
     beta: f64,
     u0: f64,
     b: Certified,
+    table: [TermCoef; TABLE_TERMS],
 }
 
 impl JanusParticle {
@@ -236,11 +283,16 @@ impl JanusParticle {
         let balance = JanusBalance::new(chi)?;
         let beta = finite("beta", beta)?;
         let u0 = finite("u0", u0)?;
+        let mut table = [TermCoef::default(); TABLE_TERMS];
+        for (slot, f) in table.iter_mut().zip(streamed(balance)) {
+            *slot = f;
+        }
         Ok(Self {
             balance,
             beta,
             u0,
             b: balance.b_integral(),
+            table,
         })
     }
 
@@ -269,12 +321,15 @@ impl JanusParticle {
     fn b_for(&self, truncation: Truncation) -> Certified {
         match truncation {
             Truncation::Tolerance(_) => self.b,
-            Truncation::Terms(n) => Certified {
-                value: self.balance.b_series(n),
-                // The B9 tail decays like 1/N; the difference to the integral is its size.
-                err_bound: (self.balance.b_series(n) - self.b.value).abs() + self.b.err_bound,
-                terms: n,
-            },
+            Truncation::Terms(n) => {
+                let value = self.balance.b_series(n);
+                Certified {
+                    value,
+                    // What the algebraic B9 tail leaves: the distance to the integral.
+                    err_bound: (value - self.b.value).abs() + self.b.err_bound,
+                    terms: n,
+                }
+            }
         }
     }
 
@@ -347,7 +402,14 @@ impl JanusParticle {
             err + err_b <= tol * mag
         };
         let p = match options.formula {
-            Formula::Corrected => sum_corrected(self.balance, r, theta, max_terms, stop),
+            Formula::Corrected => {
+                let factors = self
+                    .table
+                    .iter()
+                    .copied()
+                    .chain(streamed(self.balance).skip(TABLE_TERMS));
+                sum_corrected(chi, factors, r, theta, max_terms, stop)
+            }
             Formula::Printed => printed::sum_printed(self.balance, r, theta, max_terms, stop),
         };
         let (u_r, u_phi, omega_z, err) = assemble(&p);
