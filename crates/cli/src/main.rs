@@ -30,6 +30,9 @@ enum Command {
     /// Triangulated surfaces: generation, STL input/output, validation.
     #[command(subcommand)]
     Mesh(commands::mesh::MeshCommand),
+    /// Boundary-element solvers: concentration (Laplace) and velocities/flow (Stokes).
+    #[command(subcommand)]
+    Bem(commands::bem::BemCommand),
     /// Trajectories, fixed points, phase portraits and state diagrams (paper Eq. 1, Figs. 3-6).
     #[command(subcommand)]
     Dynamics(commands::dynamics::DynamicsCommand),
@@ -42,6 +45,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Series(cmd) => commands::series::run(cmd),
         Command::Mesh(cmd) => commands::mesh::run(cmd),
+        Command::Bem(cmd) => commands::bem::run(cmd),
         Command::Dynamics(cmd) => commands::dynamics::run(cmd),
         Command::Validate(args) => commands::validate::run(args),
     };

@@ -1,5 +1,6 @@
 //! One module per top-level subcommand.
 
+pub mod bem;
 pub mod dynamics;
 pub mod mesh;
 pub mod series;
