@@ -1,6 +1,6 @@
 //! The fixed-point state diagram over (alpha, beta) (paper Fig. 3): for each grid point, which fixed
 //! points exist in each orientation class (Theta = 0, Theta = pi, 0 < Theta < pi) and of which
-//! stability. Grid points run in parallel (rayon); B[chi] is computed once per beta.
+//! stability. Grid points run in parallel (rayon); B(chi) is computed once per beta.
 
 use crate::error::{finite, DynamicsError};
 use crate::field::SeriesField;

@@ -3,9 +3,9 @@
 //! The particle's rigid-body motion depends only on its distance R from the singularity and its
 //! orientation Theta (the angle from R-hat to d-hat), paper Eq. 7:
 //!
-//!   U_R / U0     = Gamma cos(Theta) - alpha (2 a^2/R^2 - (1 - beta) M[chi, R, Theta])   (7a)
-//!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N[chi, R, Theta])              (7b)
-//!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega[chi, R, Theta]             (7c)
+//!   U_R / U0     = Gamma cos(Theta) - alpha (2 a^2/R^2 - (1 - beta) M(chi, R, Theta))   (7a)
+//!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N(chi, R, Theta))              (7b)
+//!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega(chi, R, Theta)             (7c)
 //!
 //! [`VelocityField`] is the seam where another solver plugs in: [`SeriesField`] wraps the analytic
 //! series of `janus-series`; a boundary-element source will implement the same trait (its `velocity`
@@ -69,7 +69,7 @@ impl SeriesField {
         Self::from_particle(particle, alpha, SeriesOptions::default())
     }
 
-    /// Reuse an existing particle (B[chi] is computed once per particle).
+    /// Reuse an existing particle (B(chi) is computed once per particle).
     pub fn from_particle(
         particle: JanusParticle,
         alpha: f64,

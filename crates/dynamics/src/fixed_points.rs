@@ -105,7 +105,7 @@ pub struct FixedPoint {
     pub u_phi: f64,
     /// Residual (dR/dt, dTheta/dt) at the point.
     pub residual: [f64; 2],
-    /// J[i][j] = dF_i / dx_j with F = (dR/dt, dTheta/dt), x = (R, Theta).
+    /// `J[i][j]` = dF_i / dx_j with F = (dR/dt, dTheta/dt), x = (R, Theta).
     pub jacobian: [[f64; 2]; 2],
     /// Eigenvalues as (re, im).
     pub eigenvalues: [[f64; 2]; 2],

@@ -441,7 +441,7 @@ where
             continue;
         };
         let g = y.r - level;
-        if best.as_ref().is_none_or(|(_, _, gb)| g.abs() < gb.abs()) {
+        if !matches!(best, Some((_, _, gb)) if g.abs() >= gb.abs()) {
             best = Some((s, y, g));
         }
         if g.abs() <= 1e-13 * y.r.max(1.0) || (b - a).abs() <= 1e-15 * h {

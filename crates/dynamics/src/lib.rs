@@ -10,7 +10,7 @@
 //! R-hat from the singularity to the centre, d-hat = cos(Theta) R-hat + sin(Theta) phi-hat.
 //!
 //! - [`field`]: the [`VelocityField`] trait (the plug-in point for a BEM solver) and [`SeriesField`].
-//! - [`integrate`]: the paper's explicit Euler (Methods Eq. D1) and adaptive Dormand-Prince 5(4), with
+//! - [`mod@integrate`]: the paper's explicit Euler (Methods Eq. D1) and adaptive Dormand-Prince 5(4), with
 //!   events (contact, escape, fixed point, time/step budget).
 //! - [`fixed_points`]: stationary (Theta = 0, pi) and orbiting (0 < Theta < pi) states, the Jacobian of
 //!   (dR/dt, dTheta/dt), eigenvalues and the type.

@@ -182,7 +182,7 @@ impl ColorMap {
                 (94.0, 201.0, 98.0),
                 (253.0, 231.0, 37.0),
             ],
-            ColorMap::Greys => &[(245.0, 245.0, 245.0), (110.0, 110.0, 110.0)],
+            ColorMap::Greys => &[(250.0, 250.0, 250.0), (150.0, 150.0, 150.0)],
             ColorMap::BlueRed => &[
                 (33.0, 102.0, 172.0),
                 (247.0, 247.0, 247.0),
@@ -554,7 +554,7 @@ fn draw_figure(fig: &Figure, area: &DrawingArea<BitMapBackend, Shift>) -> Result
     });
     let (main, bar) = if colorbar.is_some() {
         let (w, _) = area.dim_in_pixel();
-        let (a, b) = area.split_horizontally(w.saturating_sub(90));
+        let (a, b) = area.split_horizontally(w.saturating_sub(110));
         (a, Some(b))
     } else {
         (area.clone(), None)
@@ -825,7 +825,7 @@ fn draw_colorbar(
         .margin_top(40)
         .margin_bottom(54)
         .margin_right(4)
-        .y_label_area_size(46)
+        .y_label_area_size(62)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(draw_err)?;
     chart
