@@ -2,6 +2,8 @@
 //! fixed 400 terms, for R/a in {1.05, 1.2, 2, 8} and chi in {0, 0.8}; and B[chi] (computed once per
 //! particle). Run: `cargo bench --bench series`.
 
+#![allow(clippy::expect_used)]
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use janus_series::{JanusParticle, SeriesOptions, Truncation};
 use std::hint::black_box;
@@ -22,7 +24,9 @@ fn velocity(c: &mut Criterion) {
                 group.bench_with_input(
                     BenchmarkId::new(format!("{label}/chi{chi}"), format!("R{r}")),
                     &r,
-                    |b, &r| b.iter(|| p.velocity(black_box(10.0), black_box(r), black_box(0.7), &o)),
+                    |b, &r| {
+                        b.iter(|| p.velocity(black_box(10.0), black_box(r), black_box(0.7), &o))
+                    },
                 );
             }
         }
@@ -34,9 +38,11 @@ fn janus_balance(c: &mut Criterion) {
     let mut group = c.benchmark_group("series_b_chi");
     group.sample_size(20);
     for chi in [0.0, 0.8] {
-        group.bench_with_input(BenchmarkId::from_parameter(format!("chi{chi}")), &chi, |b, &chi| {
-            b.iter(|| JanusParticle::new(black_box(chi), -2.0, 1.0))
-        });
+        group.bench_with_input(
+            BenchmarkId::from_parameter(format!("chi{chi}")),
+            &chi,
+            |b, &chi| b.iter(|| JanusParticle::new(black_box(chi), -2.0, 1.0)),
+        );
     }
     group.finish();
 }

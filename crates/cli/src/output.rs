@@ -33,6 +33,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8], force: bool) -> Result<()> {
             .with_context(|| format!("cannot write {}", tmp.display()))?;
         f.sync_all().ok();
     }
-    fs::rename(&tmp, path).with_context(|| format!("cannot move output into {}", path.display()))?;
+    fs::rename(&tmp, path)
+        .with_context(|| format!("cannot move output into {}", path.display()))?;
     Ok(())
 }

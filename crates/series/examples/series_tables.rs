@@ -1,6 +1,8 @@
 //! Prints the truncation and speed-against-error tables of docs/series.md (markdown).
 //! Run: `cargo run --release -p janus-series --example series_tables`.
 
+#![allow(clippy::expect_used)]
+
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{shape_functions, JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use std::time::Instant;
@@ -55,8 +57,10 @@ fn main() {
     println!("|---|---|---|---|---|---|---|");
     let cap = 20_000;
     for r in [1.01, 1.05, 1.2, 2.0, 8.0] {
-        let exact = shape_functions(b, r, theta, &opts(Truncation::Tolerance(1e-14))).expect("exact");
-        let certified = shape_functions(b, r, theta, &opts(Truncation::Tolerance(1e-12))).expect("cert");
+        let exact =
+            shape_functions(b, r, theta, &opts(Truncation::Tolerance(1e-14))).expect("exact");
+        let certified =
+            shape_functions(b, r, theta, &opts(Truncation::Tolerance(1e-12))).expect("cert");
         let scale = 1.0 / (r * r);
         let mut errs = [vec![], vec![], vec![]];
         let mut at400 = [0.0; 3];
@@ -86,7 +90,11 @@ fn main() {
             );
         }
         // Surface concentration and slip at a point off the rim, alpha = 1.
-        let pl = Placement { alpha: 1.0, r, theta };
+        let pl = Placement {
+            alpha: 1.0,
+            r,
+            theta,
+        };
         let (ts, ps) = (1.0, 0.5);
         let ex = surface_field(b, pl, ts, ps, Truncation::Tolerance(1e-14)).expect("field");
         let gscale = ex.grad.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -98,7 +106,10 @@ fn main() {
         for &n in coarse.iter().chain(std::iter::once(&400)) {
             let f = surface_field(b, pl, ts, ps, Truncation::Terms(n)).expect("terms");
             let e_c = (f.c.value - ex.c.value).abs() / cscale;
-            let e_g = (0..3).map(|i| (f.grad[i] - ex.grad[i]).abs()).fold(0.0, f64::max) / gscale;
+            let e_g = (0..3)
+                .map(|i| (f.grad[i] - ex.grad[i]).abs())
+                .fold(0.0, f64::max)
+                / gscale;
             if n == 400 {
                 c400 = e_c;
                 g400 = e_g;
@@ -117,7 +128,7 @@ fn main() {
             );
         }
     }
-    // B[chi]: no R dependence.
+    // B(chi): no R dependence.
     let bx = particle.b().value;
     let mut be = vec![];
     let mut b400 = 0.0;
@@ -140,7 +151,9 @@ fn main() {
 
     println!("## Speed against achieved error: one (U_R, U_phi, Omega_z) triple\n");
     println!("chi = {chi}, beta = -2, alpha = 10, Theta = {theta}; error = largest component error against the");
-    println!("tolerance-1e-14 value, relative to the largest component; time per call, one core.\n");
+    println!(
+        "tolerance-1e-14 value, relative to the largest component; time per call, one core.\n"
+    );
     println!("| R/a | mode | terms | achieved error | reported bound | time per call |");
     println!("|---|---|---|---|---|---|");
     for r in [1.05, 1.2, 2.0, 8.0] {
@@ -161,13 +174,19 @@ fn main() {
             let start = Instant::now();
             let mut acc = 0.0;
             for _ in 0..reps {
-                acc += particle.velocity(10.0, std::hint::black_box(r), theta, &o).map_or(0.0, |v| v.u_r);
+                acc += particle
+                    .velocity(10.0, std::hint::black_box(r), theta, &o)
+                    .map_or(0.0, |v| v.u_r);
             }
             let dt = start.elapsed().as_secs_f64() / reps as f64;
             std::hint::black_box(acc);
-            let err = [(v.u_r - ex.u_r), (v.u_phi - ex.u_phi), (v.omega_z - ex.omega_z)]
-                .iter()
-                .fold(0.0f64, |m, x| m.max(x.abs()))
+            let err = [
+                (v.u_r - ex.u_r),
+                (v.u_phi - ex.u_phi),
+                (v.omega_z - ex.omega_z),
+            ]
+            .iter()
+            .fold(0.0f64, |m, x| m.max(x.abs()))
                 / scale;
             println!(
                 "| {r} | {label} | {} | {:.1e} | {:.1e} | {:.2} us |",

@@ -2,7 +2,7 @@
 //!
 //! With x0 = -chi (the rim is n.d = -chi, SI Eq. B3):
 //!
-//! - K_n[chi] = (P_{n-1}(x0) - P_{n+1}(x0)) / (1 - chi) (SI, below Eq. A6): the Legendre coefficients of
+//! - K_n(chi) = (P_{n-1}(x0) - P_{n+1}(x0)) / (1 - chi) (SI, below Eq. A6): the Legendre coefficients of
 //!   the Janus flux of Eq. 6. The printed difference loses all digits as chi -> 1; the identity
 //!   (1 - x^2) P_n' = n(n+1)/(2n+1) (P_{n-1} - P_{n+1}) gives the cancellation-free form used here,
 //!   K_n = (2n+1) (1 + chi) P_n'(x0) / (n (n+1)).
@@ -11,7 +11,7 @@
 //!   (1 - chi^2) P_n(x0) + 2 int_{-1}^{x0} u P_n(u) du (the bracket of SI Eq. B9).
 //! - E_n = chi (1 - chi^2) P_n'(x0) (the rim term of the cap integrals in `velocity.rs`).
 //!
-//! B[chi] of SI Eq. B9 is sum_n K_n Z_n / (n+1); it converges only algebraically (oscillating terms,
+//! B(chi) of SI Eq. B9 is sum_n K_n Z_n / (n+1); it converges only algebraically (oscillating terms,
 //! partial sums within ~N^-2 of the limit: about 1e-6 after the paper's 400 terms, 1e-12 would need
 //! ~10^6), so in tolerance mode B is computed from the integral
 //! representation B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
@@ -60,7 +60,7 @@ impl JanusBalance {
         Coefficients::new(*self)
     }
 
-    /// B[chi] of SI Eq. B9, from the integral representation (tolerance mode). The error is the
+    /// B(chi) of SI Eq. B9, from the integral representation (tolerance mode). The error is the
     /// quadrature estimate (outer plus inner).
     pub fn b_integral(&self) -> Certified {
         let rim = activity_field::surface_concentration(*self, self.rim_angle());
@@ -88,7 +88,7 @@ impl JanusBalance {
         }
     }
 
-    /// B[chi] by the printed series B9 with exactly `terms` terms (the paper's method).
+    /// B(chi) by the printed series B9 with exactly `terms` terms (the paper's method).
     pub fn b_series(&self, terms: usize) -> f64 {
         self.coefficients()
             .take(terms)
@@ -102,7 +102,7 @@ impl JanusBalance {
 pub struct Coefficient {
     /// Degree n >= 1.
     pub n: usize,
-    /// K_n[chi].
+    /// K_n(chi).
     pub k: f64,
     /// Z_n = int_{-1}^{-chi} (1 - u^2) P_n'(u) du.
     pub z: f64,

@@ -13,13 +13,13 @@
 //!
 //! What is here:
 //! - [`legendre`]: P_n and P_n' by stable recurrences, exact at x = +-1.
-//! - [`janus_balance`]: K_n[chi] (cancellation-free), the chi-only coefficients, B[chi] (SI Eq. B9).
+//! - [`janus_balance`]: K_n(chi) (cancellation-free), the chi-only coefficients, B(chi) (SI Eq. B9).
 //! - [`velocity`]: Gamma, M, N, omega and U_R, U_phi, Omega_z of Eq. 7, with rigorous truncation bounds.
 //! - [`printed`]: the SI's formulas as printed (`Formula::Printed`), for the errata.
 //! - [`singular_field`] and [`activity_field`]: the concentration (Eq. A9) in closed form and by the
 //!   sphere's Neumann Green's function, where the printed series converge only algebraically.
 //! - [`concentration`]: surface and exterior concentration, surface gradient and slip (Eqs. A9, 4, B6).
-//! - [`reference`]: the slow, obvious route: Eq. 3 by direct 2-D quadrature of the slip over the
+//! - [`reference`](mod@reference): the slow, obvious route: Eq. 3 by direct 2-D quadrature of the slip over the
 //!   sphere, split at the rim. Every closed form is tested against it.
 
 pub mod activity_field;

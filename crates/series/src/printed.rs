@@ -1,7 +1,7 @@
 //! The SI's closed forms exactly as printed, kept so that the errata stay demonstrable
 //! (`--formula printed`).
 //!
-//! With A_n = (-1)^n P_n(cos Theta) K_n[chi] / (2n+1) and rho = a / R:
+//! With A_n = (-1)^n P_n(cos Theta) K_n(chi) / (2n+1) and rho = a / R:
 //!
 //!   M = rho^2 (1 - chi) (1 - chi (1 + chi) (3 cos^2 Theta - 1) / 4)
 //!       + (1 - chi) sum_{n>=2} rho^(n+1) (n A_{n+1} - n A_{n-1})                               (B15a)
@@ -9,7 +9,7 @@
 //!       - (1 - chi) sum_{n>=2} rho^(n+1) / (n+1) d/d(cos Theta) (n A_{n+1} + (n+1) A_{n-1})    (B15b)
 //!   omega = sqrt(1 - chi^2) (1 - chi) sum_{n>=1} (-1)^n rho^(n+1) P_n'(cos Theta) K_n / (n+1)  (B23)
 //!
-//! B9 (B[chi]) as printed is `JanusBalance::b_series`. Term n = 1 is the leading rho^2 term.
+//! B9 (B(chi)) as printed is `JanusBalance::b_series`. Term n = 1 is the leading rho^2 term.
 //! Coefficient bounds (with (1 - chi)|K_k| <= 2, |sin P_k'| <= k, |P_k'| <= k(k+1)/2): 4 in M, 2 in
 //! sin(Theta) N, 1 + n in N, 2 in sin(Theta) omega, n in omega.
 

@@ -4,7 +4,7 @@
 //!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N)                                  (7b)
 //!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega                                 (7c)
 //!
-//! with rho = a / R, Gamma = 1 + chi - (1 - beta) B[chi] (B from `janus_balance.rs`).
+//! with rho = a / R, Gamma = 1 + chi - (1 - beta) B(chi) (B from `janus_balance.rs`).
 //!
 //! # Derivation used here (the "corrected" forms)
 //! With b = 1 - (1 - beta) 1_abs and the surface singular field C_s = alpha sum_n s_n P_n(R-hat . n),
@@ -60,11 +60,11 @@ pub struct SeriesOptions {
 /// M, N and omega at one (chi, R, Theta), with bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ShapeFunctions {
-    /// M[chi, R, Theta].
+    /// M(chi, R, Theta).
     pub m: Certified,
-    /// N[chi, R, Theta].
+    /// N(chi, R, Theta).
     pub n: Certified,
-    /// omega[chi, R, Theta].
+    /// omega(chi, R, Theta).
     pub omega: Certified,
 }
 
@@ -77,7 +77,7 @@ pub struct Velocity {
     pub u_phi: f64,
     /// Omega . z-hat, in units of U0 / a.
     pub omega_z: f64,
-    /// Bound on the absolute error of every component (truncation bound plus the B[chi] estimate).
+    /// Bound on the absolute error of every component (truncation bound plus the B(chi) estimate).
     pub err_bound: f64,
     /// Terms summed in the M, N, omega series (0 when no series was needed).
     pub terms: usize,
@@ -267,7 +267,7 @@ pub fn shape_functions(
 }
 
 /// A Janus particle: balance chi, mobility ratio beta = b_a / b_e and characteristic velocity U0, with
-/// its free-space factor B[chi] and the first series factors computed once.
+/// its free-space factor B(chi) and the first series factors computed once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JanusParticle {
     balance: JanusBalance,
@@ -278,7 +278,7 @@ pub struct JanusParticle {
 }
 
 impl JanusParticle {
-    /// Validate the parameters and compute B[chi] from its integral representation.
+    /// Validate the parameters and compute B(chi) from its integral representation.
     pub fn new(chi: f64, beta: f64, u0: f64) -> Result<Self, SeriesError> {
         let balance = JanusBalance::new(chi)?;
         let beta = finite("beta", beta)?;
@@ -311,12 +311,12 @@ impl JanusParticle {
         self.u0
     }
 
-    /// B[chi] (integral representation).
+    /// B(chi) (integral representation).
     pub fn b(&self) -> Certified {
         self.b
     }
 
-    /// B[chi] as the truncation asks: the integral in tolerance mode, the B9 partial sum with the
+    /// B(chi) as the truncation asks: the integral in tolerance mode, the B9 partial sum with the
     /// given number of terms in fixed-term mode.
     fn b_for(&self, truncation: Truncation) -> Certified {
         match truncation {
@@ -333,7 +333,7 @@ impl JanusParticle {
         }
     }
 
-    /// Gamma[chi, beta] = 1 + chi - (1 - beta) B[chi]: the free-space speed in units of U0.
+    /// Gamma(chi, beta) = 1 + chi - (1 - beta) B(chi): the free-space speed in units of U0.
     pub fn gamma(&self) -> Certified {
         let omb = 1.0 - self.beta;
         Certified {

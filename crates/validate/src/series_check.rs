@@ -30,7 +30,7 @@ pub struct CaseResult {
     pub case: Case,
     /// Series (corrected forms, tolerance 1e-12).
     pub series: Velocity,
-    /// Wall time of the series evaluation (s), B[chi] excluded (computed once per particle).
+    /// Wall time of the series evaluation (s), B(chi) excluded (computed once per particle).
     pub series_time_s: f64,
     /// Reference quadrature: U_R, U_phi, Omega_z.
     pub reference: [f64; 3],

@@ -131,7 +131,7 @@ fn options(t: &TruncationArgs, formula: FormulaArg) -> SeriesOptions {
     }
 }
 
-/// Particles keyed by the bits of (chi, beta, u0), so that B[chi] is computed once per particle.
+/// Particles keyed by the bits of (chi, beta, u0), so that B(chi) is computed once per particle.
 #[derive(Default)]
 struct ParticleCache(HashMap<[u64; 3], JanusParticle>);
 
