@@ -36,6 +36,9 @@ enum Command {
     /// Trajectories, fixed points, phase portraits and state diagrams (paper Eq. 1, Figs. 3-6).
     #[command(subcommand)]
     Dynamics(commands::dynamics::DynamicsCommand),
+    /// Studies: truncation accuracy, hard cases (CSV, markdown and PNG into a folder).
+    #[command(subcommand)]
+    Study(commands::study::StudyCommand),
     /// The default validation run: closed forms against the independent quadrature reference.
     Validate(commands::validate::ValidateArgs),
 }
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
         Command::Mesh(cmd) => commands::mesh::run(cmd),
         Command::Bem(cmd) => commands::bem::run(cmd),
         Command::Dynamics(cmd) => commands::dynamics::run(cmd),
+        Command::Study(cmd) => commands::study::run(cmd),
         Command::Validate(args) => commands::validate::run(args),
     };
     match result {

@@ -11,7 +11,7 @@
 //! difference is reported as the error estimate.
 //!
 //! The slip uses nothing from the closed forms B, M, N, omega: grad_s C_s is the A9 series (summed until its
-//! terms are below 1e-17 of the leading one) and grad_s C_a the rim integral of the sphere's Neumann Green's
+//! terms are below 1e-17 of the leading one; its closed-form sum below R/a = 1.1) and grad_s C_a the rim integral of the sphere's Neumann Green's
 //! function (the A6 series does not converge usefully at the rim). All six components are returned, so
 //! the ones that must vanish by symmetry (U_z, Omega_R, Omega_phi) are checked too.
 
@@ -74,10 +74,16 @@ fn tanh_sinh_nodes(a: f64, b: f64, level: u32) -> Vec<(f64, f64, bool, f64, f64)
     out
 }
 
-/// grad_s C_s / alpha from the A9 series, summed to convergence.
-fn singular_gradient_series(r: f64, x: f64) -> f64 {
+/// dC_s/dx / alpha: the A9 series summed to convergence (terms below 1e-17 of the leading one); closer
+/// to contact than R/a = 1.1, where that takes more than 400 terms per point, its closed-form sum
+/// (`singular_field::surface`, equal to the series to rounding: tested there).
+fn singular_gradient(r: f64, x: f64) -> f64 {
     let terms = ((17.0 * std::f64::consts::LN_10) / r.ln()).ceil() as usize + 5;
-    singular_field::surface_series(r, x, terms).1
+    if terms > 420 {
+        singular_field::surface(r, x).1
+    } else {
+        singular_field::surface_series(r, x, terms).1
+    }
 }
 
 /// U and Omega by direct quadrature of Eq. 3.
@@ -126,7 +132,7 @@ pub fn velocity(
                 let dcs = if alpha == 0.0 {
                     0.0
                 } else {
-                    alpha * singular_gradient_series(r, x)
+                    alpha * singular_gradient(r, x)
                 };
                 let grad = lin(e_theta, dca, lin(r_hat, 1.0, n, -x), dcs);
                 let torque = cross(n, grad);

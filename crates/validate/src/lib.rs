@@ -14,6 +14,7 @@ pub mod cases;
 pub mod error;
 pub mod report;
 pub mod series_check;
+pub mod studies;
 
 pub use cases::{default_cases, parse_cases, Case};
 pub use error::ValidateError;

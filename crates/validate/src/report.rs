@@ -18,6 +18,9 @@ pub fn text_table(results: &[CaseResult]) -> String {
             r.series.omega_z, r.series.err_bound, r.series.terms, r.discrepancy, r.reference_err,
             r.printed_discrepancy, r.verdict
         ));
+        if let Some(why) = &r.reason {
+            s.push_str(&format!("    {}: {why}\n", c.name));
+        }
     }
     let count = |v| results.iter().filter(|r| r.verdict == v).count();
     s.push_str(&format!(

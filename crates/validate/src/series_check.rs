@@ -46,6 +46,8 @@ pub struct CaseResult {
     pub scale: f64,
     /// Verdict for the corrected series.
     pub verdict: Verdict,
+    /// Why the verdict is `Unresolved` (or why it is `Disagree` when the series is not finite).
+    pub reason: Option<String>,
 }
 
 /// Resolution of the reference for a scene: the singular slip is peaked over a width ~ R - 1 around the
@@ -112,7 +114,7 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
         })
         .map_err(wrap)
     };
-    let (qc, vc) = run(&coarse)?;
+    let (_, vc) = run(&coarse)?;
     let (qf, vf) = run(&fine)?;
     let reference_time_s = t1.elapsed().as_secs_f64();
     let max_diff =
@@ -121,20 +123,29 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
     let pv = [printed.u_r, printed.u_phi, printed.omega_z];
     // Conservative: the coarse-to-fine change bounds the fine result's error in practice, and the fine
     // rule's own full-against-half estimate is kept if larger.
-    let _ = qc;
     let reference_err = max_diff(vc, vf).max(qf.err_estimate * case.u0.abs());
-    let scale = sv
-        .iter()
-        .fold(particle.gamma().value.abs() * case.u0.abs(), |m, x| {
-            m.max(x.abs())
-        });
+    // The velocity scale: the magnitudes of the terms that Eq. 7 adds (so that a velocity that vanishes by
+    // cancellation, e.g. at the zero of Gamma, is judged against what cancelled).
+    let omb = (1.0 - case.beta).abs();
+    let rho2 = 1.0 / (case.r * case.r);
+    let terms_scale = case.u0.abs()
+        * ((1.0 + case.chi) + omb * particle.b().value.abs())
+            .max(case.alpha.abs() * rho2 * (2.0 + omb));
+    let scale = sv.iter().fold(terms_scale, |m, x| m.max(x.abs()));
     let discrepancy = max_diff(sv, vf);
-    let verdict = if reference_err > 1e-7 * scale.max(1e-300) {
-        Verdict::Unresolved
+    let (verdict, reason) = if !sv.iter().all(|x| x.is_finite()) {
+        (Verdict::Disagree, Some("series value not finite".to_string()))
+    } else if reference_err > 1e-7 * scale {
+        (
+            Verdict::Unresolved,
+            Some(format!(
+                "reference quadrature error {reference_err:.1e} exceeds 1e-7 of the velocity scale {scale:.2e}"
+            )),
+        )
     } else if discrepancy <= 3.0 * series.err_bound + reference_err + 1e-12 * scale {
-        Verdict::Agree
+        (Verdict::Agree, None)
     } else {
-        Verdict::Disagree
+        (Verdict::Disagree, None)
     };
     Ok(CaseResult {
         case: case.clone(),
@@ -147,6 +158,7 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
         printed_discrepancy: max_diff(pv, vf),
         scale,
         verdict,
+        reason,
     })
 }
 

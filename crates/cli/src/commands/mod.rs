@@ -4,4 +4,5 @@ pub mod bem;
 pub mod dynamics;
 pub mod mesh;
 pub mod series;
+pub mod study;
 pub mod validate;

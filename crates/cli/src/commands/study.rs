@@ -1,0 +1,72 @@
+//! `janus study truncation|hard-cases --out DIR`: the studies of docs/validation.md, each writing CSV,
+//! a markdown summary and (where it has one) a PNG plot into DIR.
+
+use crate::output::write_atomic;
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use janus_validate::report;
+use janus_validate::studies::{hard_cases, truncation};
+use janus_validate::Verdict;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Study subcommands.
+#[derive(Debug, Subcommand)]
+pub enum StudyCommand {
+    /// Error against number of terms for every series (B, M, N, omega, surface C, slip).
+    Truncation(StudyArgs),
+    /// Near contact, |chi| = 0.99, beta near 1 and at the zero of Gamma, Theta near 0 and pi, |alpha| = 100.
+    HardCases(StudyArgs),
+}
+
+/// Where to write.
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    /// Output folder (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Overwrite existing files.
+    #[arg(long)]
+    pub force: bool,
+}
+
+fn prepare(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
+}
+
+/// Run a study.
+pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
+    match cmd {
+        StudyCommand::Truncation(a) => {
+            prepare(&a.out)?;
+            let curves = truncation::run()?;
+            let md = truncation::markdown(&curves);
+            write_atomic(&a.out.join("truncation.csv"), truncation::csv(&curves).as_bytes(), a.force)?;
+            write_atomic(&a.out.join("truncation.md"), md.as_bytes(), a.force)?;
+            let png = janus_plot::render_panels_png(&truncation::figures(&curves), 3, 560, 420)?;
+            write_atomic(&a.out.join("truncation.png"), &png, a.force)?;
+            print!("{md}");
+            Ok(ExitCode::SUCCESS)
+        }
+        StudyCommand::HardCases(a) => {
+            prepare(&a.out)?;
+            let mut ok = Vec::new();
+            let mut text = String::new();
+            for r in hard_cases::run() {
+                match r {
+                    Ok(r) => ok.push(r),
+                    Err(e) => text.push_str(&format!("error: {e}\n")),
+                }
+            }
+            text.push_str(&report::text_table(&ok));
+            write_atomic(&a.out.join("hard_cases.csv"), report::csv(&ok).as_bytes(), a.force)?;
+            write_atomic(&a.out.join("hard_cases.txt"), text.as_bytes(), a.force)?;
+            print!("{text}");
+            let bad = ok.iter().any(|r| r.verdict == Verdict::Disagree)
+                || ok.iter().any(|r| {
+                    !(r.series.u_r.is_finite() && r.series.u_phi.is_finite() && r.series.omega_z.is_finite())
+                });
+            Ok(if bad { ExitCode::from(1) } else { ExitCode::SUCCESS })
+        }
+    }
+}

@@ -1,0 +1,5 @@
+//! The studies of `docs/validation.md`: each one function that measures, returning data that the CLI
+//! writes as CSV, a markdown summary and a PNG plot.
+
+pub mod hard_cases;
+pub mod truncation;
