@@ -1,0 +1,128 @@
+//! The adjoint (dual-consistent) mode tractions of the resistance route.
+//!
+//! The full route's generalized force of a slip is `F_s = W A^-1 L u_s` with `W` (6 x 3N) the rows
+//! `W_k = int e^(k) phi_j dS` (the generalized-force functional of a nodal traction), `A` the first-kind
+//! matrix and `L` the double-layer operator. With the six adjoint solves `Y = A^-T W^T` and `Z = L^T Y`,
+//! `F_s = Z^T u_s` for any nodal slip: the discrete reciprocal theorem, exact to round-off. The
+//! **adjoint traction** `g^(k) = M^-1 Z_k` (`M` the P2/P1 mass matrix, block diagonal over components)
+//! is the traction field whose `L2` pairing with any slip in the space reproduces `Z_k^T u_s`; for a slip
+//! outside the space (singular at a rim, or a function) `int u_s . g^(k) dS` is the natural extension.
+//!
+//! Why: the collocation tractions `f^(k) = A^-1 L e^(k)` converge at the nodal rate (about `h^3` on
+//! curved P2), and `int u_s . f^(k)` inherits it, while the output functional computed consistently
+//! with the adjoint converges at about twice the rate (measured in `docs/bem-stokes.md`: the squirmer's
+//! `U` to 5e-7 at 1926 DOF against 1e-4 with `f^(k)`).
+
+use super::surface::QuadPoint;
+use crate::error::BemError;
+use crate::space::BoundarySpace;
+
+/// The scalar mass matrix `M_ij = int phi_i phi_j dS` in compressed rows.
+#[derive(Debug, Clone)]
+pub struct MassMatrix {
+    rows: Vec<Vec<(usize, f64)>>,
+}
+
+impl MassMatrix {
+    /// Assemble on `space` with the surface rule `rule`.
+    pub fn new(space: &BoundarySpace, rule: &[QuadPoint]) -> Self {
+        let n = space.n_dofs();
+        let nb = space.order().nodes();
+        let mut rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
+        let mut local = vec![[[0.0; 6]; 6]; space.elements().len()];
+        for q in rule {
+            let m = &mut local[q.point.element];
+            for a in 0..nb {
+                for b in 0..nb {
+                    m[a][b] += q.w * q.shape[a] * q.shape[b];
+                }
+            }
+        }
+        for (e, m) in local.iter().enumerate() {
+            let dofs = &space.elements()[e];
+            for a in 0..nb {
+                for b in 0..nb {
+                    rows[dofs[a]].push((dofs[b], m[a][b]));
+                }
+            }
+        }
+        for r in &mut rows {
+            r.sort_by_key(|&(j, _)| j);
+            let mut merged: Vec<(usize, f64)> = Vec::with_capacity(r.len());
+            for &(j, v) in r.iter() {
+                match merged.last_mut() {
+                    Some(last) if last.0 == j => last.1 += v,
+                    _ => merged.push((j, v)),
+                }
+            }
+            *r = merged;
+        }
+        Self { rows }
+    }
+
+    fn apply(&self, x: &[f64]) -> Vec<f64> {
+        self.rows
+            .iter()
+            .map(|r| r.iter().map(|&(j, v)| v * x[j]).sum())
+            .collect()
+    }
+
+    /// Solve `M x = b` by Jacobi-preconditioned conjugate gradients to `tol` (relative residual).
+    pub fn solve(&self, b: &[f64], tol: f64) -> Result<Vec<f64>, BemError> {
+        let n = self.rows.len();
+        if b.len() != n {
+            return Err(BemError::Length {
+                what: "mass-matrix right-hand side",
+                expected: n,
+                actual: b.len(),
+            });
+        }
+        let diag: Vec<f64> = self
+            .rows
+            .iter()
+            .enumerate()
+            .map(|(i, r)| r.iter().find(|&&(j, _)| j == i).map_or(1.0, |&(_, v)| v))
+            .collect();
+        let bn = b.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let mut x = vec![0.0; n];
+        if bn == 0.0 {
+            return Ok(x);
+        }
+        let mut r = b.to_vec();
+        let mut z: Vec<f64> = r.iter().zip(&diag).map(|(r, d)| r / d).collect();
+        let mut p = z.clone();
+        let mut rz: f64 = r.iter().zip(&z).map(|(a, b)| a * b).sum();
+        let max_it = 10 * n + 100;
+        for it in 0..max_it {
+            let ap = self.apply(&p);
+            let pap: f64 = p.iter().zip(&ap).map(|(a, b)| a * b).sum();
+            if pap.is_nan() || pap <= 0.0 {
+                return Err(BemError::Singular { index: it });
+            }
+            let alpha = rz / pap;
+            for i in 0..n {
+                x[i] += alpha * p[i];
+                r[i] -= alpha * ap[i];
+            }
+            let rn = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if rn <= tol * bn {
+                return Ok(x);
+            }
+            for i in 0..n {
+                z[i] = r[i] / diag[i];
+            }
+            let rz_new: f64 = r.iter().zip(&z).map(|(a, b)| a * b).sum();
+            let beta = rz_new / rz;
+            rz = rz_new;
+            for i in 0..n {
+                p[i] = z[i] + beta * p[i];
+            }
+        }
+        let rn = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+        Err(BemError::NotConverged {
+            residual: rn / bn,
+            iterations: max_it,
+            tolerance: tol,
+        })
+    }
+}

@@ -1,0 +1,135 @@
+//! The flow at exterior points from a solved surface (lab frame):
+//!
+//!   `u(x) = -(1/8pi mu) int_S G(x - y) f(y) dS_y - (1/8pi) int_S T(x - y) (u(y) - u_c) n(y) dS_y`,
+//!
+//! the representation formula of [`crate::stokes`] with the constant `u_c` (the surface velocity at the
+//! node nearest to `x`) subtracted from the double layer, which is allowed because the double layer of
+//! a constant vanishes outside (exactly, on the closed discrete surface, up to quadrature error). The
+//! subtraction removes the leading near-singular part of the double layer; the element integrals use
+//! the adaptive near-singular rules of [`crate::integrate`], so the field stays accurate close to `S`.
+//!
+//! Points inside the body are detected by the same double-layer integrals (`(1/8pi) int T n = I`
+//! inside, `0` outside) and rejected with [`BemError::NotExterior`].
+
+use super::kernels::StokesPair;
+use super::problem::{StokesProblem, TractionSolution};
+use crate::error::BemError;
+use crate::integrate::{element_moments, QuadratureOptions, TargetLocation};
+use crate::kernel::Target;
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+/// Options of the field evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlowOptions {
+    /// Element quadrature (default: the space's options).
+    pub quadrature: Option<QuadratureOptions>,
+    /// Subtract the nearest nodal surface velocity from the double layer (default true).
+    pub subtract: bool,
+    /// Points closer than this to a node are rejected as not exterior.
+    pub surface_tolerance: f64,
+}
+
+impl Default for FlowOptions {
+    fn default() -> Self {
+        Self {
+            quadrature: None,
+            subtract: true,
+            surface_tolerance: 1e-10,
+        }
+    }
+}
+
+/// Evaluates the flow of one solution.
+#[derive(Debug)]
+pub struct FlowField<'a> {
+    problem: &'a StokesProblem,
+    solution: &'a TractionSolution,
+    opts: FlowOptions,
+}
+
+impl<'a> FlowField<'a> {
+    /// A field evaluator for `solution` on `problem`'s mesh.
+    pub fn new(
+        problem: &'a StokesProblem,
+        solution: &'a TractionSolution,
+        opts: &FlowOptions,
+    ) -> Self {
+        Self {
+            problem,
+            solution,
+            opts: opts.clone(),
+        }
+    }
+
+    /// The velocity at one exterior point.
+    pub fn velocity(&self, x: &Vector3<f64>) -> Result<Vector3<f64>, BemError> {
+        if let Some(c) = (0..3).find(|&c| !x[c].is_finite()) {
+            return Err(BemError::NonFinite {
+                what: "field point",
+                index: c,
+                value: x[c],
+            });
+        }
+        let space = self.problem.space();
+        let quad = self.opts.quadrature.as_ref().unwrap_or(space.quadrature());
+        let (mut nearest, mut dmin) = (0, f64::INFINITY);
+        for (j, p) in space.nodes().iter().enumerate() {
+            let d = (p.coords - x).norm();
+            if d < dmin {
+                dmin = d;
+                nearest = j;
+            }
+        }
+        if dmin < self.opts.surface_tolerance {
+            return Err(BemError::NotExterior {
+                point: [x.x, x.y, x.z],
+                distance: dmin,
+            });
+        }
+        let us = &self.solution.surface_velocity;
+        let f = &self.solution.traction;
+        let uc = if self.opts.subtract {
+            Vector3::new(us[3 * nearest], us[3 * nearest + 1], us[3 * nearest + 2])
+        } else {
+            Vector3::zeros()
+        };
+        let inv_mu = 1.0 / self.problem.viscosity();
+        let target = Target {
+            x: *x,
+            n: Vector3::zeros(),
+        };
+        let nb = space.order().nodes();
+        let mut u = Vector3::zeros();
+        let mut trace = 0.0;
+        for (e, elem) in space.prepared().iter().enumerate() {
+            let m = element_moments(&StokesPair, &target, elem, TargetLocation::Off, quad);
+            let dofs = &space.elements()[e];
+            for a in 0..nb {
+                let j = dofs[a];
+                let fj = Vector3::new(f[3 * j], f[3 * j + 1], f[3 * j + 2]) * inv_mu;
+                let uj = Vector3::new(us[3 * j], us[3 * j + 1], us[3 * j + 2]) - uc;
+                for r in 0..3 {
+                    let mut s = 0.0;
+                    for c in 0..3 {
+                        s += m[a][r * 3 + c] * fj[c] + m[a][9 + r * 3 + c] * uj[c];
+                    }
+                    u[r] -= s;
+                }
+                trace += m[a][9] + m[a][13] + m[a][17];
+            }
+        }
+        if trace > 1.5 {
+            return Err(BemError::NotExterior {
+                point: [x.x, x.y, x.z],
+                distance: dmin,
+            });
+        }
+        Ok(u)
+    }
+
+    /// The velocity at many exterior points (parallel).
+    pub fn velocities(&self, xs: &[Vector3<f64>]) -> Result<Vec<Vector3<f64>>, BemError> {
+        xs.par_iter().map(|x| self.velocity(x)).collect()
+    }
+}

@@ -1,0 +1,304 @@
+//! Tests of the Stokes solver against exact solutions (sphere, squirmer) and identities. Meshes are
+//! small (the sphere at icosahedron level 1 has 80 curved elements); the convergence tables are in
+//! `docs/bem-stokes.md` and the larger integration tests in the workspace `tests/stokes`.
+
+use super::kernels::Stresslet;
+use super::*;
+use crate::error::BemError;
+use crate::integrate::{element_moments, QuadratureOptions, TargetLocation};
+use crate::kernel::Target;
+use crate::space::BoundarySpace;
+use janus_mesh::{sphere, QuadMesh, Shape, SphereKind, SphereOptions};
+use nalgebra::{Point3, Vector3};
+use std::f64::consts::PI;
+
+fn sphere_space(kind: SphereKind, level: u32, exact: bool) -> BoundarySpace {
+    let flat = sphere(&SphereOptions { kind, level }).unwrap();
+    let q = QuadMesh::from_flat(&flat, &Shape::Sphere).unwrap();
+    let quad = QuadratureOptions::default();
+    if exact {
+        BoundarySpace::quadratic_on_sphere(&q, Point3::origin(), 1.0, &quad).unwrap()
+    } else {
+        BoundarySpace::quadratic(&q, &quad).unwrap()
+    }
+}
+
+fn problem(kind: SphereKind, level: u32, exact: bool) -> StokesProblem {
+    StokesProblem::new(
+        sphere_space(kind, level, exact),
+        &StokesOptions::default().fast_quadrature(),
+    )
+    .unwrap()
+}
+
+fn squirmer_slip(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
+    let xn = x.normalize();
+    let ct = xn.z;
+    let st = (1.0 - ct * ct).max(0.0).sqrt();
+    let phi = xn.y.atan2(xn.x);
+    Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * (b1 * st + b2 * st * ct)
+}
+
+/// Blake (1971), lab frame, swimming along +z with `U = 2 B1 / 3`.
+fn blake(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
+    let r = x.norm();
+    let ct = x.z / r;
+    let st = (1.0 - ct * ct).max(0.0).sqrt();
+    let phi = x.y.atan2(x.x);
+    let p2 = 0.5 * (3.0 * ct * ct - 1.0);
+    let ur = 2.0 / 3.0 * b1 * ct / r.powi(3) + b2 * p2 * (r.powi(-4) - r.powi(-2));
+    let ut = b1 / 3.0 * st / r.powi(3) + b2 * st * ct / r.powi(4);
+    x / r * ur + Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
+}
+
+/// `(1/8pi) int_S T_ijk n_k dS = delta_ij` inside, `delta_ij / 2` on `S` (the assembled row sums at the
+/// nodes), `0` outside; the single layer of the normal vanishes on `S` (incompressibility).
+#[test]
+fn double_layer_of_a_constant_and_single_layer_of_the_normal() {
+    let space = sphere_space(SphereKind::Icosahedron, 1, false);
+    let quad = QuadratureOptions::default();
+    for (x, want) in [
+        (Vector3::new(0.1, -0.2, 0.15), 1.0),
+        (Vector3::new(0.0, 0.0, 0.9), 1.0),
+        (Vector3::new(1.3, 0.4, -0.2), 0.0),
+        (Vector3::new(0.0, 0.0, 1.05), 0.0),
+    ] {
+        let t = Target {
+            x,
+            n: Vector3::zeros(),
+        };
+        let mut s = [0.0; 9];
+        for elem in space.prepared() {
+            let m = element_moments(&Stresslet, &t, elem, TargetLocation::Off, &quad);
+            for a in 0..6 {
+                for (v, d) in s.iter_mut().zip(m[a]) {
+                    *v += d;
+                }
+            }
+        }
+        for i in 0..3 {
+            for j in 0..3 {
+                let w = if i == j { want } else { 0.0 };
+                assert!(
+                    (s[i * 3 + j] - w).abs() < 1e-7,
+                    "x {x:?} ({i},{j}): {}",
+                    s[i * 3 + j]
+                );
+            }
+        }
+    }
+    let ops = operators::assemble_stokes(&space, &Vector3::zeros(), None);
+    let n = space.n_dofs();
+    let normals: Vec<f64> = space
+        .node_normals()
+        .iter()
+        .flat_map(|v| [v.x, v.y, v.z])
+        .collect();
+    let vn = crate::solver::matvec(&ops.single, &normals);
+    let worst = vn.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // O(h^2) (the nodal normals interpolate the curved elements' normals).
+    assert!(worst < 2e-3, "V n = {worst:e}");
+    for i in 0..n {
+        for a in 0..3 {
+            let row: f64 = (0..n).map(|j| ops.double[(3 * i + a, 3 * j + a)]).sum();
+            assert!((row - 0.5).abs() < 1e-9, "row sum {row}");
+        }
+    }
+}
+
+/// On the unit sphere `(1/8pi) int_S G dS = (2/3) I` at a surface point.
+#[test]
+fn single_layer_of_a_constant_on_the_sphere() {
+    let space = sphere_space(SphereKind::Icosahedron, 1, true);
+    let ops = operators::assemble_stokes(&space, &Vector3::zeros(), None);
+    let n = space.n_dofs();
+    for i in [0, n / 3, n - 1] {
+        for a in 0..3 {
+            for b in 0..3 {
+                let s: f64 = (0..n).map(|j| ops.single[(3 * i + a, 3 * j + b)]).sum();
+                let want = if a == b { 2.0 / 3.0 } else { 0.0 };
+                assert!((s - want).abs() < 1e-8, "{s} vs {want}");
+            }
+        }
+    }
+}
+
+/// Rigid sphere: drag `6 pi mu a U`, uniform traction `-3 mu U / (2a)`, torque `8 pi mu a^3 Omega`, a
+/// diagonal resistance matrix; with viscosity 2 and a shifted centre everything scales and shifts.
+#[test]
+fn rigid_sphere_drag_traction_torque() {
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let r = p.resistance();
+    for k in 0..3 {
+        assert!(
+            (r[(k, k)] / (6.0 * PI) - 1.0).abs() < 2e-6,
+            "drag {}",
+            r[(k, k)]
+        );
+        assert!(
+            (r[(k + 3, k + 3)] / (8.0 * PI) - 1.0).abs() < 5e-5,
+            "torque {}",
+            r[(k + 3, k + 3)]
+        );
+    }
+    for i in 0..6 {
+        for j in 0..6 {
+            if i != j {
+                assert!(r[(i, j)].abs() < 1e-5, "R[{i},{j}] = {}", r[(i, j)]);
+            }
+        }
+    }
+    let f = p.mode_traction(1).unwrap();
+    for j in 0..p.space().n_dofs() {
+        let d = Vector3::new(f[3 * j], f[3 * j + 1] + 1.5, f[3 * j + 2]).norm();
+        assert!(d < 2e-4, "traction at node {j}: {d:e}");
+    }
+    let x0 = Vector3::new(0.3, 0.0, 0.0);
+    let q = StokesProblem::new(
+        sphere_space(SphereKind::Octahedron, 1, true),
+        &StokesOptions::default()
+            .with_viscosity(2.0)
+            .unwrap()
+            .with_centre(x0),
+    )
+    .unwrap();
+    let r = q.resistance();
+    // About x0: the torque of a translation is x0-lever, L = (0 - x0) x F.
+    assert!((r[(0, 0)] / (12.0 * PI) - 1.0).abs() < 1e-5);
+    let want = 16.0 * PI + 12.0 * PI * x0.x * x0.x;
+    assert!(
+        (r[(4, 4)] / want - 1.0).abs() < 1e-3,
+        "{} vs {want}",
+        r[(4, 4)]
+    );
+}
+
+/// The squirmer: `U = 2 B1 / 3` by both routes (which agree), zero rotation, the Blake field.
+#[test]
+fn squirmer_velocity_routes_and_field() {
+    let (b1, b2) = (1.0, 0.7);
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let slip = move |q: &SurfacePoint| squirmer_slip(&q.x, b1, b2);
+    let rec = p.velocity_reciprocal(&SlipData::Function(&slip)).unwrap();
+    let full = p.solve_full(&SlipData::Function(&slip)).unwrap();
+    let u = Vector3::z() * (2.0 * b1 / 3.0);
+    assert!((rec.u - u).norm() < 1e-5, "reciprocal {:?}", rec.u);
+    assert!(
+        (full.velocity.u - u).norm() < 2e-5,
+        "full {:?}",
+        full.velocity.u
+    );
+    assert!(rec.omega.norm() < 1e-8 && full.velocity.omega.norm() < 1e-8);
+    assert!((rec.u - full.velocity.u).norm() < 2e-5);
+    assert!(full.residual < 1e-10);
+    assert!(
+        full.net_force.iter().all(|v| v.abs() < 1e-8),
+        "{:?}",
+        full.net_force
+    );
+    // The same slip as nodal values.
+    let nodal: Vec<Vector3<f64>> = p
+        .space()
+        .nodes()
+        .iter()
+        .map(|x| squirmer_slip(&x.coords, b1, b2))
+        .collect();
+    let rn = p.velocity_reciprocal(&SlipData::Nodal(&nodal)).unwrap();
+    assert!((rn.u - u).norm() < 1e-4, "nodal {:?}", rn.u);
+    let ff = FlowField::new(&p, &full, &FlowOptions::default());
+    for r in [1.05, 1.1, 2.0, 5.0] {
+        for (th, ph) in [(0.3f64, 0.2f64), (1.4, 2.0), (2.6, -1.0)] {
+            let x = Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r;
+            let got = ff.velocity(&x).unwrap();
+            let want = blake(&x, b1, b2);
+            let e = (got - want).norm() / want.norm();
+            assert!(e < 3e-2, "r {r} theta {th}: {e:e}");
+        }
+    }
+}
+
+/// Bad input: typed errors carrying the offending value, never NaN.
+#[test]
+fn errors_carry_the_offending_value() {
+    assert!(matches!(
+        StokesOptions::default().with_viscosity(-1.0),
+        Err(BemError::InvalidOption { value, .. }) if value == -1.0
+    ));
+    assert!(StokesOptions::default().with_viscosity(f64::NAN).is_err());
+    let q = QuadratureOptions {
+        far_ratio: 0.1,
+        ..QuadratureOptions::default()
+    };
+    assert!(matches!(
+        StokesOptions::default().with_quadrature(q),
+        Err(BemError::InvalidOption {
+            name: "far_ratio",
+            ..
+        })
+    ));
+    let p = problem(SphereKind::Octahedron, 1, false);
+    let short = vec![Vector3::zeros(); 3];
+    assert!(matches!(
+        p.velocity_reciprocal(&SlipData::Nodal(&short)),
+        Err(BemError::Length { actual: 3, .. })
+    ));
+    let nan = |_: &SurfacePoint| Vector3::new(f64::NAN, 0.0, 0.0);
+    assert!(matches!(
+        p.velocity_reciprocal(&SlipData::Function(&nan)),
+        Err(BemError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        p.solve_full(&SlipData::Function(&nan)),
+        Err(BemError::NonFinite { .. })
+    ));
+    let bad = [SlipSample {
+        element: 10_000,
+        xi: [0.2, 0.2],
+        w: 1.0,
+        slip: Vector3::x(),
+    }];
+    assert!(matches!(
+        p.velocity_from_samples(&bad),
+        Err(BemError::InvalidOption { value, .. }) if value == 10_000.0
+    ));
+    let zero = |_: &SurfacePoint| Vector3::zeros();
+    let full = p.solve_full(&SlipData::Function(&zero)).unwrap();
+    let ff = FlowField::new(&p, &full, &FlowOptions::default());
+    assert!(matches!(
+        ff.velocity(&Vector3::new(0.1, 0.0, 0.2)),
+        Err(BemError::NotExterior { .. })
+    ));
+    let node = p.space().nodes()[0].coords;
+    assert!(matches!(
+        ff.velocity(&node),
+        Err(BemError::NotExterior { .. })
+    ));
+    assert!(matches!(
+        ff.velocity(&Vector3::new(f64::NAN, 0.0, 2.0)),
+        Err(BemError::NonFinite { .. })
+    ));
+}
+
+/// GMRES on the first-kind system converges in a few tens of iterations at these sizes.
+#[test]
+fn gmres_iterations_are_moderate() {
+    let p = problem(SphereKind::Octahedron, 1, true);
+    let g = p
+        .gmres_diagnostic(
+            3,
+            &crate::solver::GmresOptions {
+                tolerance: 1e-10,
+                restart: 100,
+                max_iterations: 500,
+            },
+        )
+        .unwrap();
+    assert!(g.iterations < 60, "{}", g.iterations);
+    let f = p.mode_traction(3).unwrap();
+    let d: f64 =
+        g.x.iter()
+            .zip(f)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+    assert!(d < 1e-7, "GMRES vs LU {d:e}");
+}

@@ -1,0 +1,78 @@
+//! The Janus particle next to a point singularity: the Laplace BEM concentration, the Stokes BEM
+//! resistance route (integration by parts, no derivative of C) against the series.
+
+use janus_bem::stokes::StokesOptions;
+use janus_particle::stokes_route::{StokesMesh, StokesRoute};
+use janus_particle::{JanusBem, MeshSpec, ParticleError, Singularity};
+use janus_series::{JanusParticle, SeriesOptions};
+use std::f64::consts::PI;
+
+fn max_rel(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let s = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    a.iter()
+        .zip(&b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / s
+}
+
+#[test]
+fn janus_velocities_through_the_stokes_solver_match_the_series() {
+    let chi = 0.0;
+    let bem = JanusBem::new(chi, &MeshSpec::new(2)).unwrap();
+    let opts = StokesOptions::default().fast_quadrature();
+    let same = StokesRoute::new(&bem, &opts).unwrap();
+    let coarse = StokesRoute::with_mesh(
+        &bem,
+        StokesMesh::Janus {
+            level: 1,
+            exact_sphere: true,
+        },
+        &opts,
+    )
+    .unwrap();
+    for (beta, alpha, theta) in [
+        (-2.0, 10.0, 0.3 * PI),
+        (0.0, 1.0, PI),
+        (5.0, -10.0, 0.5 * PI),
+    ] {
+        let r = 2.0;
+        let s = JanusParticle::new(chi, beta, 1.0)
+            .unwrap()
+            .velocity(alpha, r, theta, &SeriesOptions::default())
+            .unwrap();
+        let want = [s.u_r, s.u_phi, s.omega_z];
+        let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
+        for (name, route, tol) in [("same", &same, 1e-3), ("coarse exact", &coarse, 1e-3)] {
+            let v = route.velocity(&sol, beta, 1.0).unwrap();
+            let e = max_rel([v.u_r, v.u_phi, v.omega_z], want);
+            assert!(e < tol, "{name} beta {beta} alpha {alpha}: {e:e}");
+        }
+        // u0 scales every velocity.
+        let v1 = same.velocity(&sol, beta, 1.0).unwrap();
+        let v2 = same.velocity(&sol, beta, -2.0).unwrap();
+        assert!((v2.u_r + 2.0 * v1.u_r).abs() < 1e-12 * v1.u_r.abs().max(1.0));
+        // The Stokes route and Eq. 3 see the same concentration: they agree closely.
+        let e3 = sol.velocity(beta, 1.0).unwrap();
+        let d = max_rel(
+            [v1.u_r, v1.u_phi, v1.omega_z],
+            [e3.u_r, e3.u_phi, e3.omega_z],
+        );
+        assert!(d < 2e-4, "Stokes route vs Eq. 3: {d:e}");
+    }
+    let sol = bem
+        .solve(Singularity {
+            alpha: 1.0,
+            r: 2.0,
+            theta: 0.0,
+        })
+        .unwrap();
+    assert!(matches!(
+        same.velocity(&sol, f64::NAN, 1.0),
+        Err(ParticleError::InvalidParameter { name: "beta", .. })
+    ));
+    assert!(matches!(
+        same.velocity(&sol, 0.0, f64::INFINITY),
+        Err(ParticleError::InvalidParameter { name: "u0", .. })
+    ));
+    assert!(coarse.velocity_sampled(&sol, 0.0, 1.0).is_err());
+}
