@@ -55,6 +55,9 @@ pub enum DynamicsError {
         /// What is missing.
         detail: &'static str,
     },
+    /// The boundary-element velocity source failed (mesh, assembly, solve or input).
+    #[error("BEM velocity source: {0}")]
+    Bem(String),
     /// The velocity source returned a non-finite velocity.
     #[error("non-finite velocity at R = {r}, Theta = {theta}")]
     NonFiniteVelocity {

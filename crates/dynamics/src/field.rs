@@ -8,9 +8,9 @@
 //!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega(chi, R, Theta)             (7c)
 //!
 //! [`VelocityField`] is the seam where another solver plugs in: [`SeriesField`] wraps the analytic
-//! series of `janus-series`; a boundary-element source will implement the same trait (its `velocity`
-//! solves, or interpolates a table of, the Laplace + Stokes problems at (R, Theta)) and everything in
-//! this crate (trajectories, fixed points, portraits, diagrams) works with it unchanged.
+//! series of `janus-series`; [`crate::bem_field::BemField`] implements the same trait with the boundary-
+//! element solver (one right-hand side per call on a factorized mesh), and everything in this crate
+//! (trajectories, fixed points, portraits, diagrams) works with it unchanged.
 //!
 //! Units: lengths in a (the particle radius, a = 1), velocities in U0 (which may be negative), rates
 //! in U0 / a. The mirror symmetry Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
@@ -132,7 +132,8 @@ pub enum VelocitySource {
     /// The analytic series (paper Eq. 7).
     #[default]
     Series,
-    /// The boundary-element solver (not yet available).
+    /// The Laplace BEM with the reciprocal theorem ([`crate::bem_field::BemField`], mesh level
+    /// [`crate::bem_field::DEFAULT_BEM_LEVEL`]).
     Bem,
 }
 
@@ -147,10 +148,13 @@ impl VelocitySource {
     ) -> Result<Box<dyn VelocityField>, DynamicsError> {
         match self {
             VelocitySource::Series => Ok(Box::new(SeriesField::new(chi, beta, alpha, u0)?)),
-            VelocitySource::Bem => Err(DynamicsError::SourceUnavailable {
-                name: "bem",
-                detail: "the Stokes boundary-element solver has not landed; use --velocity series",
-            }),
+            VelocitySource::Bem => Ok(Box::new(crate::bem_field::BemField::new(
+                chi,
+                beta,
+                alpha,
+                u0,
+                crate::bem_field::DEFAULT_BEM_LEVEL,
+            )?)),
         }
     }
 }

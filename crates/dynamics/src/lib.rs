@@ -9,7 +9,8 @@
 //! `janus-series`: lengths in a, velocities in U0 (may be negative), rates in U0 / a, time in a / U0,
 //! R-hat from the singularity to the centre, d-hat = cos(Theta) R-hat + sin(Theta) phi-hat.
 //!
-//! - [`field`]: the [`VelocityField`] trait (the plug-in point for a BEM solver) and [`SeriesField`].
+//! - [`field`]: the [`VelocityField`] trait (the plug-in point for other solvers) and [`SeriesField`];
+//!   [`bem_field`]: the boundary-element source [`BemField`] and the BEM confirmation of fixed points.
 //! - [`mod@integrate`]: the paper's explicit Euler (Methods Eq. D1) and adaptive Dormand-Prince 5(4), with
 //!   events (contact, escape, fixed point, time/step budget).
 //! - [`fixed_points`]: stationary (Theta = 0, pi) and orbiting (0 < Theta < pi) states, the Jacobian of
@@ -19,6 +20,7 @@
 //!
 //! Library code returns `Result<_, DynamicsError>` and never prints.
 
+pub mod bem_field;
 pub mod diagram;
 pub mod error;
 pub mod field;
@@ -26,6 +28,7 @@ pub mod fixed_points;
 pub mod integrate;
 pub mod portrait;
 
+pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
 pub use diagram::{state_diagram, DiagramCell, DiagramOptions, OrientationClass};
 pub use error::DynamicsError;
 pub use field::{FieldVelocity, SeriesField, VelocityField, VelocitySource};

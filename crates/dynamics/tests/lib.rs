@@ -349,8 +349,45 @@ fn bad_inputs_are_typed_errors() -> Result<(), Box<dyn std::error::Error>> {
         Err(DynamicsError::Series(_))
     ));
     assert!(matches!(
-        VelocitySource::Bem.build(0.0, 0.0, 1.0, 1.0),
-        Err(DynamicsError::SourceUnavailable { .. })
+        VelocitySource::Bem.build(1.0, 0.0, 1.0, 1.0),
+        Err(DynamicsError::Bem(_))
     ));
+    assert!(matches!(
+        BemField::new(0.0, f64::NAN, 1.0, 1.0, 1),
+        Err(DynamicsError::NonFinite { name: "beta", .. })
+    ));
+    Ok(())
+}
+
+/// The BEM field agrees with the series away from contact, and the series' stable stationary point of
+/// Fig. 5c (Theta = pi) is confirmed by the BEM on two meshes.
+#[test]
+fn bem_field_matches_series_and_confirms_a_fixed_point() -> Result<(), DynamicsError> {
+    let (chi, beta, alpha, u0) = (0.0, 10.0, -10.0, 1.0);
+    let series = SeriesField::new(chi, beta, alpha, u0)?;
+    let coarse = BemField::new(chi, beta, alpha, u0, 1)?;
+    let fine = BemField::new(chi, beta, alpha, u0, 2)?;
+    for (r, theta) in [(3.0, 0.4), (5.0, 2.0)] {
+        let s = series.velocity(r, theta)?;
+        let b = fine.velocity(r, theta)?;
+        let scale = s.u_r.abs().max(s.u_phi.abs()).max(s.omega_z.abs());
+        for (x, y) in [(s.u_r, b.u_r), (s.u_phi, b.u_phi), (s.omega_z, b.omega_z)] {
+            assert!(
+                (x - y).abs() < 2e-3 * scale,
+                "R={r} Theta={theta}: {x} vs {y}"
+            );
+        }
+    }
+    let pts = find_fixed_points(&series, &SearchOptions::default())?;
+    let st = pts
+        .iter()
+        .find(|p| p.kind == FixedPointKind::Stationary)
+        .expect("Fig. 5c has a stationary point");
+    let c = confirm_fixed_point(&coarse, &fine, st)?;
+    assert!(c.vanishes, "{c:?}");
+    // Away from the fixed point the same test fails: dR/dt is resolved and nonzero there.
+    let mut off = st.clone();
+    off.r += 0.5;
+    assert!(!confirm_fixed_point(&coarse, &fine, &off)?.vanishes);
     Ok(())
 }

@@ -9,6 +9,8 @@ use std::f64::consts::PI;
 
 /// The default matrix, versioned with the code.
 pub const DEFAULT_CASES: &str = include_str!("../data/default-cases.csv");
+/// The long matrix (`janus validate --full`): the full product of the axes' main values.
+pub const FULL_CASES: &str = include_str!("../data/full-cases.csv");
 
 /// One scene.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -107,6 +109,11 @@ pub fn default_cases() -> Vec<Case> {
     parse_cases(DEFAULT_CASES).unwrap_or_default()
 }
 
+/// The embedded long matrix.
+pub fn full_cases() -> Vec<Case> {
+    parse_cases(FULL_CASES).unwrap_or_default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -137,6 +144,11 @@ mod tests {
         }
         assert!(c.iter().any(|k| k.r == 1.05) && c.iter().any(|k| k.r == 8.0));
         assert!(c.iter().any(|k| k.theta == 0.0) && c.iter().any(|k| k.theta == PI));
+    }
+
+    #[test]
+    fn full_matrix_is_the_product() {
+        assert_eq!(full_cases().len(), 5 * 6 * 3 * 3 * 2);
     }
 
     #[test]

@@ -24,4 +24,7 @@ pub enum ValidateError {
         /// The series error.
         source: janus_series::SeriesError,
     },
+    /// The BEM failed on a scene (mesh, assembly or solve).
+    #[error("BEM: {0}")]
+    Bem(String),
 }

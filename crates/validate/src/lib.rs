@@ -8,14 +8,17 @@
 //!   that its own error is measured (`janus_series::reference`);
 //! - the SI's printed forms, whose distance from the reference is the errata column (docs/errata.md).
 //!
-//! The BEM columns join this table as the BEM solvers land (issues 4 and 5).
+//! - the Laplace BEM ([`bem_check`]): the surface concentration on curved meshes at three refinements,
+//!   its slip through the reciprocal theorem (Eq. 3), with the observed order and an error estimate.
 
+pub mod bem_check;
 pub mod cases;
 pub mod error;
 pub mod report;
 pub mod series_check;
 pub mod studies;
 
-pub use cases::{default_cases, parse_cases, Case};
+pub use bem_check::{run_bem, BemPlan, BemResult, SeriesSide};
+pub use cases::{default_cases, full_cases, parse_cases, Case};
 pub use error::ValidateError;
 pub use series_check::{check_case, run_cases, CaseResult, Verdict};

@@ -48,6 +48,31 @@ pub struct CaseResult {
     pub verdict: Verdict,
     /// Why the verdict is `Unresolved` (or why it is `Disagree` when the series is not finite).
     pub reason: Option<String>,
+    /// The BEM column, when it was run ([`crate::bem_check`]).
+    pub bem: Option<crate::bem_check::BemResult>,
+}
+
+impl CaseResult {
+    /// The series side of a BEM comparison.
+    pub fn series_side(&self) -> crate::bem_check::SeriesSide {
+        crate::bem_check::SeriesSide {
+            value: [self.series.u_r, self.series.u_phi, self.series.omega_z],
+            err_bound: self.series.err_bound,
+            scale: self.scale,
+        }
+    }
+    /// The overall verdict: `Disagree` if either comparison disagrees, `Unresolved` if either is
+    /// unresolved, `Agree` otherwise.
+    pub fn overall(&self) -> Verdict {
+        let b = self.bem.as_ref().map(|b| b.verdict);
+        if self.verdict == Verdict::Disagree || b == Some(Verdict::Disagree) {
+            Verdict::Disagree
+        } else if self.verdict == Verdict::Unresolved || b == Some(Verdict::Unresolved) {
+            Verdict::Unresolved
+        } else {
+            Verdict::Agree
+        }
+    }
 }
 
 /// Resolution of the reference for a scene: the singular slip is peaked over a width ~ R - 1 around the
@@ -134,7 +159,10 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
     let scale = sv.iter().fold(terms_scale, |m, x| m.max(x.abs()));
     let discrepancy = max_diff(sv, vf);
     let (verdict, reason) = if !sv.iter().all(|x| x.is_finite()) {
-        (Verdict::Disagree, Some("series value not finite".to_string()))
+        (
+            Verdict::Disagree,
+            Some("series value not finite".to_string()),
+        )
     } else if reference_err > 1e-7 * scale {
         (
             Verdict::Unresolved,
@@ -159,6 +187,7 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
         scale,
         verdict,
         reason,
+        bem: None,
     })
 }
 

@@ -36,7 +36,7 @@ pub enum DynamicsCommand {
 pub enum VelocityArg {
     /// Analytic series (paper Eq. 7).
     Series,
-    /// Boundary-element solver (not available yet).
+    /// Laplace BEM + reciprocal theorem on a factorized level-3 mesh (one solve per velocity).
     Bem,
 }
 
@@ -216,6 +216,9 @@ pub struct ReportArgs {
     /// State-diagram grid points per axis.
     #[arg(long, default_value_t = 25)]
     diagram_n: usize,
+    /// Skip the BEM confirmation of the fixed points.
+    #[arg(long)]
+    no_bem: bool,
     /// Overwrite existing files.
     #[arg(long)]
     force: bool,
@@ -850,6 +853,76 @@ fn describe(pts: &[FixedPoint]) -> String {
         .join("; ")
 }
 
+/// The BEM confirmation section: every fixed point of the paper's cases on two meshes.
+fn bem_confirmation(
+    cases: &[(&str, f64, f64, f64)],
+    found: &std::collections::HashMap<&str, Vec<FixedPoint>>,
+) -> Result<String> {
+    use janus_dynamics::bem_field::{vanishing_rates, RATE_NAMES};
+    let levels = [2, 3];
+    let start = std::time::Instant::now();
+    let mut coarse = BemField::new(0.0, 0.0, 1.0, 1.0, levels[0])?;
+    let mut fine = BemField::new(0.0, 0.0, 1.0, 1.0, levels[1])?;
+    let setup = start.elapsed().as_secs_f64();
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "## BEM confirmation of the fixed points\n\n\
+         Each fixed point above, found with the series, evaluated with the Laplace BEM (curved P2, \
+         rim-conforming sphere, reciprocal theorem Eq. 3) on two uniform meshes (levels {} and {}: {} and \
+         {} DOF; assembly and factorization {setup:.1} s, once for all cases). A rate *vanishes* when its \
+         fine-mesh value is within twice its error estimate (the mesh change |fine - coarse|) plus \
+         1e-9 |U0|. Stationary points check dR/dt, U_phi and dTheta/dt; orbiting points dR/dt and \
+         dTheta/dt (U_phi is the orbit speed, listed for reference).\n",
+        levels[0],
+        levels[1],
+        coarse.dofs(),
+        fine.dofs()
+    );
+    md.push_str("| case | kind | R | Theta/pi | dR/dt (BEM) | err est | U_phi (BEM) | err est | dTheta/dt (BEM) | err est | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let (mut total, mut ok) = (0, 0);
+    for &(name, alpha, beta, u0) in cases {
+        coarse.set_parameters(beta, alpha, u0)?;
+        fine.set_parameters(beta, alpha, u0)?;
+        for p in found.get(name).map(Vec::as_slice).unwrap_or_default() {
+            let c = confirm_fixed_point(&coarse, &fine, p)?;
+            let check = vanishing_rates(p.kind);
+            let cell = |k: usize| {
+                let v = format!("{:.2e} | {:.1e}", c.fine[k], c.err_est[k]);
+                if check[k] {
+                    v
+                } else {
+                    format!("({:.4}) | -", c.fine[k])
+                }
+            };
+            total += 1;
+            ok += usize::from(c.vanishes);
+            let _ = writeln!(
+                md,
+                "| {name} | {} | {:.4} | {:.4} | {} | {} | {} | {} |",
+                p.kind.as_str(),
+                p.r,
+                p.theta / PI,
+                cell(0),
+                cell(1),
+                cell(2),
+                if c.vanishes {
+                    "vanishes".to_string()
+                } else {
+                    format!("does not vanish: {}", c.failing.join(", "))
+                }
+            );
+        }
+    }
+    let _ = writeln!(
+        md,
+        "\n{ok} of {total} fixed points confirmed by the BEM ({:.1} s in all). Rates: {}.\n",
+        start.elapsed().as_secs_f64(),
+        RATE_NAMES.join(", ")
+    );
+    Ok(md)
+}
+
 fn report(a: ReportArgs) -> Result<ExitCode> {
     out_dir(&a.out)?;
     let mut md = String::new();
@@ -898,6 +971,9 @@ fn report(a: ReportArgs) -> Result<ExitCode> {
         )?;
         let _ = writeln!(md, "![{name} portrait]({name}_portrait.png)\n");
         found.insert(name, pts);
+    }
+    if !a.no_bem {
+        md.push_str(&bem_confirmation(&cases, &found)?);
     }
     let get = |n: &str| found.get(n).cloned().unwrap_or_default();
     let count = |pts: &[FixedPoint], k: FixedPointKind, t: Option<&str>| {

@@ -5,7 +5,9 @@ use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use janus_validate::{default_cases, parse_cases, report, run_cases, Verdict};
+use janus_validate::{
+    default_cases, full_cases, parse_cases, report, run_bem, run_cases, BemPlan, Verdict,
+};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -14,8 +16,17 @@ use std::time::Instant;
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
     /// A case matrix (CSV: name,chi,beta,alpha,u0,r,theta); default: the embedded matrix.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "full")]
     pub cases: Option<PathBuf>,
+    /// Run the long embedded matrix (540 scenes) instead of the default one.
+    #[arg(long)]
+    pub full: bool,
+    /// Skip the BEM column (series against the reference quadrature only).
+    #[arg(long)]
+    pub no_bem: bool,
+    /// Coarsest BEM mesh level of the three (each further level halves the edge).
+    #[arg(long, default_value_t = 1)]
+    pub bem_level: u32,
     /// Write results.csv and results.json into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -32,6 +43,7 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
                 .with_context(|| format!("cannot read {}", path.display()))?;
             parse_cases(&text).with_context(|| format!("in {}", path.display()))?
         }
+        None if args.full => full_cases(),
         None => default_cases(),
     };
     let start = Instant::now();
@@ -42,6 +54,7 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
     );
     let results = run_cases(&cases, || bar.inc(1));
     bar.finish_and_clear();
+    let series_s = start.elapsed().as_secs_f64();
     let mut ok = Vec::new();
     let mut failed = 0usize;
     for r in results {
@@ -53,9 +66,36 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             }
         }
     }
+    let plan = BemPlan {
+        level: args.bem_level,
+        near_level: args.bem_level,
+    };
+    if !args.no_bem {
+        let bem_cases: Vec<_> = ok.iter().map(|r| r.case.clone()).collect();
+        let sides: Vec<_> = ok.iter().map(|r| r.series_side()).collect();
+        let bar = ProgressBar::new(bem_cases.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} BEM scenes  {elapsed}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        let bem = run_bem(&bem_cases, &sides, plan, || bar.inc(1));
+        bar.finish_and_clear();
+        for (r, b) in ok.iter_mut().zip(bem) {
+            match b {
+                Ok(b) => r.bem = Some(b),
+                Err(e) => {
+                    eprintln!("error: case `{}`: {e}", r.case.name);
+                    failed += 1;
+                }
+            }
+        }
+    }
     print!("{}", report::text_table(&ok));
     let elapsed = start.elapsed().as_secs_f64();
-    println!("wall time {elapsed:.1} s");
+    println!(
+        "wall time {elapsed:.1} s (series and reference {series_s:.1} s, BEM {:.1} s)",
+        elapsed - series_s
+    );
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         write_atomic(
@@ -65,8 +105,15 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
         )?;
         let json = serde_json::json!({
             "version": env!("CARGO_PKG_VERSION"),
-            "matrix": args.cases.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "default (embedded, version 1)".into()),
+            "matrix": args.cases.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| {
+                if args.full { "full (embedded, version 1)" } else { "default (embedded, version 1)" }.into()
+            }),
             "series": {"formula": "corrected", "tolerance": 1e-12},
+            "bem": if args.no_bem { serde_json::Value::Null } else { serde_json::json!({
+                "method": "Laplace BEM (curved P2, collocation, Janus-conforming sphere) + reciprocal theorem (Eq. 3)",
+                "levels": [plan.level, plan.level + 1, plan.level + 2],
+                "near_contact_below": janus_validate::bem_check::NEAR_CONTACT,
+            })},
             "wall_time_s": elapsed,
             "results": ok,
         });
@@ -76,7 +123,10 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             args.force,
         )?;
     }
-    let disagree = ok.iter().filter(|r| r.verdict == Verdict::Disagree).count();
+    let disagree = ok
+        .iter()
+        .filter(|r| r.overall() == Verdict::Disagree)
+        .count();
     Ok(if disagree == 0 && failed == 0 {
         ExitCode::SUCCESS
     } else {

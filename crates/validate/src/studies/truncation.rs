@@ -7,7 +7,9 @@
 //! algebraically convergent parts). N runs over a geometric grid (ratio 1.08) up to 20000.
 
 use janus_series::concentration::{surface_field, Placement};
-use janus_series::{shape_functions, JanusBalance, JanusParticle, SeriesError, SeriesOptions, Truncation};
+use janus_series::{
+    shape_functions, JanusBalance, JanusParticle, SeriesError, SeriesOptions, Truncation,
+};
 
 /// The distances of the study.
 pub const DISTANCES: [f64; 5] = [1.01, 1.05, 1.2, 2.0, 8.0];
@@ -105,7 +107,11 @@ pub fn run() -> Result<Vec<Curve>, SeriesError> {
                 Ok((pick(&s) - ex).abs() / scale)
             })?);
         }
-        let pl = Placement { alpha: 1.0, r, theta };
+        let pl = Placement {
+            alpha: 1.0,
+            r,
+            theta,
+        };
         let (ts, ps) = (1.0, 0.5);
         let ex = surface_field(b, pl, ts, ps, Truncation::Tolerance(1e-14))?;
         let gscale = ex.grad.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -115,7 +121,10 @@ pub fn run() -> Result<Vec<Curve>, SeriesError> {
         })?);
         out.push(curve("slip", r, &coarse, 0, |n| {
             let f = surface_field(b, pl, ts, ps, Truncation::Terms(n))?;
-            Ok((0..3).map(|i| (f.grad[i] - ex.grad[i]).abs()).fold(0.0, f64::max) / gscale)
+            Ok((0..3)
+                .map(|i| (f.grad[i] - ex.grad[i]).abs())
+                .fold(0.0, f64::max)
+                / gscale)
         })?);
     }
     Ok(out)
@@ -139,7 +148,11 @@ pub fn markdown(curves: &[Curve]) -> String {
         "| quantity | R/a | N for 1e-6 | N for 1e-9 | N for 1e-12 | error left by 400 terms | terms used at tol 1e-12 |\n|---|---|---|---|---|---|---|\n",
     );
     for c in curves {
-        let r = if c.r.is_nan() { "any".to_string() } else { c.r.to_string() };
+        let r = if c.r.is_nan() {
+            "any".to_string()
+        } else {
+            c.r.to_string()
+        };
         let used = if c.certified_terms > 0 {
             c.certified_terms.to_string()
         } else {
@@ -165,7 +178,11 @@ pub fn figures(curves: &[Curve]) -> Vec<janus_plot::Figure> {
             .iter()
             .filter(|c| c.quantity == q)
             .map(|c| {
-                let label = if c.r.is_nan() { "B9".to_string() } else { format!("R/a = {}", c.r) };
+                let label = if c.r.is_nan() {
+                    "B9".to_string()
+                } else {
+                    format!("R/a = {}", c.r)
+                };
                 let pts = c
                     .errors
                     .iter()
