@@ -41,7 +41,11 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             prepare(&a.out)?;
             let curves = truncation::run()?;
             let md = truncation::markdown(&curves);
-            write_atomic(&a.out.join("truncation.csv"), truncation::csv(&curves).as_bytes(), a.force)?;
+            write_atomic(
+                &a.out.join("truncation.csv"),
+                truncation::csv(&curves).as_bytes(),
+                a.force,
+            )?;
             write_atomic(&a.out.join("truncation.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&truncation::figures(&curves), 3, 560, 420)?;
             write_atomic(&a.out.join("truncation.png"), &png, a.force)?;
@@ -59,14 +63,24 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
                 }
             }
             text.push_str(&report::text_table(&ok));
-            write_atomic(&a.out.join("hard_cases.csv"), report::csv(&ok).as_bytes(), a.force)?;
+            write_atomic(
+                &a.out.join("hard_cases.csv"),
+                report::csv(&ok).as_bytes(),
+                a.force,
+            )?;
             write_atomic(&a.out.join("hard_cases.txt"), text.as_bytes(), a.force)?;
             print!("{text}");
             let bad = ok.iter().any(|r| r.verdict == Verdict::Disagree)
                 || ok.iter().any(|r| {
-                    !(r.series.u_r.is_finite() && r.series.u_phi.is_finite() && r.series.omega_z.is_finite())
+                    !(r.series.u_r.is_finite()
+                        && r.series.u_phi.is_finite()
+                        && r.series.omega_z.is_finite())
                 });
-            Ok(if bad { ExitCode::from(1) } else { ExitCode::SUCCESS })
+            Ok(if bad {
+                ExitCode::from(1)
+            } else {
+                ExitCode::SUCCESS
+            })
         }
     }
 }
