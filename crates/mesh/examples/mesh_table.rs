@@ -1,10 +1,11 @@
 //! Prints the measured tables of `docs/mesh.md` (markdown): area and volume errors per level with the
 //! observed order, for flat and quadratic spheres, and min angle / max aspect ratio of plain and
-//! Janus-conforming spheres. Run: `cargo run -p janus-mesh --example mesh_table`.
+//! Janus-conforming spheres, graded spheres, and one local refinement per round. Run:
+//! `cargo run --release -p janus-mesh --example mesh_table`.
 
 use janus_mesh::{
-    janus_sphere, sphere, spheroid, spheroid_area, Cap, JanusOptions, MeshError, QuadMesh, Shape,
-    SphereKind, SphereOptions, SpheroidOptions, TriMesh,
+    janus_sphere, refine_near_point, sphere, spheroid, spheroid_area, Cap, JanusOptions, MeshError,
+    QuadMesh, RefineOptions, Shape, SphereKind, SphereOptions, SpheroidOptions, TriMesh,
 };
 use std::f64::consts::PI;
 
@@ -98,6 +99,40 @@ fn main() -> Result<(), MeshError> {
             m.num_triangles(),
             q.min_angle_deg,
             q.max_aspect_ratio
+        );
+    }
+    println!("\n### Graded Janus spheres, worst over chi in {{-0.9, -0.5, 0, 0.3, 0.9}}\n\n| grading | level | max triangles | min angle | max aspect |\n|---|---|---|---|---|");
+    for g in [2.0, 4.0, 8.0] {
+        for level in 1..=6 {
+            let (mut n, mut a, mut r) = (0usize, f64::INFINITY, 0.0f64);
+            for chi in [-0.9, -0.5, 0.0, 0.3, 0.9] {
+                let m = janus_sphere(&JanusOptions::new(chi, level).with_grading(g))?;
+                let q = m.quality();
+                n = n.max(m.num_triangles());
+                a = a.min(q.min_angle_deg);
+                r = r.max(q.max_aspect_ratio);
+            }
+            println!("| {g} | {level} | {n} | {a:.2} | {r:.3} |");
+        }
+    }
+    let chi = 0.3f64;
+    let t = (-chi).acos();
+    println!("\n### Local refinement at a rim point (chi = 0.3, level 3, radius 0.15)\n\n| rounds | triangles | min angle | max aspect | min edge |\n|---|---|---|---|---|");
+    let base = janus_sphere(&JanusOptions::new(chi, 3))?;
+    for levels in 0..=8 {
+        let opts = RefineOptions {
+            center: nalgebra::Point3::new(t.sin() * 0.3f64.cos(), t.sin() * 0.3f64.sin(), t.cos()),
+            radius: 0.15,
+            levels,
+        };
+        let m = refine_near_point(&base, &Shape::JanusSphere { chi }, &opts)?;
+        let q = m.quality();
+        println!(
+            "| {levels} | {} | {:.2} | {:.3} | {:.2e} |",
+            m.num_triangles(),
+            q.min_angle_deg,
+            q.max_aspect_ratio,
+            q.min_edge
         );
     }
     println!("\n### Spheroid a = 1, c = 2 (exact area {:.6})\n\n| level | triangles | area err | order | min angle | max aspect |\n|---|---|---|---|---|---|", spheroid_area(1.0, 2.0));

@@ -16,6 +16,7 @@
 
 pub mod error;
 pub mod geometry;
+mod improve;
 pub mod janus;
 pub mod msh;
 pub mod orient;

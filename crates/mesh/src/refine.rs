@@ -1,16 +1,26 @@
-//! Local refinement around a surface point (near-contact scenes), by red-green refinement.
+//! Local refinement around a surface point (near-contact scenes): red-green refinement with the
+//! Bank-Sherman-Weiser rule, followed by a local improvement pass.
 //!
 //! Round `r = 0, 1, ..., levels - 1` splits every triangle with a vertex or centroid within
-//! `radius / 2^r` of `center` (and the triangle nearest to it) into four at its edge midpoints ("red");
-//! a neighbour with one split edge is bisected ("green"), one with two or more is split red. Green
-//! triangles and their descendants are always split red, never bisected again, so angles are at worst
-//! halved once. New vertices are placed on the exact [`Shape`] by [`Shape::midpoint`] (on a Janus sphere a
-//! node between two rim vertices stays on the rim, and no node crosses to the other cap). Orientation
-//! (outward) and cap tags are inherited. Deterministic.
+//! `radius / 2^r` of `center` (and the triangle nearest to it) into four at its edge midpoints ("red").
+//! The closure splits red every triangle with two or more split edges; a triangle with one split edge is
+//! bisected ("green") when both halves have all angles at least [`GREEN_MIN_ANGLE_DEG`], and split red
+//! otherwise. Green bisections are temporary: every round starts by merging each green pair back into its
+//! parent (the bisection vertex stays, as an already-split edge), so a triangle is only ever bisected
+//! once, and every triangle of the result is either a red descendant of an input triangle (similar to
+//! it, up to curvature) or one half of a green bisection of one. New vertices are placed on the exact
+//! [`Shape`] (on a Janus sphere a vertex between two rim vertices lies on the rim, and no vertex crosses
+//! to the other cap; elsewhere the great-circle midpoint). Finally the refined region is improved by
+//! angle-improving edge flips and constrained smoothing (see `improve.rs`), which never lower the
+//! minimum angle, never move a rim vertex off the rim nor any vertex off the shape, and keep cap tags.
+//! Orientation (outward) and cap tags are inherited. Deterministic.
 
-use crate::{MeshError, Shape, TriMesh};
+use crate::{Cap, MeshError, Shape, TriMesh};
 use nalgebra::Point3;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+
+/// A green bisection whose halves would have an angle below this (degrees) is replaced by a red split.
+pub const GREEN_MIN_ANGLE_DEG: f64 = 20.5;
 
 /// Options for [`refine_near_point`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,7 +29,7 @@ pub struct RefineOptions {
     pub center: Point3<f64>,
     /// Radius of the first round; halved every round.
     pub radius: f64,
-    /// Number of rounds: the edge length near `center` shrinks by `2^levels`.
+    /// Number of rounds (at most 12): the edge length near `center` shrinks by `2^levels`.
     pub levels: u32,
 }
 
@@ -31,6 +41,21 @@ impl Default for RefineOptions {
             levels: 2,
         }
     }
+}
+
+/// The refinement state between rounds: a conforming mesh written as "base" triangles (red descendants
+/// of input triangles) some of which carry one hanging vertex on one edge (their green bisection).
+#[derive(Clone)]
+struct State {
+    vertices: Vec<Point3<f64>>,
+    base: Vec<[usize; 3]>,
+    caps: Option<Vec<Cap>>,
+    /// Edge `(min, max)` of a base triangle -> the vertex bisecting it.
+    hanging: HashMap<(usize, usize), usize>,
+}
+
+fn key(i: usize, j: usize) -> (usize, usize) {
+    (i.min(j), i.max(j))
 }
 
 /// Refine `mesh` around `opts.center` (see the module doc).
@@ -46,24 +71,52 @@ pub fn refine_near_point(
             reason: "refinement radius must be positive and finite",
         });
     }
-    if opts.levels > 12 || opts.center.coords.iter().any(|c| !c.is_finite()) {
+    if opts.levels > 12 {
         return Err(MeshError::InvalidOption {
             name: "levels",
             value: f64::from(opts.levels),
-            reason: "at most 12 rounds, around a finite centre",
+            reason: "at most 12 rounds",
         });
     }
-    let (mut v, mut t, caps) = mesh.clone().into_parts();
-    let mut caps = caps;
-    let mut green = vec![false; t.len()];
+    if let Some(&c) = opts.center.coords.iter().find(|c| !c.is_finite()) {
+        return Err(MeshError::InvalidOption {
+            name: "center",
+            value: c,
+            reason: "refinement centre must be finite",
+        });
+    }
+    let (vertices, base, caps) = mesh.clone().into_parts();
+    let n = vertices.len();
+    if let Some((t, &index)) = base
+        .iter()
+        .enumerate()
+        .find_map(|(t, tri)| tri.iter().find(|&&i| i >= n).map(|i| (t, i)))
+    {
+        return Err(MeshError::IndexOutOfRange {
+            triangle: t,
+            index,
+            vertices: n,
+        });
+    }
+    let mut s = State {
+        vertices,
+        base,
+        caps,
+        hanging: HashMap::new(),
+    };
     for round in 0..opts.levels {
         let radius = opts.radius / f64::from(1u32 << round);
-        let (nv, nt, ncaps, ngreen) =
-            refine_round(&v, &t, caps.as_deref(), &green, shape, opts, radius)?;
-        v = nv;
-        t = nt;
-        caps = ncaps;
-        green = ngreen;
+        let marks = |st: &State| mark(st, &opts.center, radius);
+        let reach = Reach {
+            center: opts.center,
+            radius: QUALITY_REACH * radius,
+        };
+        s = refine_step(s, shape, &marks, &reach, 0)?;
+    }
+    let (mut v, mut t, caps) = expand(s);
+    if opts.levels > 0 {
+        let active: Vec<bool> = t.iter().map(|tri| tri.iter().any(|&i| i >= n)).collect();
+        crate::improve::improve(&mut v, &mut t, caps.as_deref(), &active, shape);
     }
     let m = TriMesh::new(v, t)?;
     match caps {
@@ -72,117 +125,280 @@ pub fn refine_near_point(
     }
 }
 
-type Round = (
-    Vec<Point3<f64>>,
-    Vec<[usize; 3]>,
-    Option<Vec<crate::Cap>>,
-    Vec<bool>,
-);
-
-fn refine_round(
-    v: &[Point3<f64>],
-    t: &[[usize; 3]],
-    caps: Option<&[crate::Cap]>,
-    green: &[bool],
-    shape: &Shape,
-    opts: &RefineOptions,
-    radius: f64,
-) -> Result<Round, MeshError> {
-    let pt = |i: usize| -> Result<Point3<f64>, MeshError> {
-        v.get(i).copied().ok_or(MeshError::IndexOutOfRange {
-            triangle: 0,
-            index: i,
-            vertices: v.len(),
-        })
+/// The new vertex on edge `a-b`: on a Janus sphere the rim-circle midpoint for two rim vertices,
+/// otherwise the great-circle midpoint when it lies strictly on the side of the rim of the two ends, and
+/// [`Shape::midpoint`] (mean polar angle and azimuth, never crossing the rim) when it does not. The
+/// great-circle midpoint stays near the chord midpoint also near the poles, where the mean azimuth does
+/// not. Other shapes: [`Shape::midpoint`].
+fn new_vertex(shape: &Shape, a: &Point3<f64>, b: &Point3<f64>) -> Point3<f64> {
+    let Shape::JanusSphere { chi } = *shape else {
+        return shape.midpoint(a, b);
     };
-    let key = |i: usize, j: usize| (i.min(j), i.max(j));
-    let mut split: HashMap<(usize, usize), usize> = HashMap::new();
-    // Mark.
+    if shape.on_rim(a) && shape.on_rim(b) {
+        return shape.midpoint(a, b);
+    }
+    let g = shape.project(&Point3::from((a.coords + b.coords) * 0.5));
+    let (za, zb, zg) = (a.z + chi, b.z + chi, g.z + chi);
+    let tol = crate::shape::RIM_TOLERANCE;
+    let ok = if za >= -tol && zb >= -tol {
+        zg > tol
+    } else if za <= tol && zb <= tol {
+        zg < -tol
+    } else {
+        false
+    };
+    if ok {
+        g
+    } else {
+        shape.midpoint(a, b)
+    }
+}
+
+fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {
+    let [x, y, z] = crate::quality::triangle_angles_deg(a, b, c);
+    x.min(y).min(z)
+}
+
+/// Where edge `a-b` is (or would be) split: the existing hanging or new vertex, or a fresh position.
+fn split_point(
+    v: &[Point3<f64>],
+    split: &HashMap<(usize, usize), usize>,
+    shape: &Shape,
+    a: usize,
+    b: usize,
+) -> Point3<f64> {
+    match split.get(&key(a, b)) {
+        Some(&m) if m != usize::MAX => v[m],
+        _ => new_vertex(shape, &v[a], &v[b]),
+    }
+}
+
+/// Split the triangles `marks` flags red, with closure. A split of half of a green pair's bisected edge
+/// first refines that pair's parent red (the same procedure, recursively, with the parents marked; then
+/// the marking is redone on the new mesh), so no triangle is ever bisected twice and the mesh stays
+/// conforming.
+fn refine_step(
+    mut s: State,
+    shape: &Shape,
+    marks: &dyn Fn(&State) -> Vec<bool>,
+    reach: &Reach,
+    depth: u32,
+) -> Result<State, MeshError> {
+    loop {
+        let (red, split) = closure(&s, shape, marks(&s), reach);
+        let mut parents = HashSet::new();
+        for tri in &s.base {
+            for e in 0..3 {
+                let (a, b) = (tri[e], tri[(e + 1) % 3]);
+                if let Some(&m) = s.hanging.get(&key(a, b)) {
+                    let hit = |x: usize| split.get(&key(x, m)) == Some(&usize::MAX);
+                    if hit(a) || hit(b) {
+                        parents.insert(sorted(tri));
+                    }
+                }
+            }
+        }
+        if parents.is_empty() {
+            return Ok(build(s, shape, &red, split));
+        }
+        if depth > MAX_NESTING {
+            return Err(MeshError::InvalidOption {
+                name: "levels",
+                value: f64::from(depth),
+                reason: "local refinement nested too deeply (internal limit)",
+            });
+        }
+        let mark_parents = |st: &State| -> Vec<bool> {
+            st.base
+                .iter()
+                .map(|t| parents.contains(&sorted(t)))
+                .collect()
+        };
+        s = refine_step(s, shape, &mark_parents, reach, depth + 1)?;
+    }
+}
+
+/// Where a poor green bisection is replaced by a red split: triangles whose centroid lies within
+/// `radius` plus their longest edge of `center`. Farther out a poor bisection is kept (and left to the
+/// improvement pass), so the red splits it causes cannot cascade through the whole mesh.
+struct Reach {
+    center: Point3<f64>,
+    radius: f64,
+}
+
+impl Reach {
+    fn contains(&self, a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> bool {
+        let g = Point3::from((a.coords + b.coords + c.coords) / 3.0);
+        let longest = (a - b).norm().max((b - c).norm()).max((c - a).norm());
+        (g - self.center).norm() <= self.radius + longest
+    }
+}
+
+/// The reach of the quality rule, in units of the round's radius.
+const QUALITY_REACH: f64 = 2.0;
+
+/// Nesting limit of [`refine_step`] (each level of nesting refines a coarser generation, so at most the
+/// number of rounds is needed).
+const MAX_NESTING: u32 = 64;
+
+fn sorted(t: &[usize; 3]) -> [usize; 3] {
+    let mut s = *t;
+    s.sort_unstable();
+    s
+}
+
+/// The triangles with a vertex or centroid within `radius` of `center`, and the one nearest to it.
+fn mark(s: &State, center: &Point3<f64>, radius: f64) -> Vec<bool> {
+    let v = &s.vertices;
     let mut nearest = (f64::INFINITY, usize::MAX);
-    for (k, tri) in t.iter().enumerate() {
-        let p = [pt(tri[0])?, pt(tri[1])?, pt(tri[2])?];
+    let mut red = vec![false; s.base.len()];
+    for (k, tri) in s.base.iter().enumerate() {
+        let p = tri.map(|i| v[i]);
         let c = Point3::from((p[0].coords + p[1].coords + p[2].coords) / 3.0);
-        let dc = (c - opts.center).norm();
+        let dc = (c - center).norm();
         if dc < nearest.0 {
             nearest = (dc, k);
         }
-        let hit = dc <= radius || p.iter().any(|q| (q - opts.center).norm() <= radius);
-        if hit {
+        red[k] = dc <= radius || p.iter().any(|q| (q - center).norm() <= radius);
+    }
+    if let Some(r) = red.get_mut(nearest.1) {
+        *r = true;
+    }
+    red
+}
+
+/// Close a red marking: red for two or more split edges, or for one whose bisection would be poor.
+/// Returns the red flags and the split edges (the hanging vertices, and `usize::MAX` for new ones).
+fn closure(
+    s: &State,
+    shape: &Shape,
+    mut red: Vec<bool>,
+    reach: &Reach,
+) -> (Vec<bool>, HashMap<(usize, usize), usize>) {
+    let (v, t) = (&s.vertices, &s.base);
+    let mut split = s.hanging.clone();
+    for (k, tri) in t.iter().enumerate() {
+        if red[k] {
             for e in 0..3 {
-                split.insert(key(tri[e], tri[(e + 1) % 3]), usize::MAX);
+                split
+                    .entry(key(tri[e], tri[(e + 1) % 3]))
+                    .or_insert(usize::MAX);
             }
         }
     }
-    if let Some(tri) = t.get(nearest.1) {
-        for e in 0..3 {
-            split.insert(key(tri[e], tri[(e + 1) % 3]), usize::MAX);
-        }
-    }
-    // Closure.
     loop {
         let mut changed = false;
         for (k, tri) in t.iter().enumerate() {
-            let n = (0..3)
-                .filter(|&e| split.contains_key(&key(tri[e], tri[(e + 1) % 3])))
-                .count();
-            let is_green = green.get(k).copied().unwrap_or(false);
-            if n == 3 || n == 0 || (n == 1 && !is_green) {
+            if red[k] {
                 continue;
             }
-            for e in 0..3 {
-                split.insert(key(tri[e], tri[(e + 1) % 3]), usize::MAX);
+            let on: Vec<usize> = (0..3)
+                .filter(|&e| split.contains_key(&key(tri[e], tri[(e + 1) % 3])))
+                .collect();
+            let go_red = match on.as_slice() {
+                [] => false,
+                [e] => {
+                    let (a, b, c) = (tri[*e], tri[(*e + 1) % 3], tri[(*e + 2) % 3]);
+                    let m = split_point(v, &split, shape, a, b);
+                    let q = min_angle(&v[a], &m, &v[c]).min(min_angle(&m, &v[b], &v[c]));
+                    q < GREEN_MIN_ANGLE_DEG && reach.contains(&v[a], &v[b], &v[c])
+                }
+                _ => true,
+            };
+            if go_red {
+                red[k] = true;
+                for e in 0..3 {
+                    split
+                        .entry(key(tri[e], tri[(e + 1) % 3]))
+                        .or_insert(usize::MAX);
+                }
+                changed = true;
             }
-            changed = true;
         }
         if !changed {
             break;
         }
     }
-    // Build.
-    let mut nv = v.to_vec();
+    (red, split)
+}
+
+/// Split: vertices for new split edges in triangle order (deterministic), red children, and the new
+/// hanging edges (base triangles with exactly one split edge).
+fn build(
+    s: State,
+    shape: &Shape,
+    red: &[bool],
+    mut split: HashMap<(usize, usize), usize>,
+) -> State {
+    let State {
+        vertices: mut nv,
+        base: t,
+        caps,
+        hanging: _,
+    } = s;
     let mut nt = Vec::with_capacity(t.len() * 2);
-    let mut ncaps = caps.map(|_| Vec::with_capacity(t.len() * 2));
-    let mut ngreen = Vec::with_capacity(t.len() * 2);
+    let mut ncaps = caps.as_ref().map(|_| Vec::with_capacity(t.len() * 2));
+    let mut nhanging = HashMap::new();
     for (k, tri) in t.iter().enumerate() {
         let mut mids = [usize::MAX; 3];
         for e in 0..3 {
             let kk = key(tri[e], tri[(e + 1) % 3]);
             if let Some(slot) = split.get_mut(&kk) {
                 if *slot == usize::MAX {
-                    nv.push(shape.midpoint(&pt(kk.0)?, &pt(kk.1)?));
+                    let p = new_vertex(shape, &nv[kk.0], &nv[kk.1]);
+                    nv.push(p);
                     *slot = nv.len() - 1;
                 }
                 mids[e] = *slot;
             }
         }
-        let n = mids.iter().filter(|&&m| m != usize::MAX).count();
-        let is_green = green.get(k).copied().unwrap_or(false);
-        let children: Vec<([usize; 3], bool)> = match n {
-            3 => {
-                let [a, b, c] = *tri;
-                let [ab, bc, ca] = mids;
-                vec![
-                    ([a, ab, ca], is_green),
-                    ([ab, b, bc], is_green),
-                    ([ca, bc, c], is_green),
-                    ([ab, bc, ca], is_green),
-                ]
+        let children: Vec<[usize; 3]> = if red.get(k).copied().unwrap_or(false) {
+            let [a, b, c] = *tri;
+            let [ab, bc, ca] = mids;
+            vec![[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
+        } else {
+            if let Some(e) = mids.iter().position(|&m| m != usize::MAX) {
+                nhanging.insert(key(tri[e], tri[(e + 1) % 3]), mids[e]);
             }
-            1 => {
-                let e = mids.iter().position(|&m| m != usize::MAX).unwrap_or(0);
-                let (a, b, c) = (tri[e], tri[(e + 1) % 3], tri[(e + 2) % 3]);
-                let m = mids[e];
-                vec![([a, m, c], true), ([m, b, c], true)]
-            }
-            _ => vec![(*tri, is_green)],
+            vec![*tri]
         };
-        for (child, g) in children {
+        for child in children {
             nt.push(child);
-            ngreen.push(g);
-            if let (Some(nc), Some(c)) = (ncaps.as_mut(), caps.and_then(|c| c.get(k))) {
+            if let (Some(nc), Some(c)) = (ncaps.as_mut(), caps.as_ref().and_then(|c| c.get(k))) {
                 nc.push(*c);
             }
         }
     }
-    Ok((nv, nt, ncaps, ngreen))
+    State {
+        vertices: nv,
+        base: nt,
+        caps: ncaps,
+        hanging: nhanging,
+    }
+}
+
+/// The conforming mesh of a state: each base triangle with a hanging vertex is bisected.
+fn expand(s: State) -> crate::surface::Parts {
+    let mut t = Vec::with_capacity(s.base.len() + s.hanging.len());
+    let mut caps = s.caps.as_ref().map(|_| Vec::with_capacity(t.capacity()));
+    for (k, tri) in s.base.iter().enumerate() {
+        let e = (0..3).find(|&e| s.hanging.contains_key(&key(tri[e], tri[(e + 1) % 3])));
+        let children = match e {
+            Some(e) => {
+                let (a, b, c) = (tri[e], tri[(e + 1) % 3], tri[(e + 2) % 3]);
+                match s.hanging.get(&key(a, b)) {
+                    Some(&m) => vec![[a, m, c], [m, b, c]],
+                    None => vec![*tri],
+                }
+            }
+            None => vec![*tri],
+        };
+        for child in children {
+            t.push(child);
+            if let (Some(nc), Some(c)) = (caps.as_mut(), s.caps.as_ref().and_then(|c| c.get(k))) {
+                nc.push(*c);
+            }
+        }
+    }
+    (s.vertices, t, caps)
 }

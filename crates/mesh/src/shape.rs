@@ -50,6 +50,19 @@ impl Shape {
         }
     }
 
+    /// The outward unit normal of the shape at `p` (a point on it; the gradient of the implicit equation).
+    pub fn normal(&self, p: &Point3<f64>) -> Vector3<f64> {
+        let g = match *self {
+            Shape::Sphere | Shape::JanusSphere { .. } => p.coords,
+            Shape::Spheroid { equatorial, polar } => Vector3::new(
+                p.x / (equatorial * equatorial),
+                p.y / (equatorial * equatorial),
+                p.z / (polar * polar),
+            ),
+        };
+        g / g.norm()
+    }
+
     /// A node on the shape "halfway" between `a` and `b` (see the module doc for the rule per shape).
     pub fn midpoint(&self, a: &Point3<f64>, b: &Point3<f64>) -> Point3<f64> {
         let m = Point3::from((a.coords + b.coords) * 0.5);

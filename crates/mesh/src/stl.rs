@@ -1,7 +1,8 @@
 //! STL input and output (ASCII and binary) through `stl_io`, with vertex welding.
 //!
 //! Reading never panics: the bytes are classified first (a file that is valid UTF-8 and starts with
-//! `solid` is ASCII, anything else binary); a binary file's header count is checked against its length
+//! `solid` is ASCII, unless it fails to parse as ASCII and is a well-formed binary file; anything else
+//! binary); a binary file's header count is checked against its length
 //! (`84 + 50 n` bytes) before `stl_io` sees it; non-finite ASCII coordinates, which `stl_io` refuses, are
 //! carried through so that [`crate::validate()`] can report them with their triangle. The normals stored
 //! in the file are ignored: orientation is taken from the vertex order (counter-clockwise seen from
@@ -52,8 +53,16 @@ pub fn read_stl_bytes(bytes: &[u8], opts: &StlReadOptions) -> Result<TriMesh, Me
     if bytes.is_empty() {
         return Err(MeshError::Empty);
     }
+    // A binary file whose header happens to start with `solid` (common) and whose bytes happen to be
+    // valid UTF-8 is read as binary when ASCII parsing fails and its length matches its count.
     let corners = match ascii_text(bytes) {
-        Some(text) => read_ascii(text)?,
+        Some(text) => match read_ascii(text) {
+            Ok(c) => c,
+            Err(e) => match read_binary(bytes) {
+                Ok(c) => c,
+                Err(_) => return Err(e),
+            },
+        },
         None => read_binary(bytes)?,
     };
     if corners.is_empty() {
@@ -90,12 +99,20 @@ fn read_binary(bytes: &[u8]) -> Result<Vec<[Point3<f64>; 3]>, MeshError> {
     if declared == 0 {
         return Err(MeshError::Empty);
     }
-    let mut cursor = Cursor::new(bytes);
-    let reader = stl_io::create_stl_reader(&mut cursor).map_err(parse_error)?;
+    // Decoded here rather than by `stl_io`, whose reader sniffs a `solid` header as ASCII. Each record:
+    // normal (3 f32, ignored), three vertices (3 f32 each), attribute byte count (u16, ignored).
+    let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
     let mut out = Vec::with_capacity(declared as usize);
-    for tri in reader {
-        let tri = tri.map_err(parse_error)?;
-        out.push(tri.vertices.map(to_point));
+    for rec in bytes.get(84..).unwrap_or(&[]).chunks_exact(50) {
+        let v = |k: usize| {
+            let o = 12 + 12 * k;
+            Point3::new(
+                f64::from(f(&rec[o..])),
+                f64::from(f(&rec[o + 4..])),
+                f64::from(f(&rec[o + 8..])),
+            )
+        };
+        out.push([v(0), v(1), v(2)]);
     }
     Ok(out)
 }

@@ -262,6 +262,23 @@ mod janus {
         };
         assert!(rim_count(&graded) >= 3 * rim_count(&plain));
         assert!(graded.min_angle_deg() > 30.0);
+        for chi in CHIS {
+            for level in 1..=5 {
+                for g in [2.0, 4.0, 8.0] {
+                    let q = janus_sphere(&JanusOptions::new(chi, level).with_grading(g))
+                        .unwrap()
+                        .quality();
+                    assert!(
+                        q.min_angle_deg > 20.0,
+                        "chi {chi} level {level} grading {g}: {q:?}"
+                    );
+                    assert!(
+                        q.max_aspect_ratio < 2.0,
+                        "chi {chi} level {level} grading {g}: {q:?}"
+                    );
+                }
+            }
+        }
         assert!(janus_sphere(&JanusOptions::new(1.0, 3)).is_err());
         assert!(janus_sphere(&JanusOptions::new(0.0, 3).with_grading(0.5)).is_err());
     }
@@ -320,8 +337,7 @@ mod refine {
         assert!(rep.is_valid(), "{:?}", rep.errors);
         assert_eq!(r.euler_characteristic(), 2);
         let q = r.quality();
-        // Green closure bisects some triangles once: angles may halve, never more.
-        assert!(q.min_angle_deg > 15.0, "{q:?}");
+        assert!(q.min_angle_deg > 20.0, "{q:?}");
         // Edge length near the centre shrinks by about 2^3.
         let near = |m: &TriMesh| {
             m.triangles()
@@ -342,6 +358,222 @@ mod refine {
                 }
                 assert!((r.vertices()[i].coords.norm() - 1.0).abs() < 1e-14);
             }
+        }
+    }
+}
+
+mod refine_quality {
+    //! The quality bar of local refinement (min angle > 20 deg, bounded aspect ratio) and its invariants
+    //! (closed, outward, on the sphere, rim exact, caps conforming, deterministic) over a representative
+    //! sweep; `cargo run --release -p janus-mesh --example refine_scan` runs the full one.
+    use super::*;
+    use nalgebra::Point3;
+    use std::collections::HashMap;
+
+    fn sph(t: f64, p: f64) -> Point3<f64> {
+        Point3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos())
+    }
+
+    /// Every invariant of a refined mesh; the quality numbers.
+    fn check(r: &TriMesh, shape: &Shape, what: &str) -> QualityStats {
+        let rep = validate(r, &ValidateOptions::default());
+        assert!(rep.is_valid(), "{what}: {:?}", rep.errors);
+        assert_eq!(r.euler_characteristic(), 2, "{what}");
+        for p in r.vertices() {
+            assert!(
+                (p.coords.norm() - 1.0).abs() < 1e-14,
+                "{what}: vertex off the sphere"
+            );
+        }
+        if let Shape::JanusSphere { chi } = *shape {
+            let rho = (1.0 - chi * chi).sqrt();
+            // The rim is the set of edges between the caps: exactly on z = -chi, and a closed loop.
+            let mut edge_caps: HashMap<(usize, usize), Vec<Cap>> = HashMap::new();
+            for (t, tri) in r.triangles().iter().enumerate() {
+                let cap = r.cap(t).unwrap();
+                for e in 0..3 {
+                    let (a, b) = (tri[e], tri[(e + 1) % 3]);
+                    edge_caps.entry((a.min(b), a.max(b))).or_default().push(cap);
+                    let z = r.vertices()[a].z + chi;
+                    match cap {
+                        Cap::Emitting => assert!(z >= -1e-14, "{what}: emitting below rim"),
+                        Cap::Absorbing => assert!(z <= 1e-14, "{what}: absorbing above rim"),
+                    }
+                }
+            }
+            let mut degree: HashMap<usize, usize> = HashMap::new();
+            for ((a, b), caps) in &edge_caps {
+                if caps[0] != caps[1] {
+                    for &i in &[*a, *b] {
+                        let p = r.vertices()[i];
+                        assert!((p.z + chi).abs() <= 1e-14, "{what}: rim vertex z {}", p.z);
+                        assert!((p.x.hypot(p.y) - rho).abs() <= 1e-14, "{what}");
+                        *degree.entry(i).or_default() += 1;
+                    }
+                }
+            }
+            assert!(
+                degree.len() >= 6 && degree.values().all(|&d| d == 2),
+                "{what}: rim loop"
+            );
+            // Curved elements: every mid-edge node on the sphere, and on its cap's side.
+            let q = QuadMesh::from_flat(r, shape).unwrap();
+            for t in 0..q.num_triangles() {
+                let nodes = q.triangle_nodes(t).unwrap();
+                for p in &nodes {
+                    assert!(
+                        (p.coords.norm() - 1.0).abs() < 1e-14,
+                        "{what}: mid node off sphere"
+                    );
+                }
+            }
+        }
+        r.quality()
+    }
+
+    #[test]
+    fn min_angle_above_20_degrees_on_janus_spheres_with_and_without_grading() {
+        let mut worst = (f64::INFINITY, 0.0f64);
+        for chi in CHIS {
+            let tr = (-chi).acos();
+            for base in [
+                JanusOptions::new(chi, 2),
+                JanusOptions::new(chi, 3).with_grading(4.0),
+            ] {
+                let m = janus_sphere(&base).unwrap();
+                let shape = Shape::JanusSphere { chi };
+                let centres = [
+                    sph(tr, 0.3),
+                    sph(tr - 0.05, 1.3),
+                    sph(tr + 0.05, -2.2),
+                    sph(0.0, 0.0),
+                ];
+                for (c, (radius, levels)) in
+                    centres
+                        .iter()
+                        .zip([(0.05, 8), (0.15, 6), (0.05, 7), (0.5, 4)])
+                {
+                    let opts = RefineOptions {
+                        center: *c,
+                        radius,
+                        levels,
+                    };
+                    let r = refine_near_point(&m, &shape, &opts).unwrap();
+                    let what = format!("chi {chi} {base:?} at {c:?} {opts:?}");
+                    let q = check(&r, &shape, &what);
+                    assert!(q.min_angle_deg > 20.0, "{what}: {q:?}");
+                    assert!(q.max_aspect_ratio < 3.0, "{what}: {q:?}");
+                    worst = (
+                        worst.0.min(q.min_angle_deg),
+                        worst.1.max(q.max_aspect_ratio),
+                    );
+                }
+            }
+        }
+        eprintln!(
+            "janus sweep: min angle {:.2} deg, max aspect {:.3}",
+            worst.0, worst.1
+        );
+    }
+
+    #[test]
+    fn min_angle_above_20_degrees_on_plain_spheres_and_spheroids() {
+        for kind in [SphereKind::Icosahedron, SphereKind::Octahedron] {
+            let m = sphere(&SphereOptions { kind, level: 2 }).unwrap();
+            for c in [m.vertices()[5], sph(1.1, 0.7)] {
+                let opts = RefineOptions {
+                    center: c,
+                    radius: 0.15,
+                    levels: 8,
+                };
+                let r = refine_near_point(&m, &Shape::Sphere, &opts).unwrap();
+                let q = check(&r, &Shape::Sphere, &format!("{kind:?} {opts:?}"));
+                assert!(
+                    q.min_angle_deg > 20.0 && q.max_aspect_ratio < 3.0,
+                    "{kind:?}: {q:?}"
+                );
+            }
+        }
+        let (a, c) = (1.0, 2.0);
+        let m = spheroid(&SpheroidOptions {
+            equatorial: a,
+            polar: c,
+            level: 2,
+        })
+        .unwrap();
+        let shape = Shape::Spheroid {
+            equatorial: a,
+            polar: c,
+        };
+        let opts = RefineOptions {
+            center: Point3::new(0.0, 0.0, c),
+            radius: 0.3,
+            levels: 5,
+        };
+        let r = refine_near_point(&m, &shape, &opts).unwrap();
+        assert!(validate(&r, &ValidateOptions::default()).is_valid());
+        for p in r.vertices() {
+            let f = (p.x * p.x + p.y * p.y) / (a * a) + p.z * p.z / (c * c);
+            assert!((f - 1.0).abs() < 1e-13, "off the spheroid: {f}");
+        }
+        let q = r.quality();
+        assert!(
+            q.min_angle_deg > 20.0 && q.max_aspect_ratio < 3.0,
+            "spheroid: {q:?}"
+        );
+    }
+
+    #[test]
+    fn refinement_is_deterministic_local_and_rejects_bad_options() {
+        let chi = 0.3;
+        let m = janus_sphere(&JanusOptions::new(chi, 3)).unwrap();
+        let shape = Shape::JanusSphere { chi };
+        let c = sph((-chi).acos(), 0.3);
+        let opts = RefineOptions {
+            center: c,
+            radius: 0.1,
+            levels: 6,
+        };
+        let a = refine_near_point(&m, &shape, &opts).unwrap();
+        let b = refine_near_point(&m, &shape, &opts).unwrap();
+        let bits = |m: &TriMesh| -> Vec<u64> {
+            m.vertices()
+                .iter()
+                .flat_map(|p| p.coords.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+                .collect()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(a, b);
+        // Local: the finest edges are near the centre, and the mesh grows by a bounded factor.
+        let q = a.quality();
+        assert!(q.min_edge < 1.2 / 8.0 / 32.0, "{q:?}");
+        assert!(
+            a.num_triangles() < 3 * m.num_triangles(),
+            "{}",
+            a.num_triangles()
+        );
+        // Zero rounds change nothing.
+        let same = refine_near_point(&m, &shape, &RefineOptions { levels: 0, ..opts }).unwrap();
+        assert_eq!(same, m);
+        for bad in [
+            RefineOptions {
+                radius: 0.0,
+                ..opts
+            },
+            RefineOptions {
+                radius: f64::NAN,
+                ..opts
+            },
+            RefineOptions { levels: 13, ..opts },
+            RefineOptions {
+                center: Point3::new(f64::INFINITY, 0.0, 0.0),
+                ..opts
+            },
+        ] {
+            assert!(matches!(
+                refine_near_point(&m, &shape, &bad),
+                Err(MeshError::InvalidOption { .. })
+            ));
         }
     }
 }
@@ -589,6 +821,27 @@ mod stl_corpus {
         }
         let _ = errors_of(b"solid\nfacet normal 0 0 0\nouter loop\nvertex 1 2\n");
         let _ = errors_of(b"solid");
+    }
+
+    #[test]
+    fn binary_file_with_a_solid_header_is_read_as_binary() {
+        // Coordinates whose f32 bytes are all ASCII (0x20..0x7e), so the whole file is valid UTF-8.
+        let x = f32::from_le_bytes([0x20, 0x20, 0x20, 0x40]);
+        let y = f32::from_le_bytes([0x21, 0x21, 0x21, 0x41]);
+        let tri = [[0.0f32, 0.0, 0.0], [x, 0.0, 0.0], [0.0, y, 0.0]];
+        let mut b = binary(&[tri]);
+        b[..6].copy_from_slice(b"solid ");
+        // Zero floats are NUL bytes, also valid UTF-8.
+        assert!(std::str::from_utf8(&b).is_ok());
+        let m = read_stl_bytes(&b, &StlReadOptions::default()).unwrap();
+        assert_eq!(m.num_triangles(), 1);
+        assert_eq!(m.vertices()[1].x, f64::from(x));
+        // A real ASCII parse error is still reported as such.
+        let e = read_stl_bytes(
+            b"solid x\nfacet normal 0 0 0\nouter loop\nvertex 1 2\n",
+            &StlReadOptions::default(),
+        );
+        assert!(matches!(e, Err(MeshError::Parse { .. })), "{e:?}");
     }
 
     #[test]

@@ -10,9 +10,10 @@ use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_mesh::{
-    fix_orientation, janus_sphere, msh_string, read_stl, sphere, spheroid, stl_bytes, validate,
-    JanusOptions, MeshError, QuadMesh, Shape, SphereKind, SphereOptions, SpheroidOptions,
-    StlFormat, StlReadOptions, TriMesh, ValidateOptions,
+    fix_orientation, janus_sphere, msh_string, read_msh, read_stl, refine_near_point, sphere,
+    spheroid, stl_bytes, validate, JanusOptions, MeshError, QuadMesh, RefineOptions, Shape,
+    SphereKind, SphereOptions, SpheroidOptions, StlFormat, StlReadOptions, TriMesh,
+    ValidateOptions,
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -55,6 +56,49 @@ pub struct OutputArgs {
     pub force: bool,
 }
 
+/// Local refinement around a surface point, shared by the generators.
+#[derive(Debug, Clone, Args)]
+pub struct RefineArgs {
+    /// Refine around this point, `X,Y,Z` (usually on the surface: the point nearest a singularity).
+    #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
+    pub refine_at: Option<[f64; 3]>,
+    /// Radius of the first refinement round (halved every round).
+    #[arg(long, default_value_t = 0.5, requires = "refine_at")]
+    pub refine_radius: f64,
+    /// Refinement rounds (0..=12): the edge length near the point shrinks by 2^rounds.
+    #[arg(long, default_value_t = 3, requires = "refine_at")]
+    pub refine_levels: u32,
+}
+
+fn parse_point(s: &str) -> std::result::Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| format!("expected X,Y,Z: {e}"))?;
+    match v.as_slice() {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([*x, *y, *z]),
+        _ => Err(format!("expected three finite numbers X,Y,Z, got {s:?}")),
+    }
+}
+
+impl RefineArgs {
+    fn apply(&self, mesh: TriMesh, shape: &Shape) -> Result<TriMesh> {
+        match self.refine_at {
+            None => Ok(mesh),
+            Some([x, y, z]) => {
+                let mut opts = RefineOptions {
+                    radius: self.refine_radius,
+                    levels: self.refine_levels,
+                    ..RefineOptions::default()
+                };
+                (opts.center.x, opts.center.y, opts.center.z) = (x, y, z);
+                Ok(refine_near_point(&mesh, shape, &opts)?)
+            }
+        }
+    }
+}
+
 /// `janus mesh sphere`.
 #[derive(Debug, Clone, Args)]
 pub struct SphereArgs {
@@ -70,6 +114,8 @@ pub struct SphereArgs {
     /// Grading toward the rim (>= 1): edge length away from the rim over that on the rim.
     #[arg(long)]
     pub grading: Option<f64>,
+    #[command(flatten)]
+    pub refine: RefineArgs,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -87,13 +133,16 @@ pub struct SpheroidArgs {
     #[arg(long, default_value_t = 2.0)]
     pub polar: f64,
     #[command(flatten)]
+    pub refine: RefineArgs,
+    #[command(flatten)]
     pub output: OutputArgs,
 }
 
 /// `janus mesh info`.
 #[derive(Debug, Clone, Args)]
 pub struct InfoArgs {
-    /// The STL file (ASCII or binary).
+    /// The STL file (ASCII or binary), or a Gmsh .msh file of 6-node triangles (its corner triangles
+    /// are inspected).
     pub file: PathBuf,
     /// Print JSON instead of text.
     #[arg(long)]
@@ -158,6 +207,7 @@ fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
             )
         }
     };
+    let mesh = a.refine.apply(mesh, &shape)?;
     write_mesh(&mesh, &shape, &a.output)
 }
 
@@ -171,6 +221,7 @@ fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
         equatorial: a.equatorial,
         polar: a.polar,
     };
+    let mesh = a.refine.apply(mesh, &shape)?;
     write_mesh(&mesh, &shape, &a.output)
 }
 
@@ -263,7 +314,12 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
         errors: Vec::new(),
         fixed: None,
     };
-    let mesh = match read_stl(&a.file, &ropts) {
+    let read = if is_msh(&a.file) {
+        read_msh(&a.file).map(|q| q.flat())
+    } else {
+        read_stl(&a.file, &ropts)
+    };
+    let mesh = match read {
         Ok(m) => Some(m),
         Err(e @ MeshError::Io { .. }) if !a.json => return Err(e.into()),
         Err(e) => {
