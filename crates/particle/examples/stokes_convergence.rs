@@ -4,7 +4,7 @@
 //! series; GMRES iterations of the first-kind system against mesh size.
 //!
 //! `cargo run --release -p janus-particle --example stokes_convergence [-- --full]`
-//! (`--full` adds the finest sphere, squirmer and spheroid meshes, about a minute more).
+//! (`--full` adds the finest sphere, squirmer and spheroid meshes, several minutes more).
 
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::stokes::{
@@ -250,8 +250,8 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
     println!("Error: max over (u_r, u_phi, omega_z) of |bem - series| / max|series|. Eq. 3 is the Laplace side's own");
     println!("sphere formula (no Stokes solve) for comparison. Set-up: Laplace assembly+LU, Stokes assembly+LU+six");
     println!("solves. Per configuration: new singularity position, Laplace solve, slip recovery, O(N) integral.\n");
-    println!("| Laplace level | Stokes mesh | Stokes DOF | beta | alpha | Theta | err Stokes route | err sampled slip | err Eq. 3 | Laplace set-up s | Stokes set-up s | per config s |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("| Laplace level | Stokes mesh | Stokes DOF | beta | alpha | Theta | err Stokes route | err sampled slip | err Eq. 3 | Stokes route - Eq. 3 | Laplace set-up s | Stokes set-up s | per config s |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for &(level, mesh) in levels {
         let t0 = Instant::now();
         let bem = JanusBem::new(chi, &MeshSpec::new(level))?;
@@ -293,14 +293,147 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
                     / scale
             };
             println!(
-                "| {level} | {} | {} | {beta} | {alpha} | {theta:.4} | {:.2e} | {} | {:.2e} | {tl:.2} | {tsk:.2} | {tc:.3} |",
+                "| {level} | {} | {} | {beta} | {alpha} | {theta:.4} | {:.2e} | {} | {:.2e} | {:.2e} | {tl:.2} | {tsk:.2} | {tc:.3} |",
                 mesh_name(mesh),
                 3 * route.problem().space().n_dofs(),
                 err(v.u_r, v.u_phi, v.omega_z),
                 vs.map_or("-".to_string(), |vs| format!("{:.2e}", err(vs.u_r, vs.u_phi, vs.omega_z))),
                 err(e3.u_r, e3.u_phi, e3.omega_z),
+                [v.u_r - e3.u_r, v.u_phi - e3.u_phi, v.omega_z - e3.omega_z]
+                    .iter()
+                    .fold(0.0f64, |a, x| a.max(x.abs()))
+                    / scale,
             );
         }
+    }
+    Ok(())
+}
+
+/// A BEMLIB-like discretization on the same curved 6-node elements: piecewise-constant traction,
+/// collocation at the element centroids (BEMLIB `prtcl_3d`), the same first-kind equation with the
+/// rank-one normal fix; drag, torque and the squirmer's U by the reciprocal route.
+fn p0_errors(space: &BoundarySpace) -> Res<(f64, f64, f64)> {
+    use janus_bem::integrate::{element_moments, TargetLocation};
+    use janus_bem::kernel::Target;
+    use janus_bem::stokes::StokesPair;
+    let quad = space.quadrature();
+    let ne = space.elements().len();
+    let m = 3 * ne;
+    let rule = janus_bem::quadrature::collapsed_gauss(8);
+    // Centroid, centroid normal, area and the slip moments of each element.
+    let mut cen = Vec::with_capacity(ne);
+    let mut area = Vec::with_capacity(ne);
+    let mut slip_int = Vec::with_capacity(ne);
+    let (b1, b2) = (1.0, 0.7);
+    for el in space.prepared() {
+        let c = el.geom.map(1.0 / 3.0, 1.0 / 3.0);
+        cen.push((c.x, c.normal()));
+        let (mut a, mut si) = (0.0, [Vector3::zeros(); 1]);
+        for q in &rule {
+            let mp = el.geom.map(q.xi, q.eta);
+            let w = q.w * mp.jacobian();
+            a += w;
+            si[0] += squirmer_slip(&mp.x, b1, b2) * w;
+        }
+        area.push(a);
+        slip_int.push(si[0]);
+    }
+    let total: f64 = area.iter().sum();
+    let mut a = nalgebra::DMatrix::<f64>::zeros(m, m);
+    for i in 0..ne {
+        let t = Target {
+            x: cen[i].0,
+            n: cen[i].1,
+        };
+        for (e, el) in space.prepared().iter().enumerate() {
+            let loc = if e == i {
+                TargetLocation::On([1.0 / 3.0, 1.0 / 3.0])
+            } else {
+                TargetLocation::Off
+            };
+            let mom = element_moments(&StokesPair, &t, el, loc, quad);
+            for r in 0..3 {
+                for c in 0..3 {
+                    let g: f64 = mom.iter().map(|v| v[r * 3 + c]).sum();
+                    a[(3 * i + r, 3 * e + c)] = -g + cen[i].1[r] * area[e] * cen[e].1[c] / total;
+                }
+            }
+        }
+    }
+    let mut rhs = nalgebra::DMatrix::<f64>::zeros(m, 6);
+    for i in 0..ne {
+        let x = cen[i].0;
+        for k in 0..6 {
+            let mut e = Vector3::zeros();
+            e[k % 3] = 1.0;
+            let v = if k < 3 { e } else { e.cross(&x) };
+            for c in 0..3 {
+                rhs[(3 * i + c, k)] = v[c];
+            }
+        }
+    }
+    let f = a.lu().solve(&rhs).ok_or("singular P0 system")?;
+    let mut res = nalgebra::Matrix6::<f64>::zeros();
+    let mut b = nalgebra::Vector6::<f64>::zeros();
+    for k in 0..6 {
+        for e in 0..ne {
+            let fe = Vector3::new(f[(3 * e, k)], f[(3 * e + 1, k)], f[(3 * e + 2, k)]);
+            let fo = fe * area[e];
+            let x = cen[e].0;
+            let g = [
+                fo.x,
+                fo.y,
+                fo.z,
+                x.cross(&fo).x,
+                x.cross(&fo).y,
+                x.cross(&fo).z,
+            ];
+            for l in 0..6 {
+                res[(l, k)] -= g[l];
+            }
+            b[k] += slip_int[e].dot(&fe);
+        }
+    }
+    let v = res.try_inverse().ok_or("singular P0 resistance")? * b;
+    let ed = (res[(0, 0)] / (6.0 * PI) - 1.0).abs();
+    let et = (res[(3, 3)] / (8.0 * PI) - 1.0).abs();
+    let eu = (v[2] / (2.0 * b1 / 3.0) - 1.0).abs();
+    Ok((ed, et, eu))
+}
+
+fn bemlib_table() -> Res<()> {
+    println!("\n### Against a BEMLIB-like discretization at 512 curved 6-node elements (octahedron level 3)\n");
+    println!(
+        "| method | unknowns | drag rel err | torque rel err | squirmer U rel err | set-up s |"
+    );
+    println!("|---|---|---|---|---|---|");
+    let space = sphere_space(SphereKind::Octahedron, 3, false)?;
+    let t0 = Instant::now();
+    let (ed, et, eu) = p0_errors(&space)?;
+    println!(
+        "| P0 traction, centroid collocation (BEMLIB prtcl_3d scheme), P2 geometry | {} | {ed:.2e} | {et:.2e} | {eu:.2e} | {:.2} |",
+        3 * space.elements().len(),
+        t0.elapsed().as_secs_f64()
+    );
+    for exact in [false, true] {
+        let t0 = Instant::now();
+        let p = StokesProblem::new(
+            sphere_space(SphereKind::Octahedron, 3, exact)?,
+            &StokesOptions::default().fast_quadrature(),
+        )?;
+        let r = p.resistance();
+        let (b1, b2) = (1.0, 0.7);
+        let slip = move |q: &SurfacePoint| squirmer_slip(&q.x, b1, b2);
+        let v = p.velocity_reciprocal(&SlipData::Function(&slip))?;
+        println!(
+            "| this solver, P2 traction, node collocation, {} | {} | {:.2e} | {:.2e} | {:.2e} | {:.2} |",
+            geometry_name(exact),
+            3 * p.space().n_dofs(),
+            (r[(0, 0)] / (6.0 * PI) - 1.0).abs(),
+            (r[(3, 3)] / (8.0 * PI) - 1.0).abs(),
+            (v.u.z / (2.0 * b1 / 3.0) - 1.0).abs(),
+            t0.elapsed().as_secs_f64()
+        );
     }
     Ok(())
 }
@@ -344,6 +477,9 @@ fn main() -> Res<()> {
     }
     if !only_janus {
         spheroid_table(if full { &[1, 2, 3] } else { &[1, 2] })?;
+    }
+    if !only_janus {
+        bemlib_table()?;
     }
     let j = |level, exact_sphere| StokesMesh::Janus {
         level,

@@ -36,9 +36,9 @@ use nalgebra::{Point3, Vector3, Vector6};
 use rayon::prelude::*;
 
 /// Gauss points per element edge of the by-parts rule.
-const EDGE_POINTS: usize = 6;
+const EDGE_POINTS: usize = 10;
 /// Collapsed-Gauss points per direction of the by-parts interior rule.
-const INTERIOR_POINTS: usize = 6;
+const INTERIOR_POINTS: usize = 10;
 /// Reference-coordinate step of the central differences.
 const FD_STEP: f64 = 1e-4;
 

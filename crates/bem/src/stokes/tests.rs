@@ -98,10 +98,21 @@ fn double_layer_of_a_constant_and_single_layer_of_the_normal() {
     let worst = vn.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     // O(h^2) (the nodal normals interpolate the curved elements' normals).
     assert!(worst < 2e-3, "V n = {worst:e}");
+    // At the nodes of the exact (smooth) sphere the principal value is I/2; on the P2 interpolant the
+    // nodes sit on O(h^2) kinks and it is not (which is why the free term comes from the row sums).
+    let smooth = sphere_space(SphereKind::Icosahedron, 1, true);
+    let ops = operators::assemble_stokes(&smooth, &Vector3::zeros(), None);
+    let n = smooth.n_dofs();
     for i in 0..n {
         for a in 0..3 {
-            let row: f64 = (0..n).map(|j| ops.double[(3 * i + a, 3 * j + a)]).sum();
-            assert!((row - 0.5).abs() < 1e-9, "row sum {row}");
+            for b in 0..3 {
+                let row: f64 = (0..n).map(|j| ops.double[(3 * i + a, 3 * j + b)]).sum();
+                let want = if a == b { 0.5 } else { 0.0 };
+                assert!(
+                    (row - want).abs() < 1e-8,
+                    "row sum ({a},{b}) at node {i}: {row}"
+                );
+            }
         }
     }
 }
