@@ -89,7 +89,7 @@ fn velocity_on(bem: &JanusBem, case: &Case) -> Result<[f64; 3], ValidateError> {
 
 /// The meshes of a near-contact scene: refined toward the point nearest the singularity over a patch
 /// of a few times the peak width `R - 1`, down to an edge of about `(R - 1) / 4` there.
-fn near_spec(case: &Case, level: u32) -> MeshSpec {
+pub fn near_spec(case: &Case, level: u32) -> MeshSpec {
     let gap = case.r - 1.0;
     let edge = 1.2 / f64::from(1u32 << level);
     let target = 0.25 * gap;

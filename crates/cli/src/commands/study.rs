@@ -1,11 +1,11 @@
-//! `janus study truncation|hard-cases --out DIR`: the studies of docs/validation.md, each writing CSV,
+//! `janus study truncation|hard-cases|speed --out DIR`: the studies of docs/validation.md, each writing CSV,
 //! a markdown summary and (where it has one) a PNG plot into DIR.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use janus_validate::report;
-use janus_validate::studies::{hard_cases, truncation};
+use janus_validate::studies::{hard_cases, speed, truncation};
 use janus_validate::Verdict;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -17,6 +17,19 @@ pub enum StudyCommand {
     Truncation(StudyArgs),
     /// Near contact, |chi| = 0.99, beta near 1 and at the zero of Gamma, Theta near 0 and pi, |alpha| = 100.
     HardCases(StudyArgs),
+    /// Speed against error: series (tolerance and fixed-N modes) against the BEM (first and further
+    /// configurations), the Pareto fronts.
+    Speed(SpeedArgs),
+}
+
+/// `speed` arguments.
+#[derive(Debug, Args)]
+pub struct SpeedArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Finest BEM mesh level (each level halves the edge; level 4 is about 9000 DOF).
+    #[arg(long, default_value_t = 3)]
+    pub max_level: u32,
 }
 
 /// Where to write.
@@ -49,6 +62,21 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("truncation.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&truncation::figures(&curves), 3, 560, 420)?;
             write_atomic(&a.out.join("truncation.png"), &png, a.force)?;
+            print!("{md}");
+            Ok(ExitCode::SUCCESS)
+        }
+        StudyCommand::Speed(SpeedArgs { out: a, max_level }) => {
+            prepare(&a.out)?;
+            let (ladders, b_time) = speed::run(max_level)?;
+            let md = speed::markdown(&ladders, b_time);
+            write_atomic(
+                &a.out.join("speed.csv"),
+                speed::csv(&ladders).as_bytes(),
+                a.force,
+            )?;
+            write_atomic(&a.out.join("speed.md"), md.as_bytes(), a.force)?;
+            let png = janus_plot::render_panels_png(&speed::figures(&ladders), 2, 640, 480)?;
+            write_atomic(&a.out.join("speed.png"), &png, a.force)?;
             print!("{md}");
             Ok(ExitCode::SUCCESS)
         }

@@ -2,4 +2,5 @@
 //! writes as CSV, a markdown summary and a PNG plot.
 
 pub mod hard_cases;
+pub mod speed;
 pub mod truncation;
