@@ -129,10 +129,15 @@ pub enum MeshError {
         volume: f64,
     },
     /// More connected components than expected.
-    #[error("{components} connected components, expected 1")]
+    #[error(
+        "{components} connected components, expected 1 (the components start at triangles {})",
+        first_triangles.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+    )]
     MultipleComponents {
         /// Number of components.
         components: usize,
+        /// The lowest-numbered triangle of each component, in increasing order.
+        first_triangles: Vec<usize>,
     },
     /// A generator or operation option out of range.
     #[error("invalid option {name} = {value}: {reason}")]

@@ -117,7 +117,70 @@ fn read_binary(bytes: &[u8]) -> Result<Vec<[Point3<f64>; 3]>, MeshError> {
     Ok(out)
 }
 
+/// Check the structure of an ASCII STL line by line, so that a malformed file is reported with its
+/// line number (1-based, in the original text): `solid [name]`, then per facet `facet normal nx ny nz`,
+/// `outer loop`, three `vertex x y z`, `endloop`, `endfacet`, and finally `endsolid [name]`.
+fn check_ascii(text: &str) -> Result<(), MeshError> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Want {
+        Facet,
+        Loop,
+        Vertex(u8),
+        EndLoop,
+        EndFacet,
+        Done,
+    }
+    let numbers = |t: &[&str]| t.iter().all(|x| x.parse::<f32>().is_ok());
+    let skipped = text.len() - text.trim_start().len();
+    let offset = text.get(..skipped).map_or(0, |p| p.matches('\n').count());
+    let mut want = Want::Facet;
+    let mut last = offset + 1;
+    for (i, line) in text.trim_start().lines().enumerate().skip(1) {
+        let lineno = offset + i + 1;
+        let tokens: Vec<&str> = line.split_whitespace().collect();
+        if tokens.is_empty() {
+            continue;
+        }
+        last = lineno;
+        let bad = |expected: &str| MeshError::Parse {
+            line: Some(lineno),
+            message: format!("expected {expected}, found {:?}", line.trim()),
+        };
+        want = match (want, tokens.as_slice()) {
+            (Want::Facet, ["facet", "normal", rest @ ..]) if rest.len() == 3 && numbers(rest) => {
+                Want::Loop
+            }
+            (Want::Facet, ["endsolid", ..]) => Want::Done,
+            (Want::Facet, _) => return Err(bad("`facet normal nx ny nz` or `endsolid`")),
+            (Want::Loop, ["outer", "loop"]) => Want::Vertex(0),
+            (Want::Loop, _) => return Err(bad("`outer loop`")),
+            (Want::Vertex(k), ["vertex", rest @ ..]) if rest.len() == 3 && numbers(rest) => {
+                if k == 2 {
+                    Want::EndLoop
+                } else {
+                    Want::Vertex(k + 1)
+                }
+            }
+            (Want::Vertex(_), _) => return Err(bad("`vertex x y z` (three per facet)")),
+            (Want::EndLoop, ["endloop"]) => Want::EndFacet,
+            (Want::EndLoop, _) => return Err(bad("`endloop`")),
+            (Want::EndFacet, ["endfacet"]) => Want::Facet,
+            (Want::EndFacet, _) => return Err(bad("`endfacet`")),
+            (Want::Done, _) => return Err(bad("nothing after `endsolid`")),
+        };
+    }
+    if want == Want::Done {
+        Ok(())
+    } else {
+        Err(MeshError::Parse {
+            line: Some(last),
+            message: "unexpected end of file before `endsolid`".to_string(),
+        })
+    }
+}
+
 fn read_ascii(text: &str) -> Result<Vec<[Point3<f64>; 3]>, MeshError> {
+    check_ascii(text)?;
     // Rewrite the text so stl_io accepts it: a bare `solid` first line gets a name, and non-finite
     // coordinates are replaced by 0 and remembered as (facet, corner, axis, value).
     let mut clean = String::with_capacity(text.len() + 16);

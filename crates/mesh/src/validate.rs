@@ -189,7 +189,17 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
     }
 
     if ncomp > 1 && opts.expect_single_component {
-        errors.push(MeshError::MultipleComponents { components: ncomp });
+        let mut first_triangles = vec![usize::MAX; ncomp];
+        for (t, &c) in comp.iter().enumerate() {
+            if let Some(f) = first_triangles.get_mut(c) {
+                *f = (*f).min(t);
+            }
+        }
+        first_triangles.sort_unstable();
+        errors.push(MeshError::MultipleComponents {
+            components: ncomp,
+            first_triangles,
+        });
     }
 
     let mut outward = false;

@@ -775,13 +775,20 @@ mod stl_corpus {
     #[test]
     fn two_components() {
         let mut t = base();
+        let n = t.len();
         let shifted: Vec<_> = base()
             .into_iter()
             .map(|t| t.map(|v| [v[0] + 5.0, v[1], v[2]]))
             .collect();
         t.extend(shifted);
         let e = errors_of(&binary(&t));
-        assert_eq!(e, vec![MeshError::MultipleComponents { components: 2 }]);
+        assert_eq!(
+            e,
+            vec![MeshError::MultipleComponents {
+                components: 2,
+                first_triangles: vec![0, n]
+            }]
+        );
     }
 
     #[test]
@@ -841,7 +848,48 @@ mod stl_corpus {
             b"solid x\nfacet normal 0 0 0\nouter loop\nvertex 1 2\n",
             &StlReadOptions::default(),
         );
-        assert!(matches!(e, Err(MeshError::Parse { .. })), "{e:?}");
+        assert!(
+            matches!(e, Err(MeshError::Parse { line: Some(4), .. })),
+            "{e:?}"
+        );
+    }
+
+    #[test]
+    fn ascii_errors_name_their_line() {
+        let good = String::from_utf8(
+            stl_bytes(
+                &sphere(&SphereOptions::default()).unwrap(),
+                StlFormat::Ascii,
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        assert!(read_stl_bytes(good.as_bytes(), &StlReadOptions::default()).is_ok());
+        let lines: Vec<&str> = good.lines().collect();
+        // Corrupt line k (1-based) behind two blank lines: the error names line k + 2.
+        for k in [2usize, 3, 4, 6, 7, 8, 9, 10] {
+            let mut l = lines.clone();
+            l[k - 1] = "vertex 1 2 oops";
+            let text = format!("\n\n{}\n", l.join("\n"));
+            let e = read_stl_bytes(text.as_bytes(), &StlReadOptions::default());
+            assert!(
+                matches!(e, Err(MeshError::Parse { line: Some(n), .. }) if n == k + 2),
+                "line {k}: {e:?}"
+            );
+        }
+        // A missing `endsolid` names the last line; anything after it is an error too.
+        let cut = lines[..lines.len() - 1].join("\n");
+        let e = read_stl_bytes(cut.as_bytes(), &StlReadOptions::default());
+        assert!(
+            matches!(e, Err(MeshError::Parse { line: Some(n), .. }) if n == lines.len() - 1),
+            "{e:?}"
+        );
+        let extra = format!("{good}\nfacet\n");
+        let e = read_stl_bytes(extra.as_bytes(), &StlReadOptions::default());
+        assert!(
+            matches!(e, Err(MeshError::Parse { line: Some(_), .. })),
+            "{e:?}"
+        );
     }
 
     #[test]
