@@ -2,7 +2,7 @@
 //!
 //! Meshed in rings of constant parametric angle `t` (`r = a sin t`, `z = c cos t`) spaced uniformly in
 //! meridian arc length, with the target edge length `1.2 / 2^level` of the other ring generators (see
-//! `rings.rs`). Normals point outward; lengths in particle radii. The shipped `meshes/spheroid_a1_c2.stl`
+//! `rings.rs`). Normals point outward; lengths in particle radii. The shipped `meshes/spheroid_a1_c2_l3.stl`
 //! has `a = 1`, `c = 2` (aspect ratio 2).
 
 use crate::janus::{ring_edge_length, MAX_RING_LEVEL};

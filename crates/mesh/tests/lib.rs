@@ -970,3 +970,83 @@ mod roundtrip {
         assert!(parse_msh(&good.replacen(" 9 ", " 99 ", 1)).is_err());
     }
 }
+
+mod shipped_meshes {
+    //! `meshes/`: every file is valid, all of them under 2 MB, and each is exactly what its README
+    //! command generates (the CLI calls these same functions and writes binary STL).
+    use super::*;
+    use nalgebra::Point3;
+    use std::path::PathBuf;
+
+    fn dir() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes")
+    }
+
+    #[test]
+    fn shipped_meshes_are_valid_small_and_reproducible() {
+        let ico = |level| {
+            sphere(&SphereOptions {
+                kind: SphereKind::Icosahedron,
+                level,
+            })
+            .unwrap()
+        };
+        let refined = {
+            let m = janus_sphere(&JanusOptions::new(0.0, 3)).unwrap();
+            let opts = RefineOptions {
+                center: Point3::new(1.0, 0.0, 0.0),
+                radius: 0.15,
+                levels: 5,
+            };
+            refine_near_point(&m, &Shape::JanusSphere { chi: 0.0 }, &opts).unwrap()
+        };
+        let expected: Vec<(&str, TriMesh)> = vec![
+            ("icosphere_l2.stl", ico(2)),
+            ("icosphere_l3.stl", ico(3)),
+            ("icosphere_l4.stl", ico(4)),
+            (
+                "janus_chi0_l3.stl",
+                janus_sphere(&JanusOptions::new(0.0, 3)).unwrap(),
+            ),
+            (
+                "spheroid_a1_c2_l3.stl",
+                spheroid(&SpheroidOptions {
+                    equatorial: 1.0,
+                    polar: 2.0,
+                    level: 3,
+                })
+                .unwrap(),
+            ),
+            ("janus_chi0_l3_refined_rim.stl", refined),
+        ];
+        let readme = std::fs::read_to_string(dir().join("README.md")).unwrap();
+        let mut total = 0u64;
+        for entry in std::fs::read_dir(dir()).unwrap() {
+            let path = entry.unwrap().path();
+            total += std::fs::metadata(&path).unwrap().len();
+            if path.extension().is_some_and(|e| e == "stl") {
+                let name = path.file_name().unwrap().to_str().unwrap().to_string();
+                assert!(
+                    expected.iter().any(|(n, _)| *n == name),
+                    "{name} is not listed here"
+                );
+                assert!(
+                    readme.contains(&format!("`{name}`")),
+                    "{name} is not in the README"
+                );
+            }
+        }
+        assert!(total < 2 * 1024 * 1024, "meshes/ holds {total} bytes");
+        for (name, mesh) in expected {
+            let bytes = std::fs::read(dir().join(name)).unwrap();
+            assert_eq!(
+                bytes,
+                stl_bytes(&mesh, StlFormat::Binary).unwrap(),
+                "{name} differs from its command"
+            );
+            let m = read_stl_bytes(&bytes, &StlReadOptions::default()).unwrap();
+            let rep = validate(&m, &ValidateOptions::default());
+            assert!(rep.is_valid() && rep.outward, "{name}: {:?}", rep.errors);
+        }
+    }
+}
