@@ -249,7 +249,7 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
     println!("\n### Janus particle chi = {chi}, R/a = {r}: Laplace BEM slip -> Stokes resistance route vs the series\n");
     println!("Error: max over (u_r, u_phi, omega_z) of |bem - series| / max|series|. Eq. 3 is the Laplace side's own");
     println!("sphere formula (no Stokes solve) for comparison. Set-up: Laplace assembly+LU, Stokes assembly+LU+six");
-    println!("solves. Per configuration: new singularity position, Laplace solve, slip recovery, O(N) integral.\n");
+    println!("solves. Per configuration: new singularity position, Laplace solve, the by-parts O(N) sum.\n");
     println!("| Laplace level | Stokes mesh | Stokes DOF | beta | alpha | Theta | err Stokes route | err sampled slip | err Eq. 3 | Stokes route - Eq. 3 | Laplace set-up s | Stokes set-up s | per config s |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for &(level, mesh) in levels {

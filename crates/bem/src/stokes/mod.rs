@@ -46,13 +46,20 @@
 //!   theorem `int u . f^(k) dS = int e^(k) . f dS = 0` (force- and torque-free) gives
 //!   `R [U; Omega] = int_S u_s . f^(k) dS` (PLUS sign with this traction convention), O(N) per slip.
 //!   On a sphere this is Eq. 3: `U = -(1/4pi) int u_s dS`, `Omega = -(3/8pi) int n x u_s dS`.
+//!   [`StokesProblem::velocity_reciprocal`] pairs the slip with the **adjoint tractions** of
+//!   [`adjoint`] (six transpose solves on the same LU): the discrete reciprocal theorem, equal to the
+//!   full route for slips in the space and superconvergent for smooth slips, but not a pointwise
+//!   traction; callers that integrate a rough slip their own way (e.g. by parts) use the collocation
+//!   tractions [`StokesProblem::mode_traction`] and [`StokesProblem::velocity_from_generalized`].
 //! - **Full**: solve for `f_s` with `u = u_s` on the same factorization, then `R [U; Omega] = F_s` (the
 //!   generalized force of `f_s`), `f = f_s + sum_k V_k f^(k)`: block elimination of the bordered system
 //!   with the six constraints `int f = 0`, `int (x - x0) x f = 0`. Needed for tractions and the flow field
 //!   ([`field`]).
 //!
-//! Discretization: continuous P2 on curved 6-node triangles (or P1 on flat ones), collocation at the
-//! nodes, 3 unknowns per node, the element integrals of [`crate::integrate`] with the tensor kernels.
+//! Discretization: continuous P2 on curved 6-node triangles (or P1 on flat ones; the geometry either the
+//! polynomial interpolant or the exact sphere), collocation at the nodes, 3 unknowns per node, the element
+//! integrals of [`crate::integrate`] with the tensor kernels. The rigid-mode right-hand sides integrate
+//! the exact rotation field ([`operators::rigid_rhs`]), so exact geometries keep their accuracy.
 
 pub mod adjoint;
 pub mod field;
