@@ -403,3 +403,97 @@ fn print_text(info: &InfoJson) {
         eprintln!("error: {e}");
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus_mesh::read_stl_bytes;
+
+    fn output(out: PathBuf) -> OutputArgs {
+        OutputArgs {
+            quadratic: false,
+            ascii: false,
+            out,
+            force: false,
+        }
+    }
+
+    fn info(file: PathBuf) -> InfoArgs {
+        InfoArgs {
+            file,
+            json: true,
+            fix_orientation: false,
+            out: None,
+            ascii: false,
+            force: false,
+            weld_tolerance: 1e-6,
+            allow_components: false,
+        }
+    }
+
+    #[test]
+    fn refine_point_parses_three_finite_numbers_only() {
+        assert_eq!(parse_point("1,-0.5, 2e-1"), Ok([1.0, -0.5, 0.2]));
+        for bad in ["1,2", "1,2,3,4", "a,b,c", "1,inf,0", "NaN,0,0", ""] {
+            assert!(parse_point(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn refined_janus_sphere_is_written_and_passes_info() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("near.stl");
+        let args = SphereArgs {
+            level: 2,
+            kind: None,
+            janus_chi: Some(0.3),
+            grading: None,
+            refine: RefineArgs {
+                refine_at: Some([0.9539, 0.0, -0.3]),
+                refine_radius: 0.15,
+                refine_levels: 5,
+            },
+            output: output(out.clone()),
+        };
+        assert_eq!(run_sphere(&args).unwrap(), ExitCode::SUCCESS);
+        let m = read_stl_bytes(&std::fs::read(&out).unwrap(), &StlReadOptions::default()).unwrap();
+        let plain = janus_sphere(&JanusOptions::new(0.3, 2)).unwrap();
+        assert!(m.num_triangles() > plain.num_triangles());
+        assert!(m.min_angle_deg() > 20.0);
+        assert_eq!(run_info(&info(out.clone())).unwrap(), ExitCode::SUCCESS);
+        // Never overwritten without --force.
+        assert!(run_sphere(&args).is_err());
+        // Quadratic msh output, read back by info.
+        let msh = dir.path().join("near.msh");
+        let mut q = args.clone();
+        q.output = OutputArgs {
+            quadratic: true,
+            ..output(msh.clone())
+        };
+        assert_eq!(run_sphere(&q).unwrap(), ExitCode::SUCCESS);
+        assert_eq!(run_info(&info(msh)).unwrap(), ExitCode::SUCCESS);
+    }
+
+    #[test]
+    fn info_flags_a_flipped_file_and_fix_orientation_repairs_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut m = sphere(&SphereOptions::default()).unwrap();
+        let (v, mut t) = (m.vertices().to_vec(), m.triangles().to_vec());
+        t[7].swap(1, 2);
+        m = TriMesh::new(v, t).unwrap();
+        let bad = dir.path().join("bad.stl");
+        std::fs::write(&bad, stl_bytes(&m, StlFormat::Binary).unwrap()).unwrap();
+        assert_eq!(run_info(&info(bad.clone())).unwrap(), ExitCode::from(1));
+        let fixed = dir.path().join("fixed.stl");
+        let mut a = info(bad);
+        a.fix_orientation = true;
+        a.out = Some(fixed.clone());
+        // The status describes the input; the repaired file is valid.
+        assert_eq!(run_info(&a).unwrap(), ExitCode::from(1));
+        assert_eq!(run_info(&info(fixed)).unwrap(), ExitCode::SUCCESS);
+        // An unreadable file is an error (exit 2 from main) in text mode.
+        let mut missing = info(dir.path().join("missing.stl"));
+        missing.json = false;
+        assert!(run_info(&missing).is_err());
+    }
+}
