@@ -76,3 +76,34 @@ fn janus_velocities_through_the_stokes_solver_match_the_series() {
     ));
     assert!(coarse.velocity_sampled(&sol, 0.0, 1.0).is_err());
 }
+
+/// Other balances of the case matrix (chi = 0.3, -0.5): the rim is off the equator, the caps unequal.
+#[test]
+fn janus_velocities_for_unequal_caps() {
+    for chi in [0.3, -0.5] {
+        let bem = JanusBem::new(chi, &MeshSpec::new(2)).unwrap();
+        let route = StokesRoute::new(&bem, &StokesOptions::default().fast_quadrature()).unwrap();
+        for (beta, alpha, r, theta) in [(-2.0, 10.0, 2.0, 0.3 * PI), (5.0, -10.0, 4.0, PI)] {
+            let s = JanusParticle::new(chi, beta, 1.0)
+                .unwrap()
+                .velocity(alpha, r, theta, &SeriesOptions::default())
+                .unwrap();
+            let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
+            let v = route.velocity(&sol, beta, 1.0).unwrap();
+            let want = [s.u_r, s.u_phi, s.omega_z];
+            let e = max_rel([v.u_r, v.u_phi, v.omega_z], want);
+            assert!(e < 5e-3, "chi {chi} beta {beta} alpha {alpha} R {r}: {e:e}");
+            // Against Eq. 3 on the same concentration: the error the Stokes side adds.
+            let q = sol.velocity(beta, 1.0).unwrap();
+            let d = (v.u_r - q.u_r)
+                .abs()
+                .max((v.u_phi - q.u_phi).abs())
+                .max((v.omega_z - q.omega_z).abs())
+                / want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                d < 1e-3,
+                "chi {chi} beta {beta}: Stokes route vs Eq. 3 {d:e}"
+            );
+        }
+    }
+}

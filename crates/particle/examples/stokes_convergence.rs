@@ -438,6 +438,66 @@ fn bemlib_table() -> Res<()> {
     Ok(())
 }
 
+/// The Laplace issue's case matrix: chi in {0, 0.3, -0.5}, beta in {-2, 0, 5}, alpha in {-10, 10},
+/// R/a in {1.2, 2, 4}, Theta in {0, 0.3 pi, pi/2, pi}; max error per (chi, R) over the rest.
+fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<()> {
+    println!(
+        "\n### Case matrix of the Laplace issue: Laplace level {laplace_level}, Stokes mesh {}\n",
+        mesh_name(mesh)
+    );
+    println!(
+        "Max over beta, alpha, Theta (24 cases) of max_component |bem - series| / max|series|.\n"
+    );
+    println!("Absolute: max_component |bem - series| (units U0, U0/a).\n");
+    println!("| chi | R/a | Stokes route | Eq. 3 | Stokes route - Eq. 3 | abs Stokes route | abs Stokes - Eq. 3 | set-up s (Laplace + Stokes) | per config s (mean) |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for chi in [0.0, 0.3, -0.5] {
+        let t0 = Instant::now();
+        let bem = JanusBem::new(chi, &MeshSpec::new(laplace_level))?;
+        let route =
+            StokesRoute::with_mesh(&bem, mesh, &StokesOptions::default().fast_quadrature())?;
+        let setup = t0.elapsed().as_secs_f64();
+        for r in [1.2, 2.0, 4.0] {
+            let (mut es, mut e3, mut ed, mut tsum, mut count) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0);
+            let (mut abs_s, mut abs_d) = (0.0f64, 0.0f64);
+            for beta in [-2.0, 0.0, 5.0] {
+                let p = JanusParticle::new(chi, beta, 1.0)?;
+                for alpha in [-10.0, 10.0] {
+                    for theta in [0.0, 0.3 * PI, 0.5 * PI, PI] {
+                        let s = p.velocity(alpha, r, theta, &SeriesOptions::default())?;
+                        let t1 = Instant::now();
+                        let sol = bem.solve(Singularity { alpha, r, theta })?;
+                        let v = route.velocity(&sol, beta, 1.0)?;
+                        tsum += t1.elapsed().as_secs_f64();
+                        count += 1;
+                        let q = sol.velocity(beta, 1.0)?;
+                        let scale = s.u_r.abs().max(s.u_phi.abs()).max(s.omega_z.abs());
+                        let d = |a: [f64; 3], b: [f64; 3]| {
+                            a.iter()
+                                .zip(&b)
+                                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                                / scale
+                        };
+                        let sv = [s.u_r, s.u_phi, s.omega_z];
+                        let vv = [v.u_r, v.u_phi, v.omega_z];
+                        let qv = [q.u_r, q.u_phi, q.omega_z];
+                        es = es.max(d(vv, sv));
+                        abs_s = abs_s.max(d(vv, sv) * scale);
+                        abs_d = abs_d.max(d(vv, qv) * scale);
+                        e3 = e3.max(d(qv, sv));
+                        ed = ed.max(d(vv, qv));
+                    }
+                }
+            }
+            println!(
+                "| {chi} | {r} | {es:.2e} | {e3:.2e} | {ed:.2e} | {abs_s:.2e} | {abs_d:.2e} | {setup:.2} | {:.3} |",
+                tsum / count as f64
+            );
+        }
+    }
+    Ok(())
+}
+
 fn mesh_name(m: StokesMesh) -> String {
     match m {
         StokesMesh::Same => "same".into(),
@@ -481,6 +541,13 @@ fn main() -> Res<()> {
     if !only_janus {
         bemlib_table()?;
     }
+    case_matrix(
+        3,
+        StokesMesh::Janus {
+            level: 2,
+            exact_sphere: true,
+        },
+    )?;
     let j = |level, exact_sphere| StokesMesh::Janus {
         level,
         exact_sphere,
