@@ -4,10 +4,12 @@
 //! Round `r = 0, 1, ..., levels - 1` splits every triangle with a vertex or centroid within
 //! `radius / 2^r` of `center` (and the triangle nearest to it) into four at its edge midpoints ("red").
 //! The closure splits red every triangle with two or more split edges; a triangle with one split edge is
-//! bisected ("green") when both halves have all angles at least [`GREEN_MIN_ANGLE_DEG`], and split red
-//! otherwise. Green bisections are temporary: every round starts by merging each green pair back into its
-//! parent (the bisection vertex stays, as an already-split edge), so a triangle is only ever bisected
-//! once, and every triangle of the result is either a red descendant of an input triangle (similar to
+//! bisected ("green") when both halves have all angles at least [`GREEN_MIN_ANGLE_DEG`] or when it lies
+//! away from the round's region (centroid farther than twice the round's radius plus its longest edge
+//! from `center`, so that these red splits cannot cascade through the mesh), and split red otherwise.
+//! Green bisections are temporary: every round starts by merging each green pair back into its parent
+//! (the bisection vertex stays, as an already-split edge), and a split of half of a bisected edge first
+//! refines that parent red, so a triangle is only ever bisected once, and every triangle of the result is either a red descendant of an input triangle (similar to
 //! it, up to curvature) or one half of a green bisection of one. New vertices are placed on the exact
 //! [`Shape`] (on a Janus sphere a vertex between two rim vertices lies on the rim, and no vertex crosses
 //! to the other cap; elsewhere the great-circle midpoint). Finally the refined region is improved by
@@ -19,7 +21,8 @@ use crate::{Cap, MeshError, Shape, TriMesh};
 use nalgebra::Point3;
 use std::collections::{HashMap, HashSet};
 
-/// A green bisection whose halves would have an angle below this (degrees) is replaced by a red split.
+/// A green bisection near the refined region whose halves would have an angle below this (degrees) is
+/// replaced by a red split.
 pub const GREEN_MIN_ANGLE_DEG: f64 = 20.5;
 
 /// Options for [`refine_near_point`].
