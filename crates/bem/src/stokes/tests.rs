@@ -88,7 +88,6 @@ fn double_layer_of_a_constant_and_single_layer_of_the_normal() {
         }
     }
     let ops = operators::assemble_stokes(&space, &Vector3::zeros(), None);
-    let n = space.n_dofs();
     let normals: Vec<f64> = space
         .node_normals()
         .iter()
