@@ -410,7 +410,10 @@ impl StokesProblem {
         generalized_force(&self.space, &self.rule, f, &self.opts.centre)
     }
 
-    /// Resistance route: `R [U; Omega] = int u_s . f^(k) dS` (reciprocal theorem), O(N).
+    /// Resistance route: `R [U; Omega] = int u_s . g^(k) dS` (reciprocal theorem) with the adjoint
+    /// tractions `g^(k)` ([`StokesProblem::adjoint_traction`]) on the surface rule of the options (graded
+    /// toward [`super::SingularSet`] nodes), O(N). Equals the full route for nodal slips; for smooth
+    /// slips far more accurate than pairing with the collocation tractions.
     pub fn velocity_reciprocal(&self, slip: &SlipData) -> Result<RigidVelocity, BemError> {
         let mut b = Vector6::zeros();
         for (qi, q) in self.rule.iter().enumerate() {
@@ -447,8 +450,9 @@ impl StokesProblem {
     }
 
     /// Resistance route for a slip known at sample points (e.g. a recovered gradient at a rule of the
-    /// caller's): `R [U; Omega] = sum_s w_s u_s . f^(k)(x_s)`, with the mode tractions interpolated at
-    /// the samples. O(samples).
+    /// caller's): `R [U; Omega] = sum_s w_s u_s . g^(k)(x_s)`, with the adjoint tractions interpolated
+    /// at the samples (suited to smooth slips; for a rough slip integrate against
+    /// [`StokesProblem::mode_traction`] and use [`StokesProblem::velocity_from_generalized`]). O(samples).
     pub fn velocity_from_samples(&self, samples: &[SlipSample]) -> Result<RigidVelocity, BemError> {
         let ne = self.space.elements().len();
         let nb = self.space.order().nodes();
