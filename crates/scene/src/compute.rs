@@ -1,0 +1,385 @@
+//! Evaluating a scene: the solves it needs and nothing more, then the grid in parallel.
+//!
+//! - Velocities: the series (Eq. 7) and the Laplace BEM with the reciprocal theorem (Eq. 3); with a flow
+//!   request also the Stokes BEM's by-parts route and its full route.
+//! - Concentration on the grid: the Laplace BEM representation formula
+//!   ([`janus_particle::JanusSolution::exterior_concentration`]), optionally checked point by point
+//!   against the series (Eq. A9).
+//! - Flow on the grid: the Laplace slip `-2 (b/b_e) grad_s C U0` at the nodes of a coarser Janus Stokes mesh
+//!   (exact sphere), the full Stokes route ([`janus_bem::stokes::StokesProblem::solve_full`]) and the
+//!   boundary-integral representation ([`janus_bem::stokes::FlowField`]). At rim nodes, where the slip
+//!   jumps, the nodal value is the mean of the two caps' one-sided values.
+//!
+//! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame); points with
+//! `|p| < 1 + 1e-9` are inside (masked, status 1); the point at the singularity is masked (status 2).
+
+use crate::error::SceneError;
+use crate::scene::{FlowFrame, GridSpec, Scene};
+use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions, SurfacePoint};
+use janus_particle::frame::{angles, Frame};
+use janus_particle::stokes_route::{StokesMesh, StokesRoute};
+use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity};
+use janus_series::concentration::{concentration, Placement};
+use janus_series::{FieldPoint, JanusBalance, JanusParticle, SeriesOptions, Truncation};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Point status: in the fluid.
+pub const FLUID: u8 = 0;
+/// Point status: inside (or on) the particle.
+pub const INSIDE: u8 = 1;
+/// Point status: at the singularity.
+pub const AT_SINGULARITY: u8 = 2;
+
+/// Rigid-body velocities in the global frame: `U_R`, `U_phi` (units `U0`), `Omega_z` (`U0 / a`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rigid {
+    /// `U . R-hat`.
+    pub u_r: f64,
+    /// `U . phi-hat`.
+    pub u_phi: f64,
+    /// `Omega . z-hat`.
+    pub omega_z: f64,
+}
+
+impl Rigid {
+    /// `dTheta/dt = Omega_z - U_phi / R` (the rotation of d-hat relative to R-hat).
+    pub fn theta_rate(&self, r: f64) -> f64 {
+        self.omega_z - self.u_phi / r
+    }
+}
+
+impl From<BemVelocity> for Rigid {
+    fn from(v: BemVelocity) -> Self {
+        Self {
+            u_r: v.u_r,
+            u_phi: v.u_phi,
+            omega_z: v.omega_z,
+        }
+    }
+}
+
+/// The velocities by every route the scene computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VelocityReport {
+    /// The series (Eq. 7).
+    pub series: Rigid,
+    /// Bound on the series' absolute error.
+    pub series_err_bound: f64,
+    /// The Laplace BEM with Eq. 3, if the Laplace problem was solved.
+    pub bem_eq3: Option<Rigid>,
+    /// The Stokes BEM by-parts (resistance) route, if the flow was requested.
+    pub stokes_by_parts: Option<Rigid>,
+    /// The Stokes BEM full route (the velocity the flow field carries), if the flow was requested.
+    pub stokes_full: Option<Rigid>,
+}
+
+/// Fields on the grid (row-major: index `j * nx + i`, `j` along y).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridField {
+    /// The grid.
+    pub spec: GridSpec,
+    /// Status per point ([`FLUID`], [`INSIDE`], [`AT_SINGULARITY`]).
+    pub status: Vec<u8>,
+    /// BEM concentration `(C - C_inf) / C0` (NaN where masked or not requested).
+    pub c: Option<Vec<f64>>,
+    /// Series concentration (Eq. A9), if the check was requested.
+    pub c_series: Option<Vec<f64>>,
+    /// Flow `(u_R, u_phi, u_z)` in units of `U0` in the scene's frame (NaN where masked).
+    pub u: Option<Vec<[f64; 3]>>,
+}
+
+/// Wall-clock seconds of each stage (0 for stages not run).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StageTimes {
+    /// Laplace mesh, assembly and factorization.
+    pub laplace_setup_s: f64,
+    /// Laplace solve for the singularity.
+    pub laplace_solve_s: f64,
+    /// Stokes mesh, assembly, factorization and rigid modes.
+    pub stokes_setup_s: f64,
+    /// Stokes full solve for the slip.
+    pub stokes_solve_s: f64,
+    /// Concentration on the grid (BEM).
+    pub concentration_s: f64,
+    /// Concentration on the grid (series check).
+    pub series_s: f64,
+    /// Flow on the grid.
+    pub flow_s: f64,
+}
+
+impl StageTimes {
+    /// Seconds spent in solves (set-up included).
+    pub fn solve_total(&self) -> f64 {
+        self.laplace_setup_s + self.laplace_solve_s + self.stokes_setup_s + self.stokes_solve_s
+    }
+    /// Seconds spent evaluating fields on the grid (BEM only; the series check apart).
+    pub fn field_total(&self) -> f64 {
+        self.concentration_s + self.flow_s
+    }
+}
+
+/// Deviation of the BEM concentration from the series over the fluid points of the grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeriesDeviation {
+    /// max |C_bem - C_series|.
+    pub max_abs: f64,
+    /// max |C_bem - C_series| over points with `r_p <= 1.2`.
+    pub max_abs_near: f64,
+    /// max |C_series| over the compared points (scale).
+    pub max_series: f64,
+    /// Points compared.
+    pub points: usize,
+}
+
+/// Everything a scene produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneResult {
+    /// The scene.
+    pub scene: Scene,
+    /// The velocities (always: the series one is cheap and draws the direction-of-motion arrow).
+    pub velocities: VelocityReport,
+    /// The grid fields, if requested.
+    pub grid: Option<GridField>,
+    /// The BEM concentration's deviation from the series on the grid, if checked.
+    pub deviation: Option<SeriesDeviation>,
+    /// Laplace and Stokes degrees of freedom (0 when not built).
+    pub dofs: (usize, usize),
+    /// Stage timings.
+    pub times: StageTimes,
+}
+
+/// The grid point `(x, y)` in the mesh frame of `frame`.
+fn to_mesh(frame: &Frame, x: f64, y: f64) -> Vector3<f64> {
+    frame.to_mesh(&Vector3::new(x, y, 0.0))
+}
+
+/// Status of every grid point.
+pub fn grid_status(g: &GridSpec, sing_r: Option<f64>) -> Vec<u8> {
+    let mut st = vec![FLUID; g.nx * g.ny];
+    for j in 0..g.ny {
+        for i in 0..g.nx {
+            let (x, y) = g.point(i, j);
+            let k = j * g.nx + i;
+            if (x * x + y * y).sqrt() < 1.0 + 1e-9 {
+                st[k] = INSIDE;
+            } else if let Some(r) = sing_r {
+                if ((x + r).powi(2) + y * y).sqrt() < 1e-9 {
+                    st[k] = AT_SINGULARITY;
+                }
+            }
+        }
+    }
+    st
+}
+
+/// The nodal slip (mesh frame, units of `U0`) for the Stokes full route.
+fn nodal_slip(
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    chi: f64,
+    beta: f64,
+    u0: f64,
+    q: &SurfacePoint,
+) -> Vector3<f64> {
+    let (ts, ps) = angles(&q.x);
+    let one = |t: f64| {
+        sol.slip(t, ps, beta)
+            .map(|s| frame.to_mesh(&s) * u0)
+            .unwrap_or_else(|_| Vector3::repeat(f64::NAN))
+    };
+    if (ts.cos() + chi).abs() < 1e-9 {
+        (one(ts - 1e-7) + one(ts + 1e-7)) * 0.5
+    } else {
+        one(ts)
+    }
+}
+
+/// Run a scene: only the solves and evaluations it requests.
+pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
+    let p = &scene.particle;
+    let (alpha, r) = scene.placement();
+    let mut times = StageTimes::default();
+    let series_v = JanusParticle::new(p.chi, p.beta, p.u0)?.velocity(
+        alpha,
+        r,
+        p.theta,
+        &SeriesOptions::default(),
+    )?;
+    let mut velocities = VelocityReport {
+        series: Rigid {
+            u_r: series_v.u_r,
+            u_phi: series_v.u_phi,
+            omega_z: series_v.omega_z,
+        },
+        series_err_bound: series_v.err_bound,
+        bem_eq3: None,
+        stokes_by_parts: None,
+        stokes_full: None,
+    };
+    let grid = scene.grid.as_ref();
+    let want_c = grid.is_some_and(|g| g.concentration);
+    let want_u = grid.is_some_and(|g| g.flow);
+    let frame = Frame::new(p.theta);
+
+    let t = Instant::now();
+    let bem = JanusBem::new(p.chi, &MeshSpec::new(p.mesh_level))?;
+    times.laplace_setup_s = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let sol = bem.solve(Singularity {
+        alpha,
+        r,
+        theta: p.theta,
+    })?;
+    times.laplace_solve_s = t.elapsed().as_secs_f64();
+    if scene.velocities {
+        velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?.into());
+    }
+    let mut dofs = (bem.dofs(), 0);
+
+    let mut out_grid = None;
+    let mut deviation = None;
+    if let Some(g) = grid {
+        let status = grid_status(g, scene.singularity.map(|s| s.r));
+        let fluid: Vec<usize> = (0..status.len()).filter(|&k| status[k] == FLUID).collect();
+        let xy = |k: usize| g.point(k % g.nx, k / g.nx);
+        let mut c_out = None;
+        let mut cs_out = None;
+        if want_c {
+            let pts: Vec<(f64, f64, f64)> = fluid
+                .iter()
+                .map(|&k| {
+                    let (x, y) = xy(k);
+                    let m = to_mesh(&frame, x, y);
+                    let (ts, ps) = angles(&m);
+                    (m.norm(), ts, ps)
+                })
+                .collect();
+            let t = Instant::now();
+            let cv = sol.exterior_concentration(&pts)?;
+            times.concentration_s = t.elapsed().as_secs_f64();
+            let mut c = vec![f64::NAN; status.len()];
+            for (&k, v) in fluid.iter().zip(&cv) {
+                c[k] = *v;
+            }
+            if g.series_check {
+                let balance = JanusBalance::new(p.chi)?;
+                let placement = Placement {
+                    alpha,
+                    r,
+                    theta: p.theta,
+                };
+                let t = Instant::now();
+                let sv: Vec<f64> = pts
+                    .par_iter()
+                    .map(|&(r_p, theta_s, phi_s)| {
+                        concentration(
+                            balance,
+                            placement,
+                            FieldPoint {
+                                r_p,
+                                theta_s,
+                                phi_s,
+                            },
+                            Truncation::default(),
+                        )
+                        .map(|c| c.value)
+                    })
+                    .collect::<Result<_, _>>()?;
+                times.series_s = t.elapsed().as_secs_f64();
+                let mut d = SeriesDeviation {
+                    max_abs: 0.0,
+                    max_abs_near: 0.0,
+                    max_series: 0.0,
+                    points: sv.len(),
+                };
+                let mut cs = vec![f64::NAN; status.len()];
+                for ((&k, s), (b, pt)) in fluid.iter().zip(&sv).zip(cv.iter().zip(&pts)) {
+                    cs[k] = *s;
+                    let e = (b - s).abs();
+                    d.max_abs = d.max_abs.max(e);
+                    if pt.0 <= 1.2 {
+                        d.max_abs_near = d.max_abs_near.max(e);
+                    }
+                    d.max_series = d.max_series.max(s.abs());
+                }
+                deviation = Some(d);
+                cs_out = Some(cs);
+            }
+            c_out = Some(c);
+        }
+        let mut u_out = None;
+        if want_u {
+            let t = Instant::now();
+            let opts = StokesOptions::default().fast_quadrature();
+            let route = StokesRoute::with_mesh(
+                &bem,
+                StokesMesh::Janus {
+                    level: p.stokes_level,
+                    exact_sphere: true,
+                },
+                &opts,
+            )?;
+            times.stokes_setup_s = t.elapsed().as_secs_f64();
+            let problem = route.problem();
+            dofs.1 = problem.space().n_dofs();
+            if scene.velocities {
+                velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
+            }
+            let t = Instant::now();
+            let (chi, beta, u0) = (p.chi, p.beta, p.u0);
+            let slip = |q: &SurfacePoint| nodal_slip(&sol, &frame, chi, beta, u0, q);
+            let full = problem.solve_full(&SlipData::Function(&slip))?;
+            times.stokes_solve_s = t.elapsed().as_secs_f64();
+            let (um, wm) = (full.velocity.u, full.velocity.omega);
+            let (ug, wg) = (frame.to_global(&um), frame.to_global(&wm));
+            velocities.stokes_full = Some(Rigid {
+                u_r: ug.x,
+                u_phi: ug.y,
+                omega_z: wg.z,
+            });
+            let field = FlowField::new(problem, &full, &FlowOptions::default());
+            let comoving = g.frame == FlowFrame::CoMoving;
+            let t = Instant::now();
+            let uv: Vec<[f64; 3]> = fluid
+                .par_iter()
+                .map(|&k| {
+                    let (x, y) = xy(k);
+                    let m = to_mesh(&frame, x, y);
+                    match field.velocity(&m) {
+                        Ok(mut v) => {
+                            if comoving {
+                                v -= um + wm.cross(&m);
+                            }
+                            let v = frame.to_global(&v);
+                            [v.x, v.y, v.z]
+                        }
+                        Err(_) => [f64::NAN; 3],
+                    }
+                })
+                .collect();
+            times.flow_s = t.elapsed().as_secs_f64();
+            let mut u = vec![[f64::NAN; 3]; status.len()];
+            for (&k, v) in fluid.iter().zip(&uv) {
+                u[k] = *v;
+            }
+            u_out = Some(u);
+        }
+        out_grid = Some(GridField {
+            spec: g.clone(),
+            status,
+            c: c_out,
+            c_series: cs_out,
+            u: u_out,
+        });
+    }
+    Ok(SceneResult {
+        scene: scene.clone(),
+        velocities,
+        grid: out_grid,
+        deviation,
+        dofs,
+        times,
+    })
+}

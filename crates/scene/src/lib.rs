@@ -1,0 +1,22 @@
+//! # janus-scene: flow and concentration fields around a Janus particle
+//!
+//! A scene file (TOML, [`scene`]) names the particle (chi, beta, U0, orientation Theta, mesh levels), the
+//! point singularity (alpha, R) or free space, and the outputs: the rigid-body velocities and a plane grid
+//! in the plane of motion (the global `(R-hat, phi-hat)` plane through the particle centre and the
+//! singularity) with the concentration and/or the flow, in the lab or the co-moving frame.
+//! [`compute::run`] does only the solves a scene asks for (no Stokes solve without a flow request, no
+//! field evaluation without a grid) and evaluates the grid in parallel; [`output`] turns the result into
+//! CSV, VTK, a markdown summary and a PNG in the style of the paper's Figs. 2 and 7.
+//!
+//! Conventions: those of the workspace (radius 1, velocities in U0, concentration in C0, vectors in the
+//! global frame `(R-hat, phi-hat, z-hat)`); grid coordinates `x` along R-hat and `y` along phi-hat from
+//! the particle centre, so the singularity sits at `(-R, 0)`.
+
+pub mod compute;
+pub mod error;
+pub mod output;
+pub mod scene;
+
+pub use compute::{run, GridField, Rigid, SceneResult, StageTimes, VelocityReport};
+pub use error::SceneError;
+pub use scene::{FlowFrame, GridSpec, ParticleSpec, Scene, SingularitySpec};

@@ -1,0 +1,325 @@
+//! Output of a scene's results: grid CSV, VTK legacy (ASCII STRUCTURED_POINTS), a markdown summary and a
+//! PNG figure in the style of the paper's Figs. 2 and 7. Functions return bytes or text; the caller
+//! writes them (the CLI atomically).
+
+use crate::compute::{GridField, Rigid, SceneResult, FLUID};
+use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
+use std::fmt::Write;
+
+fn cell(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.12e}")
+    } else {
+        String::new()
+    }
+}
+
+/// The grid as CSV: `x,y,r,status,c,c_series,u_r,u_phi,u_z`; masked and not-computed values are empty.
+pub fn grid_csv(g: &GridField) -> String {
+    let mut s = String::from("x,y,r,status,c,c_series,u_r,u_phi,u_z\n");
+    let n = g.spec.nx * g.spec.ny;
+    for k in 0..n {
+        let (x, y) = g.spec.point(k % g.spec.nx, k / g.spec.nx);
+        let c = g.c.as_ref().map_or(f64::NAN, |c| c[k]);
+        let cs = g.c_series.as_ref().map_or(f64::NAN, |c| c[k]);
+        let u = g.u.as_ref().map_or([f64::NAN; 3], |u| u[k]);
+        let _ = writeln!(
+            s,
+            "{x:.9},{y:.9},{:.9},{},{},{},{},{},{}",
+            (x * x + y * y).sqrt(),
+            g.status[k],
+            cell(c),
+            cell(cs),
+            cell(u[0]),
+            cell(u[1]),
+            cell(u[2])
+        );
+    }
+    s
+}
+
+/// The grid as VTK legacy ASCII `STRUCTURED_POINTS` (z = 0 plane, x along R-hat, y along phi-hat):
+/// point data `inside` (the status: 0 fluid, 1 inside the particle, 2 at the singularity), `C` and `u`
+/// where computed. Masked points carry 0 in `C` and `u`: threshold on `inside == 0` in ParaView.
+pub fn grid_vtk(g: &GridField, title: &str) -> String {
+    let (dx, dy) = g.spec.spacing();
+    let n = g.spec.nx * g.spec.ny;
+    let mut s = String::new();
+    let _ = writeln!(s, "# vtk DataFile Version 3.0");
+    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
+    let _ = writeln!(s, "{}", if t.is_empty() { "janus field" } else { &t });
+    let _ = writeln!(s, "ASCII\nDATASET STRUCTURED_POINTS");
+    let _ = writeln!(s, "DIMENSIONS {} {} 1", g.spec.nx, g.spec.ny);
+    let _ = writeln!(s, "ORIGIN {} {} 0", g.spec.x[0], g.spec.y[0]);
+    let _ = writeln!(s, "SPACING {dx} {dy} 1");
+    let _ = writeln!(s, "POINT_DATA {n}");
+    let _ = writeln!(s, "SCALARS inside int 1\nLOOKUP_TABLE default");
+    for st in &g.status {
+        let _ = writeln!(s, "{st}");
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    if let Some(c) = &g.c {
+        let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
+        for v in c {
+            let _ = writeln!(s, "{:.10e}", fin(*v));
+        }
+    }
+    if let Some(u) = &g.u {
+        let _ = writeln!(s, "VECTORS u double");
+        for v in u {
+            let _ = writeln!(
+                s,
+                "{:.10e} {:.10e} {:.10e}",
+                fin(v[0]),
+                fin(v[1]),
+                fin(v[2])
+            );
+        }
+    }
+    s
+}
+
+fn rigid_row(name: &str, v: &Rigid, r: Option<f64>) -> String {
+    let rate = r.map_or(String::from("-"), |r| format!("{:.6e}", v.theta_rate(r)));
+    format!(
+        "| {name} | {:.6e} | {:.6e} | {:.6e} | {rate} |\n",
+        v.u_r, v.u_phi, v.omega_z
+    )
+}
+
+/// A markdown summary: the scene, velocities by each route, the series check, the timings.
+pub fn summary(res: &SceneResult) -> String {
+    let sc = &res.scene;
+    let p = &sc.particle;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# {}\n",
+        if sc.title.is_empty() {
+            "janus field"
+        } else {
+            &sc.title
+        }
+    );
+    let _ = writeln!(
+        s,
+        "chi = {}, beta = {}, U0 = {}, Theta = {:.6} ({:.6} pi), Laplace mesh level {}, Stokes mesh level {}",
+        p.chi,
+        p.beta,
+        p.u0,
+        p.theta,
+        p.theta / std::f64::consts::PI,
+        p.mesh_level,
+        p.stokes_level
+    );
+    match sc.singularity {
+        Some(si) => {
+            let _ = writeln!(s, "singularity alpha = {}, R = {}\n", si.alpha, si.r);
+        }
+        None => {
+            let _ = writeln!(s, "free space (no singularity)\n");
+        }
+    }
+    let r = sc.singularity.map(|s| s.r);
+    let _ = writeln!(
+        s,
+        "| route | U_R | U_phi | Omega_z | dTheta/dt |\n|---|---|---|---|---|"
+    );
+    let v = &res.velocities;
+    s += &rigid_row(
+        &format!("series (err bound {:.1e})", v.series_err_bound),
+        &v.series,
+        r,
+    );
+    if let Some(b) = &v.bem_eq3 {
+        s += &rigid_row("Laplace BEM + Eq. 3", b, r);
+    }
+    if let Some(b) = &v.stokes_by_parts {
+        s += &rigid_row("Stokes BEM, by-parts route", b, r);
+    }
+    if let Some(b) = &v.stokes_full {
+        s += &rigid_row("Stokes BEM, full route (carried by the flow)", b, r);
+    }
+    if let Some(d) = &res.deviation {
+        let _ = writeln!(
+            s,
+            "\nConcentration, BEM against the series (Eq. A9) on {} grid points: max |dC| = {:.3e} \
+             (max |C| = {:.3e}); on points with r <= 1.2: {:.3e}",
+            d.points, d.max_abs, d.max_series, d.max_abs_near
+        );
+    }
+    let t = &res.times;
+    let _ = writeln!(
+        s,
+        "\nDOF: Laplace {}, Stokes {}\n\n| stage | s |\n|---|---|\n| Laplace set-up | {:.3} |\n\
+         | Laplace solve | {:.3} |\n| Stokes set-up | {:.3} |\n| Stokes full solve | {:.3} |\n\
+         | concentration on grid (BEM) | {:.3} |\n| flow on grid (BEM) | {:.3} |\n\
+         | series check on grid | {:.3} |\n| **solves** | {:.3} |\n| **field evaluation** | {:.3} |",
+        res.dofs.0,
+        res.dofs.1,
+        t.laplace_setup_s,
+        t.laplace_solve_s,
+        t.stokes_setup_s,
+        t.stokes_solve_s,
+        t.concentration_s,
+        t.flow_s,
+        t.series_s,
+        t.solve_total(),
+        t.field_total()
+    );
+    s
+}
+
+/// Percentile range of the finite values (for the colour map, so the singularity does not wash it out).
+fn robust_range(v: &[f64], lo: f64, hi: f64) -> Option<(f64, f64)> {
+    let mut f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    if f.is_empty() {
+        return None;
+    }
+    f.sort_by(f64::total_cmp);
+    let at = |q: f64| f[((f.len() - 1) as f64 * q).round() as usize];
+    let (a, b) = (at(lo), at(hi));
+    (b > a).then_some((a, b))
+}
+
+fn edges(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let d = (hi - lo) / (n - 1) as f64;
+    (0..=n).map(|i| lo + (i as f64 - 0.5) * d).collect()
+}
+
+/// The figure of one scene: concentration colour map, flow arrows (length ~ sqrt|u|, lab or co-moving
+/// as the scene says), the particle with its emitting (red) and absorbing (blue) caps, a black arrow
+/// along its velocity and a star at the singularity. `None` without a grid.
+pub fn figure(res: &SceneResult) -> Option<Figure> {
+    let g = res.grid.as_ref()?;
+    let sp = &g.spec;
+    let p = &res.scene.particle;
+    let mut fig = Figure::new(
+        &res.scene.title,
+        Axis::linear("x / a (along R-hat)").with_range(sp.x[0], sp.x[1]),
+        Axis::linear("y / a (along phi-hat)").with_range(sp.y[0], sp.y[1]),
+    );
+    fig.equal_aspect = true;
+    if let Some(c) = &g.c {
+        fig.push(Layer::HeatMap {
+            x_edges: edges(sp.x[0], sp.x[1], sp.nx),
+            y_edges: edges(sp.y[0], sp.y[1], sp.ny),
+            values: c.clone(),
+            colormap: ColorMap::Viridis,
+            range: robust_range(c, 0.02, 0.98),
+            label: "(C - C_inf) / C0".into(),
+        });
+    }
+    if let Some(u) = &g.u {
+        let target = 24usize;
+        let (si, sj) = ((sp.nx / target).max(1), (sp.ny / target).max(1));
+        let (dx, dy) = sp.spacing();
+        let step = (dx * si as f64).min(dy * sj as f64);
+        let umax = u
+            .iter()
+            .zip(&g.status)
+            .filter(|(_, s)| **s == FLUID)
+            .map(|(v, _)| v[0].hypot(v[1]))
+            .filter(|m| m.is_finite())
+            .fold(0.0f64, f64::max);
+        let mut arrows = Vec::new();
+        if umax > 0.0 {
+            for j in (sj / 2..sp.ny).step_by(sj) {
+                for i in (si / 2..sp.nx).step_by(si) {
+                    let k = j * sp.nx + i;
+                    let v = u[k];
+                    let m = v[0].hypot(v[1]);
+                    if g.status[k] != FLUID || !m.is_finite() || m == 0.0 {
+                        continue;
+                    }
+                    let len = 0.85 * step * (m / umax).sqrt();
+                    let (x, y) = sp.point(i, j);
+                    let (ax, ay) = (v[0] / m * len, v[1] / m * len);
+                    arrows.push(Arrow {
+                        x: x - 0.5 * ax,
+                        y: y - 0.5 * ay,
+                        dx: ax,
+                        dy: ay,
+                    });
+                }
+            }
+        }
+        fig.push(Layer::Arrows {
+            arrows,
+            color: Rgb::WHITE,
+            width: 1,
+            head: 4,
+        });
+    }
+    // The particle: concentric arcs fill the disc, emitting cap (n.d > -chi) red, absorbing blue.
+    let (dth_c, dth_s) = (p.theta.cos(), p.theta.sin());
+    let n = 240;
+    for (emitting, color) in [(true, Rgb::RED), (false, Rgb::BLUE)] {
+        for ring in 1..=34 {
+            let rad = ring as f64 / 34.0;
+            let mut pts = Vec::new();
+            for a in 0..=n {
+                let phi = a as f64 / n as f64 * std::f64::consts::TAU;
+                let (x, y) = (phi.cos(), phi.sin());
+                let nd = x * dth_c + y * dth_s;
+                if (nd > -p.chi) == emitting {
+                    pts.push((rad * x, rad * y));
+                } else {
+                    pts.push((f64::NAN, f64::NAN));
+                }
+            }
+            fig.push(Layer::Line {
+                points: pts,
+                color,
+                width: 3,
+                label: None,
+            });
+        }
+    }
+    let v = &res.velocities;
+    let (ur, up) = (v.series.u_r, v.series.u_phi);
+    let m = ur.hypot(up);
+    if m > 1e-9 {
+        fig.push(Layer::Arrows {
+            arrows: vec![Arrow {
+                x: 0.0,
+                y: 0.0,
+                dx: 0.9 * ur / m,
+                dy: 0.9 * up / m,
+            }],
+            color: Rgb::BLACK,
+            width: 3,
+            head: 10,
+        });
+    }
+    if let Some(s) = res.scene.singularity {
+        if -s.r >= sp.x[0] && -s.r <= sp.x[1] {
+            fig.push(Layer::Markers {
+                points: vec![(-s.r, 0.0)],
+                marker: Marker::Star,
+                color: if s.alpha > 0.0 { Rgb::RED } else { Rgb::BLUE },
+                size: 9,
+                filled: true,
+                label: Some(format!(
+                    "{} alpha = {}",
+                    if s.alpha > 0.0 { "source" } else { "sink" },
+                    s.alpha
+                )),
+            });
+        }
+    }
+    Some(fig)
+}
+
+/// Render one or more scene figures side by side (one row) to PNG.
+pub fn figures_png(results: &[&SceneResult], panel: u32) -> Result<Vec<u8>, PlotError> {
+    let figs: Vec<Figure> = results.iter().filter_map(|r| figure(r)).collect();
+    if figs.is_empty() {
+        return Err(PlotError::BadSize {
+            width: 0,
+            height: 0,
+        });
+    }
+    let cols = figs.len();
+    render_panels_png(&figs, cols, panel, panel)
+}
