@@ -97,6 +97,24 @@ pub fn shape(order: Order, xi: f64, eta: f64) -> Shape {
     }
 }
 
+/// Where the geometry map's points lie: on the interpolating polynomial surface, or projected radially
+/// onto an exact sphere.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Surface {
+    /// The isoparametric (flat or quadratic) interpolant of the nodes.
+    #[default]
+    Interpolated,
+    /// The interpolant's points projected radially onto the sphere `|x - centre| = radius`: an exact
+    /// geometry for spheres (the nodes must lie on the sphere), so the geometry error vanishes and only
+    /// the interpolation error of the unknown remains.
+    Sphere {
+        /// Centre of the sphere.
+        centre: Point3<f64>,
+        /// Its radius.
+        radius: f64,
+    },
+}
+
 /// One element's geometry: its order and node coordinates (first `order.nodes()` entries used).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElementGeometry {
@@ -104,6 +122,8 @@ pub struct ElementGeometry {
     pub order: Order,
     /// Node coordinates in Gmsh order.
     pub nodes: [Point3<f64>; 6],
+    /// Interpolated or exact-sphere geometry.
+    pub surface: Surface,
 }
 
 /// The image of a reference point: position, tangents, area vector and shape functions.
@@ -158,6 +178,7 @@ impl ElementGeometry {
         Self {
             order: Order::Linear,
             nodes: all,
+            surface: Surface::Interpolated,
         }
     }
 
@@ -166,7 +187,14 @@ impl ElementGeometry {
         Self {
             order: Order::Quadratic,
             nodes,
+            surface: Surface::Interpolated,
         }
+    }
+
+    /// The same element with its points projected onto the given exact surface.
+    pub fn with_surface(mut self, surface: Surface) -> Self {
+        self.surface = surface;
+        self
     }
 
     /// Map the reference point `(xi, eta)`.
@@ -180,6 +208,18 @@ impl ElementGeometry {
             x += p * s.n[a];
             t_xi += p * s.dxi[a];
             t_eta += p * s.deta[a];
+        }
+        if let Surface::Sphere { centre, radius } = self.surface {
+            // x = c + R q / |q|, dx = (R / |q|) (I - q^ q^T) dq.
+            let q = x - centre.coords;
+            let rho = q.norm();
+            if rho > 0.0 {
+                let qh = q / rho;
+                let f = radius / rho;
+                x = centre.coords + qh * radius;
+                t_xi = (t_xi - qh * qh.dot(&t_xi)) * f;
+                t_eta = (t_eta - qh * qh.dot(&t_eta)) * f;
+            }
         }
         MappedPoint {
             x,

@@ -70,4 +70,12 @@ pub enum BemError {
         /// Why.
         reason: &'static str,
     },
+    /// A node that should lie on an exact surface does not.
+    #[error("node {index} lies {distance:e} off the exact sphere")]
+    NodeOffSphere {
+        /// Node index.
+        index: usize,
+        /// Its distance from the sphere.
+        distance: f64,
+    },
 }

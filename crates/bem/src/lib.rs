@@ -24,16 +24,21 @@
 pub mod assembly;
 pub mod element;
 pub mod error;
+pub mod exterior;
+pub mod field;
 pub mod integrate;
 pub mod kernel;
 pub mod quadrature;
 pub mod solver;
 pub mod space;
 
-pub use element::{ElementGeometry, Order};
+pub use element::{ElementGeometry, Order, Surface};
 pub use error::BemError;
+pub use exterior::{ExteriorNeumann, NeumannData, Solution, SolverKind, Timings};
 pub use integrate::{element_moments, PreparedElement, QuadratureOptions, TargetLocation};
 pub use kernel::{
     Kernel, KernelValue, LaplaceDoubleLayer, LaplaceKernel, LaplaceSingleLayer, Source, Target,
 };
+pub use solver::{DenseLu, GmresOptions};
 pub use space::BoundarySpace;
+pub mod stokes;

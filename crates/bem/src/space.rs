@@ -4,7 +4,7 @@
 //! collocation points are the same nodes. Each element may carry a group label (e.g. a region of piecewise
 //! constant data); group-constant data is handled exactly by the operators ([`crate::exterior`]).
 
-use crate::element::{ElementGeometry, Order};
+use crate::element::{ElementGeometry, Order, Surface};
 use crate::error::BemError;
 use crate::integrate::{PreparedElement, QuadratureOptions};
 use janus_mesh::{validate, QuadMesh, TriMesh, ValidateOptions};
@@ -52,11 +52,56 @@ impl BoundarySpace {
         ))
     }
 
+    /// Continuous P2 on the 6-node triangles of `mesh` with the exact geometry of the sphere
+    /// `|x - centre| = radius` (element points projected radially onto it; see [`Surface::Sphere`]).
+    /// The nodes must lie on the sphere to within `1e-9 radius`.
+    pub fn quadratic_on_sphere(
+        mesh: &QuadMesh,
+        centre: Point3<f64>,
+        radius: f64,
+        quadrature: &QuadratureOptions,
+    ) -> Result<Self, BemError> {
+        if !(radius.is_finite() && radius > 0.0) || centre.coords.iter().any(|c| !c.is_finite()) {
+            return Err(BemError::InvalidOption {
+                name: "radius",
+                value: radius,
+                reason: "sphere radius must be positive and the centre finite",
+            });
+        }
+        for (index, p) in mesh.nodes().iter().enumerate() {
+            let off = ((p - centre).norm() - radius).abs();
+            if off.is_nan() || off > 1e-9 * radius {
+                return Err(BemError::NodeOffSphere {
+                    index,
+                    distance: off,
+                });
+            }
+        }
+        validate(&mesh.flat(), &ValidateOptions::default()).into_result()?;
+        Ok(Self::build_on(
+            Order::Quadratic,
+            mesh.nodes().to_vec(),
+            mesh.triangles().to_vec(),
+            quadrature,
+            Surface::Sphere { centre, radius },
+        ))
+    }
+
     fn build(
         order: Order,
         nodes: Vec<Point3<f64>>,
         elements: Vec<[usize; 6]>,
         quadrature: &QuadratureOptions,
+    ) -> Self {
+        Self::build_on(order, nodes, elements, quadrature, Surface::Interpolated)
+    }
+
+    fn build_on(
+        order: Order,
+        nodes: Vec<Point3<f64>>,
+        elements: Vec<[usize; 6]>,
+        quadrature: &QuadratureOptions,
+        surface: Surface,
     ) -> Self {
         let nn = order.nodes();
         let prepared: Vec<PreparedElement> = elements
@@ -69,7 +114,8 @@ impl BoundarySpace {
                 let g = match order {
                     Order::Linear => ElementGeometry::linear([p[0], p[1], p[2]]),
                     Order::Quadratic => ElementGeometry::quadratic(p),
-                };
+                }
+                .with_surface(surface);
                 PreparedElement::new(g, quadrature)
             })
             .collect();

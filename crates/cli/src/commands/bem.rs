@@ -1,19 +1,295 @@
-//! `janus bem ...` (placeholder: issues 4 and 5 fill this module).
+//! `janus bem concentration|velocity`: the Laplace BEM (janus-particle) on a CSV of cases.
+//!
+//! Columns are those of the series commands (`janus series concentration|velocity`) plus `dof` (of the
+//! mesh used), `time_s` (wall-clock seconds of the row: the solve and evaluation, plus the mesh,
+//! assembly and factorization when the row is the first to need that mesh) and `err_est` (a Richardson
+//! estimate from the same quantity on the mesh one level coarser, `|fine - coarse| / (2^p - 1)` with
+//! p = 3; empty on level 1). The series' `err_bound` (and `terms`) columns are kept, empty: the BEM gives
+//! no rigorous bound.
+//!
+//! - concentration: in `chi,alpha,r,theta,theta_s,phi_s` (optional `r_p` for exterior points), out adds
+//!   `c,err_bound,dof,time_s,err_est`. One mesh per chi (exact sphere geometry, P2), factored once for
+//!   all rows with that chi; surface values from the recovered local fits.
+//! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms,dof,time_s,
+//!   err_est` (reciprocal-theorem route, Eq. 3). Rows with `r >= 1.5` share one uniform mesh per chi; a
+//!   near-contact row (`r < 1.5`) gets a mesh one level coarser refined toward the surface point
+//!   nearest the singularity (cached per `(chi, r, theta)`).
 
+use crate::output::write_atomic;
+use crate::table::{num, read_rows};
 use anyhow::{bail, Result};
-use clap::Subcommand;
+use clap::{Args, Subcommand};
+use janus_particle::{richardson_error, JanusBem, MeshSpec, ParticleError, Singularity};
+use std::collections::HashMap;
+use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::Instant;
 
 /// BEM subcommands.
 #[derive(Debug, Subcommand)]
 pub enum BemCommand {
-    /// Not yet available.
-    Concentration,
+    /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM).
+    Concentration(BatchArgs),
+    /// U_R, U_phi, Omega_z from the BEM slip by the reciprocal theorem (Eq. 3), for a CSV of cases.
+    Velocity(BatchArgs),
+}
+
+/// Arguments of the batch commands.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Input CSV (header as for the series command).
+    #[arg(long)]
+    pub cases: PathBuf,
+    /// Output CSV (written atomically; never overwritten without --force).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Mesh level (ring-generator level; DOF about 2000 at level 3, 8000 at level 4).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=5))]
+    pub level: u32,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Run a BEM subcommand.
 pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     match cmd {
-        BemCommand::Concentration => bail!("janus bem is not implemented yet"),
+        BemCommand::Concentration(a) => concentration(&a),
+        BemCommand::Velocity(a) => velocity(&a),
+    }
+}
+
+/// Richardson order assumed for `err_est` (the observed orders are 3 or more, docs/bem-laplace.md).
+const RICHARDSON_ORDER: f64 = 3.0;
+
+/// Meshes built on demand, keyed by a bit pattern; a failed build is remembered as its message.
+#[derive(Default)]
+struct MeshCache {
+    meshes: HashMap<Vec<u64>, Result<(JanusBem, f64), String>>,
+}
+
+impl MeshCache {
+    /// Ensure the mesh `key` exists; returns the build time if it was built now.
+    fn ensure(&mut self, key: Vec<u64>, chi: f64, spec: &MeshSpec) -> f64 {
+        if self.meshes.contains_key(&key) {
+            return 0.0;
+        }
+        let t0 = Instant::now();
+        let built = JanusBem::new(chi, spec).map_err(|e| e.to_string());
+        let t = t0.elapsed().as_secs_f64();
+        self.meshes.insert(key, built.map(|b| (b, t)));
+        t
+    }
+    fn get(&self, key: &[u64]) -> Result<&JanusBem, String> {
+        match self.meshes.get(key) {
+            Some(Ok((b, _))) => Ok(b),
+            Some(Err(e)) => Err(e.clone()),
+            None => Err("mesh not built".into()),
+        }
+    }
+}
+
+fn check_output(args: &BatchArgs) -> Result<()> {
+    if args.out.exists() && !args.force {
+        bail!(
+            "output file {} exists; pass --force to overwrite it",
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
+fn concentration_spec(level: u32) -> MeshSpec {
+    MeshSpec::new(level)
+}
+
+fn concentration(args: &BatchArgs) -> Result<ExitCode> {
+    check_output(args)?;
+    let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
+    let has_rp = header
+        .lines()
+        .find(|l| !l.trim().is_empty())
+        .is_some_and(|h| h.split(',').any(|c| c.trim() == "r_p"));
+    let mut cols = vec!["chi", "alpha", "r", "theta", "theta_s", "phi_s"];
+    if has_rp {
+        cols.push("r_p");
+    }
+    let (rows, mut errors) = read_rows(&args.cases, &cols)?;
+    let mut text = format!("{},c,err_bound,dof,time_s,err_est\n", cols.join(","));
+    let mut cache = MeshCache::default();
+    let levels: Vec<u32> = if args.level > 1 {
+        vec![args.level, args.level - 1]
+    } else {
+        vec![args.level]
+    };
+    for row in &rows {
+        let v = &row.values;
+        let t0 = Instant::now();
+        let chi = v[0];
+        let sing = Singularity {
+            alpha: v[1],
+            r: v[2],
+            theta: v[3],
+        };
+        let (ts, ps) = (v[4], v[5]);
+        let rp = if has_rp { v[6] } else { 1.0 };
+        let mut values = Vec::new();
+        let mut dof = 0;
+        let mut failure = None;
+        for &level in &levels {
+            let key = vec![chi.to_bits(), u64::from(level)];
+            cache.ensure(key.clone(), chi, &concentration_spec(level));
+            let result = cache.get(&key).and_then(|bem| {
+                let sol = bem.solve(sing).map_err(|e| e.to_string())?;
+                let c = if rp == 1.0 {
+                    sol.surface_concentration(ts, ps)
+                } else {
+                    sol.exterior_concentration(&[(rp, ts, ps)]).map(|c| c[0])
+                };
+                c.map(|c| (c, bem.dofs())).map_err(|e| e.to_string())
+            });
+            match result {
+                Ok((c, n)) => {
+                    if values.is_empty() {
+                        dof = n;
+                    }
+                    values.push(c);
+                }
+                Err(e) => {
+                    failure = Some(e);
+                    break;
+                }
+            }
+        }
+        if let Some(e) = failure {
+            errors.push(format!("line {}: {e}", row.line));
+            continue;
+        }
+        let time_s = t0.elapsed().as_secs_f64();
+        let est = match values[..] {
+            [f, c] => num(richardson_error(f, c, RICHARDSON_ORDER)),
+            _ => String::new(),
+        };
+        let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
+        cells.extend([
+            num(values[0]),
+            String::new(),
+            dof.to_string(),
+            num(time_s),
+            est,
+        ]);
+        text.push_str(&cells.join(","));
+        text.push('\n');
+    }
+    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    report(text.lines().count() - 1, &errors)
+}
+
+/// Mesh for a velocity row: uniform per chi, or (near contact) refined toward the singularity.
+/// The quadratic-interpolant geometry is used: it measured more accurate for the velocities than
+/// the exact sphere geometry (docs/bem-laplace.md).
+fn velocity_spec(level: u32, r: f64, theta: f64) -> (MeshSpec, bool) {
+    let mut spec = if r < 1.5 && r > 1.0 && level > 1 {
+        let h_base = 1.2 / f64::from(1u32 << (level - 1));
+        let gap = r - 1.0;
+        let rounds = ((h_base / gap).log2().ceil().max(0.0) as u32 + 1).min(10);
+        let r0 = (4.0 * gap).clamp(0.05, 1.0);
+        (
+            MeshSpec::new(level - 1).refined_toward(r, theta, r0, rounds),
+            true,
+        )
+    } else {
+        (MeshSpec::new(level), false)
+    };
+    spec.0.exact_sphere = false;
+    spec
+}
+
+fn velocity(args: &BatchArgs) -> Result<ExitCode> {
+    check_output(args)?;
+    let (rows, mut errors) = read_rows(&args.cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
+    let mut text = String::from(
+        "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
+    );
+    let mut cache = MeshCache::default();
+    for row in &rows {
+        let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
+            continue;
+        };
+        let t0 = Instant::now();
+        let sing = Singularity { alpha, r, theta };
+        let mut values = Vec::new();
+        let mut dof = 0;
+        let mut failure = None;
+        let levels: Vec<u32> = if args.level > 1 {
+            vec![args.level, args.level - 1]
+        } else {
+            vec![args.level]
+        };
+        for &level in &levels {
+            let (spec, local) = velocity_spec(level, r, theta);
+            let mut key = vec![chi.to_bits(), u64::from(level)];
+            if local {
+                key.extend([r.to_bits(), theta.to_bits()]);
+            }
+            cache.ensure(key.clone(), chi, &spec);
+            let result = cache.get(&key).and_then(|bem| {
+                bem.solve(sing)
+                    .and_then(|s| s.velocity(beta, u0))
+                    .map(|v| (v, bem.dofs()))
+                    .map_err(|e: ParticleError| e.to_string())
+            });
+            match result {
+                Ok((v, n)) => {
+                    if values.is_empty() {
+                        dof = n;
+                    }
+                    values.push([v.u_r, v.u_phi, v.omega_z]);
+                }
+                Err(e) => {
+                    failure = Some(e);
+                    break;
+                }
+            }
+        }
+        if let Some(e) = failure {
+            errors.push(format!("line {}: {e}", row.line));
+            continue;
+        }
+        let time_s = t0.elapsed().as_secs_f64();
+        let est = match values[..] {
+            [f, c] => num((0..3)
+                .map(|k| richardson_error(f[k], c[k], RICHARDSON_ORDER))
+                .fold(0.0, f64::max)),
+            _ => String::new(),
+        };
+        let mut cells: Vec<String> = [chi, beta, alpha, u0, r, theta]
+            .iter()
+            .chain(values[0].iter())
+            .map(|&x| num(x))
+            .collect();
+        cells.extend([
+            String::new(),
+            String::new(),
+            dof.to_string(),
+            num(time_s),
+            est,
+        ]);
+        text.push_str(&cells.join(","));
+        text.push('\n');
+    }
+    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    report(text.lines().count() - 1, &errors)
+}
+
+fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
+    for e in errors {
+        eprintln!("{e}");
+    }
+    if errors.is_empty() {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{} row(s) failed; {written} row(s) written", errors.len());
+        Ok(ExitCode::from(1))
     }
 }

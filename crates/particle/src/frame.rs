@@ -1,0 +1,66 @@
+//! The map between the mesh frame and the series' global frame.
+//!
+//! The mesh has `d-hat = +z` (janus-mesh convention). The series' global frame is `(R-hat, phi-hat,
+//! z-hat)` with `d-hat = (cos Theta, sin Theta, 0)`, `e1 = (sin Theta, -cos Theta, 0)`, `e2 = (0, 0, -1)`
+//! and a surface point `n = cos(theta_s) d + sin(theta_s) (cos(phi_s) e1 + sin(phi_s) e2)`. So the
+//! rotation `Q = [e1 | e2 | d]` (columns, global coordinates) maps mesh coordinates to global ones, the
+//! mesh point of `(theta_s, phi_s)` is `(sin theta_s cos phi_s, sin theta_s sin phi_s, cos theta_s)`, and
+//! the singularity (global origin, particle centre at `R R-hat`) sits at
+//! `Q^T (-R R-hat) = -R (sin Theta, 0, cos Theta)` in the mesh frame. The mesh and hence the BEM operator
+//! never move: only the singularity does, so one factorization serves every `(alpha, R, Theta)`.
+
+use nalgebra::{Matrix3, Vector3};
+
+/// The rotation between mesh and global frames for one orientation Theta.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    q: Matrix3<f64>,
+}
+
+fn sin_cos_exact(a: f64) -> (f64, f64) {
+    if a == 0.0 {
+        (0.0, 1.0)
+    } else if a == std::f64::consts::PI {
+        (0.0, -1.0)
+    } else {
+        a.sin_cos()
+    }
+}
+
+impl Frame {
+    /// The frame for orientation Theta.
+    pub fn new(theta: f64) -> Self {
+        let (s, c) = sin_cos_exact(theta);
+        let e1 = Vector3::new(s, -c, 0.0);
+        let e2 = Vector3::new(0.0, 0.0, -1.0);
+        let d = Vector3::new(c, s, 0.0);
+        Self {
+            q: Matrix3::from_columns(&[e1, e2, d]),
+        }
+    }
+    /// Mesh-frame vector to global frame.
+    pub fn to_global(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        self.q * v
+    }
+    /// Global vector to mesh frame.
+    pub fn to_mesh(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        self.q.transpose() * v
+    }
+    /// The singularity's position in the mesh frame for distance `r`.
+    pub fn singularity(&self, r: f64) -> Vector3<f64> {
+        self.to_mesh(&Vector3::new(-r, 0.0, 0.0))
+    }
+}
+
+/// The mesh-frame unit vector of the surface point `(theta_s, phi_s)`.
+pub fn mesh_point(theta_s: f64, phi_s: f64) -> Vector3<f64> {
+    let (st, ct) = sin_cos_exact(theta_s);
+    let (sp, cp) = phi_s.sin_cos();
+    Vector3::new(st * cp, st * sp, ct)
+}
+
+/// `(theta_s, phi_s)` of a mesh-frame direction.
+pub fn angles(n: &Vector3<f64>) -> (f64, f64) {
+    let n = n.normalize();
+    (n.z.clamp(-1.0, 1.0).acos(), n.y.atan2(n.x))
+}

@@ -1,0 +1,472 @@
+//! Building and solving the Janus concentration problem (paper Eqs. 5-6, SI A1-A4) with [`janus_bem`].
+
+use crate::error::ParticleError;
+use crate::frame::{angles, mesh_point, Frame};
+use janus_bem::field::{
+    exterior_values, locate_radial, recover_gradient, surface_gradient, surface_value,
+    RecoveredGradient, RecoveryOptions,
+};
+use janus_bem::integrate::QuadratureOptions;
+use janus_bem::{BoundarySpace, ExteriorNeumann, NeumannData, Order, SolverKind};
+use janus_mesh::{
+    janus_sphere, refine_near_point, Cap, JanusOptions, QuadMesh, RefineOptions, Shape,
+};
+use nalgebra::{Point3, Vector3};
+use std::sync::OnceLock;
+
+/// Local refinement toward a surface point (mesh frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Refinement {
+    /// Point to refine around (mesh frame; projected to the sphere).
+    pub center: Vector3<f64>,
+    /// Radius of the first round.
+    pub radius: f64,
+    /// Rounds (edge length near the point shrinks by `2^levels`).
+    pub levels: u32,
+}
+
+/// How to mesh the particle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshSpec {
+    /// Ring-generator level (target edge `1.2 / 2^level`).
+    pub level: u32,
+    /// Grading toward the rim (1: uniform).
+    pub grading: f64,
+    /// Optional local refinement.
+    pub refine: Option<Refinement>,
+    /// Element order: curved P2 (default) or flat P1.
+    pub order: Order,
+    /// Solver.
+    pub solver: SolverKind,
+    /// Quadrature options.
+    pub quadrature: QuadratureOptions,
+    /// Gradient recovery options ([`JanusSolution::surface_gradient`]).
+    pub recovery: RecoveryOptions,
+    /// P2 only: exact sphere geometry (element points projected onto the unit sphere) instead of the
+    /// quadratic interpolant (default `true`).
+    pub exact_sphere: bool,
+}
+
+impl MeshSpec {
+    /// Uniform curved-P2 mesh at `level`, dense LU.
+    pub fn new(level: u32) -> Self {
+        Self {
+            level,
+            grading: 1.0,
+            refine: None,
+            order: Order::Quadratic,
+            solver: SolverKind::Lu,
+            quadrature: QuadratureOptions::default(),
+            recovery: RecoveryOptions::default(),
+            exact_sphere: true,
+        }
+    }
+    /// Set the element order.
+    pub fn with_order(mut self, order: Order) -> Self {
+        self.order = order;
+        self
+    }
+    /// Set local refinement toward the point of the sphere nearest a singularity at `(r, theta)`.
+    pub fn refined_toward(mut self, r: f64, theta: f64, radius: f64, levels: u32) -> Self {
+        let xs = Frame::new(theta).singularity(r);
+        self.refine = Some(Refinement {
+            center: xs / xs.norm(),
+            radius,
+            levels,
+        });
+        self
+    }
+    /// Set the solver.
+    pub fn with_solver(mut self, solver: SolverKind) -> Self {
+        self.solver = solver;
+        self
+    }
+}
+
+/// The point singularity: strength alpha (alpha-tilde), distance R, orientation Theta.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Singularity {
+    /// Strength alpha (C_sin = alpha / |x - x_s|).
+    pub alpha: f64,
+    /// Distance R > 1 from the particle centre.
+    pub r: f64,
+    /// Angle Theta from R-hat to d-hat.
+    pub theta: f64,
+}
+
+impl Singularity {
+    fn check(self) -> Result<Self, ParticleError> {
+        for (name, value) in [("alpha", self.alpha), ("r", self.r), ("theta", self.theta)] {
+            if !value.is_finite() {
+                return Err(ParticleError::InvalidParameter {
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
+            }
+        }
+        if self.r <= 1.0 {
+            return Err(ParticleError::SingularityInside { r: self.r });
+        }
+        Ok(self)
+    }
+}
+
+/// The meshed, assembled and factored Janus particle for one balance chi.
+#[derive(Debug)]
+pub struct JanusBem {
+    chi: f64,
+    recovery: RecoveryOptions,
+    op: ExteriorNeumann,
+    /// Rim edges: (element, local corner a, local corner b, local mid node or usize::MAX) of emitting
+    /// elements, in the element's counter-clockwise order.
+    rim: Vec<(usize, usize, usize, usize)>,
+}
+
+/// `1 / |x - x_s|` and its gradient.
+pub(crate) fn c_sin(x: &Vector3<f64>, xs: &Vector3<f64>) -> (f64, Vector3<f64>) {
+    let d = x - xs;
+    let r = d.norm();
+    (1.0 / r, -d / (r * r * r))
+}
+
+impl JanusBem {
+    /// Mesh the particle with balance `chi`, assemble and (for LU) factor.
+    pub fn new(chi: f64, spec: &MeshSpec) -> Result<Self, ParticleError> {
+        if !(chi > -1.0 && chi < 1.0) {
+            return Err(ParticleError::InvalidParameter {
+                name: "chi",
+                value: chi,
+                reason: "must lie in (-1, 1)",
+            });
+        }
+        let mut flat =
+            janus_sphere(&JanusOptions::new(chi, spec.level).with_grading(spec.grading))?;
+        let shape = Shape::JanusSphere { chi };
+        if let Some(r) = spec.refine {
+            flat = refine_near_point(
+                &flat,
+                &shape,
+                &RefineOptions {
+                    center: Point3::from(r.center),
+                    radius: r.radius,
+                    levels: r.levels,
+                },
+            )?;
+        }
+        let (space, caps) = match spec.order {
+            Order::Quadratic => {
+                let q = QuadMesh::from_flat(&flat, &shape)?;
+                let caps = q.caps().map(<[Cap]>::to_vec);
+                let space = if spec.exact_sphere {
+                    BoundarySpace::quadratic_on_sphere(&q, Point3::origin(), 1.0, &spec.quadrature)?
+                } else {
+                    BoundarySpace::quadratic(&q, &spec.quadrature)?
+                };
+                (space, caps)
+            }
+            Order::Linear => {
+                let caps = flat.caps().map(<[Cap]>::to_vec);
+                (BoundarySpace::linear(&flat, &spec.quadrature)?, caps)
+            }
+        };
+        let caps = caps.unwrap_or_default();
+        let groups: Vec<usize> = caps
+            .iter()
+            .map(|c| match c {
+                Cap::Emitting => 0,
+                Cap::Absorbing => 1,
+            })
+            .collect();
+        let space = space.with_groups(groups)?;
+        // Rim edges of the emitting cap: both corners on the rim z = -chi.
+        let on_rim = |p: &Point3<f64>| (p.z + chi).abs() < 1e-10;
+        let mut rim = Vec::new();
+        let nn = space.order().nodes();
+        for (e, el) in space.prepared().iter().enumerate() {
+            if space.groups()[e] != 0 {
+                continue;
+            }
+            for (a, b, m) in [(0, 1, 3), (1, 2, 4), (2, 0, 5)] {
+                if on_rim(&el.geom.nodes[a]) && on_rim(&el.geom.nodes[b]) {
+                    rim.push((e, a, b, if nn == 6 { m } else { usize::MAX }));
+                }
+            }
+        }
+        let op = ExteriorNeumann::new(space, spec.solver)?;
+        Ok(Self {
+            chi,
+            recovery: spec.recovery,
+            op,
+            rim,
+        })
+    }
+
+    /// The balance chi.
+    pub fn chi(&self) -> f64 {
+        self.chi
+    }
+    /// The assembled operator (space, timings, matrices).
+    pub fn operator(&self) -> &ExteriorNeumann {
+        &self.op
+    }
+    /// Degrees of freedom.
+    pub fn dofs(&self) -> usize {
+        self.op.space().n_dofs()
+    }
+    pub(crate) fn rim(&self) -> &[(usize, usize, usize, usize)] {
+        &self.rim
+    }
+
+    /// Neumann data of `C'` for a singularity at `xs` (mesh frame) of strength `alpha`.
+    pub fn neumann_data(&self, alpha: f64, xs: &Vector3<f64>) -> NeumannData {
+        let s = self.op.space();
+        let nodal = s
+            .nodes()
+            .iter()
+            .map(|p| {
+                let n = p.coords.normalize();
+                let (_, g) = c_sin(&p.coords, xs);
+                -alpha * g.dot(&n)
+            })
+            .collect();
+        NeumannData {
+            nodal,
+            group: vec![-1.0, (1.0 + self.chi) / (1.0 - self.chi)],
+        }
+    }
+
+    /// Solve for one singularity with the Janus flux (the factorization is reused).
+    pub fn solve(&self, sing: Singularity) -> Result<JanusSolution<'_>, ParticleError> {
+        self.solve_with_flux(sing, true)
+    }
+
+    /// Solve for the singularity alone outside the impermeable sphere (no Janus flux): the classical
+    /// Neumann problem whose exact solution is `janus_series::singular_field`.
+    pub fn solve_impermeable(&self, sing: Singularity) -> Result<JanusSolution<'_>, ParticleError> {
+        self.solve_with_flux(sing, false)
+    }
+
+    fn solve_with_flux(
+        &self,
+        sing: Singularity,
+        flux: bool,
+    ) -> Result<JanusSolution<'_>, ParticleError> {
+        let sing = sing.check()?;
+        let frame = Frame::new(sing.theta);
+        let xs = frame.singularity(sing.r);
+        let mut data = self.neumann_data(sing.alpha, &xs);
+        if !flux {
+            data.group = vec![0.0, 0.0];
+        }
+        let sol = self.op.solve(&data)?;
+        Ok(JanusSolution {
+            bem: self,
+            sing,
+            frame,
+            xs,
+            data,
+            u: sol.u,
+            residual: sol.residual,
+            solve_s: sol.solve_s,
+            recovered: OnceLock::new(),
+        })
+    }
+}
+
+/// One surface sample for L2 norms: weight, point (global frame, on the unit sphere), cap, BEM values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSample {
+    /// Quadrature weight (area element of the discrete surface).
+    pub w: f64,
+    /// Polar angle from d-hat.
+    pub theta_s: f64,
+    /// Azimuth about d-hat.
+    pub phi_s: f64,
+    /// True on the emitting cap.
+    pub emitting: bool,
+    /// BEM concentration (interpolant of `C'` plus the exact singular part).
+    pub c: f64,
+    /// BEM concentration from the local least-squares fits of `C'` (see [`JanusSolution::surface_gradient`]).
+    pub c_recovered: f64,
+    /// BEM surface gradient (global frame), recovered ([`JanusSolution::surface_gradient`]).
+    pub grad: Vector3<f64>,
+    /// Surface gradient of the P2 (or P1) interpolant of `C'` plus the exact singular part.
+    pub grad_interpolant: Vector3<f64>,
+}
+
+/// Values on an element point.
+pub(crate) struct AtElement {
+    c: f64,
+    c_rec: f64,
+    grad: Vector3<f64>,
+    grad_raw: Vector3<f64>,
+    n: Vector3<f64>,
+}
+
+/// The solved concentration for one singularity.
+#[derive(Debug)]
+pub struct JanusSolution<'a> {
+    pub(crate) bem: &'a JanusBem,
+    pub(crate) sing: Singularity,
+    pub(crate) frame: Frame,
+    pub(crate) xs: Vector3<f64>,
+    pub(crate) data: NeumannData,
+    /// Nodal values of `C'` (the part without `alpha C_sin`).
+    pub u: Vec<f64>,
+    /// Relative residual of the solve.
+    pub residual: f64,
+    /// Seconds for right-hand side and solve.
+    pub solve_s: f64,
+    pub(crate) recovered: OnceLock<Result<RecoveredGradient, janus_bem::BemError>>,
+}
+
+impl JanusSolution<'_> {
+    /// The singularity.
+    pub fn singularity(&self) -> Singularity {
+        self.sing
+    }
+
+    fn alpha_c_sin(&self, x: &Vector3<f64>) -> (f64, Vector3<f64>) {
+        let (c, g) = c_sin(x, &self.xs);
+        (self.sing.alpha * c, g * self.sing.alpha)
+    }
+
+    /// The recovered nodal gradients of `C'` (computed once, on first use): degree-4 local least-squares
+    /// fits per cap in the exact tangent planes of the unit sphere ([`recover_gradient`]).
+    pub(crate) fn recovered(&self) -> Result<&RecoveredGradient, ParticleError> {
+        let r = self.recovered.get_or_init(|| {
+            let s = self.bem.op.space();
+            let normals: Vec<Vector3<f64>> = s
+                .prepared()
+                .iter()
+                .map(|el| el.geom.map(1.0 / 3.0, 1.0 / 3.0).x.normalize())
+                .collect();
+            recover_gradient(s, &self.u, &normals, &self.bem.recovery)
+        });
+        match r {
+            Ok(g) => Ok(g),
+            Err(e) => Err(ParticleError::Recovery(e.to_string())),
+        }
+    }
+
+    /// `C`, the recovered `grad_s C`, the interpolant's `grad_s C` (mesh frame) and the unit normal on
+    /// element `e` at `(xi, eta)`; the exact parts at the radial projection of the point onto the sphere.
+    pub(crate) fn at_element(
+        &self,
+        e: usize,
+        xi: f64,
+        eta: f64,
+    ) -> Result<AtElement, ParticleError> {
+        let s = self.bem.op.space();
+        let x = s.prepared()[e].geom.map(xi, eta).x;
+        let n = x.normalize();
+        let (cs, gs) = self.alpha_c_sin(&n);
+        let c = cs + surface_value(s, &self.u, e, xi, eta);
+        let gs_t = gs - n * n.dot(&gs);
+        let raw = surface_gradient(s, &self.u, e, xi, eta);
+        let rec = self.recovered()?;
+        let g = gs_t + rec.at(s, e, xi, eta, &n);
+        let c_rec = cs + rec.value(s, e, xi, eta);
+        Ok(AtElement {
+            c,
+            c_rec,
+            grad: g,
+            grad_raw: gs_t + raw - n * n.dot(&raw),
+            n,
+        })
+    }
+
+    /// Surface concentration at `(theta_s, phi_s)`.
+    pub fn surface_concentration(&self, theta_s: f64, phi_s: f64) -> Result<f64, ParticleError> {
+        let (e, p) = locate_radial(self.bem.op.space(), mesh_point(theta_s, phi_s))
+            .ok_or(ParticleError::NotOnMesh { theta_s, phi_s })?;
+        Ok(self.at_element(e, p[0], p[1])?.c)
+    }
+
+    /// Surface gradient `grad_s C` at `(theta_s, phi_s)`, global frame.
+    pub fn surface_gradient(
+        &self,
+        theta_s: f64,
+        phi_s: f64,
+    ) -> Result<Vector3<f64>, ParticleError> {
+        let (e, p) = locate_radial(self.bem.op.space(), mesh_point(theta_s, phi_s))
+            .ok_or(ParticleError::NotOnMesh { theta_s, phi_s })?;
+        Ok(self.frame.to_global(&self.at_element(e, p[0], p[1])?.grad))
+    }
+
+    /// Slip `u_s / U0 = -2 (b/b_e) grad_s C` at `(theta_s, phi_s)` (global frame).
+    pub fn slip(&self, theta_s: f64, phi_s: f64, beta: f64) -> Result<Vector3<f64>, ParticleError> {
+        let g = self.surface_gradient(theta_s, phi_s)?;
+        let b = if theta_s.cos() > -self.bem.chi {
+            1.0
+        } else {
+            beta
+        };
+        Ok(g * (-2.0 * b))
+    }
+
+    /// `C` at exterior points `(r_p, theta_s, phi_s)`, `r_p > 1` (representation formula for `C'`).
+    pub fn exterior_concentration(
+        &self,
+        points: &[(f64, f64, f64)],
+    ) -> Result<Vec<f64>, ParticleError> {
+        let xs: Vec<Vector3<f64>> = points
+            .iter()
+            .map(|&(r, t, p)| mesh_point(t, p) * r)
+            .collect();
+        for (x, &(r, t, p)) in xs.iter().zip(points) {
+            if r.is_nan() || r < 1.0 {
+                return Err(ParticleError::InvalidParameter {
+                    name: "r_p",
+                    value: r,
+                    reason: "exterior points need r_p >= 1",
+                });
+            }
+            if (x - self.xs).norm() < 1e-12 {
+                return Err(ParticleError::InvalidParameter {
+                    name: "theta_s",
+                    value: t + 0.0 * p,
+                    reason: "point at the singularity",
+                });
+            }
+        }
+        let cp = exterior_values(self.bem.op.space(), &self.u, &self.data, &xs)?;
+        Ok(cp
+            .iter()
+            .zip(&xs)
+            .map(|(c, x)| c + self.alpha_c_sin(x).0)
+            .collect())
+    }
+
+    /// Samples at the 7-point rule of every element, for L2 norms against a reference.
+    pub fn surface_samples(&self) -> Result<Vec<SurfaceSample>, ParticleError> {
+        let s = self.bem.op.space();
+        let rule = janus_bem::quadrature::triangle_degree5();
+        let mut out = Vec::with_capacity(rule.len() * s.elements().len());
+        for e in 0..s.elements().len() {
+            for q in &rule {
+                let m = s.prepared()[e].geom.map(q.xi, q.eta);
+                let AtElement {
+                    c,
+                    c_rec,
+                    grad: g,
+                    grad_raw: raw,
+                    n,
+                } = self.at_element(e, q.xi, q.eta)?;
+                let (theta_s, phi_s) = angles(&n);
+                out.push(SurfaceSample {
+                    w: q.w * m.jacobian(),
+                    theta_s,
+                    phi_s,
+                    emitting: s.groups()[e] == 0,
+                    c,
+                    c_recovered: c_rec,
+                    grad: self.frame.to_global(&g),
+                    grad_interpolant: self.frame.to_global(&raw),
+                });
+            }
+        }
+        Ok(out)
+    }
+}
