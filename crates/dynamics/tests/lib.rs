@@ -386,7 +386,7 @@ fn bem_field_matches_series_and_confirms_a_fixed_point() -> Result<(), DynamicsE
     let c = confirm_fixed_point(&coarse, &fine, st)?;
     assert!(c.vanishes, "{c:?}");
     // Away from the fixed point the same test fails: dR/dt is resolved and nonzero there.
-    let mut off = st.clone();
+    let mut off = *st;
     off.r += 0.5;
     assert!(!confirm_fixed_point(&coarse, &fine, &off)?.vanishes);
     Ok(())
