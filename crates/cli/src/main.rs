@@ -39,6 +39,8 @@ enum Command {
     /// Studies: truncation accuracy, hard cases (CSV, markdown and PNG into a folder).
     #[command(subcommand)]
     Study(commands::study::StudyCommand),
+    /// Flow and concentration fields around the particle from a scene file (CSV, VTK, PNG).
+    Field(commands::field::FieldArgs),
     /// The default validation run: closed forms against the independent quadrature reference.
     Validate(commands::validate::ValidateArgs),
 }
@@ -52,6 +54,7 @@ fn main() -> ExitCode {
         Command::Dynamics(cmd) => commands::dynamics::run(cmd),
         Command::Study(cmd) => commands::study::run(cmd),
         Command::Validate(args) => commands::validate::run(args),
+        Command::Field(args) => commands::field::run(args),
     };
     match result {
         Ok(code) => code,

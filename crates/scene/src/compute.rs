@@ -5,17 +5,22 @@
 //! - Concentration on the grid: the Laplace BEM representation formula
 //!   ([`janus_particle::JanusSolution::exterior_concentration`]), optionally checked point by point
 //!   against the series (Eq. A9).
-//! - Flow on the grid: the Laplace slip `-2 (b/b_e) grad_s C U0` at the nodes of a coarser Janus Stokes mesh
-//!   (exact sphere), the full Stokes route ([`janus_bem::stokes::StokesProblem::solve_full`]) and the
-//!   boundary-integral representation ([`janus_bem::stokes::FlowField`]). At rim nodes, where the slip
-//!   jumps, the nodal value is the mean of the two caps' one-sided values.
+//! - Flow on the grid: the Laplace slip `-2 (b/b_e) grad_s C U0` (recovered gradient) L2-projected onto
+//!   the nodal space of a Janus Stokes mesh (exact sphere) ([`projected_slip`]), corrected by rigid-mode
+//!   slips so that it drives the by-parts route's velocity ([`corrected_slip`]; the recovered gradient's
+//!   moments are off by a few per cent near the rim, where it is log-singular), then the full Stokes
+//!   route ([`janus_bem::stokes::StokesProblem::solve_full`]) and the boundary-integral representation
+//!   ([`janus_bem::stokes::FlowField`]).
 //!
 //! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame); points with
 //! `|p| < 1 + 1e-9` are inside (masked, status 1); the point at the singularity is masked (status 2).
 
 use crate::error::SceneError;
 use crate::scene::{FlowFrame, GridSpec, Scene};
-use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions, SurfacePoint};
+use janus_bem::stokes::adjoint::MassMatrix;
+use janus_bem::stokes::{
+    FlowField, FlowOptions, RigidVelocity, SlipData, StokesOptions, StokesProblem, SurfacePoint,
+};
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity};
@@ -71,7 +76,11 @@ pub struct VelocityReport {
     pub bem_eq3: Option<Rigid>,
     /// The Stokes BEM by-parts (resistance) route, if the flow was requested.
     pub stokes_by_parts: Option<Rigid>,
-    /// The Stokes BEM full route (the velocity the flow field carries), if the flow was requested.
+    /// The Stokes BEM full route on the L2-projected slip before the rigid-mode correction (a
+    /// diagnostic of the recovered slip near the rim), if the flow was requested.
+    pub stokes_full_uncorrected: Option<Rigid>,
+    /// The Stokes BEM full route after the correction (the velocity the flow field carries), if the flow
+    /// was requested.
     pub stokes_full: Option<Rigid>,
 }
 
@@ -174,8 +183,9 @@ pub fn grid_status(g: &GridSpec, sing_r: Option<f64>) -> Vec<u8> {
     st
 }
 
-/// The nodal slip (mesh frame, units of `U0`) for the Stokes full route.
-fn nodal_slip(
+/// The nodal slip (mesh frame, units of `U0`) at Stokes node `q` for the full route: the Laplace BEM's
+/// recovered `-2 (b/b_e) grad_s C u0`; at rim nodes the mean of the two one-sided values.
+pub fn nodal_slip(
     sol: &JanusSolution<'_>,
     frame: &Frame,
     chi: f64,
@@ -194,6 +204,73 @@ fn nodal_slip(
     } else {
         one(ts)
     }
+}
+
+/// The L2 projection of the Laplace BEM slip `-2 (b/b_e) grad_s C u0` onto the Stokes space's continuous
+/// nodal functions (mesh frame): `M s = int phi_j u_s dS` on the Stokes surface rule. Keeps the slip's
+/// moments (hence `U`, `Omega` and the stresslet) that the nodal interpolant of a slip jumping at the rim
+/// misses.
+pub fn projected_slip(
+    problem: &StokesProblem,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    beta: f64,
+    u0: f64,
+) -> Result<Vec<Vector3<f64>>, SceneError> {
+    let space = problem.space();
+    let rule = problem.surface_rule();
+    let vals: Vec<Vector3<f64>> = rule
+        .par_iter()
+        .map(|q| {
+            let (ts, ps) = angles(&q.point.x);
+            sol.slip(ts, ps, beta).map(|s| frame.to_mesh(&s) * u0)
+        })
+        .collect::<Result<_, _>>()?;
+    let n = space.n_dofs();
+    let nb = space.order().nodes();
+    let mut b = vec![vec![0.0; n]; 3];
+    for (q, v) in rule.iter().zip(&vals) {
+        let dofs = &space.elements()[q.point.element];
+        for a in 0..nb {
+            for (c, bc) in b.iter_mut().enumerate() {
+                bc[dofs[a]] += q.w * q.shape[a] * v[c];
+            }
+        }
+    }
+    let m = MassMatrix::new(space, rule);
+    let mut out = vec![Vector3::zeros(); n];
+    for (c, bc) in b.iter().enumerate() {
+        let x = m.solve(bc, 1e-13)?;
+        for (o, xv) in out.iter_mut().zip(&x) {
+            o[c] = *xv;
+        }
+    }
+    Ok(out)
+}
+
+/// `slip` (nodal, mesh frame) plus the rigid-mode correction that moves the velocities it drives from
+/// `current` to `target` (on the unit sphere: `-(3/2) (I - n n) dU - dOmega x n`, which changes `U` by `dU`
+/// and `Omega` by `dOmega` and nothing else at first order). `target` comes from the by-parts route,
+/// which does not differentiate `C`; the recovered slip's moments are off near the rim.
+pub fn corrected_slip(
+    problem: &StokesProblem,
+    slip: &[Vector3<f64>],
+    current: &RigidVelocity,
+    target: &RigidVelocity,
+) -> Vec<Vector3<f64>> {
+    let du = target.u - current.u;
+    let dw = target.omega - current.omega;
+    let x0 = problem.options().centre;
+    problem
+        .space()
+        .nodes()
+        .iter()
+        .zip(slip)
+        .map(|(p, s)| {
+            let n = (p.coords - x0).normalize();
+            s - (du - n * n.dot(&du)) * 1.5 - dw.cross(&n)
+        })
+        .collect()
 }
 
 /// Run a scene: only the solves and evaluations it requests.
@@ -216,6 +293,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         series_err_bound: series_v.err_bound,
         bem_eq3: None,
         stokes_by_parts: None,
+        stokes_full_uncorrected: None,
         stokes_full: None,
     };
     let grid = scene.grid.as_ref();
@@ -328,17 +406,27 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
                 velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
             }
             let t = Instant::now();
-            let (chi, beta, u0) = (p.chi, p.beta, p.u0);
-            let slip = |q: &SurfacePoint| nodal_slip(&sol, &frame, chi, beta, u0, q);
-            let full = problem.solve_full(&SlipData::Function(&slip))?;
+            let proj = projected_slip(problem, &sol, &frame, p.beta, p.u0)?;
+            let first = problem.solve_full(&SlipData::Nodal(&proj))?;
+            let by_parts = route.rigid_velocity(&sol, p.beta)?;
+            let target = RigidVelocity {
+                u: by_parts.u * p.u0,
+                omega: by_parts.omega * p.u0,
+            };
+            let slip = corrected_slip(problem, &proj, &first.velocity, &target);
+            let full = problem.solve_full(&SlipData::Nodal(&slip))?;
             times.stokes_solve_s = t.elapsed().as_secs_f64();
+            let global = |v: &RigidVelocity| {
+                let (ug, wg) = (frame.to_global(&v.u), frame.to_global(&v.omega));
+                Rigid {
+                    u_r: ug.x,
+                    u_phi: ug.y,
+                    omega_z: wg.z,
+                }
+            };
+            velocities.stokes_full_uncorrected = Some(global(&first.velocity));
+            velocities.stokes_full = Some(global(&full.velocity));
             let (um, wm) = (full.velocity.u, full.velocity.omega);
-            let (ug, wg) = (frame.to_global(&um), frame.to_global(&wm));
-            velocities.stokes_full = Some(Rigid {
-                u_r: ug.x,
-                u_phi: ug.y,
-                omega_z: wg.z,
-            });
             let field = FlowField::new(problem, &full, &FlowOptions::default());
             let comoving = g.frame == FlowFrame::CoMoving;
             let t = Instant::now();

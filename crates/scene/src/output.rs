@@ -137,8 +137,19 @@ pub fn summary(res: &SceneResult) -> String {
     if let Some(b) = &v.stokes_by_parts {
         s += &rigid_row("Stokes BEM, by-parts route", b, r);
     }
+    if let Some(b) = &v.stokes_full_uncorrected {
+        s += &rigid_row(
+            "Stokes BEM, full route on the projected slip (uncorrected)",
+            b,
+            r,
+        );
+    }
     if let Some(b) = &v.stokes_full {
-        s += &rigid_row("Stokes BEM, full route (carried by the flow)", b, r);
+        s += &rigid_row(
+            "Stokes BEM, full route after the rigid-mode correction (carried by the flow)",
+            b,
+            r,
+        );
     }
     if let Some(d) = &res.deviation {
         let _ = writeln!(

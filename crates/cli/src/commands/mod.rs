@@ -2,6 +2,7 @@
 
 pub mod bem;
 pub mod dynamics;
+pub mod field;
 pub mod mesh;
 pub mod series;
 pub mod study;

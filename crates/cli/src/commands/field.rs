@@ -1,0 +1,73 @@
+//! `janus field SCENE.toml --out DIR`: flow and concentration fields around the particle (issue 7).
+//!
+//! Writes into DIR, named after the scene file's stem: `STEM.csv` (grid), `STEM.vtk` (VTK legacy
+//! structured points), `STEM.png` (the figure; beside its free-space counterpart when the scene sets
+//! `outputs.free_space_panel`) and `STEM.md` (velocities by every route, the series check, timings).
+//! A velocities-only scene writes only `STEM.md`. Existing files are kept unless `--force`.
+
+use crate::output::write_atomic;
+use anyhow::{Context, Result};
+use clap::Args;
+use janus_scene::output::{figures_png, grid_csv, grid_vtk, summary};
+use janus_scene::{run as run_scene, Scene};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `janus field`.
+#[derive(Debug, Args)]
+pub struct FieldArgs {
+    /// The scene file (TOML; see docs/fields.md).
+    pub scene: PathBuf,
+    /// Output folder (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Overwrite existing output files.
+    #[arg(long)]
+    pub force: bool,
+    /// Panel size of the PNG in pixels.
+    #[arg(long, default_value_t = 900)]
+    pub panel: u32,
+}
+
+/// Run a scene and write its outputs.
+pub fn run(args: FieldArgs) -> Result<ExitCode> {
+    let text = std::fs::read_to_string(&args.scene)
+        .with_context(|| format!("cannot read {}", args.scene.display()))?;
+    let scene = Scene::parse(&text).with_context(|| format!("in {}", args.scene.display()))?;
+    let stem = args
+        .scene
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene".into());
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let res = run_scene(&scene)?;
+    let mut md = summary(&res);
+    let free = if scene.free_space_panel && scene.singularity.is_some() && scene.grid.is_some() {
+        let f = run_scene(&scene.free_space_counterpart())?;
+        md.push_str("\n\n## Free-space counterpart\n\n");
+        md.push_str(&summary(&f));
+        Some(f)
+    } else {
+        None
+    };
+    let path = |ext: &str| args.out.join(format!("{stem}.{ext}"));
+    if let Some(g) = &res.grid {
+        write_atomic(&path("csv"), grid_csv(g).as_bytes(), args.force)?;
+        write_atomic(
+            &path("vtk"),
+            grid_vtk(g, &scene.title).as_bytes(),
+            args.force,
+        )?;
+        let mut panels = vec![&res];
+        if let Some(f) = &free {
+            panels.push(f);
+        }
+        let png = figures_png(&panels, args.panel)?;
+        write_atomic(&path("png"), &png, args.force)?;
+    }
+    write_atomic(&path("md"), md.as_bytes(), args.force)?;
+    print!("{md}");
+    println!("\nwrote {}/{stem}.*", args.out.display());
+    Ok(ExitCode::SUCCESS)
+}
