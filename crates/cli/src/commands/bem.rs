@@ -293,3 +293,96 @@ fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
         Ok(ExitCode::from(1))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run_batch(kind: &str, input: &str, level: u32) -> (ExitCode, String) {
+        let dir = tempfile::tempdir().unwrap();
+        let cases = dir.path().join("in.csv");
+        let out = dir.path().join("out.csv");
+        std::fs::write(&cases, input).unwrap();
+        let args = BatchArgs {
+            cases,
+            out: out.clone(),
+            level,
+            force: false,
+        };
+        let code = match kind {
+            "velocity" => velocity(&args).unwrap(),
+            _ => concentration(&args).unwrap(),
+        };
+        let text = std::fs::read_to_string(&out).unwrap();
+        // Never overwritten without --force.
+        assert!(velocity(&args).is_err());
+        (code, text)
+    }
+
+    #[test]
+    fn velocity_batch_matches_the_series_and_reports_bad_rows() {
+        let input = "chi,beta,alpha,u0,r,theta\n0,0,1,1,2,0.9\n0,0,1,1,nan,0\n0,0,1,1,0.9,0\n";
+        let (code, text) = run_batch("velocity", input, 2);
+        assert_eq!(code, ExitCode::from(1));
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(
+            lines[0],
+            "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est"
+        );
+        assert_eq!(lines.len(), 2, "{text}");
+        let cells: Vec<&str> = lines[1].split(',').collect();
+        let v = janus_series::JanusParticle::new(0.0, 0.0, 1.0)
+            .unwrap()
+            .velocity(1.0, 2.0, 0.9, &janus_series::SeriesOptions::default())
+            .unwrap();
+        let u_r: f64 = cells[6].parse().unwrap();
+        let est: f64 = cells[13].parse().unwrap();
+        assert!((u_r - v.u_r).abs() < 1e-3, "{u_r} vs {}", v.u_r);
+        assert!(est > 0.0 && est < 1e-2);
+        assert_eq!(cells[9], "");
+    }
+
+    #[test]
+    fn concentration_batch_surface_and_exterior_points() {
+        let input =
+            "chi,alpha,r,theta,theta_s,phi_s,r_p\n0,1,2,0.9,0.5,0.3,1\n0,1,2,0.9,0.5,0.3,1.5\n";
+        let (code, text) = run_batch("concentration", input, 2);
+        assert_eq!(code, ExitCode::SUCCESS);
+        let b = janus_series::JanusBalance::new(0.0).unwrap();
+        for (line, rp) in text.lines().skip(1).zip([1.0, 1.5]) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let c: f64 = cells[7].parse().unwrap();
+            let want = janus_series::concentration::concentration(
+                b,
+                janus_series::concentration::Placement {
+                    alpha: 1.0,
+                    r: 2.0,
+                    theta: 0.9,
+                },
+                janus_series::FieldPoint {
+                    r_p: rp,
+                    theta_s: 0.5,
+                    phi_s: 0.3,
+                },
+                janus_series::Truncation::default(),
+            )
+            .unwrap()
+            .value;
+            assert!(
+                (c - want).abs() < 1e-2 * want.abs(),
+                "r_p {rp}: {c} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn near_contact_rows_get_a_refined_mesh() {
+        let (spec, local) = velocity_spec(3, 1.05, 0.3);
+        assert!(local && !spec.exact_sphere);
+        let r = spec.refine.unwrap();
+        assert_eq!((spec.level, r.levels), (2, 4));
+        assert!((r.radius - 0.2).abs() < 1e-12);
+        let (spec, local) = velocity_spec(3, 2.0, 0.3);
+        assert!(!local && spec.refine.is_none() && spec.level == 3);
+    }
+}
