@@ -102,7 +102,7 @@ fn squirmer(b: &[f64], x: &Vector3<f64>) -> Vector3<f64> {
 fn free_space_flow_matches_the_exact_squirmer_field() {
     let (chi, beta) = (0.0, -2.0);
     let b = modes(chi, beta, 500, 1500);
-    // U = 2 B1 / 3 along d against the series' free-space speed (here 1/2 for chi = 0 and any beta).
+    // U = 2 B1 / 3 along d against the series. free-space velocity (1 + beta) / 2 = -1/2 here.
     assert!((2.0 / 3.0 * b[1] + 0.5).abs() < 1e-6, "B1 = {}", b[1]);
     let lap: u32 = std::env::var("FLOW_LAP")
         .ok()
