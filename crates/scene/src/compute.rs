@@ -17,6 +17,7 @@
 
 use crate::error::SceneError;
 use crate::scene::{FlowFrame, GridSpec, Scene};
+use crate::squirmer::Squirmer;
 use janus_bem::stokes::adjoint::MassMatrix;
 use janus_bem::stokes::{
     FlowField, FlowOptions, RigidVelocity, SlipData, StokesOptions, StokesProblem, SurfacePoint,
@@ -142,6 +143,21 @@ pub struct SeriesDeviation {
     pub points: usize,
 }
 
+/// Deviation of the BEM flow (lab frame) from the exact squirmer field of the series slip, free space
+/// only, relative to the largest exact speed at r >= 1.2 on the grid.
+/// Points with r < 1.02 are not compared (the 500-mode sum is not converged there).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlowDeviation {
+    /// max |u - u_exact| / max |u_exact| over points with r >= 1.2 farther than 0.15 from the rim.
+    pub far: f64,
+    /// The same over 1.02 <= r < 1.2, farther than 0.15 from the rim.
+    pub near: f64,
+    /// The same within 0.15 of the rim (r >= 1.02).
+    pub rim: f64,
+    /// The scale: max |u_exact| over grid points with r >= 1.2.
+    pub scale: f64,
+}
+
 /// Everything a scene produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SceneResult {
@@ -153,6 +169,8 @@ pub struct SceneResult {
     pub grid: Option<GridField>,
     /// The BEM concentration's deviation from the series on the grid, if checked.
     pub deviation: Option<SeriesDeviation>,
+    /// The BEM flow's deviation from the exact squirmer field (free space with flow and the check on).
+    pub flow_deviation: Option<FlowDeviation>,
     /// Laplace and Stokes degrees of freedom (0 when not built).
     pub dofs: (usize, usize),
     /// Stage timings.
@@ -318,6 +336,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
 
     let mut out_grid = None;
     let mut deviation = None;
+    let mut flow_deviation = None;
     if let Some(g) = grid {
         let status = grid_status(g, scene.singularity.map(|s| s.r));
         let fluid: Vec<usize> = (0..status.len()).filter(|&k| status[k] == FLUID).collect();
@@ -430,24 +449,80 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             let field = FlowField::new(problem, &full, &FlowOptions::default());
             let comoving = g.frame == FlowFrame::CoMoving;
             let t = Instant::now();
-            let uv: Vec<[f64; 3]> = fluid
+            let lab: Vec<Option<Vector3<f64>>> = fluid
                 .par_iter()
                 .map(|&k| {
                     let (x, y) = xy(k);
-                    let m = to_mesh(&frame, x, y);
-                    match field.velocity(&m) {
-                        Ok(mut v) => {
-                            if comoving {
-                                v -= um + wm.cross(&m);
-                            }
-                            let v = frame.to_global(&v);
-                            [v.x, v.y, v.z]
-                        }
-                        Err(_) => [f64::NAN; 3],
-                    }
+                    field.velocity(&to_mesh(&frame, x, y)).ok()
                 })
                 .collect();
             times.flow_s = t.elapsed().as_secs_f64();
+            let uv: Vec<[f64; 3]> = fluid
+                .iter()
+                .zip(&lab)
+                .map(|(&k, v)| match v {
+                    Some(v) => {
+                        let (x, y) = xy(k);
+                        let m = to_mesh(&frame, x, y);
+                        let v = if comoving {
+                            v - (um + wm.cross(&m))
+                        } else {
+                            *v
+                        };
+                        let v = frame.to_global(&v);
+                        [v.x, v.y, v.z]
+                    }
+                    None => [f64::NAN; 3],
+                })
+                .collect();
+            if scene.singularity.is_none() && g.series_check {
+                let t = Instant::now();
+                let sq = Squirmer::from_series(p.chi, p.beta, p.u0, 500, 1500)?;
+                let exact: Vec<Vector3<f64>> = fluid
+                    .par_iter()
+                    .map(|&k| {
+                        let (x, y) = xy(k);
+                        sq.velocity(&to_mesh(&frame, x, y))
+                    })
+                    .collect();
+                let rim_angle = (-p.chi).acos();
+                let rims = [p.theta + rim_angle, p.theta - rim_angle].map(|a| (a.cos(), a.sin()));
+                let far_max = fluid
+                    .iter()
+                    .zip(&exact)
+                    .filter(|(&k, _)| {
+                        let (x, y) = xy(k);
+                        x.hypot(y) >= 1.2
+                    })
+                    .map(|(_, v)| v.norm())
+                    .fold(0.0f64, f64::max);
+                let scale = far_max;
+                let mut d = FlowDeviation {
+                    far: 0.0,
+                    near: 0.0,
+                    rim: 0.0,
+                    scale,
+                };
+                for ((&k, v), e) in fluid.iter().zip(&lab).zip(&exact) {
+                    let Some(v) = v else { continue };
+                    let (x, y) = xy(k);
+                    if x.hypot(y) < 1.02 {
+                        continue;
+                    }
+                    let err = (v - e).norm() / scale;
+                    let by_rim = rims.iter().any(|&(rx, ry)| (x - rx).hypot(y - ry) < 0.15);
+                    let slot = if by_rim {
+                        &mut d.rim
+                    } else if x.hypot(y) < 1.2 {
+                        &mut d.near
+                    } else {
+                        &mut d.far
+                    };
+                    *slot = slot.max(err);
+                }
+                flow_deviation = Some(d);
+                times.series_s += t.elapsed().as_secs_f64();
+            }
             let mut u = vec![[f64::NAN; 3]; status.len()];
             for (&k, v) in fluid.iter().zip(&uv) {
                 u[k] = *v;
@@ -467,6 +542,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         velocities,
         grid: out_grid,
         deviation,
+        flow_deviation,
         dofs,
         times,
     })

@@ -16,6 +16,7 @@ pub mod compute;
 pub mod error;
 pub mod output;
 pub mod scene;
+pub mod squirmer;
 
 pub use compute::{run, GridField, Rigid, SceneResult, StageTimes, VelocityReport};
 pub use error::SceneError;

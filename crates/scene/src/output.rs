@@ -159,13 +159,21 @@ pub fn summary(res: &SceneResult) -> String {
             d.points, d.max_abs, d.max_series, d.max_abs_near
         );
     }
+    if let Some(d) = &res.flow_deviation {
+        let _ = writeln!(
+            s,
+            "\nFlow (lab frame), BEM against the exact squirmer field of the series slip, max |du| / max_(r >= 1.2) |u_exact| \
+             (= {:.3e}; points with r < 1.02 not compared): r >= 1.2 {:.2e}; 1.02 <= r < 1.2 {:.2e}; within 0.15 of the rim {:.2e}",
+            d.scale, d.far, d.near, d.rim
+        );
+    }
     let t = &res.times;
     let _ = writeln!(
         s,
         "\nDOF: Laplace {}, Stokes {}\n\n| stage | s |\n|---|---|\n| Laplace set-up | {:.3} |\n\
          | Laplace solve | {:.3} |\n| Stokes set-up | {:.3} |\n| Stokes full solve | {:.3} |\n\
          | concentration on grid (BEM) | {:.3} |\n| flow on grid (BEM) | {:.3} |\n\
-         | series check on grid | {:.3} |\n| **solves** | {:.3} |\n| **field evaluation** | {:.3} |",
+         | series checks on grid (Eq. A9, squirmer) | {:.3} |\n| **solves** | {:.3} |\n| **field evaluation** | {:.3} |",
         res.dofs.0,
         res.dofs.1,
         t.laplace_setup_s,
