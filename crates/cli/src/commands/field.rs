@@ -71,3 +71,66 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     println!("\nwrote {}/{stem}.*", args.out.display());
     Ok(ExitCode::SUCCESS)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r#"
+title = "cli test"
+[particle]
+chi = 0.0
+beta = 1.0
+mesh_level = 1
+[singularity]
+alpha = 2.0
+r = 3.0
+[outputs]
+velocities = true
+[outputs.grid]
+x = [-2.0, 2.0]
+y = [-2.0, 2.0]
+nx = 9
+ny = 9
+"#;
+
+    fn args(dir: &std::path::Path, scene: &std::path::Path, force: bool) -> FieldArgs {
+        FieldArgs {
+            scene: scene.to_path_buf(),
+            out: dir.join("out"),
+            force,
+            panel: 300,
+        }
+    }
+
+    #[test]
+    fn writes_the_outputs_and_refuses_to_overwrite() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("s.toml");
+        std::fs::write(&scene, SCENE).unwrap();
+        run(args(dir.path(), &scene, false)).unwrap();
+        for ext in ["csv", "vtk", "png", "md"] {
+            assert!(
+                dir.path().join("out").join(format!("s.{ext}")).exists(),
+                "{ext}"
+            );
+        }
+        let again = run(args(dir.path(), &scene, false)).unwrap_err();
+        assert!(again.to_string().contains("--force"), "{again}");
+        run(args(dir.path(), &scene, true)).unwrap();
+        // A velocities-only scene writes only the summary.
+        let vel = dir.path().join("v.toml");
+        std::fs::write(&vel, SCENE.split("[outputs.grid]").next().unwrap()).unwrap();
+        run(args(dir.path(), &vel, false)).unwrap();
+        assert!(dir.path().join("out/v.md").exists());
+        assert!(!dir.path().join("out/v.csv").exists());
+        // Errors name the key and the line.
+        std::fs::write(
+            &scene,
+            SCENE.replace("beta = 1.0", "beta = 1.0\ncolour = 2"),
+        )
+        .unwrap();
+        let e = format!("{:#}", run(args(dir.path(), &scene, true)).unwrap_err());
+        assert!(e.contains("colour") && e.contains("line 6"), "{e}");
+    }
+}
