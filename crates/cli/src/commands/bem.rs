@@ -11,7 +11,10 @@
 //!   `c,err_bound,dof,time_s,err_est`. One mesh per chi (exact sphere geometry, P2), factored once for
 //!   all rows with that chi; surface values from the recovered local fits.
 //! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms,dof,time_s,
-//!   err_est` (reciprocal-theorem route, Eq. 3). Rows with `r >= 1.5` share one uniform mesh per chi; a
+//!   err_est`. `--route eq3` (default): the sphere's reciprocal-theorem formulas (Eq. 3) on the
+//!   Laplace slip; `--route stokes`: the Stokes BEM resistance route (`janus_particle::stokes_route`:
+//!   six rigid-body tractions on a Janus mesh one level coarser with exact sphere geometry, factored
+//!   once per mesh, then O(N) per row), valid for any body. Rows with `r >= 1.5` share one uniform mesh per chi; a
 //!   near-contact row (`r < 1.5`) gets a mesh one level coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
@@ -19,6 +22,8 @@ use crate::output::write_atomic;
 use crate::table::{num, read_rows};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
+use janus_bem::stokes::StokesOptions;
+use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{richardson_error, JanusBem, MeshSpec, ParticleError, Singularity};
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -46,9 +51,21 @@ pub struct BatchArgs {
     /// Mesh level (ring-generator level; DOF about 2000 at level 3, 8000 at level 4).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=5))]
     pub level: u32,
+    /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM resistance route.
+    #[arg(long, value_enum, default_value_t = Route::Eq3)]
+    pub route: Route,
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+}
+
+/// How the velocities are obtained from the Laplace solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Route {
+    /// The sphere's reciprocal-theorem formulas (paper Eq. 3).
+    Eq3,
+    /// The Stokes BEM: six rigid-body problems once per mesh, reciprocal theorem per row.
+    Stokes,
 }
 
 /// Run a BEM subcommand.
@@ -212,6 +229,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
         "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
     );
     let mut cache = MeshCache::default();
+    let mut routes: HashMap<Vec<u64>, Result<StokesRoute, String>> = HashMap::new();
     for row in &rows {
         let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
             continue;
@@ -234,10 +252,28 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
             }
             cache.ensure(key.clone(), chi, &spec);
             let result = cache.get(&key).and_then(|bem| {
-                bem.solve(sing)
-                    .and_then(|s| s.velocity(beta, u0))
-                    .map(|v| (v, bem.dofs()))
-                    .map_err(|e: ParticleError| e.to_string())
+                let sol = bem.solve(sing).map_err(|e| e.to_string())?;
+                match args.route {
+                    Route::Eq3 => sol
+                        .velocity(beta, u0)
+                        .map(|v| (v, bem.dofs()))
+                        .map_err(|e: ParticleError| e.to_string()),
+                    Route::Stokes => {
+                        let route = routes.entry(key.clone()).or_insert_with(|| {
+                            let mesh = StokesMesh::Janus {
+                                level: level.saturating_sub(1).max(1),
+                                exact_sphere: true,
+                            };
+                            StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
+                                .map_err(|e| e.to_string())
+                        });
+                        let route = route.as_ref().map_err(Clone::clone)?;
+                        route
+                            .velocity(&sol, beta, u0)
+                            .map(|v| (v, bem.dofs()))
+                            .map_err(|e| e.to_string())
+                    }
+                }
             });
             match result {
                 Ok((v, n)) => {
@@ -299,6 +335,10 @@ mod tests {
     use super::*;
 
     fn run_batch(kind: &str, input: &str, level: u32) -> (ExitCode, String) {
+        run_batch_route(kind, input, level, Route::Eq3)
+    }
+
+    fn run_batch_route(kind: &str, input: &str, level: u32, route: Route) -> (ExitCode, String) {
         let dir = tempfile::tempdir().unwrap();
         let cases = dir.path().join("in.csv");
         let out = dir.path().join("out.csv");
@@ -307,6 +347,7 @@ mod tests {
             cases,
             out: out.clone(),
             level,
+            route,
             force: false,
         };
         let code = match kind {
@@ -340,6 +381,29 @@ mod tests {
         assert!((u_r - v.u_r).abs() < 1e-3, "{u_r} vs {}", v.u_r);
         assert!(est > 0.0 && est < 1e-2);
         assert_eq!(cells[9], "");
+    }
+
+    #[test]
+    fn stokes_route_matches_the_series() {
+        let input = "chi,beta,alpha,u0,r,theta\n0,-2,10,1,2.5,0.9\n";
+        let (code, text) = run_batch_route("velocity", input, 2, Route::Stokes);
+        assert_eq!(code, ExitCode::SUCCESS);
+        let cells: Vec<f64> = text
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .take(9)
+            .map(|c| c.parse().unwrap())
+            .collect();
+        let v = janus_series::JanusParticle::new(0.0, -2.0, 1.0)
+            .unwrap()
+            .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
+            .unwrap();
+        let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
+        for (got, want) in cells[6..9].iter().zip([v.u_r, v.u_phi, v.omega_z]) {
+            assert!((got - want).abs() < 2e-3 * scale, "{got} vs {want}");
+        }
     }
 
     #[test]
