@@ -7,7 +7,10 @@ cargo build --release -p janus-cli
 BIN="${CARGO_TARGET_DIR:-target}/release/janus"
 OUT=docs/figures/fields
 mkdir -p "$OUT"
-for s in docs/scenes/*.toml; do
+for s in docs/scenes/fig7a.toml docs/scenes/fig7b.toml; do
     "$BIN" field "$s" --out "$OUT" --force
 done
+# Fig. 2: the three betas, each on its own and side by side in fig2.png.
+"$BIN" field docs/scenes/fig2_beta_m2.toml docs/scenes/fig2_beta_1.toml docs/scenes/fig2_beta_10.toml \
+    --out "$OUT" --combined fig2 --panel 700 --force
 rm -f "$OUT"/*.csv "$OUT"/*.vtk

@@ -274,8 +274,8 @@ pub fn figure(res: &SceneResult) -> Option<Figure> {
     let (dth_c, dth_s) = (p.theta.cos(), p.theta.sin());
     let n = 240;
     for (emitting, color) in [(true, Rgb::RED), (false, Rgb::BLUE)] {
-        for ring in 1..=34 {
-            let rad = ring as f64 / 34.0;
+        for ring in 1..=60 {
+            let rad = ring as f64 / 60.0;
             let mut pts = Vec::new();
             for a in 0..=n {
                 let phi = a as f64 / n as f64 * std::f64::consts::TAU;

@@ -3,21 +3,26 @@
 //! Writes into DIR, named after the scene file's stem: `STEM.csv` (grid), `STEM.vtk` (VTK legacy
 //! structured points), `STEM.png` (the figure; beside its free-space counterpart when the scene sets
 //! `outputs.free_space_panel`) and `STEM.md` (velocities by every route, the series check, timings).
-//! A velocities-only scene writes only `STEM.md`. Existing files are kept unless `--force`.
+//! A velocities-only scene writes only `STEM.md`. Several scenes may be given; `--combined NAME` also
+//! writes `NAME.png` with their main panels side by side. Existing files are kept unless `--force`.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::Args;
 use janus_scene::output::{figures_png, grid_csv, grid_vtk, summary};
-use janus_scene::{run as run_scene, Scene};
-use std::path::PathBuf;
+use janus_scene::{run as run_scene, Scene, SceneResult};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Arguments of `janus field`.
 #[derive(Debug, Args)]
 pub struct FieldArgs {
-    /// The scene file (TOML; see docs/fields.md).
-    pub scene: PathBuf,
+    /// The scene file(s) (TOML; see docs/fields.md), each written as its own set of outputs.
+    #[arg(required = true, num_args = 1..)]
+    pub scenes: Vec<PathBuf>,
+    /// Also write NAME.png with the main panel of every scene side by side (e.g. Fig. 2's three betas).
+    #[arg(long, value_name = "NAME")]
+    pub combined: Option<String>,
     /// Output folder (created if missing).
     #[arg(long)]
     pub out: PathBuf,
@@ -29,13 +34,30 @@ pub struct FieldArgs {
     pub panel: u32,
 }
 
-/// Run a scene and write its outputs.
+/// Run the scenes and write their outputs.
 pub fn run(args: FieldArgs) -> Result<ExitCode> {
-    let text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read {}", args.scene.display()))?;
-    let scene = Scene::parse(&text).with_context(|| format!("in {}", args.scene.display()))?;
-    let stem = args
-        .scene
+    let mut mains = Vec::new();
+    for scene in &args.scenes {
+        mains.push(run_one(&args, scene)?);
+    }
+    if let Some(name) = &args.combined {
+        let panels: Vec<&SceneResult> = mains.iter().filter(|r| r.grid.is_some()).collect();
+        if !panels.is_empty() {
+            let png = figures_png(&panels, args.panel)?;
+            let path = args.out.join(format!("{name}.png"));
+            write_atomic(&path, &png, args.force)?;
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Run one scene, write its outputs and return its result.
+fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
+    let text = std::fs::read_to_string(scene_path)
+        .with_context(|| format!("cannot read {}", scene_path.display()))?;
+    let scene = Scene::parse(&text).with_context(|| format!("in {}", scene_path.display()))?;
+    let stem = scene_path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "scene".into());
@@ -69,7 +91,7 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     write_atomic(&path("md"), md.as_bytes(), args.force)?;
     print!("{md}");
     println!("\nwrote {}/{stem}.*", args.out.display());
-    Ok(ExitCode::SUCCESS)
+    Ok(res)
 }
 
 #[cfg(test)]
@@ -96,7 +118,8 @@ ny = 9
 
     fn args(dir: &std::path::Path, scene: &std::path::Path, force: bool) -> FieldArgs {
         FieldArgs {
-            scene: scene.to_path_buf(),
+            scenes: vec![scene.to_path_buf()],
+            combined: None,
             out: dir.join("out"),
             force,
             panel: 300,
@@ -117,7 +140,11 @@ ny = 9
         }
         let again = run(args(dir.path(), &scene, false)).unwrap_err();
         assert!(again.to_string().contains("--force"), "{again}");
-        run(args(dir.path(), &scene, true)).unwrap();
+        let mut both = args(dir.path(), &scene, true);
+        both.scenes.push(scene.clone());
+        both.combined = Some("both".into());
+        run(both).unwrap();
+        assert!(dir.path().join("out/both.png").exists());
         // A velocities-only scene writes only the summary.
         let vel = dir.path().join("v.toml");
         std::fs::write(&vel, SCENE.split("[outputs.grid]").next().unwrap()).unwrap();
