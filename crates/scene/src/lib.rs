@@ -20,4 +20,4 @@ pub mod squirmer;
 
 pub use compute::{run, GridField, Rigid, SceneResult, StageTimes, VelocityReport};
 pub use error::SceneError;
-pub use scene::{FlowFrame, GridSpec, ParticleSpec, Scene, SingularitySpec};
+pub use scene::{FlowFrame, FlowStyle, GridSpec, ParticleSpec, Scene, SingularitySpec};

@@ -3,6 +3,7 @@
 //! writes them (the CLI atomically).
 
 use crate::compute::{GridField, Rigid, SceneResult, FLUID};
+use crate::scene::FlowStyle;
 use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
 use std::fmt::Write;
 
@@ -229,7 +230,23 @@ pub fn figure(res: &SceneResult) -> Option<Figure> {
             label: "(C - C_inf) / C0".into(),
         });
     }
-    if let Some(u) = &g.u {
+    if let (Some(u), FlowStyle::Streamlines) = (&g.u, sp.flow_style) {
+        let (lines, heads) = streamlines(g, u);
+        for points in lines {
+            fig.push(Layer::Line {
+                points,
+                color: Rgb::WHITE,
+                width: 1,
+                label: None,
+            });
+        }
+        fig.push(Layer::Arrows {
+            arrows: heads,
+            color: Rgb::WHITE,
+            width: 1,
+            head: 6,
+        });
+    } else if let Some(u) = &g.u {
         let target = 24usize;
         let (si, sj) = ((sp.nx / target).max(1), (sp.ny / target).max(1));
         let (dx, dy) = sp.spacing();
@@ -328,6 +345,122 @@ pub fn figure(res: &SceneResult) -> Option<Figure> {
         }
     }
     Some(fig)
+}
+
+/// In-plane velocity at `(x, y)` by bilinear interpolation; `None` outside the grid or next to a masked
+/// point.
+fn sample(g: &GridField, u: &[[f64; 3]], x: f64, y: f64) -> Option<(f64, f64)> {
+    let sp = &g.spec;
+    let (dx, dy) = sp.spacing();
+    let fx = (x - sp.x[0]) / dx;
+    let fy = (y - sp.y[0]) / dy;
+    if !(fx >= 0.0 && fy >= 0.0 && fx <= (sp.nx - 1) as f64 && fy <= (sp.ny - 1) as f64) {
+        return None;
+    }
+    let (i, j) = ((fx as usize).min(sp.nx - 2), (fy as usize).min(sp.ny - 2));
+    let (tx, ty) = (fx - i as f64, fy - j as f64);
+    let mut v = (0.0, 0.0);
+    for (di, dj, w) in [
+        (0, 0, (1.0 - tx) * (1.0 - ty)),
+        (1, 0, tx * (1.0 - ty)),
+        (0, 1, (1.0 - tx) * ty),
+        (1, 1, tx * ty),
+    ] {
+        let k = (j + dj) * sp.nx + i + di;
+        let (a, b) = (u[k][0], u[k][1]);
+        if g.status[k] != FLUID || !a.is_finite() || !b.is_finite() {
+            return None;
+        }
+        v.0 += w * a;
+        v.1 += w * b;
+    }
+    Some(v)
+}
+
+/// Evenly seeded streamlines (a 30 x 30 occupancy grid keeps them apart), traced both ways from each
+/// seed by midpoint steps along the unit direction; one arrow head at the middle of each line.
+fn streamlines(g: &GridField, u: &[[f64; 3]]) -> (Vec<Vec<(f64, f64)>>, Vec<Arrow>) {
+    let sp = &g.spec;
+    let (wx, wy) = (sp.x[1] - sp.x[0], sp.y[1] - sp.y[0]);
+    let cells = 30usize;
+    let mut occupied = vec![false; cells * cells];
+    let cell = |x: f64, y: f64| {
+        let i = (((x - sp.x[0]) / wx * cells as f64) as usize).min(cells - 1);
+        let j = (((y - sp.y[0]) / wy * cells as f64) as usize).min(cells - 1);
+        j * cells + i
+    };
+    let h = 0.25 * wx.min(wy) / cells as f64;
+    let max_steps = 4 * cells * 4;
+    let mut lines = Vec::new();
+    let mut heads = Vec::new();
+    let seeds = 15usize;
+    for sj in 0..seeds {
+        for si in 0..seeds {
+            let x0 = sp.x[0] + (si as f64 + 0.5) / seeds as f64 * wx;
+            let y0 = sp.y[0] + (sj as f64 + 0.5) / seeds as f64 * wy;
+            if occupied[cell(x0, y0)] || sample(g, u, x0, y0).is_none() {
+                continue;
+            }
+            let mut halves: Vec<Vec<(f64, f64)>> = Vec::new();
+            let mut mine = Vec::new();
+            for dir in [1.0, -1.0] {
+                let mut pts = Vec::new();
+                let (mut x, mut y) = (x0, y0);
+                for _ in 0..max_steps {
+                    let Some(v) = sample(g, u, x, y) else { break };
+                    let m = v.0.hypot(v.1);
+                    if m.is_nan() || m <= 1e-12 {
+                        break;
+                    }
+                    let (xm, ym) = (x + 0.5 * h * dir * v.0 / m, y + 0.5 * h * dir * v.1 / m);
+                    let Some(w) = sample(g, u, xm, ym) else { break };
+                    let mw = w.0.hypot(w.1);
+                    if mw.is_nan() || mw <= 1e-12 {
+                        break;
+                    }
+                    x += h * dir * w.0 / mw;
+                    y += h * dir * w.1 / mw;
+                    let c = cell(x, y);
+                    if occupied[c] && c != cell(x0, y0) && !mine.contains(&c) {
+                        break;
+                    }
+                    // Re-entering one of its own earlier cells: a closed orbit, stop.
+                    if mine.contains(&c) && mine.last() != Some(&c) {
+                        break;
+                    }
+                    if !mine.contains(&c) {
+                        mine.push(c);
+                    }
+                    pts.push((x, y));
+                }
+                halves.push(pts);
+            }
+            for &c in &mine {
+                occupied[c] = true;
+            }
+            occupied[cell(x0, y0)] = true;
+            let mut line: Vec<(f64, f64)> = halves[1].iter().rev().copied().collect();
+            line.push((x0, y0));
+            line.extend(halves[0].iter().copied());
+            if line.len() < 8 {
+                continue;
+            }
+            let mid = line.len() / 2;
+            let (a, b) = (line[mid - 1], line[mid + 1]);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let n = dx.hypot(dy);
+            if n > 0.0 {
+                heads.push(Arrow {
+                    x: a.0,
+                    y: a.1,
+                    dx: dx / n * 0.02 * wx,
+                    dy: dy / n * 0.02 * wx,
+                });
+            }
+            lines.push(line);
+        }
+    }
+    (lines, heads)
 }
 
 /// Render one or more scene figures side by side (one row) to PNG.

@@ -24,12 +24,24 @@
 //! concentration = true
 //! flow = true
 //! frame = "lab"        # or "co-moving"
+//! flow_style = "arrows" # or "streamlines"
 //! ```
 
 use crate::error::SceneError;
 use serde::Deserialize;
 use std::f64::consts::PI;
 use toml::Spanned;
+
+/// How the figure draws the flow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum FlowStyle {
+    /// Arrows on a coarse sub-grid (length ~ sqrt |u|).
+    #[default]
+    Arrows,
+    /// Streamlines of the in-plane flow (evenly seeded, direction arrows at their middles).
+    Streamlines,
+}
 
 /// The frame the flow is reported in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
@@ -81,6 +93,8 @@ struct RawGrid {
     frame: Option<FlowFrame>,
     #[serde(default)]
     series_check: Option<bool>,
+    #[serde(default)]
+    flow_style: Option<FlowStyle>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -150,6 +164,8 @@ pub struct GridSpec {
     pub frame: FlowFrame,
     /// Also evaluate the series (Eq. A9) at every grid point and report the BEM's deviation.
     pub series_check: bool,
+    /// How the figure draws the flow.
+    pub flow_style: FlowStyle,
 }
 
 impl GridSpec {
@@ -314,6 +330,7 @@ impl Scene {
                     flow: g.flow.unwrap_or(false),
                     frame: g.frame.unwrap_or_default(),
                     series_check: g.series_check.unwrap_or(true),
+                    flow_style: g.flow_style.unwrap_or_default(),
                 })
             }
             None => None,

@@ -140,6 +140,21 @@ fn flow_scene_masks_inside_and_carries_the_particle_velocity_far_away() {
         assert_eq!(u[k][0].is_nan(), *st != 0, "point {k}");
     }
     assert!(r.velocities.stokes_full.is_some() && r.dofs.1 > 0);
+    let arrows = janus_scene::output::figure(&r).unwrap();
+    let mut s2 =
+        Scene::parse(&src.replace("frame = \"co-moving\"", "flow_style = \"streamlines\""))
+            .unwrap();
+    s2.title = "streamlines".into();
+    let r2 = run(&s2).unwrap();
+    let lines = |f: &janus_plot::Figure| {
+        f.layers
+            .iter()
+            .filter(|l| matches!(l, janus_plot::Layer::Line { .. }))
+            .count()
+    };
+    let stream = janus_scene::output::figure(&r2).unwrap();
+    assert!(lines(&stream) > lines(&arrows), "streamlines drawn");
+    assert!(janus_scene::output::figures_png(&[&r2], 300).is_ok());
     let vtk = janus_scene::output::grid_vtk(g, "t");
     assert!(vtk.contains("DIMENSIONS 9 7 1") && vtk.contains("VECTORS u double"));
     assert!(!vtk.contains("NaN") && !vtk.contains("nan"));
