@@ -1,11 +1,11 @@
-//! `janus study truncation|hard-cases|speed --out DIR`: the studies of docs/validation.md, each writing CSV,
+//! `janus study truncation|hard-cases|speed|mesh --out DIR`: the studies of docs/validation.md, each writing CSV,
 //! a markdown summary and (where it has one) a PNG plot into DIR.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use janus_validate::report;
-use janus_validate::studies::{hard_cases, speed, truncation};
+use janus_validate::studies::{hard_cases, mesh, speed, truncation};
 use janus_validate::Verdict;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -20,6 +20,20 @@ pub enum StudyCommand {
     /// Speed against error: series (tolerance and fixed-N modes) against the BEM (first and further
     /// configurations), the Pareto fronts.
     Speed(SpeedArgs),
+    /// Mesh convergence of the BEM against the series: relative errors of C, grad_s C and (U, Omega)
+    /// against DOF with observed orders, for curved P2 (interpolant and exact sphere), flat P1 and
+    /// rim-graded P2.
+    Mesh(MeshArgs),
+}
+
+/// `mesh` arguments.
+#[derive(Debug, Args)]
+pub struct MeshArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Finest mesh level of the ladder 1..=max-level (each level halves the edge).
+    #[arg(long, default_value_t = 3)]
+    pub max_level: u32,
 }
 
 /// `speed` arguments.
@@ -77,6 +91,21 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("speed.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&speed::figures(&ladders), 2, 640, 480)?;
             write_atomic(&a.out.join("speed.png"), &png, a.force)?;
+            print!("{md}");
+            Ok(ExitCode::SUCCESS)
+        }
+        StudyCommand::Mesh(MeshArgs { out: a, max_level }) => {
+            prepare(&a.out)?;
+            let rows = mesh::run(max_level)?;
+            let md = mesh::markdown(&rows);
+            write_atomic(
+                &a.out.join("mesh.csv"),
+                mesh::csv(&rows).as_bytes(),
+                a.force,
+            )?;
+            write_atomic(&a.out.join("mesh.md"), md.as_bytes(), a.force)?;
+            let png = janus_plot::render_panels_png(&mesh::figures(&rows), 2, 640, 480)?;
+            write_atomic(&a.out.join("mesh.png"), &png, a.force)?;
             print!("{md}");
             Ok(ExitCode::SUCCESS)
         }

@@ -2,5 +2,6 @@
 //! writes as CSV, a markdown summary and a PNG plot.
 
 pub mod hard_cases;
+pub mod mesh;
 pub mod speed;
 pub mod truncation;
