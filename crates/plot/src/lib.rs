@@ -528,9 +528,10 @@ fn range_for(axis: &Axis, data: (f64, f64), name: &'static str) -> Result<(f64, 
 fn tick_label(log: bool, v: f64) -> String {
     let v = if log { 10f64.powf(v) } else { v };
     let a = v.abs();
-    if a == 0.0 {
+    // On a linear axis a tick at round-off distance from zero is zero (e.g. -6e-17 on a colour bar).
+    if a == 0.0 || (!log && a < 1e-12) {
         "0".to_string()
-    } else if !(1e-3..1e4).contains(&a) {
+    } else if !(1e-2..1e4).contains(&a) {
         format!("{v:.0e}")
     } else if a >= 100.0 || (v - v.round()).abs() < 1e-9 * a.max(1.0) {
         format!("{v:.0}")
@@ -882,6 +883,15 @@ fn marker_outline(m: Marker, s: i32) -> Vec<(i32, i32)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tick_labels_never_round_to_zero_or_show_round_off() {
+        assert_eq!(tick_label(false, 0.004), "4e-3");
+        assert_eq!(tick_label(false, 0.25), "0.25");
+        assert_eq!(tick_label(false, -6e-17), "0");
+        assert_eq!(tick_label(true, -17.0), "1e-17");
+        assert_eq!(tick_label(false, 2.5), "2.5");
+    }
 
     #[test]
     fn renders_png_with_all_layers() -> Result<(), PlotError> {
