@@ -99,3 +99,23 @@ fn chi_zero_velocities_at_r2_and_near_contact() {
         assert!(e < tol, "R {r}: velocity error {e:e} ({} DOF)", bem.dofs());
     }
 }
+
+/// The non-conforming control mesh (caps by centroid on a plain icosphere) builds, finds its zigzag rim
+/// and gives finite velocities, but an order of magnitude less accurate ones than the rim-conforming
+/// mesh of the same level: the reason every other BEM result uses conforming meshes.
+#[test]
+fn non_conforming_mesh_is_much_less_accurate() {
+    let (chi, beta, alpha, r, theta) = (0.3, -2.0, 10.0, 2.0, 0.3 * PI);
+    let sing = Singularity { alpha, r, theta };
+    let err = |spec: MeshSpec| {
+        let bem = JanusBem::new(chi, &spec).unwrap();
+        let v = bem.solve(sing).unwrap().velocity(beta, 1.0).unwrap();
+        assert!(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite());
+        velocity_error(chi, beta, alpha, r, theta, &v).unwrap().1
+    };
+    let conforming = err(MeshSpec::new(2));
+    let zigzag = err(MeshSpec::new(2).non_conforming());
+    assert!(conforming < 1e-3, "{conforming}");
+    assert!(zigzag < 5e-2, "{zigzag}");
+    assert!(zigzag > 10.0 * conforming, "{zigzag} vs {conforming}");
+}

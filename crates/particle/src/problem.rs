@@ -9,7 +9,8 @@ use janus_bem::field::{
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::{BoundarySpace, ExteriorNeumann, NeumannData, Order, SolverKind};
 use janus_mesh::{
-    janus_sphere, refine_near_point, Cap, JanusOptions, QuadMesh, RefineOptions, Shape,
+    janus_sphere, refine_near_point, sphere, Cap, JanusOptions, QuadMesh, RefineOptions, Shape,
+    SphereKind, SphereOptions,
 };
 use nalgebra::{Point3, Vector3};
 use std::sync::OnceLock;
@@ -45,6 +46,10 @@ pub struct MeshSpec {
     /// P2 only: exact sphere geometry (element points projected onto the unit sphere) instead of the
     /// quadratic interpolant (default `true`).
     pub exact_sphere: bool,
+    /// Rim-conforming mesh (default `true`): the rim `z = -chi` is a ring of mesh edges. `false` gives
+    /// the control experiment of a plain icosphere of the same level whose triangles are assigned to a
+    /// cap by their centroid, so the flux and mobility jump along a zigzag of edges near the rim.
+    pub conforming: bool,
 }
 
 impl MeshSpec {
@@ -59,7 +64,13 @@ impl MeshSpec {
             quadrature: QuadratureOptions::default(),
             recovery: RecoveryOptions::default(),
             exact_sphere: true,
+            conforming: true,
         }
+    }
+    /// A plain icosphere with caps by element centroid instead of the rim-conforming mesh.
+    pub fn non_conforming(mut self) -> Self {
+        self.conforming = false;
+        self
     }
     /// Set the element order.
     pub fn with_order(mut self, order: Order) -> Self {
@@ -140,9 +151,29 @@ impl JanusBem {
                 reason: "must lie in (-1, 1)",
             });
         }
-        let mut flat =
-            janus_sphere(&JanusOptions::new(chi, spec.level).with_grading(spec.grading))?;
-        let shape = Shape::JanusSphere { chi };
+        let (mut flat, shape) = if spec.conforming {
+            let flat =
+                janus_sphere(&JanusOptions::new(chi, spec.level).with_grading(spec.grading))?;
+            (flat, Shape::JanusSphere { chi })
+        } else {
+            let flat = sphere(&SphereOptions {
+                kind: SphereKind::Icosahedron,
+                level: spec.level,
+            })?;
+            let caps = flat
+                .triangles()
+                .iter()
+                .map(|t| {
+                    let z = t.iter().map(|&i| flat.vertices()[i].z).sum::<f64>() / 3.0;
+                    if z > -chi {
+                        Cap::Emitting
+                    } else {
+                        Cap::Absorbing
+                    }
+                })
+                .collect();
+            (flat.with_caps(caps)?, Shape::Sphere)
+        };
         if let Some(r) = spec.refine {
             flat = refine_near_point(
                 &flat,
@@ -179,16 +210,33 @@ impl JanusBem {
             })
             .collect();
         let space = space.with_groups(groups)?;
-        // Rim edges of the emitting cap: both corners on the rim z = -chi.
+        // Rim edges of the emitting cap: both corners on the rim z = -chi (conforming), or every edge
+        // an emitting element shares with an absorbing one (non-conforming).
         let on_rim = |p: &Point3<f64>| (p.z + chi).abs() < 1e-10;
+        let mut absorbing_edges = std::collections::HashSet::new();
+        if !spec.conforming {
+            for (e, dofs) in space.elements().iter().enumerate() {
+                if space.groups()[e] == 1 {
+                    for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                        absorbing_edges.insert((dofs[a].min(dofs[b]), dofs[a].max(dofs[b])));
+                    }
+                }
+            }
+        }
         let mut rim = Vec::new();
         let nn = space.order().nodes();
         for (e, el) in space.prepared().iter().enumerate() {
             if space.groups()[e] != 0 {
                 continue;
             }
+            let dofs = &space.elements()[e];
             for (a, b, m) in [(0, 1, 3), (1, 2, 4), (2, 0, 5)] {
-                if on_rim(&el.geom.nodes[a]) && on_rim(&el.geom.nodes[b]) {
+                let is_rim = if spec.conforming {
+                    on_rim(&el.geom.nodes[a]) && on_rim(&el.geom.nodes[b])
+                } else {
+                    absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b])))
+                };
+                if is_rim {
                     rim.push((e, a, b, if nn == 6 { m } else { usize::MAX }));
                 }
             }

@@ -65,7 +65,12 @@ impl JanusSolution<'_> {
         let chi = self.bem.chi();
         let (mut ec, mut ecr, mut nc, mut eg, mut egr, mut ng) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         for p in self.surface_samples()? {
-            let (c, g) = exact_surface(chi, s.alpha, s.r, s.theta, p.theta_s, p.phi_s, flux)?;
+            // A sample exactly on the rim (possible on a non-conforming mesh, whose elements straddle
+            // it) has no exact gradient; it is a set of measure zero and is left out of the norms.
+            let (c, g) = match exact_surface(chi, s.alpha, s.r, s.theta, p.theta_s, p.phi_s, flux) {
+                Err(ParticleError::Series(janus_series::SeriesError::OnRim { .. })) => continue,
+                other => other?,
+            };
             ec += p.w * (p.c - c).powi(2);
             ecr += p.w * (p.c_recovered - c).powi(2);
             nc += p.w * c * c;

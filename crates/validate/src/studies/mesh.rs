@@ -10,8 +10,10 @@
 //!   the largest exact component ([`janus_particle::velocity_error`]).
 //!
 //! Variants along the level ladder `1..=max_level` ([`VARIANTS`]): curved P2 on the quadratic
-//! interpolant of the sphere, curved P2 on the exact sphere, flat P1, and curved P2 graded toward the
-//! rim. Every mesh is rim-conforming (janus-particle builds only Janus-conforming meshes).
+//! interpolant of the sphere, curved P2 on the exact sphere, flat P1, curved P2 graded toward the rim,
+//! all rim-conforming, and the control: curved P2 on a plain icosphere of the same level whose
+//! triangles are assigned to a cap by their centroid (`MeshSpec::non_conforming`), so the flux and
+//! mobility jump along a zigzag of edges instead of the rim.
 //!
 //! Observed orders are in the mesh size `h ~ DOF^(-1/2)` between consecutive levels
 //! ([`observed_order`]). Time per row: mesh + assembly + LU + solve + gradient recovery + the
@@ -42,14 +44,17 @@ pub enum Variant {
     P1Flat,
     /// Curved P2 (exact sphere) graded toward the rim by [`GRADING`].
     P2RimGraded,
+    /// Curved P2 (exact sphere) on a plain icosphere, caps by element centroid: NOT rim-conforming.
+    P2NonConforming,
 }
 
 /// All variants, in table order.
-pub const VARIANTS: [Variant; 4] = [
+pub const VARIANTS: [Variant; 5] = [
     Variant::P2Interpolant,
     Variant::P2ExactSphere,
     Variant::P1Flat,
     Variant::P2RimGraded,
+    Variant::P2NonConforming,
 ];
 
 impl Variant {
@@ -60,6 +65,7 @@ impl Variant {
             Variant::P2ExactSphere => "P2, exact sphere geometry",
             Variant::P1Flat => "flat P1",
             Variant::P2RimGraded => "P2, rim-graded (grading 3)",
+            Variant::P2NonConforming => "P2, NOT rim-conforming (icosphere, caps by centroid)",
         }
     }
 
@@ -70,6 +76,7 @@ impl Variant {
             Variant::P2ExactSphere => "p2_exact_sphere",
             Variant::P1Flat => "p1_flat",
             Variant::P2RimGraded => "p2_rim_graded",
+            Variant::P2NonConforming => "p2_non_conforming",
         }
     }
 
@@ -81,6 +88,7 @@ impl Variant {
             Variant::P2ExactSphere => {}
             Variant::P1Flat => s = s.with_order(Order::Linear),
             Variant::P2RimGraded => s.grading = GRADING,
+            Variant::P2NonConforming => s = s.non_conforming(),
         }
         s
     }
@@ -308,5 +316,6 @@ mod tests {
         assert!(Variant::P2ExactSphere.spec(2).exact_sphere);
         assert_eq!(Variant::P1Flat.spec(2).order, Order::Linear);
         assert_eq!(Variant::P2RimGraded.spec(2).grading, GRADING);
+        assert!(!Variant::P2NonConforming.spec(2).conforming);
     }
 }
