@@ -1,6 +1,8 @@
 //! Laplace BEM cost on the Janus sphere (curved P2, exact sphere geometry) at three sizes: dense
 //! assembly of the exterior Neumann operator, its LU factorization, and one solve (right-hand side,
-//! triangular solves, residual) for a point source at R/a = 2. The size (DOF) is in the benchmark id.
+//! triangular solves, residual) for a point source at R/a = 2, and the field evaluation: the
+//! concentration at 1000 exterior points (r from 1.02 to 4, near-singular rules close to the surface)
+//! by the representation formula. The size (DOF) is in the benchmark id.
 //! Run: `cargo bench --bench bem_laplace`.
 
 #![allow(clippy::expect_used)]
@@ -55,6 +57,18 @@ fn laplace(c: &mut Criterion) {
             BenchmarkId::new("solve", format!("{dof}dof")),
             &sing,
             |b, &s| b.iter(|| bem.solve(black_box(s))),
+        );
+        let sol = bem.solve(sing).expect("solve");
+        let points: Vec<(f64, f64, f64)> = (0..1000)
+            .map(|i| {
+                let t = f64::from(i) / 999.0;
+                (1.02 + 2.98 * t * t, 0.1 + 3.0 * t, 6.0 * t)
+            })
+            .collect();
+        group.bench_with_input(
+            BenchmarkId::new("field_1000_points", format!("{dof}dof")),
+            &points,
+            |b, p| b.iter(|| sol.exterior_concentration(black_box(p))),
         );
     }
     group.finish();
