@@ -5,6 +5,7 @@
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;
+use std::process::ExitCode;
 
 /// One parsed data row: its 1-based line number in the file and its values in header order.
 #[derive(Debug, Clone, PartialEq)]
@@ -91,6 +92,20 @@ pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String
 /// Format a float so that it reads back to the same bits.
 pub fn num(x: f64) -> String {
     format!("{x:e}")
+}
+
+/// Print the failed rows to stderr and give the exit code of a batch command: success when every
+/// row was written, 1 when any failed.
+pub fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
+    for e in errors {
+        eprintln!("{e}");
+    }
+    if errors.is_empty() {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{} row(s) failed; {written} row(s) written", errors.len());
+        Ok(ExitCode::from(1))
+    }
 }
 
 #[cfg(test)]

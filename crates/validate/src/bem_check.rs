@@ -97,13 +97,10 @@ pub fn near_spec(case: &Case, level: u32) -> MeshSpec {
     MeshSpec::new(level).refined_toward(case.r, case.theta, (6.0 * gap).clamp(0.2, 0.8), levels)
 }
 
-/// Compare one scene's series value with its three BEM values.
-pub fn judge(
-    series: [f64; 3],
-    err_bound: f64,
-    scale: f64,
-    values: [[f64; 3]; 3],
-) -> (Option<f64>, f64, f64, f64, Verdict, Option<String>) {
+/// Compare one scene's series value with its three BEM values (on meshes of `dof` unknowns, coarse to
+/// fine), which took `time_s`.
+pub fn judge(s: &SeriesSide, values: [[f64; 3]; 3], dof: [usize; 3], time_s: f64) -> BemResult {
+    let (series, err_bound, scale) = (s.value, s.err_bound, s.scale);
     let diff = |i: usize, j: usize| -> f64 {
         (0..3)
             .map(|k| (values[i][k] - values[j][k]).abs())
@@ -139,7 +136,17 @@ pub fn judge(
             )),
         )
     };
-    (order, err_est, change, disc, verdict, reason)
+    BemResult {
+        dof,
+        values,
+        order,
+        err_est,
+        mesh_change: change,
+        discrepancy: disc,
+        time_s,
+        verdict,
+        reason,
+    }
 }
 
 /// The series side a BEM verdict needs: value, truncation bound and velocity scale.
@@ -222,19 +229,12 @@ fn finish(
         values[k] = velocity_on(m, case)?;
         dof[k] = m.dofs();
     }
-    let (order, err_est, mesh_change, discrepancy, verdict, reason) =
-        judge(s.value, s.err_bound, s.scale, values);
-    Ok(BemResult {
-        dof,
+    Ok(judge(
+        s,
         values,
-        order,
-        err_est,
-        mesh_change,
-        discrepancy,
-        time_s: shared_s + start.elapsed().as_secs_f64(),
-        verdict,
-        reason,
-    })
+        dof,
+        shared_s + start.elapsed().as_secs_f64(),
+    ))
 }
 
 #[cfg(test)]
@@ -245,19 +245,24 @@ mod tests {
     fn judge_reads_order_and_agreement() {
         // A component converging at order 3 toward 1.0, the others exact.
         let v = |h: f64| [1.0 + h * h * h, 2.0, 3.0];
-        let (order, err, change, disc, verdict, _) =
-            judge([1.0, 2.0, 3.0], 0.0, 3.0, [v(0.4), v(0.2), v(0.1)]);
+        let side = |u_r: f64| SeriesSide {
+            value: [u_r, 2.0, 3.0],
+            err_bound: 0.0,
+            scale: 3.0,
+        };
+        let b = judge(&side(1.0), [v(0.4), v(0.2), v(0.1)], [0; 3], 0.0);
+        let (order, err, change, disc) = (b.order, b.err_est, b.mesh_change, b.discrepancy);
         assert!((order.unwrap() - 3.0).abs() < 1e-9);
         assert!((err - 1e-3).abs() < 1e-12, "{err}");
         assert!((change - 7e-3).abs() < 1e-12);
         assert!((disc - 1e-3).abs() < 1e-12);
-        assert_eq!(verdict, Verdict::Agree);
+        assert_eq!(b.verdict, Verdict::Agree);
         // A converged BEM that misses the series is a disagreement.
-        let (_, _, _, _, verdict, why) = judge([1.1, 2.0, 3.0], 0.0, 3.0, [v(0.4), v(0.2), v(0.1)]);
-        assert_eq!(verdict, Verdict::Disagree);
-        assert!(why.unwrap().contains("beyond"));
+        let b = judge(&side(1.1), [v(0.4), v(0.2), v(0.1)], [0; 3], 0.0);
+        assert_eq!(b.verdict, Verdict::Disagree);
+        assert!(b.reason.unwrap().contains("beyond"));
         // Meshes that still move by 10 % of the scale decide nothing.
-        let (_, _, _, _, verdict, _) = judge([1.0, 2.0, 3.0], 0.0, 3.0, [v(1.0), v(0.9), v(0.8)]);
+        let verdict = judge(&side(1.0), [v(1.0), v(0.9), v(0.8)], [0; 3], 0.0).verdict;
         assert_eq!(verdict, Verdict::Unresolved);
     }
 }

@@ -19,7 +19,7 @@
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
 use crate::output::write_atomic;
-use crate::table::{num, read_rows};
+use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use janus_bem::stokes::StokesOptions;
@@ -316,18 +316,6 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
     }
     write_atomic(&args.out, text.as_bytes(), args.force)?;
     report(text.lines().count() - 1, &errors)
-}
-
-fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
-    for e in errors {
-        eprintln!("{e}");
-    }
-    if errors.is_empty() {
-        Ok(ExitCode::SUCCESS)
-    } else {
-        eprintln!("{} row(s) failed; {written} row(s) written", errors.len());
-        Ok(ExitCode::from(1))
-    }
 }
 
 #[cfg(test)]

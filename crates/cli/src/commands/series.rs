@@ -9,7 +9,7 @@
 //! the exit status is 1 if any row failed.
 
 use crate::output::write_atomic;
-use crate::table::{num, read_rows};
+use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_series::concentration::{concentration, FieldPoint, Placement};
@@ -292,16 +292,4 @@ fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
     }
     write_atomic(&args.out, text.as_bytes(), args.force)?;
     report(text.lines().count() - 1, &errors)
-}
-
-fn report(written: usize, errors: &[String]) -> Result<ExitCode> {
-    for e in errors {
-        eprintln!("{e}");
-    }
-    if errors.is_empty() {
-        Ok(ExitCode::SUCCESS)
-    } else {
-        eprintln!("{} row(s) failed; {written} row(s) written", errors.len());
-        Ok(ExitCode::from(1))
-    }
 }
