@@ -128,33 +128,10 @@ pub fn refine_near_point(
     }
 }
 
-/// The new vertex on edge `a-b`: on a Janus sphere the rim-circle midpoint for two rim vertices,
-/// otherwise the great-circle midpoint when it lies strictly on the side of the rim of the two ends, and
-/// [`Shape::midpoint`] (mean polar angle and azimuth, never crossing the rim) when it does not. The
-/// great-circle midpoint stays near the chord midpoint also near the poles, where the mean azimuth does
-/// not. Other shapes: [`Shape::midpoint`].
+/// The new vertex on edge `a-b`: [`Shape::midpoint`] (on a Janus sphere the rim-circle midpoint for two
+/// rim vertices, otherwise the great-circle midpoint unless it would cross the rim).
 fn new_vertex(shape: &Shape, a: &Point3<f64>, b: &Point3<f64>) -> Point3<f64> {
-    let Shape::JanusSphere { chi } = *shape else {
-        return shape.midpoint(a, b);
-    };
-    if shape.on_rim(a) && shape.on_rim(b) {
-        return shape.midpoint(a, b);
-    }
-    let g = shape.project(&Point3::from((a.coords + b.coords) * 0.5));
-    let (za, zb, zg) = (a.z + chi, b.z + chi, g.z + chi);
-    let tol = crate::shape::RIM_TOLERANCE;
-    let ok = if za >= -tol && zb >= -tol {
-        zg > tol
-    } else if za <= tol && zb <= tol {
-        zg < -tol
-    } else {
-        false
-    };
-    if ok {
-        g
-    } else {
-        shape.midpoint(a, b)
-    }
+    shape.midpoint(a, b)
 }
 
 fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {

@@ -3,10 +3,14 @@
 //! New nodes (mid-edge nodes of 6-node triangles, vertices created by local refinement) are placed
 //! exactly on the shape:
 //! - [`Shape::Sphere`]: the chord midpoint projected radially (the great-circle midpoint).
-//! - [`Shape::JanusSphere`]: the point at the mean polar angle and the mean azimuth of the two ends, so the
-//!   new node's `z` lies between the ends' `z`: a node between two rim vertices lies exactly on the rim
-//!   (`z = -chi` set exactly, `x, y` scaled to `sqrt(1 - chi^2)`), and a node never crosses to the other
-//!   cap. Edges that end at a pole are meridians: radial projection.
+//! - [`Shape::JanusSphere`]: between two rim vertices the rim-circle midpoint (mean azimuth, `z = -chi`
+//!   set exactly, `x, y` scaled to `sqrt(1 - chi^2)`), so rim edges follow the rim; otherwise the
+//!   great-circle midpoint, as on the plain sphere, unless that point would lie on the other side of the
+//!   rim plane than the two ends (an edge nearly along the rim), where the point at the mean polar angle
+//!   and mean azimuth is used instead (its `z` lies between the ends'), so a node never crosses to the
+//!   other cap. The great-circle midpoint matters: the mean-polar-angle point sits off the chord
+//!   midpoint by `O(h cot(theta))` relative to the edge, which distorts the P2 elements near the poles
+//!   (measured before this rule: C errors 3x larger within 20 degrees of a pole, docs/bem-laplace.md).
 //! - [`Shape::Spheroid`]: the chord midpoint scaled radially onto `(x^2 + y^2)/a^2 + z^2/c^2 = 1`.
 
 use nalgebra::{Point3, Vector3};
@@ -68,7 +72,24 @@ impl Shape {
         let m = Point3::from((a.coords + b.coords) * 0.5);
         match *self {
             Shape::JanusSphere { chi } => {
-                janus_midpoint(chi, a, b).unwrap_or_else(|| self.project(&m))
+                let rim = |p: &Point3<f64>| (p.z + chi).abs() <= RIM_TOLERANCE;
+                if rim(a) && rim(b) {
+                    return janus_midpoint(chi, a, b).unwrap_or_else(|| self.project(&m));
+                }
+                let g = self.project(&m);
+                let (za, zb, zg) = (a.z + chi, b.z + chi, g.z + chi);
+                let same_side = if za >= -RIM_TOLERANCE && zb >= -RIM_TOLERANCE {
+                    zg > RIM_TOLERANCE
+                } else if za <= RIM_TOLERANCE && zb <= RIM_TOLERANCE {
+                    zg < -RIM_TOLERANCE
+                } else {
+                    false
+                };
+                if same_side {
+                    g
+                } else {
+                    janus_midpoint(chi, a, b).unwrap_or(g)
+                }
             }
             _ => self.project(&m),
         }

@@ -78,8 +78,10 @@ mod convergence {
             }
             for e in &quad {
                 for p in orders(e) {
+                    // The full P2 order 4, as on the plain sphere. (The former mean-polar-angle
+                    // mid-edge node gave 3.6-3.9 here: it distorted the elements near the poles.)
                     assert!(
-                        (3.6..=3.9).contains(&p),
+                        (3.93..=4.1).contains(&p),
                         "chi {chi}: quadratic order {p} ({e:?})"
                     );
                 }
