@@ -246,7 +246,7 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
         (5.0, -10.0, 0.5 * PI),
         (0.0, 1.0, PI),
     ];
-    println!("\n### Janus particle chi = {chi}, R/a = {r}: Laplace BEM slip -> Stokes resistance route vs the series\n");
+    println!("\n### Janus particle chi = {chi}, R/a = {r}: Laplace BEM slip (rim grading {LAPLACE_GRADING}) -> Stokes resistance route vs the series\n");
     println!("Error: max over (u_r, u_phi, omega_z) of |bem - series| / max|series|. Eq. 3 is the Laplace side's own");
     println!("sphere formula (no Stokes solve) for comparison. Set-up: Laplace assembly+LU, Stokes assembly+LU+six");
     println!("solves. Per configuration: new singularity position, Laplace solve, the by-parts O(N) sum.\n");
@@ -254,7 +254,7 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for &(level, mesh) in levels {
         let t0 = Instant::now();
-        let bem = JanusBem::new(chi, &MeshSpec::new(level))?;
+        let bem = JanusBem::new(chi, &laplace_spec(level))?;
         let tl = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
         let route =
@@ -442,7 +442,7 @@ fn bemlib_table() -> Res<()> {
 /// R/a in {1.2, 2, 4}, Theta in {0, 0.3 pi, pi/2, pi}; max error per (chi, R) over the rest.
 fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<()> {
     println!(
-        "\n### Case matrix of the Laplace issue: Laplace level {laplace_level}, Stokes mesh {}\n",
+        "\n### Case matrix of the Laplace issue: Laplace level {laplace_level} (rim grading {LAPLACE_GRADING}), Stokes mesh {}\n",
         mesh_name(mesh)
     );
     println!(
@@ -453,7 +453,7 @@ fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<()> {
     println!("|---|---|---|---|---|---|---|---|---|");
     for chi in [0.0, 0.3, -0.5] {
         let t0 = Instant::now();
-        let bem = JanusBem::new(chi, &MeshSpec::new(laplace_level))?;
+        let bem = JanusBem::new(chi, &laplace_spec(laplace_level))?;
         let route =
             StokesRoute::with_mesh(&bem, mesh, &StokesOptions::default().fast_quadrature())?;
         let setup = t0.elapsed().as_secs_f64();
@@ -496,6 +496,16 @@ fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<()> {
         }
     }
     Ok(())
+}
+
+/// Rim grading of the Laplace meshes of the Janus tables (as `janus bem velocity` uses by default).
+const LAPLACE_GRADING: f64 = 2.0;
+
+/// The Laplace mesh of the Janus tables: ring level `level`, graded toward the rim, exact sphere.
+fn laplace_spec(level: u32) -> MeshSpec {
+    let mut spec = MeshSpec::new(level);
+    spec.grading = LAPLACE_GRADING;
+    spec
 }
 
 fn mesh_name(m: StokesMesh) -> String {

@@ -8,14 +8,16 @@
 //! no rigorous bound.
 //!
 //! - concentration: in `chi,alpha,r,theta,theta_s,phi_s` (optional `r_p` for exterior points), out adds
-//!   `c,err_bound,dof,time_s,err_est`. One mesh per chi (exact sphere geometry, P2), factored once for
-//!   all rows with that chi; surface values from the recovered local fits.
+//!   `c,err_bound,dof,time_s,err_est`. One mesh per chi (exact sphere geometry, P2, graded toward the
+//!   rim by `--grading`, default 2), factored once for all rows with that chi; surface values from the
+//!   recovered local fits.
 //! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms,dof,time_s,
 //!   err_est`. `--route eq3` (default): the sphere's reciprocal-theorem formulas (Eq. 3) on the
-//!   Laplace slip; `--route stokes`: the Stokes BEM resistance route (`janus_particle::stokes_route`:
-//!   six rigid-body tractions on a Janus mesh one level coarser with exact sphere geometry, factored
-//!   once per mesh, then O(N) per row), valid for any body. Rows with `r >= 1.5` share one uniform mesh per chi; a
-//!   near-contact row (`r < 1.5`) gets a mesh one level coarser refined toward the surface point
+//!   Laplace slip; `--route resistance` (alias `stokes`): the Stokes BEM resistance route
+//!   (`janus_particle::stokes_route`: six rigid-body tractions on a Janus mesh one level coarser with
+//!   exact sphere geometry, factored once per mesh, then O(N) per row), valid for any body. Rows with
+//!   `r >= 1.5` share one rim-graded mesh per chi; a near-contact row (`r < 1.5`) gets a mesh one level
+//!   coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
 use crate::output::write_atomic;
@@ -51,6 +53,11 @@ pub struct BatchArgs {
     /// Mesh level (ring-generator level; DOF about 2000 at level 3, 8000 at level 4).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=5))]
     pub level: u32,
+    /// Rim grading of the ring mesh (edge length away from the rim over edge length on the rim; 1 is
+    /// uniform). The concentration is log-singular at the rim (the flux jumps there); grading 2 cuts
+    /// the velocity error of a Janus particle about 4x for 1.3x the DOF (docs/bem-stokes.md).
+    #[arg(long, default_value_t = 2.0)]
+    pub grading: f64,
     /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM resistance route.
     #[arg(long, value_enum, default_value_t = Route::Eq3)]
     pub route: Route,
@@ -64,8 +71,10 @@ pub struct BatchArgs {
 pub enum Route {
     /// The sphere's reciprocal-theorem formulas (paper Eq. 3).
     Eq3,
-    /// The Stokes BEM: six rigid-body problems once per mesh, reciprocal theorem per row.
-    Stokes,
+    /// The Stokes BEM resistance route: six rigid-body problems once per mesh, reciprocal theorem per
+    /// row (`stokes` is accepted as an alias).
+    #[value(alias = "stokes")]
+    Resistance,
 }
 
 /// Run a BEM subcommand.
@@ -107,6 +116,9 @@ impl MeshCache {
 }
 
 fn check_output(args: &BatchArgs) -> Result<()> {
+    if !(args.grading.is_finite() && (1.0..=8.0).contains(&args.grading)) {
+        bail!("--grading must lie in [1, 8], got {}", args.grading);
+    }
     if args.out.exists() && !args.force {
         bail!(
             "output file {} exists; pass --force to overwrite it",
@@ -116,8 +128,10 @@ fn check_output(args: &BatchArgs) -> Result<()> {
     Ok(())
 }
 
-fn concentration_spec(level: u32) -> MeshSpec {
-    MeshSpec::new(level)
+fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
+    let mut spec = MeshSpec::new(level);
+    spec.grading = grading;
+    spec
 }
 
 fn concentration(args: &BatchArgs) -> Result<ExitCode> {
@@ -155,7 +169,7 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
         let mut failure = None;
         for &level in &levels {
             let key = vec![chi.to_bits(), u64::from(level)];
-            cache.ensure(key.clone(), chi, &concentration_spec(level));
+            cache.ensure(key.clone(), chi, &concentration_spec(level, args.grading));
             let result = cache.get(&key).and_then(|bem| {
                 let sol = bem.solve(sing).map_err(|e| e.to_string())?;
                 let c = if rp == 1.0 {
@@ -202,10 +216,9 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
     report(text.lines().count() - 1, &errors)
 }
 
-/// Mesh for a velocity row: uniform per chi, or (near contact) refined toward the singularity.
-/// The quadratic-interpolant geometry is used: it measured more accurate for the velocities than
-/// the exact sphere geometry (docs/bem-laplace.md).
-fn velocity_spec(level: u32, r: f64, theta: f64) -> (MeshSpec, bool) {
+/// Mesh for a velocity row: rim-graded per chi, or (near contact) also refined toward the
+/// singularity; exact sphere geometry.
+fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, bool) {
     let mut spec = if r < 1.5 && r > 1.0 && level > 1 {
         let h_base = 1.2 / f64::from(1u32 << (level - 1));
         let gap = r - 1.0;
@@ -218,7 +231,7 @@ fn velocity_spec(level: u32, r: f64, theta: f64) -> (MeshSpec, bool) {
     } else {
         (MeshSpec::new(level), false)
     };
-    spec.0.exact_sphere = false;
+    spec.0.grading = grading;
     spec
 }
 
@@ -245,7 +258,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
             vec![args.level]
         };
         for &level in &levels {
-            let (spec, local) = velocity_spec(level, r, theta);
+            let (spec, local) = velocity_spec(level, args.grading, r, theta);
             let mut key = vec![chi.to_bits(), u64::from(level)];
             if local {
                 key.extend([r.to_bits(), theta.to_bits()]);
@@ -258,7 +271,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
                         .velocity(beta, u0)
                         .map(|v| (v, bem.dofs()))
                         .map_err(|e: ParticleError| e.to_string()),
-                    Route::Stokes => {
+                    Route::Resistance => {
                         let route = routes.entry(key.clone()).or_insert_with(|| {
                             let mesh = StokesMesh::Janus {
                                 level: level.saturating_sub(1).max(1),
@@ -335,6 +348,7 @@ mod tests {
             cases,
             out: out.clone(),
             level,
+            grading: 2.0,
             route,
             force: false,
         };
@@ -374,7 +388,7 @@ mod tests {
     #[test]
     fn stokes_route_matches_the_series() {
         let input = "chi,beta,alpha,u0,r,theta\n0,-2,10,1,2.5,0.9\n";
-        let (code, text) = run_batch_route("velocity", input, 2, Route::Stokes);
+        let (code, text) = run_batch_route("velocity", input, 2, Route::Resistance);
         assert_eq!(code, ExitCode::SUCCESS);
         let cells: Vec<f64> = text
             .lines()
@@ -429,12 +443,12 @@ mod tests {
 
     #[test]
     fn near_contact_rows_get_a_refined_mesh() {
-        let (spec, local) = velocity_spec(3, 1.05, 0.3);
-        assert!(local && !spec.exact_sphere);
+        let (spec, local) = velocity_spec(3, 2.0, 1.05, 0.3);
+        assert!(local && spec.exact_sphere && spec.grading == 2.0);
         let r = spec.refine.unwrap();
         assert_eq!((spec.level, r.levels), (2, 4));
         assert!((r.radius - 0.2).abs() < 1e-12);
-        let (spec, local) = velocity_spec(3, 2.0, 0.3);
-        assert!(!local && spec.refine.is_none() && spec.level == 3);
+        let (spec, local) = velocity_spec(3, 2.0, 2.0, 0.3);
+        assert!(!local && spec.refine.is_none() && spec.level == 3 && spec.grading == 2.0);
     }
 }
