@@ -9,8 +9,8 @@ use janus_bem::field::{
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::{BoundarySpace, ExteriorNeumann, NeumannData, Order, SolverKind};
 use janus_mesh::{
-    janus_sphere, refine_near_point, sphere, Cap, JanusOptions, QuadMesh, RefineOptions, Shape,
-    SphereKind, SphereOptions,
+    janus_sphere, refine_near_point, sphere, validate, Cap, JanusOptions, QuadMesh, RefineOptions,
+    Shape, SphereKind, SphereOptions, TriMesh, ValidateOptions,
 };
 use nalgebra::{Point3, Vector3};
 use std::sync::OnceLock;
@@ -132,6 +132,25 @@ pub struct JanusBem {
     /// Rim edges: (element, local corner a, local corner b, local mid node or usize::MAX) of emitting
     /// elements, in the element's counter-clockwise order.
     rim: Vec<(usize, usize, usize, usize)>,
+    /// The built-in unit sphere ([`JanusBem::new`]); `false` for a general body ([`JanusBem::from_mesh`]),
+    /// where normals come from the mesh and nothing is projected onto a sphere.
+    sphere: bool,
+}
+
+/// Surface fields at one node of the Laplace mesh (mesh frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodalField {
+    /// Node position.
+    pub x: Vector3<f64>,
+    /// Concentration: the nodal value of `C'` plus the exact `alpha C_sin`.
+    pub c: f64,
+    /// Recovered `grad_s C`, the mean over the elements containing the node.
+    pub grad: Vector3<f64>,
+    /// Slip `u_s / U0 = -2 (b/b_e) grad_s C`, the mean over the elements containing the node (at rim
+    /// nodes the mean of the two one-sided values).
+    pub slip: Vector3<f64>,
+    /// 0: all elements around the node emitting, 1: all absorbing, 2: both (a rim node).
+    pub cap: u8,
 }
 
 /// `1 / |x - x_s|` and its gradient.
@@ -139,6 +158,22 @@ pub(crate) fn c_sin(x: &Vector3<f64>, xs: &Vector3<f64>) -> (f64, Vector3<f64>) 
     let d = x - xs;
     let r = d.norm();
     (1.0 / r, -d / (r * r * r))
+}
+
+/// Cap labels by element centroid: emitting where the centroid has `z > -chi` (particle frame,
+/// `d-hat = +z`), absorbing otherwise.
+pub fn caps_by_centroid(mesh: &TriMesh, chi: f64) -> Vec<Cap> {
+    mesh.triangles()
+        .iter()
+        .map(|t| {
+            let z = t.iter().map(|&i| mesh.vertices()[i].z).sum::<f64>() / 3.0;
+            if z > -chi {
+                Cap::Emitting
+            } else {
+                Cap::Absorbing
+            }
+        })
+        .collect()
 }
 
 impl JanusBem {
@@ -247,7 +282,85 @@ impl JanusBem {
             recovery: spec.recovery,
             op,
             rim,
+            sphere: true,
         })
+    }
+
+    /// A Janus particle on a general closed mesh (e.g. read from STL), in the particle frame
+    /// (`d-hat = +z`, centre at the origin, rim plane `z = -chi`), flat P1 elements on the mesh's
+    /// triangles. The mesh must be watertight, consistently oriented with outward normals and carry cap
+    /// labels (e.g. by element centroid, [`caps_by_centroid`]); the rim is then the zigzag of edges between
+    /// the caps, as for [`MeshSpec::non_conforming`]. Normals are the mesh's own (nodal: area-weighted
+    /// means); nothing is projected onto a sphere. Only `spec.solver`, `spec.quadrature` and
+    /// `spec.recovery` are used. Eq. 3 (sphere only) is refused for such a particle
+    /// ([`JanusSolution::velocity`]); use [`crate::stokes_route::StokesRoute`].
+    pub fn from_mesh(chi: f64, mesh: &TriMesh, spec: &MeshSpec) -> Result<Self, ParticleError> {
+        if !(chi > -1.0 && chi < 1.0) {
+            return Err(ParticleError::InvalidParameter {
+                name: "chi",
+                value: chi,
+                reason: "must lie in (-1, 1)",
+            });
+        }
+        validate(mesh, &ValidateOptions::default()).into_result()?;
+        let caps = mesh.caps().ok_or(ParticleError::InvalidParameter {
+            name: "cap labels",
+            value: 0.0,
+            reason: "the mesh carries no emitting/absorbing cap labels",
+        })?;
+        let groups: Vec<usize> = caps
+            .iter()
+            .map(|c| match c {
+                Cap::Emitting => 0,
+                Cap::Absorbing => 1,
+            })
+            .collect();
+        for (g, name) in [(0, "emitting"), (1, "absorbing")] {
+            if !groups.contains(&g) {
+                return Err(ParticleError::InvalidParameter {
+                    name: "cap labels",
+                    value: g as f64,
+                    reason: if name == "emitting" {
+                        "no emitting element (the rim plane z = -chi misses the mesh)"
+                    } else {
+                        "no absorbing element (the rim plane z = -chi misses the mesh)"
+                    },
+                });
+            }
+        }
+        let space = BoundarySpace::linear(mesh, &spec.quadrature)?.with_groups(groups)?;
+        let mut absorbing_edges = std::collections::HashSet::new();
+        for (e, dofs) in space.elements().iter().enumerate() {
+            if space.groups()[e] == 1 {
+                for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                    absorbing_edges.insert((dofs[a].min(dofs[b]), dofs[a].max(dofs[b])));
+                }
+            }
+        }
+        let mut rim = Vec::new();
+        for (e, dofs) in space.elements().iter().enumerate() {
+            if space.groups()[e] != 0 {
+                continue;
+            }
+            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                if absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b]))) {
+                    rim.push((e, a, b, usize::MAX));
+                }
+            }
+        }
+        let op = ExteriorNeumann::new(space, spec.solver)?;
+        Ok(Self {
+            chi,
+            recovery: spec.recovery,
+            op,
+            rim,
+            sphere: false,
+        })
+    }
+
+    /// Whether this is the built-in unit sphere ([`JanusBem::new`]) rather than a general mesh.
+    pub fn is_sphere(&self) -> bool {
+        self.sphere
     }
 
     /// The balance chi.
@@ -272,8 +385,13 @@ impl JanusBem {
         let nodal = s
             .nodes()
             .iter()
-            .map(|p| {
-                let n = p.coords.normalize();
+            .zip(s.node_normals())
+            .map(|(p, nn)| {
+                let n = if self.sphere {
+                    p.coords.normalize()
+                } else {
+                    *nn
+                };
                 let (_, g) = c_sin(&p.coords, xs);
                 -alpha * g.dot(&n)
             })
@@ -388,7 +506,14 @@ impl JanusSolution<'_> {
             let normals: Vec<Vector3<f64>> = s
                 .prepared()
                 .iter()
-                .map(|el| el.geom.map(1.0 / 3.0, 1.0 / 3.0).x.normalize())
+                .map(|el| {
+                    let m = el.geom.map(1.0 / 3.0, 1.0 / 3.0);
+                    if self.bem.sphere {
+                        m.x.normalize()
+                    } else {
+                        m.normal()
+                    }
+                })
                 .collect();
             recover_gradient(s, &self.u, &normals, &self.bem.recovery)
         });
@@ -407,9 +532,13 @@ impl JanusSolution<'_> {
         eta: f64,
     ) -> Result<AtElement, ParticleError> {
         let s = self.bem.op.space();
-        let x = s.prepared()[e].geom.map(xi, eta).x;
-        let n = x.normalize();
-        let (cs, gs) = self.alpha_c_sin(&n);
+        let m = s.prepared()[e].geom.map(xi, eta);
+        let (n, at) = if self.bem.sphere {
+            (m.x.normalize(), m.x.normalize())
+        } else {
+            (m.normal(), m.x)
+        };
+        let (cs, gs) = self.alpha_c_sin(&at);
         let c = cs + surface_value(s, &self.u, e, xi, eta);
         let gs_t = gs - n * n.dot(&gs);
         let raw = surface_gradient(s, &self.u, e, xi, eta);
@@ -485,6 +614,81 @@ impl JanusSolution<'_> {
             .zip(&xs)
             .map(|(c, x)| c + self.alpha_c_sin(x).0)
             .collect())
+    }
+
+    /// `C` at exterior points given in the mesh frame (any body; the caller makes sure they lie in the
+    /// fluid: the representation formula does not know inside from outside). Errors on non-finite
+    /// points, points at the singularity and points on the surface (within `1e-10` of a node).
+    pub fn exterior_concentration_at(
+        &self,
+        points: &[Vector3<f64>],
+    ) -> Result<Vec<f64>, ParticleError> {
+        for x in points {
+            if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+                return Err(ParticleError::InvalidParameter {
+                    name: "field point",
+                    value: *v,
+                    reason: "must be finite",
+                });
+            }
+            if (x - self.xs).norm() < 1e-12 {
+                return Err(ParticleError::InvalidParameter {
+                    name: "field point",
+                    value: x.norm(),
+                    reason: "point at the singularity",
+                });
+            }
+        }
+        let cp = exterior_values(self.bem.op.space(), &self.u, &self.data, points)?;
+        Ok(cp
+            .iter()
+            .zip(points)
+            .map(|(c, x)| c + self.alpha_c_sin(x).0)
+            .collect())
+    }
+
+    /// The surface fields at every node of the Laplace mesh (mesh frame; [`NodalField`]) for mobility
+    /// ratio `beta`.
+    pub fn nodal_fields(&self, beta: f64) -> Result<Vec<NodalField>, ParticleError> {
+        if !beta.is_finite() {
+            return Err(ParticleError::InvalidParameter {
+                name: "beta",
+                value: beta,
+                reason: "must be finite",
+            });
+        }
+        let s = self.bem.op.space();
+        let order = s.order();
+        let mut out = Vec::with_capacity(s.n_dofs());
+        for (j, inc) in s.incidence().iter().enumerate() {
+            let x = s.nodes()[j].coords;
+            let at = if self.bem.sphere { x.normalize() } else { x };
+            let c = self.u[j] + self.alpha_c_sin(&at).0;
+            let (mut grad, mut slip) = (Vector3::zeros(), Vector3::zeros());
+            let mut caps = [false; 2];
+            for &(e, a) in inc {
+                let [xi, eta] = order.node_ref(a);
+                let g = self.at_element(e, xi, eta)?.grad;
+                let group = s.groups()[e];
+                caps[group.min(1)] = true;
+                let b = if group == 0 { 1.0 } else { beta };
+                grad += g;
+                slip += g * (-2.0 * b);
+            }
+            let k = inc.len().max(1) as f64;
+            out.push(NodalField {
+                x,
+                c,
+                grad: grad / k,
+                slip: slip / k,
+                cap: match caps {
+                    [true, false] => 0,
+                    [false, true] => 1,
+                    _ => 2,
+                },
+            });
+        }
+        Ok(out)
     }
 
     /// Samples at the 7-point rule of every element, for L2 norms against a reference.

@@ -85,6 +85,8 @@ pub struct StokesRoute {
     laplace_elements: Vec<[usize; 6]>,
     laplace_nb: usize,
     same: bool,
+    /// `C_sin` at the radial projection onto the unit sphere (built-in sphere) or at the point itself.
+    project: bool,
 }
 
 fn traction_at(space: &BoundarySpace, f: &[f64], e: usize, shape: &[f64; 6]) -> Vector3<f64> {
@@ -208,6 +210,13 @@ impl StokesRoute {
         let lap = bem.operator().space();
         let space = match mesh {
             StokesMesh::Same => lap.clone(),
+            StokesMesh::Janus { .. } if !bem.is_sphere() => {
+                return Err(ParticleError::InvalidParameter {
+                    name: "stokes mesh",
+                    value: 0.0,
+                    reason: "a Janus sphere mesh for the Stokes problem needs the built-in sphere; use StokesMesh::Same for a general mesh",
+                })
+            }
             StokesMesh::Janus {
                 level,
                 exact_sphere,
@@ -253,6 +262,7 @@ impl StokesRoute {
             laplace_elements: lap.elements().to_vec(),
             laplace_nb: lap.order().nodes(),
             same,
+            project: bem.is_sphere(),
         })
     }
 
@@ -336,7 +346,8 @@ impl StokesRoute {
         let mut rhs = Vector6::<f64>::zeros();
         for p in &self.points {
             let dofs = &self.laplace_elements[p.c_element];
-            let mut c = sing.alpha / (p.x.normalize() - xs).norm();
+            let at = if self.project { p.x.normalize() } else { p.x };
+            let mut c = sing.alpha / (at - xs).norm();
             for (&j, &phi) in dofs.iter().zip(&p.c_shape).take(nb) {
                 c += sol.u[j] * phi;
             }

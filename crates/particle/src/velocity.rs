@@ -128,6 +128,13 @@ impl JanusSolution<'_> {
                 });
             }
         }
+        if !self.bem.is_sphere() {
+            return Err(ParticleError::InvalidParameter {
+                name: "Eq. 3",
+                value: 0.0,
+                reason: "the reciprocal-theorem formulas of Eq. 3 hold for the unit sphere only; use the Stokes resistance route for a general mesh",
+            });
+        }
         let space = self.bem.operator().space();
         let alpha = self.sing.alpha;
         let nb = space.order().nodes();

@@ -12,16 +12,27 @@
 //!   route ([`janus_bem::stokes::StokesProblem::solve_full`]) and the boundary-integral representation
 //!   ([`janus_bem::stokes::FlowField`]).
 //!
-//! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame); points with
+//! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame), the scene's points
+//! `p = (x, y, z)` in the same frame; both are evaluated in one pass (the grid's first). Points with
 //! `|p| < 1 + 1e-9` are inside (masked, status 1); the point at the singularity is masked (status 2).
+//!
+//! A mesh-file particle (`particle.mesh`, [`crate::scene::ParticleMesh`]): the Laplace problem on its
+//! flat P1 mesh ([`janus_particle::JanusBem::from_mesh`]), the velocities by the Stokes resistance route
+//! on the same mesh (Eq. 3 is sphere-only), the concentration by the representation formula at Cartesian
+//! points, the inside mask by the mesh's winding number; no flow field.
+//!
+//! Surface fields ([`crate::surface`]) come from the Laplace solution's nodal values; the traction is
+//! added only when the flow was solved anyway.
 
 use crate::error::SceneError;
-use crate::scene::{FlowFrame, GridSpec, Scene};
+use crate::scene::{FlowFrame, GridSpec, PointsSpec, Scene};
 use crate::squirmer::Squirmer;
+use crate::surface::{inside_mesh, surface_field, traction_at_nodes, SurfaceField};
 use janus_bem::stokes::adjoint::MassMatrix;
 use janus_bem::stokes::{
     FlowField, FlowOptions, RigidVelocity, SlipData, StokesOptions, StokesProblem, SurfacePoint,
 };
+use janus_bem::Order;
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity};
@@ -100,6 +111,21 @@ pub struct GridField {
     pub u: Option<Vec<[f64; 3]>>,
 }
 
+/// Fields at the scene's points (in the order of the points file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointsField {
+    /// The points and what was asked.
+    pub spec: PointsSpec,
+    /// Status per point ([`FLUID`], [`INSIDE`], [`AT_SINGULARITY`]).
+    pub status: Vec<u8>,
+    /// BEM concentration (NaN where masked), if requested.
+    pub c: Option<Vec<f64>>,
+    /// Series concentration (Eq. A9), if the check was requested.
+    pub c_series: Option<Vec<f64>>,
+    /// Flow `(u_x, u_y, u_z)` (global frame, units `U0`) in the requested frame (NaN where masked).
+    pub u: Option<Vec<[f64; 3]>>,
+}
+
 /// Wall-clock seconds of each stage (0 for stages not run).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StageTimes {
@@ -167,8 +193,14 @@ pub struct SceneResult {
     pub velocities: VelocityReport,
     /// The grid fields, if requested.
     pub grid: Option<GridField>,
+    /// The fields at the scene's points, if requested.
+    pub points: Option<PointsField>,
+    /// The particle's surface fields, if requested.
+    pub surface: Option<SurfaceField>,
     /// The BEM concentration's deviation from the series on the grid, if checked.
     pub deviation: Option<SeriesDeviation>,
+    /// The same over the scene's points, if checked.
+    pub points_deviation: Option<SeriesDeviation>,
     /// The BEM flow's deviation from the exact squirmer field (free space with flow and the check on).
     pub flow_deviation: Option<FlowDeviation>,
     /// Laplace and Stokes degrees of freedom (0 when not built).
@@ -177,28 +209,26 @@ pub struct SceneResult {
     pub times: StageTimes,
 }
 
-/// The grid point `(x, y)` in the mesh frame of `frame`.
-fn to_mesh(frame: &Frame, x: f64, y: f64) -> Vector3<f64> {
-    frame.to_mesh(&Vector3::new(x, y, 0.0))
+/// Status of a point `p` (global frame, from the particle centre) with the singularity at `-R R-hat`:
+/// [`INSIDE`] for `|p| < 1 + 1e-9`, [`AT_SINGULARITY`] within `1e-9` of it, else [`FLUID`].
+pub fn point_status(p: &Vector3<f64>, sing_r: Option<f64>) -> u8 {
+    if p.norm() < 1.0 + 1e-9 {
+        INSIDE
+    } else if sing_r.is_some_and(|r| (p - Vector3::new(-r, 0.0, 0.0)).norm() < 1e-9) {
+        AT_SINGULARITY
+    } else {
+        FLUID
+    }
 }
 
-/// Status of every grid point.
+/// Status of every grid point (row-major, [`point_status`] in the plane z = 0).
 pub fn grid_status(g: &GridSpec, sing_r: Option<f64>) -> Vec<u8> {
-    let mut st = vec![FLUID; g.nx * g.ny];
-    for j in 0..g.ny {
-        for i in 0..g.nx {
-            let (x, y) = g.point(i, j);
-            let k = j * g.nx + i;
-            if (x * x + y * y).sqrt() < 1.0 + 1e-9 {
-                st[k] = INSIDE;
-            } else if let Some(r) = sing_r {
-                if ((x + r).powi(2) + y * y).sqrt() < 1e-9 {
-                    st[k] = AT_SINGULARITY;
-                }
-            }
-        }
-    }
-    st
+    (0..g.nx * g.ny)
+        .map(|k| {
+            let (x, y) = g.point(k % g.nx, k / g.nx);
+            point_status(&Vector3::new(x, y, 0.0), sing_r)
+        })
+        .collect()
 }
 
 /// The nodal slip (mesh frame, units of `U0`) at Stokes node `q` for the full route: the Laplace BEM's
@@ -315,12 +345,22 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         stokes_full: None,
     };
     let grid = scene.grid.as_ref();
-    let want_c = grid.is_some_and(|g| g.concentration);
-    let want_u = grid.is_some_and(|g| g.flow);
     let frame = Frame::new(p.theta);
 
+    let flow_asked = grid.is_some_and(|g| g.flow) || scene.points.as_ref().is_some_and(|q| q.flow);
+    if let (Some(m), true) = (&p.mesh, flow_asked) {
+        return Err(SceneError::Unsupported(format!(
+            "particle mesh {}: the flow field is available for the built-in sphere only (the slip pipeline assumes it); the concentration and the velocities (Stokes resistance route) are",
+            m.path.display()
+        )));
+    }
     let t = Instant::now();
-    let bem = JanusBem::new(p.chi, &MeshSpec::new(p.mesh_level))?;
+    let bem = match &p.mesh {
+        Some(m) => {
+            JanusBem::from_mesh(p.chi, &m.mesh, &MeshSpec::new(1).with_order(Order::Linear))?
+        }
+        None => JanusBem::new(p.chi, &MeshSpec::new(p.mesh_level))?,
+    };
     times.laplace_setup_s = t.elapsed().as_secs_f64();
     let t = Instant::now();
     let sol = bem.solve(Singularity {
@@ -329,219 +369,305 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         theta: p.theta,
     })?;
     times.laplace_solve_s = t.elapsed().as_secs_f64();
-    if scene.velocities {
-        velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?.into());
-    }
     let mut dofs = (bem.dofs(), 0);
-
-    let mut out_grid = None;
-    let mut deviation = None;
-    let mut flow_deviation = None;
-    if let Some(g) = grid {
-        let status = grid_status(g, scene.singularity.map(|s| s.r));
-        let fluid: Vec<usize> = (0..status.len()).filter(|&k| status[k] == FLUID).collect();
-        let xy = |k: usize| g.point(k % g.nx, k / g.nx);
-        let mut c_out = None;
-        let mut cs_out = None;
-        if want_c {
-            let pts: Vec<(f64, f64, f64)> = fluid
-                .iter()
-                .map(|&k| {
-                    let (x, y) = xy(k);
-                    let m = to_mesh(&frame, x, y);
-                    let (ts, ps) = angles(&m);
-                    (m.norm(), ts, ps)
-                })
-                .collect();
-            let t = Instant::now();
-            let cv = sol.exterior_concentration(&pts)?;
-            times.concentration_s = t.elapsed().as_secs_f64();
-            let mut c = vec![f64::NAN; status.len()];
-            for (&k, v) in fluid.iter().zip(&cv) {
-                c[k] = *v;
-            }
-            if g.series_check {
-                let balance = JanusBalance::new(p.chi)?;
-                let placement = Placement {
-                    alpha,
-                    r,
-                    theta: p.theta,
-                };
-                let t = Instant::now();
-                let sv: Vec<f64> = pts
-                    .par_iter()
-                    .map(|&(r_p, theta_s, phi_s)| {
-                        concentration(
-                            balance,
-                            placement,
-                            FieldPoint {
-                                r_p,
-                                theta_s,
-                                phi_s,
-                            },
-                            Truncation::default(),
-                        )
-                        .map(|c| c.value)
-                    })
-                    .collect::<Result<_, _>>()?;
-                times.series_s = t.elapsed().as_secs_f64();
-                let mut d = SeriesDeviation {
-                    max_abs: 0.0,
-                    max_abs_near: 0.0,
-                    max_series: 0.0,
-                    points: sv.len(),
-                };
-                let mut cs = vec![f64::NAN; status.len()];
-                for ((&k, s), (b, pt)) in fluid.iter().zip(&sv).zip(cv.iter().zip(&pts)) {
-                    cs[k] = *s;
-                    let e = (b - s).abs();
-                    d.max_abs = d.max_abs.max(e);
-                    if pt.0 <= 1.2 {
-                        d.max_abs_near = d.max_abs_near.max(e);
-                    }
-                    d.max_series = d.max_series.max(s.abs());
-                }
-                deviation = Some(d);
-                cs_out = Some(cs);
-            }
-            c_out = Some(c);
-        }
-        let mut u_out = None;
-        if want_u {
+    if scene.velocities {
+        if p.mesh.is_none() {
+            velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?.into());
+        } else {
+            // A general body: the Stokes resistance route on the particle's own mesh (Eq. 3 is
+            // sphere-only).
             let t = Instant::now();
             let opts = StokesOptions::default().fast_quadrature();
-            let route = StokesRoute::with_mesh(
-                &bem,
-                StokesMesh::Janus {
-                    level: p.stokes_level,
-                    exact_sphere: true,
-                },
-                &opts,
-            )?;
+            let route = StokesRoute::with_mesh(&bem, StokesMesh::Same, &opts)?;
             times.stokes_setup_s = t.elapsed().as_secs_f64();
-            let problem = route.problem();
-            dofs.1 = problem.space().n_dofs();
-            if scene.velocities {
-                velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
-            }
-            let t = Instant::now();
-            let proj = projected_slip(problem, &sol, &frame, p.beta, p.u0)?;
-            let first = problem.solve_full(&SlipData::Nodal(&proj))?;
-            let by_parts = route.rigid_velocity(&sol, p.beta)?;
-            let target = RigidVelocity {
-                u: by_parts.u * p.u0,
-                omega: by_parts.omega * p.u0,
-            };
-            let slip = corrected_slip(problem, &proj, &first.velocity, &target);
-            let full = problem.solve_full(&SlipData::Nodal(&slip))?;
-            times.stokes_solve_s = t.elapsed().as_secs_f64();
-            let global = |v: &RigidVelocity| {
-                let (ug, wg) = (frame.to_global(&v.u), frame.to_global(&v.omega));
-                Rigid {
-                    u_r: ug.x,
-                    u_phi: ug.y,
-                    omega_z: wg.z,
-                }
-            };
-            velocities.stokes_full_uncorrected = Some(global(&first.velocity));
-            velocities.stokes_full = Some(global(&full.velocity));
-            let (um, wm) = (full.velocity.u, full.velocity.omega);
-            let field = FlowField::new(problem, &full, &FlowOptions::default());
-            let comoving = g.frame == FlowFrame::CoMoving;
-            let t = Instant::now();
-            let lab: Vec<Option<Vector3<f64>>> = fluid
-                .par_iter()
-                .map(|&k| {
-                    let (x, y) = xy(k);
-                    field.velocity(&to_mesh(&frame, x, y)).ok()
-                })
-                .collect();
-            times.flow_s = t.elapsed().as_secs_f64();
-            let uv: Vec<[f64; 3]> = fluid
-                .iter()
-                .zip(&lab)
-                .map(|(&k, v)| match v {
-                    Some(v) => {
-                        let (x, y) = xy(k);
-                        let m = to_mesh(&frame, x, y);
-                        let v = if comoving {
-                            v - (um + wm.cross(&m))
-                        } else {
-                            *v
-                        };
-                        let v = frame.to_global(&v);
-                        [v.x, v.y, v.z]
-                    }
-                    None => [f64::NAN; 3],
-                })
-                .collect();
-            if scene.singularity.is_none() && g.series_check {
-                let t = Instant::now();
-                let sq = Squirmer::from_series(p.chi, p.beta, p.u0, 500, 1500)?;
-                let exact: Vec<Vector3<f64>> = fluid
-                    .par_iter()
-                    .map(|&k| {
-                        let (x, y) = xy(k);
-                        sq.velocity(&to_mesh(&frame, x, y))
-                    })
-                    .collect();
-                let rim_angle = (-p.chi).acos();
-                let rims = [p.theta + rim_angle, p.theta - rim_angle].map(|a| (a.cos(), a.sin()));
-                let far_max = fluid
-                    .iter()
-                    .zip(&exact)
-                    .filter(|(&k, _)| {
-                        let (x, y) = xy(k);
-                        x.hypot(y) >= 1.2
-                    })
-                    .map(|(_, v)| v.norm())
-                    .fold(0.0f64, f64::max);
-                let scale = far_max;
-                let mut d = FlowDeviation {
-                    far: 0.0,
-                    near: 0.0,
-                    rim: 0.0,
-                    scale,
-                };
-                for ((&k, v), e) in fluid.iter().zip(&lab).zip(&exact) {
-                    let Some(v) = v else { continue };
-                    let (x, y) = xy(k);
-                    if x.hypot(y) < 1.02 {
-                        continue;
-                    }
-                    let err = (v - e).norm() / scale;
-                    let by_rim = rims.iter().any(|&(rx, ry)| (x - rx).hypot(y - ry) < 0.15);
-                    let slot = if by_rim {
-                        &mut d.rim
-                    } else if x.hypot(y) < 1.2 {
-                        &mut d.near
-                    } else {
-                        &mut d.far
-                    };
-                    *slot = slot.max(err);
-                }
-                flow_deviation = Some(d);
-                times.series_s += t.elapsed().as_secs_f64();
-            }
-            let mut u = vec![[f64::NAN; 3]; status.len()];
-            for (&k, v) in fluid.iter().zip(&uv) {
-                u[k] = *v;
-            }
-            u_out = Some(u);
+            dofs.1 = route.problem().space().n_dofs();
+            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
         }
-        out_grid = Some(GridField {
-            spec: g.clone(),
-            status,
-            c: c_out,
-            c_series: cs_out,
-            u: u_out,
-        });
     }
+    let mut surface = if scene.surface {
+        Some(surface_field(
+            &sol,
+            bem.operator().space(),
+            &frame,
+            p.beta,
+            p.u0,
+        )?)
+    } else {
+        None
+    };
+
+    // Evaluation points (global frame): the grid's (z = 0, row-major), then the points set's.
+    let sing_r = scene.singularity.map(|s| s.r);
+    let n_grid = grid.map_or(0, |g| g.nx * g.ny);
+    let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(n_grid);
+    if let Some(g) = grid {
+        pts.extend((0..n_grid).map(|k| {
+            let (x, y) = g.point(k % g.nx, k / g.nx);
+            Vector3::new(x, y, 0.0)
+        }));
+    }
+    if let Some(ps) = &scene.points {
+        pts.extend(ps.points.iter().map(|q| Vector3::new(q[0], q[1], q[2])));
+    }
+    let status: Vec<u8> = match &p.mesh {
+        Some(m) => pts
+            .par_iter()
+            .map(|q| {
+                if inside_mesh(&m.mesh, &frame.to_mesh(q), 1e-9) {
+                    INSIDE
+                } else {
+                    match point_status(q, sing_r) {
+                        INSIDE => FLUID,
+                        st => st,
+                    }
+                }
+            })
+            .collect(),
+        None => pts.iter().map(|q| point_status(q, sing_r)).collect(),
+    };
+    // What each point asks for: (concentration, flow, series check, co-moving frame).
+    let ask: Vec<(bool, bool, bool, bool)> = (0..pts.len())
+        .map(|k| {
+            let f = if k < n_grid {
+                grid.map(|g| (g.concentration, g.flow, g.series_check, g.frame))
+            } else {
+                scene
+                    .points
+                    .as_ref()
+                    .map(|p| (p.concentration, p.flow, p.series_check, p.frame))
+            };
+            f.map_or((false, false, false, false), |(c, u, s, fr)| {
+                (c, u, s, fr == FlowFrame::CoMoving)
+            })
+        })
+        .collect();
+    let fluid = |k: &usize| status[*k] == FLUID;
+    let c_idx: Vec<usize> = (0..pts.len()).filter(fluid).filter(|&k| ask[k].0).collect();
+    let u_idx: Vec<usize> = (0..pts.len()).filter(fluid).filter(|&k| ask[k].1).collect();
+    let mut c_all = vec![f64::NAN; pts.len()];
+    let mut cs_all = vec![f64::NAN; pts.len()];
+    if !c_idx.is_empty() {
+        let sph: Vec<(f64, f64, f64)> = c_idx
+            .iter()
+            .map(|&k| {
+                let m = frame.to_mesh(&pts[k]);
+                let (ts, ps) = angles(&m);
+                (m.norm(), ts, ps)
+            })
+            .collect();
+        let t = Instant::now();
+        let cv = if p.mesh.is_some() {
+            let xm: Vec<Vector3<f64>> = c_idx.iter().map(|&k| frame.to_mesh(&pts[k])).collect();
+            sol.exterior_concentration_at(&xm)?
+        } else {
+            sol.exterior_concentration(&sph)?
+        };
+        times.concentration_s = t.elapsed().as_secs_f64();
+        for (&k, v) in c_idx.iter().zip(&cv) {
+            c_all[k] = *v;
+        }
+        let s_idx: Vec<usize> = (0..c_idx.len()).filter(|&i| ask[c_idx[i]].2).collect();
+        if !s_idx.is_empty() {
+            let balance = JanusBalance::new(p.chi)?;
+            let placement = Placement {
+                alpha,
+                r,
+                theta: p.theta,
+            };
+            let t = Instant::now();
+            let sv: Vec<f64> = s_idx
+                .par_iter()
+                .map(|&i| {
+                    let (r_p, theta_s, phi_s) = sph[i];
+                    concentration(
+                        balance,
+                        placement,
+                        FieldPoint {
+                            r_p,
+                            theta_s,
+                            phi_s,
+                        },
+                        Truncation::default(),
+                    )
+                    .map(|c| c.value)
+                })
+                .collect::<Result<_, _>>()?;
+            times.series_s = t.elapsed().as_secs_f64();
+            for (&i, v) in s_idx.iter().zip(&sv) {
+                cs_all[c_idx[i]] = *v;
+            }
+        }
+    }
+    let deviation_over = |range: std::ops::Range<usize>| {
+        let mut d = SeriesDeviation {
+            max_abs: 0.0,
+            max_abs_near: 0.0,
+            max_series: 0.0,
+            points: 0,
+        };
+        for k in range {
+            let (b, s) = (c_all[k], cs_all[k]);
+            if !(b.is_finite() && s.is_finite()) {
+                continue;
+            }
+            let e = (b - s).abs();
+            d.points += 1;
+            d.max_abs = d.max_abs.max(e);
+            if pts[k].norm() <= 1.2 {
+                d.max_abs_near = d.max_abs_near.max(e);
+            }
+            d.max_series = d.max_series.max(s.abs());
+        }
+        (d.points > 0).then_some(d)
+    };
+    let deviation = deviation_over(0..n_grid);
+    let points_deviation = deviation_over(n_grid..pts.len());
+
+    let mut u_all = vec![[f64::NAN; 3]; pts.len()];
+    let mut flow_deviation = None;
+    if !u_idx.is_empty() {
+        let t = Instant::now();
+        let opts = StokesOptions::default().fast_quadrature();
+        let route = StokesRoute::with_mesh(
+            &bem,
+            StokesMesh::Janus {
+                level: p.stokes_level,
+                exact_sphere: true,
+            },
+            &opts,
+        )?;
+        times.stokes_setup_s = t.elapsed().as_secs_f64();
+        let problem = route.problem();
+        dofs.1 = problem.space().n_dofs();
+        if scene.velocities {
+            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
+        }
+        let t = Instant::now();
+        let proj = projected_slip(problem, &sol, &frame, p.beta, p.u0)?;
+        let first = problem.solve_full(&SlipData::Nodal(&proj))?;
+        let by_parts = route.rigid_velocity(&sol, p.beta)?;
+        let target = RigidVelocity {
+            u: by_parts.u * p.u0,
+            omega: by_parts.omega * p.u0,
+        };
+        let slip = corrected_slip(problem, &proj, &first.velocity, &target);
+        let full = problem.solve_full(&SlipData::Nodal(&slip))?;
+        times.stokes_solve_s = t.elapsed().as_secs_f64();
+        if let Some(sf) = surface.as_mut() {
+            let lap = bem.operator().space();
+            sf.traction = Some(traction_at_nodes(
+                problem.space(),
+                &full.traction,
+                lap,
+                &frame,
+            )?);
+        }
+        let global = |v: &RigidVelocity| {
+            let (ug, wg) = (frame.to_global(&v.u), frame.to_global(&v.omega));
+            Rigid {
+                u_r: ug.x,
+                u_phi: ug.y,
+                omega_z: wg.z,
+            }
+        };
+        velocities.stokes_full_uncorrected = Some(global(&first.velocity));
+        velocities.stokes_full = Some(global(&full.velocity));
+        let (um, wm) = (full.velocity.u, full.velocity.omega);
+        let field = FlowField::new(problem, &full, &FlowOptions::default());
+        let t = Instant::now();
+        // Lab-frame flow, mesh frame, at the requested fluid points.
+        let lab: Vec<Option<Vector3<f64>>> = u_idx
+            .par_iter()
+            .map(|&k| field.velocity(&frame.to_mesh(&pts[k])).ok())
+            .collect();
+        times.flow_s = t.elapsed().as_secs_f64();
+        for (&k, v) in u_idx.iter().zip(&lab) {
+            if let Some(v) = v {
+                let m = frame.to_mesh(&pts[k]);
+                let v = if ask[k].3 {
+                    v - (um + wm.cross(&m))
+                } else {
+                    *v
+                };
+                let v = frame.to_global(&v);
+                u_all[k] = [v.x, v.y, v.z];
+            }
+        }
+        let grid_u: Vec<(usize, &Option<Vector3<f64>>)> = u_idx
+            .iter()
+            .zip(&lab)
+            .filter(|(&k, _)| k < n_grid && ask[k].2)
+            .map(|(&k, v)| (k, v))
+            .collect();
+        if scene.singularity.is_none() && !grid_u.is_empty() {
+            let t = Instant::now();
+            let sq = Squirmer::from_series(p.chi, p.beta, p.u0, 500, 1500)?;
+            let exact: Vec<Vector3<f64>> = grid_u
+                .par_iter()
+                .map(|&(k, _)| sq.velocity(&frame.to_mesh(&pts[k])))
+                .collect();
+            let rim_angle = (-p.chi).acos();
+            let rims = [p.theta + rim_angle, p.theta - rim_angle].map(|a| (a.cos(), a.sin()));
+            let xy = |k: usize| (pts[k].x, pts[k].y);
+            let far_max = grid_u
+                .iter()
+                .zip(&exact)
+                .filter(|((k, _), _)| {
+                    let (x, y) = xy(*k);
+                    x.hypot(y) >= 1.2
+                })
+                .map(|(_, v)| v.norm())
+                .fold(0.0f64, f64::max);
+            let scale = far_max;
+            let mut d = FlowDeviation {
+                far: 0.0,
+                near: 0.0,
+                rim: 0.0,
+                scale,
+            };
+            for (&(k, v), e) in grid_u.iter().zip(&exact) {
+                let Some(v) = v else { continue };
+                let (x, y) = xy(k);
+                if x.hypot(y) < 1.02 {
+                    continue;
+                }
+                let err = (v - e).norm() / scale;
+                let by_rim = rims.iter().any(|&(rx, ry)| (x - rx).hypot(y - ry) < 0.15);
+                let slot = if by_rim {
+                    &mut d.rim
+                } else if x.hypot(y) < 1.2 {
+                    &mut d.near
+                } else {
+                    &mut d.far
+                };
+                *slot = slot.max(err);
+            }
+            flow_deviation = Some(d);
+            times.series_s += t.elapsed().as_secs_f64();
+        }
+    }
+    let out_grid = grid.map(|g| GridField {
+        spec: g.clone(),
+        status: status[..n_grid].to_vec(),
+        c: g.concentration.then(|| c_all[..n_grid].to_vec()),
+        c_series: (g.concentration && g.series_check).then(|| cs_all[..n_grid].to_vec()),
+        u: g.flow.then(|| u_all[..n_grid].to_vec()),
+    });
+    let out_points = scene.points.as_ref().map(|ps| PointsField {
+        spec: ps.clone(),
+        status: status[n_grid..].to_vec(),
+        c: ps.concentration.then(|| c_all[n_grid..].to_vec()),
+        c_series: (ps.concentration && ps.series_check).then(|| cs_all[n_grid..].to_vec()),
+        u: ps.flow.then(|| u_all[n_grid..].to_vec()),
+    });
     Ok(SceneResult {
         scene: scene.clone(),
         velocities,
         grid: out_grid,
+        points: out_points,
+        surface,
         deviation,
+        points_deviation,
         flow_deviation,
         dofs,
         times,

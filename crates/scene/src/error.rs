@@ -21,8 +21,37 @@ pub enum SceneError {
         /// What is wrong.
         reason: String,
     },
+    /// A file could not be read.
+    #[error("cannot read {}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The system's message.
+        message: String,
+    },
+    /// A malformed points CSV.
+    #[error("points file {}, line {line}: {reason}", file.display())]
+    Points {
+        /// The file.
+        file: std::path::PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A particle mesh file that cannot be used (unreadable, malformed, not watertight, inverted, ...).
+    #[error("mesh file {}: {message}", path.display())]
+    Mesh {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What is wrong (the mesh crate's message, with the offending index and value).
+        message: String,
+    },
+    /// A request this particle cannot serve.
+    #[error("{0}")]
+    Unsupported(String),
     /// The scene asks for no output.
-    #[error("scene file: nothing requested (set outputs.velocities = true or add an [outputs.grid] with concentration or flow)")]
+    #[error("scene file: nothing requested (set outputs.velocities = true, or add an [outputs.grid] or [outputs.points] with concentration or flow)")]
     NothingRequested,
     /// The analytic series failed.
     #[error("series: {0}")]

@@ -1,9 +1,10 @@
 //! # janus-scene: flow and concentration fields around a Janus particle
 //!
-//! A scene file (TOML, [`scene`]) names the particle (chi, beta, U0, orientation Theta, mesh levels), the
-//! point singularity (alpha, R) or free space, and the outputs: the rigid-body velocities and a plane grid
-//! in the plane of motion (the global `(R-hat, phi-hat)` plane through the particle centre and the
-//! singularity) with the concentration and/or the flow, in the lab or the co-moving frame.
+//! A scene file (TOML, [`scene`]) names the particle (chi, beta, U0, orientation Theta, mesh levels or
+//! an STL file), the point singularity (alpha, R) or free space, and the outputs: the rigid-body
+//! velocities, a plane grid in the plane of motion (the global `(R-hat, phi-hat)` plane through the
+//! particle centre and the singularity) and/or a set of points with the concentration and/or the flow,
+//! in the lab or the co-moving frame, and the particle's surface fields ([`surface`]).
 //! [`compute::run`] does only the solves a scene asks for (no Stokes solve without a flow request, no
 //! field evaluation without a grid) and evaluates the grid in parallel; [`output`] turns the result into
 //! CSV, VTK, a markdown summary and a PNG in the style of the paper's Figs. 2 and 7.
@@ -17,7 +18,11 @@ pub mod error;
 pub mod output;
 pub mod scene;
 pub mod squirmer;
+pub mod surface;
 
-pub use compute::{run, GridField, Rigid, SceneResult, StageTimes, VelocityReport};
+pub use compute::{run, GridField, PointsField, Rigid, SceneResult, StageTimes, VelocityReport};
 pub use error::SceneError;
-pub use scene::{FlowFrame, FlowStyle, GridSpec, ParticleSpec, Scene, SingularitySpec};
+pub use scene::{
+    FlowFrame, FlowStyle, GridSpec, ParticleMesh, ParticleSpec, PointsSpec, Scene, SingularitySpec,
+};
+pub use surface::SurfaceField;

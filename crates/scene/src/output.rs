@@ -2,8 +2,9 @@
 //! PNG figure in the style of the paper's Figs. 2 and 7. Functions return bytes or text; the caller
 //! writes them (the CLI atomically).
 
-use crate::compute::{GridField, Rigid, SceneResult, FLUID};
+use crate::compute::{GridField, PointsField, Rigid, SceneResult, FLUID};
 use crate::scene::FlowStyle;
+use crate::surface::SurfaceField;
 use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
 use std::fmt::Write;
 
@@ -68,6 +69,157 @@ pub fn grid_vtk(g: &GridField, title: &str) -> String {
     if let Some(u) = &g.u {
         let _ = writeln!(s, "VECTORS u double");
         for v in u {
+            let _ = writeln!(
+                s,
+                "{:.10e} {:.10e} {:.10e}",
+                fin(v[0]),
+                fin(v[1]),
+                fin(v[2])
+            );
+        }
+    }
+    s
+}
+
+/// The points as CSV: `x,y,z,c,ux,uy,uz,inside,c_series` in the order of the points file (`inside` is
+/// the status: 0 fluid, 1 inside the particle, 2 at the singularity; masked and not-computed values are
+/// empty cells; `u` in the global frame, units `U0`, in the frame the scene asked for).
+pub fn points_csv(f: &PointsField) -> String {
+    let mut s = String::from("x,y,z,c,ux,uy,uz,inside,c_series\n");
+    for (k, p) in f.spec.points.iter().enumerate() {
+        let c = f.c.as_ref().map_or(f64::NAN, |c| c[k]);
+        let cs = f.c_series.as_ref().map_or(f64::NAN, |c| c[k]);
+        let u = f.u.as_ref().map_or([f64::NAN; 3], |u| u[k]);
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{}",
+            p[0],
+            p[1],
+            p[2],
+            cell(c),
+            cell(u[0]),
+            cell(u[1]),
+            cell(u[2]),
+            f.status[k],
+            cell(cs)
+        );
+    }
+    s
+}
+
+/// The points as VTK legacy ASCII `POLYDATA` with one vertex cell per point: point data `inside` (the
+/// status), `C` and the vector `u` where computed; masked points carry 0, as in [`grid_vtk`].
+pub fn points_vtk(f: &PointsField, title: &str) -> String {
+    let n = f.spec.points.len();
+    let mut s = String::new();
+    let _ = writeln!(s, "# vtk DataFile Version 3.0");
+    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
+    let _ = writeln!(s, "{}", if t.is_empty() { "janus points" } else { &t });
+    let _ = writeln!(s, "ASCII\nDATASET POLYDATA\nPOINTS {n} double");
+    for p in &f.spec.points {
+        let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
+    }
+    let _ = writeln!(s, "VERTICES {n} {}", 2 * n);
+    for k in 0..n {
+        let _ = writeln!(s, "1 {k}");
+    }
+    let _ = writeln!(
+        s,
+        "POINT_DATA {n}\nSCALARS inside int 1\nLOOKUP_TABLE default"
+    );
+    for st in &f.status {
+        let _ = writeln!(s, "{st}");
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    if let Some(c) = &f.c {
+        let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
+        for v in c {
+            let _ = writeln!(s, "{:.10e}", fin(*v));
+        }
+    }
+    if let Some(u) = &f.u {
+        let _ = writeln!(s, "VECTORS u double");
+        for v in u {
+            let _ = writeln!(
+                s,
+                "{:.10e} {:.10e} {:.10e}",
+                fin(v[0]),
+                fin(v[1]),
+                fin(v[2])
+            );
+        }
+    }
+    s
+}
+
+/// The surface fields as CSV, one row per node: `x,y,z,cap,c,grad_x,grad_y,grad_z,slip_x,slip_y,slip_z,
+/// f_x,f_y,f_z` (global frame; `cap` 0 emitting, 1 absorbing, 2 rim node; the traction `f` empty when
+/// the flow was not computed).
+pub fn surface_csv(f: &SurfaceField) -> String {
+    let mut s = String::from("x,y,z,cap,c,grad_x,grad_y,grad_z,slip_x,slip_y,slip_z,f_x,f_y,f_z\n");
+    for k in 0..f.nodes.len() {
+        let (x, g, u) = (f.nodes[k], f.grad[k], f.slip[k]);
+        let t = f.traction.as_ref().map_or([f64::NAN; 3], |t| t[k]);
+        let _ = writeln!(
+            s,
+            "{:.12e},{:.12e},{:.12e},{},{},{},{},{},{},{},{},{},{},{}",
+            x[0],
+            x[1],
+            x[2],
+            f.node_caps[k],
+            cell(f.c[k]),
+            cell(g[0]),
+            cell(g[1]),
+            cell(g[2]),
+            cell(u[0]),
+            cell(u[1]),
+            cell(u[2]),
+            cell(t[0]),
+            cell(t[1]),
+            cell(t[2])
+        );
+    }
+    s
+}
+
+/// The surface fields as VTK legacy ASCII `POLYDATA` with triangles (global frame): point data `cap`,
+/// `C`, vectors `grad_s_C`, `slip` and `traction` (if computed); cell data `cap` (0 emitting, 1
+/// absorbing).
+pub fn surface_vtk(f: &SurfaceField, title: &str) -> String {
+    let n = f.nodes.len();
+    let nt = f.triangles.len();
+    let mut s = String::new();
+    let _ = writeln!(s, "# vtk DataFile Version 3.0");
+    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
+    let _ = writeln!(s, "{}", if t.is_empty() { "janus surface" } else { &t });
+    let _ = writeln!(s, "ASCII\nDATASET POLYDATA\nPOINTS {n} double");
+    for p in &f.nodes {
+        let _ = writeln!(s, "{:.12e} {:.12e} {:.12e}", p[0], p[1], p[2]);
+    }
+    let _ = writeln!(s, "POLYGONS {nt} {}", 4 * nt);
+    for t in &f.triangles {
+        let _ = writeln!(s, "3 {} {} {}", t[0], t[1], t[2]);
+    }
+    let _ = writeln!(s, "CELL_DATA {nt}\nSCALARS cap int 1\nLOOKUP_TABLE default");
+    for c in &f.triangle_caps {
+        let _ = writeln!(s, "{c}");
+    }
+    let _ = writeln!(s, "POINT_DATA {n}\nSCALARS cap int 1\nLOOKUP_TABLE default");
+    for c in &f.node_caps {
+        let _ = writeln!(s, "{c}");
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
+    for v in &f.c {
+        let _ = writeln!(s, "{:.10e}", fin(*v));
+    }
+    let mut vectors = vec![("grad_s_C", &f.grad), ("slip", &f.slip)];
+    if let Some(t) = &f.traction {
+        vectors.push(("traction", t));
+    }
+    for (name, vs) in vectors {
+        let _ = writeln!(s, "VECTORS {name} double");
+        for v in vs {
             let _ = writeln!(
                 s,
                 "{:.10e} {:.10e} {:.10e}",
@@ -158,6 +310,20 @@ pub fn summary(res: &SceneResult) -> String {
             "\nConcentration, BEM against the series (Eq. A9) on {} grid points: max |dC| = {:.3e} \
              (max |C| = {:.3e}); on points with r <= 1.2: {:.3e}",
             d.points, d.max_abs, d.max_series, d.max_abs_near
+        );
+    }
+    if let Some(d) = &res.points_deviation {
+        let _ = writeln!(
+            s,
+            "\nConcentration, BEM against the series (Eq. A9) at {} of the points ({}): max |dC| = {:.3e} \
+             (max |C| = {:.3e}); on points with r <= 1.2: {:.3e}",
+            d.points,
+            res.points
+                .as_ref()
+                .map_or(String::new(), |p| p.spec.file.display().to_string()),
+            d.max_abs,
+            d.max_series,
+            d.max_abs_near
         );
     }
     if let Some(d) = &res.flow_deviation {

@@ -8,6 +8,7 @@
 //! theta_over_pi = 0.5  # orientation Theta / pi (or `theta` in radians; not both)
 //! mesh_level = 2       # Laplace mesh level (1..=4)
 //! stokes_level = 1     # Stokes mesh level (1..=3), only used for the flow
+//! # mesh = "p.stl"     # an STL particle instead (relative to the scene file; no levels then)
 //!
 //! [singularity]        # omit for free space
 //! alpha = -10.0
@@ -15,6 +16,7 @@
 //!
 //! [outputs]
 //! velocities = true
+//! surface = false      # the surface fields (C, grad_s C, slip, traction with the flow)
 //!
 //! [outputs.grid]       # a plane grid in the plane of motion (R-hat, phi-hat) through the centre
 //! x = [-4.0, 4.0]      # along R-hat, particle centre at 0 (the singularity sits at x = -R)
@@ -25,11 +27,17 @@
 //! flow = true
 //! frame = "lab"        # or "co-moving"
 //! flow_style = "arrows" # or "streamlines"
+//!
+//! [outputs.points]     # points in the lab frame from a CSV (columns x,y,z), relative to the scene file
+//! file = "points.csv"
+//! concentration = true
+//! flow = false
 //! ```
 
 use crate::error::SceneError;
 use serde::Deserialize;
 use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
 use toml::Spanned;
 
 /// How the figure draws the flow.
@@ -69,6 +77,8 @@ struct RawParticle {
     mesh_level: Option<Spanned<i64>>,
     #[serde(default)]
     stokes_level: Option<Spanned<i64>>,
+    #[serde(default)]
+    mesh: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -99,13 +109,31 @@ struct RawGrid {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawPoints {
+    file: Spanned<String>,
+    #[serde(default)]
+    concentration: Option<bool>,
+    #[serde(default)]
+    flow: Option<bool>,
+    #[serde(default)]
+    frame: Option<FlowFrame>,
+    #[serde(default)]
+    series_check: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct RawOutputs {
     #[serde(default)]
     velocities: Option<bool>,
     #[serde(default)]
     grid: Option<RawGrid>,
     #[serde(default)]
+    points: Option<RawPoints>,
+    #[serde(default)]
     free_space_panel: Option<bool>,
+    #[serde(default)]
+    surface: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -134,6 +162,57 @@ pub struct ParticleSpec {
     pub mesh_level: u32,
     /// Stokes mesh level (flow only).
     pub stokes_level: u32,
+    /// A mesh file for the particle instead of the built-in sphere (`particle.mesh`).
+    pub mesh: Option<ParticleMesh>,
+}
+
+/// A particle read from an STL file: the particle frame is the file's (`d-hat = +z`, centre at the
+/// origin), caps by element centroid (emitting where the centroid has `z > -chi`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParticleMesh {
+    /// The file, as resolved against the scene file's folder.
+    pub path: PathBuf,
+    /// The validated mesh (watertight, oriented outward, one component) with its cap labels.
+    pub mesh: janus_mesh::TriMesh,
+}
+
+impl ParticleMesh {
+    /// Read an STL file, validate it and label the caps by element centroid for balance `chi`. Errors
+    /// name the file.
+    pub fn read(path: &Path, chi: f64) -> Result<Self, SceneError> {
+        let named = |e: janus_mesh::MeshError| SceneError::Mesh {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        };
+        let mesh =
+            janus_mesh::read_stl(path, &janus_mesh::StlReadOptions::default()).map_err(named)?;
+        janus_mesh::validate(&mesh, &janus_mesh::ValidateOptions::default())
+            .into_result()
+            .map_err(|e| SceneError::Mesh {
+                path: path.to_path_buf(),
+                message: format!(
+                    "not a valid particle surface (it must be watertight, consistently oriented with outward normals, one piece): {e}"
+                ),
+            })?;
+        let caps = janus_particle::caps_by_centroid(&mesh, chi);
+        for cap in [janus_mesh::Cap::Emitting, janus_mesh::Cap::Absorbing] {
+            if !caps.contains(&cap) {
+                return Err(SceneError::Mesh {
+                    path: path.to_path_buf(),
+                    message: format!(
+                        "no {} element: the rim plane z = -chi = {} misses the mesh (the particle frame is the file's, d-hat = +z)",
+                        if cap == janus_mesh::Cap::Emitting { "emitting" } else { "absorbing" },
+                        -chi
+                    ),
+                });
+            }
+        }
+        let mesh = mesh.with_caps(caps).map_err(named)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            mesh,
+        })
+    }
 }
 
 /// The point singularity.
@@ -187,6 +266,105 @@ impl GridSpec {
     }
 }
 
+/// A set of points in the scene's lab frame (global `(R-hat, phi-hat, z-hat)` from the particle centre).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointsSpec {
+    /// Where the points came from (the CSV's path as resolved, for messages and the summary).
+    pub file: PathBuf,
+    /// The points `[x, y, z]`.
+    pub points: Vec<[f64; 3]>,
+    /// Evaluate the concentration (default true).
+    pub concentration: bool,
+    /// Evaluate the flow (default false; `janus bem flow` turns it on).
+    pub flow: bool,
+    /// Frame of the flow.
+    pub frame: FlowFrame,
+    /// Also evaluate the series (Eq. A9) at every point (default true).
+    pub series_check: bool,
+}
+
+impl PointsSpec {
+    /// Points from a CSV file with defaults (concentration and flow on, lab frame, series check on).
+    pub fn from_file(path: &Path) -> Result<Self, SceneError> {
+        Ok(Self {
+            file: path.to_path_buf(),
+            points: read_points_file(path)?,
+            concentration: true,
+            flow: true,
+            frame: FlowFrame::Lab,
+            series_check: true,
+        })
+    }
+}
+
+/// Read a points CSV file ([`parse_points_csv`]).
+pub fn read_points_file(path: &Path) -> Result<Vec<[f64; 3]>, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    parse_points_csv(&text, path)
+}
+
+/// Parse a points CSV: a header naming the columns `x`, `y`, `z` (any order; other columns ignored),
+/// then one point per line; blank lines and lines starting with `#` are skipped. Every coordinate must
+/// be a finite number; errors name the file, the line and the cell.
+pub fn parse_points_csv(text: &str, file: &Path) -> Result<Vec<[f64; 3]>, SceneError> {
+    let bad = |line: usize, reason: String| SceneError::Points {
+        file: file.to_path_buf(),
+        line,
+        reason,
+    };
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (hline, header) = lines
+        .next()
+        .ok_or_else(|| bad(1, "empty file (need a header with columns x,y,z)".into()))?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let mut cols = [0usize; 3];
+    for (c, name) in cols.iter_mut().zip(["x", "y", "z"]) {
+        let found: Vec<usize> = (0..names.len()).filter(|&i| names[i] == name).collect();
+        match found[..] {
+            [i] => *c = i,
+            [] => {
+                return Err(bad(
+                    hline,
+                    format!("header has no column `{name}`: {header}"),
+                ))
+            }
+            _ => return Err(bad(hline, format!("header names column `{name}` twice"))),
+        }
+    }
+    let mut out = Vec::new();
+    for (line, l) in lines {
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        if cells.len() != names.len() {
+            return Err(bad(
+                line,
+                format!("{} cells, the header has {}", cells.len(), names.len()),
+            ));
+        }
+        let mut p = [0.0; 3];
+        for (v, (&c, name)) in p.iter_mut().zip(cols.iter().zip(["x", "y", "z"])) {
+            let x: f64 = cells[c]
+                .parse()
+                .map_err(|_| bad(line, format!("`{name}` = `{}` is not a number", cells[c])))?;
+            if !x.is_finite() {
+                return Err(bad(line, format!("`{name}` must be finite, got {x}")));
+            }
+            *v = x;
+        }
+        out.push(p);
+    }
+    if out.is_empty() {
+        return Err(bad(hline, "no points after the header".into()));
+    }
+    Ok(out)
+}
+
 /// A checked scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -200,8 +378,12 @@ pub struct Scene {
     pub velocities: bool,
     /// The plane grid, if requested.
     pub grid: Option<GridSpec>,
+    /// Points, if requested (`[outputs.points]`, or `janus bem flow --points`).
+    pub points: Option<PointsSpec>,
     /// Also run the same particle without the singularity and draw it beside (the paper's Fig. 7 layout).
     pub free_space_panel: bool,
+    /// Write the particle's surface fields (`outputs.surface`).
+    pub surface: bool,
 }
 
 /// Line (1-based) of a byte offset.
@@ -245,9 +427,25 @@ impl Checker<'_> {
 }
 
 impl Scene {
+    /// Read, parse and check a scene file; files it names (`outputs.points.file`) are relative to the
+    /// scene file's folder.
+    pub fn from_file(path: &Path) -> Result<Self, SceneError> {
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        Self::parse_in(&text, path.parent().unwrap_or(Path::new("")))
+    }
+
     /// Parse and check a scene. Syntax errors and unknown keys come from the TOML parser (with the line);
-    /// out-of-range values name the key and its line.
+    /// out-of-range values name the key and its line. Files the scene names are relative to the current
+    /// folder ([`Scene::parse_in`] for another).
     pub fn parse(src: &str) -> Result<Self, SceneError> {
+        Self::parse_in(src, Path::new(""))
+    }
+
+    /// [`Scene::parse`] with the files the scene names relative to `base`.
+    pub fn parse_in(src: &str, base: &Path) -> Result<Self, SceneError> {
         let raw: RawScene = toml::from_str(src).map_err(|e| SceneError::Toml {
             message: e.to_string(),
         })?;
@@ -292,6 +490,29 @@ impl Scene {
             Some(v) => c.level("particle.stokes_level", v, 1, 3)?,
             None => 1,
         };
+        let mesh = match &p.mesh {
+            Some(m) => {
+                for (key, given) in [
+                    ("particle.mesh_level", p.mesh_level.as_ref()),
+                    ("particle.stokes_level", p.stokes_level.as_ref()),
+                ] {
+                    if let Some(v) = given {
+                        return c.err(
+                            key,
+                            v.span(),
+                            "has no meaning with particle.mesh (the file's mesh is used for both problems)"
+                                .into(),
+                        );
+                    }
+                }
+                let path = base.join(m.get_ref());
+                Some(
+                    ParticleMesh::read(&path, chi)
+                        .or_else(|e| c.err("particle.mesh", m.span(), e.to_string()))?,
+                )
+            }
+            None => None,
+        };
         let singularity = match &raw.singularity {
             Some(s) => {
                 let alpha = c.finite("singularity.alpha", &s.alpha)?;
@@ -335,8 +556,43 @@ impl Scene {
             }
             None => None,
         };
+        let points = match &raw.outputs.points {
+            Some(pt) => {
+                let file = base.join(pt.file.get_ref());
+                let points = read_points_file(&file).map_err(|e| SceneError::Invalid {
+                    key: "outputs.points.file".into(),
+                    line: line_of(src, pt.file.span().start),
+                    reason: e.to_string(),
+                })?;
+                Some(PointsSpec {
+                    file,
+                    points,
+                    concentration: pt.concentration.unwrap_or(true),
+                    flow: pt.flow.unwrap_or(false),
+                    frame: pt.frame.unwrap_or_default(),
+                    series_check: pt.series_check.unwrap_or(true),
+                })
+            }
+            None => None,
+        };
         let velocities = raw.outputs.velocities.unwrap_or(false);
-        if !velocities && !matches!(&grid, Some(g) if g.concentration || g.flow) {
+        let surface = raw.outputs.surface.unwrap_or(false);
+        if mesh.is_some() {
+            let flow =
+                grid.as_ref().is_some_and(|g| g.flow) || points.as_ref().is_some_and(|p| p.flow);
+            if flow {
+                return c.err(
+                    "particle.mesh",
+                    p.mesh.as_ref().map_or(0..0, |m| m.span()),
+                    "a mesh-file particle gives the concentration and the velocities (Stokes resistance route), not the flow field (the slip pipeline assumes the sphere): set flow = false".into(),
+                );
+            }
+        }
+        if !velocities
+            && !surface
+            && !matches!(&grid, Some(g) if g.concentration || g.flow)
+            && !matches!(&points, Some(p) if p.concentration || p.flow)
+        {
             return Err(SceneError::NothingRequested);
         }
         Ok(Scene {
@@ -348,11 +604,14 @@ impl Scene {
                 theta,
                 mesh_level,
                 stokes_level,
+                mesh,
             },
             singularity,
             velocities,
             grid,
+            points,
             free_space_panel: raw.outputs.free_space_panel.unwrap_or(false),
+            surface,
         })
     }
 
@@ -361,6 +620,8 @@ impl Scene {
         let mut s = self.clone();
         s.singularity = None;
         s.free_space_panel = false;
+        s.points = None;
+        s.surface = false;
         s.title = format!("{} (free space)", self.title);
         s
     }

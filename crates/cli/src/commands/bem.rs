@@ -1,4 +1,5 @@
-//! `janus bem concentration|velocity`: the Laplace BEM (janus-particle) on a CSV of cases.
+//! `janus bem concentration|velocity`: the Laplace BEM (janus-particle) on a CSV of cases;
+//! `janus bem flow`: a scene's flow and concentration on its grid and at points ([`super::bem_flow`]).
 //!
 //! Columns are those of the series commands (`janus series concentration|velocity`) plus `dof` (of the
 //! mesh used), `time_s` (wall-clock seconds of the row: the solve and evaluation, plus the mesh,
@@ -37,6 +38,10 @@ pub enum BemCommand {
     Concentration(BatchArgs),
     /// U_R, U_phi, Omega_z from the BEM slip by the reciprocal theorem (Eq. 3), for a CSV of cases.
     Velocity(BatchArgs),
+    /// Flow and concentration of a scene on its plane grid and at points (CSV with columns x,y,z in the
+    /// scene's lab frame): writes STEM.points.csv (x,y,z,c,ux,uy,uz,inside,c_series), STEM.points.vtk
+    /// (POLYDATA vertices), the grid's STEM.csv/.vtk/.png as `janus field` does, and STEM.md.
+    Flow(crate::commands::bem_flow::FlowArgs),
 }
 
 /// Arguments of the batch commands.
@@ -73,6 +78,7 @@ pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     match cmd {
         BemCommand::Concentration(a) => concentration(&a),
         BemCommand::Velocity(a) => velocity(&a),
+        BemCommand::Flow(a) => crate::commands::bem_flow::run(&a),
     }
 }
 

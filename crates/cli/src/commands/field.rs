@@ -2,14 +2,17 @@
 //!
 //! Writes into DIR, named after the scene file's stem: `STEM.csv` (grid), `STEM.vtk` (VTK legacy
 //! structured points), `STEM.png` (the figure; beside its free-space counterpart when the scene sets
-//! `outputs.free_space_panel`) and `STEM.md` (velocities by every route, the series check, timings).
+//! `outputs.free_space_panel`), `STEM.points.csv` and `STEM.points.vtk` (the scene's `[outputs.points]`)
+//! and `STEM.md` (velocities by every route, the series check, timings).
 //! A velocities-only scene writes only `STEM.md`. Several scenes may be given; `--combined NAME` also
 //! writes `NAME.png` with their main panels side by side. Existing files are kept unless `--force`.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::Args;
-use janus_scene::output::{figures_png, grid_csv, grid_vtk, summary};
+use janus_scene::output::{
+    figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
+};
 use janus_scene::{run as run_scene, Scene, SceneResult};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -54,9 +57,8 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
 
 /// Run one scene, write its outputs and return its result.
 fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
-    let text = std::fs::read_to_string(scene_path)
-        .with_context(|| format!("cannot read {}", scene_path.display()))?;
-    let scene = Scene::parse(&text).with_context(|| format!("in {}", scene_path.display()))?;
+    let scene =
+        Scene::from_file(scene_path).with_context(|| format!("in {}", scene_path.display()))?;
     let stem = scene_path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -87,6 +89,22 @@ fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
         }
         let png = figures_png(&panels, args.panel)?;
         write_atomic(&path("png"), &png, args.force)?;
+    }
+    if let Some(sf) = &res.surface {
+        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), args.force)?;
+        write_atomic(
+            &path("surface.vtk"),
+            surface_vtk(sf, &scene.title).as_bytes(),
+            args.force,
+        )?;
+    }
+    if let Some(p) = &res.points {
+        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), args.force)?;
+        write_atomic(
+            &path("points.vtk"),
+            points_vtk(p, &scene.title).as_bytes(),
+            args.force,
+        )?;
     }
     write_atomic(&path("md"), md.as_bytes(), args.force)?;
     print!("{md}");

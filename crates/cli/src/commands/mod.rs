@@ -1,6 +1,7 @@
 //! One module per top-level subcommand.
 
 pub mod bem;
+pub mod bem_flow;
 pub mod dynamics;
 pub mod field;
 pub mod mesh;

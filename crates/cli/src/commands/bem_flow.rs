@@ -1,0 +1,219 @@
+//! `janus bem flow --scene SCENE.toml --out DIR [--points IN.csv]`: the flow and the concentration of a
+//! scene (issue 5's CLI) on the scene's plane grid and at a set of points.
+//!
+//! The scene machinery of `janus field` (`janus_scene::run`) with the flow and the concentration turned
+//! on for the scene's `[outputs.grid]` (if any) and its points: `--points IN.csv` (columns `x,y,z` in the
+//! scene's lab frame, i.e. the global frame `(R-hat, phi-hat, z-hat)` from the particle centre; other
+//! columns ignored), or the scene's `[outputs.points] file = "..."` (relative to the scene file). Writes
+//! into DIR, named after the scene file's stem:
+//!
+//! - `STEM.points.csv`: `x,y,z,c,ux,uy,uz,inside,c_series` per point, in the input's order (`inside`: 0
+//!   fluid, 1 inside the particle, 2 at the singularity; empty cells where masked);
+//! - `STEM.points.vtk`: VTK legacy `POLYDATA`, one vertex per point, point data `inside`, `C`, `u`;
+//! - with a grid: `STEM.csv`, `STEM.vtk`, `STEM.png` exactly as `janus field` writes them;
+//! - `STEM.md`: velocities by every route, the series checks, timings.
+//!
+//! All output paths are checked before anything is computed; existing files are kept unless `--force`.
+
+use crate::output::write_atomic;
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use janus_scene::output::{
+    figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
+};
+use janus_scene::{run as run_scene, PointsSpec, Scene};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `janus bem flow`.
+#[derive(Debug, Args)]
+pub struct FlowArgs {
+    /// The scene file (TOML; see docs/fields.md). Its grid, if any, gets the flow and the concentration.
+    #[arg(long)]
+    pub scene: PathBuf,
+    /// Points CSV with columns x,y,z in the scene's lab frame (x along R-hat, y along phi-hat, z along
+    /// z-hat, from the particle centre); replaces the scene's [outputs.points] file.
+    #[arg(long, value_name = "IN.csv")]
+    pub points: Option<PathBuf>,
+    /// Output folder (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Overwrite existing output files.
+    #[arg(long)]
+    pub force: bool,
+    /// Panel size of the PNG in pixels (grid scenes).
+    #[arg(long, default_value_t = 900)]
+    pub panel: u32,
+}
+
+/// Run `janus bem flow`.
+pub fn run(args: &FlowArgs) -> Result<ExitCode> {
+    let path = &args.scene;
+    let mut scene = Scene::from_file(path).with_context(|| format!("in {}", path.display()))?;
+    if let Some(pts) = &args.points {
+        let mut spec = PointsSpec::from_file(pts)?;
+        if let Some(old) = &scene.points {
+            spec.frame = old.frame;
+            spec.series_check = old.series_check;
+        }
+        scene.points = Some(spec);
+    }
+    if let Some(g) = scene.grid.as_mut() {
+        g.concentration = true;
+        g.flow = true;
+    }
+    if let Some(p) = scene.points.as_mut() {
+        p.concentration = true;
+        p.flow = true;
+    }
+    if scene.grid.is_none() && scene.points.is_none() {
+        bail!(
+            "{}: nothing to evaluate: give --points IN.csv, or an [outputs.grid] or [outputs.points] in the scene",
+            path.display()
+        );
+    }
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene".into());
+    let out = |ext: &str| args.out.join(format!("{stem}.{ext}"));
+    let mut files = vec![out("md")];
+    if scene.grid.is_some() {
+        files.extend([out("csv"), out("vtk"), out("png")]);
+    }
+    if scene.points.is_some() {
+        files.extend([out("points.csv"), out("points.vtk")]);
+    }
+    if scene.surface {
+        files.extend([out("surface.csv"), out("surface.vtk")]);
+    }
+    if !args.force {
+        if let Some(f) = files.iter().find(|f| f.exists()) {
+            bail!(
+                "output file {} exists; pass --force to overwrite it",
+                f.display()
+            );
+        }
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let res = run_scene(&scene)?;
+    if let Some(g) = &res.grid {
+        write_atomic(&out("csv"), grid_csv(g).as_bytes(), args.force)?;
+        write_atomic(
+            &out("vtk"),
+            grid_vtk(g, &scene.title).as_bytes(),
+            args.force,
+        )?;
+        write_atomic(&out("png"), &figures_png(&[&res], args.panel)?, args.force)?;
+    }
+    if let Some(sf) = &res.surface {
+        write_atomic(&out("surface.csv"), surface_csv(sf).as_bytes(), args.force)?;
+        write_atomic(
+            &out("surface.vtk"),
+            surface_vtk(sf, &scene.title).as_bytes(),
+            args.force,
+        )?;
+    }
+    if let Some(p) = &res.points {
+        write_atomic(&out("points.csv"), points_csv(p).as_bytes(), args.force)?;
+        write_atomic(
+            &out("points.vtk"),
+            points_vtk(p, &scene.title).as_bytes(),
+            args.force,
+        )?;
+    }
+    let md = summary(&res);
+    write_atomic(&out("md"), md.as_bytes(), args.force)?;
+    print!("{md}");
+    println!("\nwrote {}/{stem}.*", args.out.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r#"
+title = "bem flow test"
+[particle]
+chi = 0.0
+beta = 1.0
+mesh_level = 1
+stokes_level = 1
+[singularity]
+alpha = 2.0
+r = 3.0
+[outputs]
+velocities = true
+[outputs.grid]
+x = [-2.0, 2.0]
+y = [-2.0, 2.0]
+nx = 5
+ny = 5
+concentration = false
+"#;
+
+    fn args(dir: &std::path::Path, points: Option<PathBuf>, force: bool) -> FlowArgs {
+        FlowArgs {
+            scene: dir.join("s.toml"),
+            points,
+            out: dir.join("out"),
+            force,
+            panel: 200,
+        }
+    }
+
+    #[test]
+    fn writes_grid_and_points_and_refuses_to_overwrite() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("s.toml"), SCENE).unwrap();
+        let pts = dir.path().join("p.csv");
+        std::fs::write(&pts, "x,y,z\n2,0,0\n0,0,0.5\n1,1,1\n").unwrap();
+        run(&args(dir.path(), Some(pts.clone()), false)).unwrap();
+        let out = dir.path().join("out");
+        for f in [
+            "s.csv",
+            "s.vtk",
+            "s.png",
+            "s.md",
+            "s.points.csv",
+            "s.points.vtk",
+        ] {
+            assert!(out.join(f).exists(), "{f}");
+        }
+        let csv = std::fs::read_to_string(out.join("s.points.csv")).unwrap();
+        let rows: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
+        assert_eq!(
+            rows[0],
+            ["x", "y", "z", "c", "ux", "uy", "uz", "inside", "c_series"]
+        );
+        // The grid's concentration and flow are on although the scene had concentration = false.
+        let grid = std::fs::read_to_string(out.join("s.csv")).unwrap();
+        let g = grid.lines().nth(1 + 2 * 5 + 4).unwrap(); // (x, y) = (2, 0)
+        let gc: Vec<&str> = g.split(',').collect();
+        assert!(g.starts_with("2.000000000,0.000000000,"), "{g}");
+        // Point 1 is grid point (2, 0): the same c and u (the CSVs print the same digits).
+        assert_eq!((rows[1][3], rows[1][7]), (gc[4], "0"));
+        assert_eq!(&rows[1][4..7], &gc[6..9]);
+        // Point 2 is inside: status 1, empty cells.
+        assert_eq!(&rows[2][3..8], ["", "", "", "", "1"]);
+        // Nothing is overwritten without --force, and nothing is computed before the check.
+        let e = run(&args(dir.path(), Some(pts.clone()), false)).unwrap_err();
+        assert!(e.to_string().contains("--force"), "{e}");
+        run(&args(dir.path(), Some(pts), true)).unwrap();
+        // No grid and no points: a clear error.
+        std::fs::write(
+            dir.path().join("s.toml"),
+            SCENE.split("[outputs.grid]").next().unwrap(),
+        )
+        .unwrap();
+        let e = run(&args(dir.path(), None, true)).unwrap_err();
+        assert!(e.to_string().contains("--points"), "{e}");
+        // A malformed points file names the file and the line.
+        let bad = dir.path().join("bad.csv");
+        std::fs::write(&bad, "x,y,z\n1,2,three\n").unwrap();
+        let e = format!("{:#}", run(&args(dir.path(), Some(bad), true)).unwrap_err());
+        assert!(e.contains("bad.csv") && e.contains("line 2"), "{e}");
+    }
+}

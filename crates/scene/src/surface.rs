@@ -1,0 +1,144 @@
+//! The particle's surface fields (`outputs.surface`): per node of the Laplace mesh the concentration,
+//! the recovered `grad_s C`, the slip and, when the flow was computed, the traction of the Stokes full
+//! solution; and the inside test of a mesh-file particle.
+
+use crate::error::SceneError;
+use janus_bem::element::shape;
+use janus_bem::field::locate_radial;
+use janus_bem::BoundarySpace;
+use janus_mesh::TriMesh;
+use janus_particle::frame::Frame;
+use janus_particle::JanusSolution;
+use nalgebra::Vector3;
+
+/// Surface fields at the nodes of the Laplace mesh, global frame (particle centre at the origin).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceField {
+    /// Node positions.
+    pub nodes: Vec<[f64; 3]>,
+    /// Flat triangles over the nodes (a 6-node P2 element is split into its 4 corner/mid-edge
+    /// triangles).
+    pub triangles: Vec<[usize; 3]>,
+    /// Cap of each triangle: 0 emitting, 1 absorbing.
+    pub triangle_caps: Vec<u8>,
+    /// Cap of each node: 0 emitting, 1 absorbing, 2 rim (elements of both caps around it).
+    pub node_caps: Vec<u8>,
+    /// Concentration `(C - C_inf) / C0`.
+    pub c: Vec<f64>,
+    /// Recovered surface gradient `grad_s C` (mean over the node's elements).
+    pub grad: Vec<[f64; 3]>,
+    /// Slip `-2 (b/b_e) grad_s C` times the scene's `u0`, like the velocities (mean over the node's
+    /// elements: the mean of the two one-sided values at a rim node).
+    pub slip: Vec<[f64; 3]>,
+    /// Traction `sigma . n` of the fluid on the particle (units `mu U0 / a`) from the Stokes full
+    /// solution, interpolated from the Stokes mesh, if the flow was computed.
+    pub traction: Option<Vec<[f64; 3]>>,
+}
+
+fn arr(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// The surface fields of `sol` (Laplace mesh), for mobility ratio `beta` and velocity unit `u0`.
+pub fn surface_field(
+    sol: &JanusSolution<'_>,
+    space: &BoundarySpace,
+    frame: &Frame,
+    beta: f64,
+    u0: f64,
+) -> Result<SurfaceField, SceneError> {
+    let nodal = sol.nodal_fields(beta)?;
+    let mut triangles = Vec::new();
+    let mut triangle_caps = Vec::new();
+    for (e, d) in space.elements().iter().enumerate() {
+        let cap = u8::from(space.groups()[e] != 0);
+        if space.order().nodes() == 6 {
+            for t in [[0, 3, 5], [3, 1, 4], [5, 4, 2], [3, 4, 5]] {
+                triangles.push(t.map(|a| d[a]));
+                triangle_caps.push(cap);
+            }
+        } else {
+            triangles.push([d[0], d[1], d[2]]);
+            triangle_caps.push(cap);
+        }
+    }
+    Ok(SurfaceField {
+        nodes: nodal.iter().map(|n| arr(&frame.to_global(&n.x))).collect(),
+        triangles,
+        triangle_caps,
+        node_caps: nodal.iter().map(|n| n.cap).collect(),
+        c: nodal.iter().map(|n| n.c).collect(),
+        grad: nodal
+            .iter()
+            .map(|n| arr(&frame.to_global(&n.grad)))
+            .collect(),
+        slip: nodal
+            .iter()
+            .map(|n| arr(&(frame.to_global(&n.slip) * u0)))
+            .collect(),
+        traction: None,
+    })
+}
+
+/// The nodal traction `f` (layout `3 j + c`, mesh frame) of the Stokes space `stokes` at the nodes of
+/// the Laplace space `laplace` (global frame): copied when both are the same mesh, else interpolated at
+/// the radial projection of each Laplace node onto the Stokes mesh (both meshes of the same sphere).
+pub fn traction_at_nodes(
+    stokes: &BoundarySpace,
+    f: &[f64],
+    laplace: &BoundarySpace,
+    frame: &Frame,
+) -> Result<Vec<[f64; 3]>, SceneError> {
+    let same = stokes.n_dofs() == laplace.n_dofs()
+        && stokes
+            .nodes()
+            .iter()
+            .zip(laplace.nodes())
+            .all(|(a, b)| a == b);
+    laplace
+        .nodes()
+        .iter()
+        .enumerate()
+        .map(|(j, x)| {
+            let v = if same {
+                Vector3::new(f[3 * j], f[3 * j + 1], f[3 * j + 2])
+            } else {
+                let (e, xi) = locate_radial(stokes, x.coords).ok_or_else(|| {
+                    SceneError::Unsupported(format!(
+                        "surface output: Laplace node {j} not located on the Stokes mesh"
+                    ))
+                })?;
+                let sh = shape(stokes.order(), xi[0], xi[1]).n;
+                let dofs = &stokes.elements()[e];
+                let mut v = Vector3::zeros();
+                for a in 0..stokes.order().nodes() {
+                    let k = dofs[a];
+                    v += Vector3::new(f[3 * k], f[3 * k + 1], f[3 * k + 2]) * sh[a];
+                }
+                v
+            };
+            Ok(arr(&frame.to_global(&v)))
+        })
+        .collect()
+}
+
+/// Whether `x` (particle frame) lies inside the closed outward-oriented `mesh`: the winding number
+/// (sum of the triangles' signed solid angles, Van Oosterom and Strackee 1983, over `4 pi`) exceeds 1/2.
+/// Points within `tol` of a vertex count as inside (on the surface).
+pub fn inside_mesh(mesh: &TriMesh, x: &Vector3<f64>, tol: f64) -> bool {
+    let v = mesh.vertices();
+    if v.iter().any(|p| (p.coords - x).norm() < tol) {
+        return true;
+    }
+    let mut omega = 0.0;
+    for t in mesh.triangles() {
+        let a = v[t[0]].coords - x;
+        let b = v[t[1]].coords - x;
+        let c = v[t[2]].coords - x;
+        let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
+        let num = a.dot(&b.cross(&c));
+        let den = la * lb * lc + a.dot(&b) * lc + a.dot(&c) * lb + b.dot(&c) * la;
+        omega += 2.0 * num.atan2(den);
+    }
+    omega / (4.0 * std::f64::consts::PI) > 0.5
+}

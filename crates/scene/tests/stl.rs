@@ -1,0 +1,172 @@
+//! STL particles (`particle.mesh`): an STL of the sphere gives the built-in sphere's velocities within
+//! the mesh error; the concentration around it matches the series; broken meshes are clear errors that
+//! name the key and the file.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
+
+use janus_mesh::{read_stl, write_stl, StlFormat, StlReadOptions, TriMesh};
+use janus_scene::compute::{FLUID, INSIDE};
+use janus_scene::{run, Scene, SceneError};
+use std::path::{Path, PathBuf};
+
+fn mesh_file(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../meshes")
+        .join(name)
+}
+
+fn scene(mesh: &Path, chi: f64, extra: &str) -> String {
+    format!(
+        r#"
+[particle]
+chi = {chi}
+beta = -2.0
+u0 = 1.0
+theta_over_pi = 0.3
+mesh = "{}"
+
+[singularity]
+alpha = 5.0
+r = 3.0
+
+[outputs]
+velocities = true
+{extra}"#,
+        mesh.display()
+    )
+}
+
+/// `meshes/janus_chi0_l3.stl` is the rim-conforming Janus mesh for chi = 0 (510 vertices): its caps by
+/// centroid are exactly the conforming caps. Flat P1 on it: the velocity error of flat P1 at about 510
+/// DOF is 0.85-1.7 % (docs/validation.md); the Stokes route adds its own flat-P1 error.
+#[test]
+fn stl_sphere_gives_the_sphere_velocities() {
+    let src = scene(&mesh_file("janus_chi0_l3.stl"), 0.0, "");
+    let res = run(&Scene::parse(&src).unwrap()).unwrap();
+    let v = &res.velocities;
+    assert!(v.bem_eq3.is_none(), "Eq. 3 is sphere-only");
+    let b = v.stokes_by_parts.unwrap();
+    let s = v.series;
+    let scale = s.u_r.hypot(s.u_phi).max(s.omega_z.abs());
+    let err = [b.u_r - s.u_r, b.u_phi - s.u_phi, b.omega_z - s.omega_z]
+        .map(f64::abs)
+        .into_iter()
+        .fold(0.0, f64::max)
+        / scale;
+    println!(
+        "STL (P1, {} DOF): {b:?}\nseries: {s:?}\nrelative error {err:.2e}",
+        res.dofs.0
+    );
+    assert_eq!(res.dofs.0, 510);
+    assert!(err < 1e-2, "{err:e}");
+}
+
+/// A plain icosphere with chi = 0.2: the rim is a zigzag of edges (caps by centroid), an error of
+/// first order in the element size (docs/validation.md: 1.6-4.4 % on 2560 P2 nodes).
+#[test]
+fn stl_icosphere_with_a_zigzag_rim_and_the_concentration() {
+    let extra = "[outputs.grid]\nx = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = 5\nny = 5\nflow = false\n";
+    let src = scene(&mesh_file("icosphere_l3.stl"), 0.2, extra);
+    let res = run(&Scene::parse(&src).unwrap()).unwrap();
+    let (b, s) = (
+        res.velocities.stokes_by_parts.unwrap(),
+        res.velocities.series,
+    );
+    let scale = s.u_r.hypot(s.u_phi).max(s.omega_z.abs());
+    let err = [b.u_r - s.u_r, b.u_phi - s.u_phi, b.omega_z - s.omega_z]
+        .map(f64::abs)
+        .into_iter()
+        .fold(0.0, f64::max)
+        / scale;
+    println!("icosphere: {b:?}\nseries: {s:?}\nrelative error {err:.2e}");
+    assert!(err < 3e-2, "{err:e}");
+    let g = res.grid.as_ref().unwrap();
+    // The centre and the points at |x| = 1 (inside or on the polyhedron) are masked by the winding
+    // number; the grid corners are in the fluid.
+    assert_eq!(g.status[12], INSIDE);
+    assert_eq!(g.status[0], FLUID);
+    let d = res.deviation.unwrap();
+    println!("C deviation {d:?}");
+    assert!(d.max_abs < 1e-2 * d.max_series, "{d:?}");
+}
+
+fn write(mesh: &TriMesh, name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("janus-scene-stl");
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    write_stl(&p, mesh, StlFormat::Binary).unwrap();
+    p
+}
+
+#[test]
+fn broken_stl_files_are_clear_errors() {
+    let good = read_stl(&mesh_file("icosphere_l2.stl"), &StlReadOptions::default()).unwrap();
+    let v = good.vertices().to_vec();
+    let mut t = good.triangles().to_vec();
+    // Open: one triangle removed.
+    t.pop();
+    let open = write(&TriMesh::new(v.clone(), t).unwrap(), "open.stl");
+    // Inverted: every triangle reversed.
+    let flipped: Vec<[usize; 3]> = good
+        .triangles()
+        .iter()
+        .map(|t| [t[0], t[2], t[1]])
+        .collect();
+    let inverted = write(&TriMesh::new(v, flipped).unwrap(), "inverted.stl");
+    let garbage = open.with_file_name("garbage.stl");
+    std::fs::write(
+        &garbage,
+        b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n",
+    )
+    .unwrap();
+    for (path, what) in [
+        (&open, "open"),
+        (&inverted, "inward"),
+        (&garbage, ""),
+        (&open.with_file_name("missing.stl"), ""),
+    ] {
+        let e = Scene::parse(&scene(path, 0.0, "")).unwrap_err();
+        let msg = e.to_string();
+        println!("{msg}");
+        assert!(matches!(&e, SceneError::Invalid { key, line: 7, .. } if key == "particle.mesh"));
+        assert!(msg.contains(&path.display().to_string()), "{msg}");
+        assert!(msg.to_lowercase().contains(what), "{msg}");
+    }
+    // The rim plane must cut the mesh; the flow is refused for a mesh particle; levels have no meaning.
+    let e = Scene::parse(
+        &scene(&mesh_file("icosphere_l2.stl"), 0.2, "")
+            .replace("chi = 0.2", "chi = 0.2\nmesh_level = 2"),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("particle.mesh_level"), "{e}");
+    let flow = "[outputs.grid]\nx = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = 3\nny = 3\nflow = true\n";
+    let e = Scene::parse(&scene(&mesh_file("icosphere_l2.stl"), 0.2, flow)).unwrap_err();
+    assert!(e.to_string().contains("flow"), "{e}");
+}
+
+/// The particle crate's general-mesh constructor: cap labels are required, Eq. 3 is refused.
+#[test]
+fn from_mesh_needs_caps_and_refuses_eq3() {
+    use janus_particle::{caps_by_centroid, JanusBem, MeshSpec, Singularity};
+    let mesh = read_stl(&mesh_file("icosphere_l2.stl"), &StlReadOptions::default()).unwrap();
+    let e = JanusBem::from_mesh(0.0, &mesh, &MeshSpec::new(1)).unwrap_err();
+    assert!(e.to_string().contains("cap labels"), "{e}");
+    let e = JanusBem::from_mesh(f64::NAN, &mesh, &MeshSpec::new(1)).unwrap_err();
+    assert!(e.to_string().contains("chi"), "{e}");
+    let capped = mesh
+        .clone()
+        .with_caps(caps_by_centroid(&mesh, 0.1))
+        .unwrap();
+    let bem = JanusBem::from_mesh(0.1, &capped, &MeshSpec::new(1)).unwrap();
+    assert!(!bem.is_sphere());
+    assert_eq!(bem.dofs(), 162);
+    let sol = bem
+        .solve(Singularity {
+            alpha: 1.0,
+            r: 3.0,
+            theta: 0.0,
+        })
+        .unwrap();
+    let e = sol.velocity(1.0, 1.0).unwrap_err();
+    assert!(e.to_string().contains("Eq. 3"), "{e}");
+}

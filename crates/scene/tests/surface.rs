@@ -1,0 +1,147 @@
+//! Surface-field output (`outputs.surface = true`): the concentration and its surface gradient at the
+//! nodes of the Laplace mesh against the series (`janus_series::concentration::surface_field`), the
+//! slip's definition, and the traction only when the flow is computed.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
+
+use janus_particle::frame::{angles, Frame};
+use janus_scene::output::{surface_csv, surface_vtk};
+use janus_scene::{run, Scene};
+use janus_series::concentration::{surface_field, Placement};
+use janus_series::{JanusBalance, Truncation};
+use nalgebra::Vector3;
+
+const SCENE: &str = r#"
+[particle]
+chi = 0.2
+beta = -2.0
+u0 = -1.5
+theta_over_pi = 0.3
+mesh_level = 2
+
+[singularity]
+alpha = 5.0
+r = 3.0
+
+[outputs]
+surface = true
+"#;
+
+#[test]
+fn surface_fields_match_the_series() {
+    let scene = Scene::parse(SCENE).unwrap();
+    let res = run(&scene).unwrap();
+    // Surface only: no Stokes problem, no field evaluation, no traction.
+    assert_eq!(res.dofs.1, 0);
+    assert_eq!(res.times.stokes_setup_s + res.times.concentration_s, 0.0);
+    let sf = res.surface.as_ref().unwrap();
+    assert!(sf.traction.is_none());
+    assert_eq!(sf.nodes.len(), res.dofs.0);
+    let p = &scene.particle;
+    let frame = Frame::new(p.theta);
+    let balance = JanusBalance::new(p.chi).unwrap();
+    let placement = Placement {
+        alpha: 5.0,
+        r: 3.0,
+        theta: p.theta,
+    };
+    let (mut e_c, mut e_c_rim, mut e_g, mut g_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut on_rim = 0;
+    for k in 0..sf.nodes.len() {
+        let x = Vector3::from(sf.nodes[k]);
+        assert!(
+            (x.norm() - 1.0).abs() < 1e-12,
+            "node {k} on the unit sphere"
+        );
+        let (ts, ps) = angles(&frame.to_mesh(&x));
+        // Nodes on the rim itself have no series value (the gradient is singular there).
+        let exact = match surface_field(balance, placement, ts, ps, Truncation::default()) {
+            Ok(f) => f,
+            Err(janus_series::SeriesError::OnRim { .. }) => {
+                on_rim += 1;
+                continue;
+            }
+            Err(e) => panic!("{e}"),
+        };
+        let dc = (sf.c[k] - exact.c.value).abs();
+        // Away from the rim (z = -chi in the particle frame) by more than 0.25 in z.
+        let far = (ts.cos() + p.chi).abs() > 0.25;
+        if far {
+            e_c = e_c.max(dc);
+            let g = Vector3::from(sf.grad[k]);
+            let ge = Vector3::new(exact.grad[0], exact.grad[1], exact.grad[2]);
+            e_g = e_g.max((g - ge).norm());
+            g_max = g_max.max(ge.norm());
+            // The slip is -2 (b/b_e) grad_s C u0 off the rim.
+            let b = if sf.node_caps[k] == 0 { 1.0 } else { p.beta };
+            let s = Vector3::from(sf.slip[k]);
+            assert!((s - g * (-2.0 * b * p.u0)).norm() < 1e-12 * (1.0 + s.norm()));
+            assert_eq!(sf.node_caps[k], u8::from(ts.cos() <= -p.chi));
+        } else {
+            e_c_rim = e_c_rim.max(dc);
+        }
+    }
+    println!("C: {e_c:.2e} off the rim, {e_c_rim:.2e} near it; grad: {e_g:.2e} of {g_max:.2e}");
+    // The Laplace BEM's surface error at level 2 (docs/fields.md: at most 2.4e-2, at the rim, for a
+    // stronger source closer in; docs/bem-laplace.md for the gradient).
+    assert!(e_c < 1e-3, "C off the rim: {e_c:e}");
+    assert!(e_c_rim < 3e-3, "C near the rim: {e_c_rim:e}");
+    assert!(
+        e_g < 5e-2 * g_max,
+        "grad_s C off the rim: {e_g:e} of {g_max:e}"
+    );
+    // Rim nodes exist (cap 2, on the rim plane) and every triangle has a cap.
+    assert_eq!(on_rim, sf.node_caps.iter().filter(|c| **c == 2).count());
+    assert!(on_rim > 0);
+    assert_eq!(sf.triangles.len(), sf.triangle_caps.len());
+    let csv = surface_csv(sf);
+    assert_eq!(csv.lines().count(), 1 + sf.nodes.len());
+    assert!(csv.starts_with("x,y,z,cap,c,grad_x,grad_y,grad_z,slip_x,slip_y,slip_z,f_x,f_y,f_z\n"));
+    assert!(
+        csv.lines().nth(1).unwrap().ends_with(",,,"),
+        "no traction cells"
+    );
+    let vtk = surface_vtk(sf, "s");
+    let n = sf.nodes.len();
+    let nt = sf.triangles.len();
+    assert!(vtk.contains(&format!("DATASET POLYDATA\nPOINTS {n} double\n")));
+    assert!(vtk.contains(&format!("POLYGONS {nt} {}\n", 4 * nt)));
+    assert!(vtk.contains(&format!("CELL_DATA {nt}\n")));
+    assert!(vtk.contains("VECTORS slip double") && !vtk.contains("VECTORS traction"));
+}
+
+/// With the flow computed the traction is written too; a free swimmer is force- and torque-free, so
+/// the traction integrates to zero (up to the discretization error) over the surface.
+#[test]
+fn surface_traction_comes_with_the_flow() {
+    let src = SCENE
+        .replace("mesh_level = 2", "mesh_level = 2\nstokes_level = 2")
+        .replace("[singularity]\nalpha = 5.0\nr = 3.0\n", "")
+        + "[outputs.grid]\nx = [1.5, 2.0]\ny = [1.5, 2.0]\nnx = 2\nny = 2\nflow = true\n";
+    let res = run(&Scene::parse(&src).unwrap()).unwrap();
+    let sf = res.surface.as_ref().unwrap();
+    let t = sf.traction.as_ref().unwrap();
+    assert_eq!(t.len(), sf.nodes.len());
+    // Lumped area weights of the output triangles.
+    let mut w = vec![0.0; sf.nodes.len()];
+    for tri in &sf.triangles {
+        let [a, b, c] = tri.map(|i| Vector3::from(sf.nodes[i]));
+        let area = 0.5 * (b - a).cross(&(c - a)).norm();
+        for &i in tri {
+            w[i] += area / 3.0;
+        }
+    }
+    let (mut force, mut scale) = (Vector3::zeros(), 0.0);
+    for (f, wi) in t.iter().zip(&w) {
+        let f = Vector3::from(*f);
+        force += f * *wi;
+        scale += f.norm() * wi;
+    }
+    println!("net force {:.2e} of {scale:.2e}", force.norm());
+
+    assert!(
+        scale > 0.0 && force.norm() < 5e-2 * scale,
+        "{force:?} vs {scale}"
+    );
+    assert!(surface_vtk(sf, "s").contains("VECTORS traction double"));
+}
