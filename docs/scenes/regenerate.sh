@@ -14,3 +14,11 @@ done
 "$BIN" field docs/scenes/fig2_beta_m2.toml docs/scenes/fig2_beta_1.toml docs/scenes/fig2_beta_10.toml \
     --out "$OUT" --combined fig2 --panel 700 --force
 rm -f "$OUT"/*.csv "$OUT"/*.vtk
+# Examples of the points, surface and STL outputs (docs/fields.md): summaries, figures and the points
+# CSV in docs/figures/examples/ (grid and surface CSV and all VTK files removed).
+EX=docs/figures/examples
+mkdir -p "$EX"
+"$BIN" bem flow --scene docs/scenes/flow_points.toml --out "$EX" --force
+"$BIN" field docs/scenes/surface.toml docs/scenes/stl_sphere.toml --out "$EX" --force
+find "$EX" -name '*.csv' ! -name '*.points.csv' -delete
+rm -f "$EX"/*.vtk

@@ -254,16 +254,24 @@ pub fn summary(res: &SceneResult) -> String {
             &sc.title
         }
     );
+    let mesh = match &p.mesh {
+        Some(m) => format!(
+            "particle mesh {} (flat P1, caps by element centroid; Stokes on the same mesh)",
+            m.path.display()
+        ),
+        None => format!(
+            "Laplace mesh level {}, Stokes mesh level {}",
+            p.mesh_level, p.stokes_level
+        ),
+    };
     let _ = writeln!(
         s,
-        "chi = {}, beta = {}, U0 = {}, Theta = {:.6} ({:.6} pi), Laplace mesh level {}, Stokes mesh level {}",
+        "chi = {}, beta = {}, U0 = {}, Theta = {:.6} ({:.6} pi), {mesh}",
         p.chi,
         p.beta,
         p.u0,
         p.theta,
         p.theta / std::f64::consts::PI,
-        p.mesh_level,
-        p.stokes_level
     );
     match sc.singularity {
         Some(si) => {
@@ -279,8 +287,13 @@ pub fn summary(res: &SceneResult) -> String {
         "| route | U_R | U_phi | Omega_z | dTheta/dt |\n|---|---|---|---|---|"
     );
     let v = &res.velocities;
+    let sphere = if p.mesh.is_some() {
+        "; the unit sphere of the same chi, a reference only"
+    } else {
+        ""
+    };
     s += &rigid_row(
-        &format!("series (err bound {:.1e})", v.series_err_bound),
+        &format!("series (err bound {:.1e}{sphere})", v.series_err_bound),
         &v.series,
         r,
     );
@@ -334,12 +347,34 @@ pub fn summary(res: &SceneResult) -> String {
             d.scale, d.far, d.near, d.rim
         );
     }
+    if let Some(f) = &res.surface {
+        let _ = writeln!(
+            s,
+            "\nSurface fields at {} nodes ({} triangles): C, grad_s C, slip{}",
+            f.nodes.len(),
+            f.triangles.len(),
+            if f.traction.is_some() {
+                ", traction"
+            } else {
+                " (no traction: the flow was not computed)"
+            }
+        );
+    }
+    if let Some(f) = &res.points {
+        let _ = writeln!(
+            s,
+            "\nPoints: {} from {} ({} in the fluid)",
+            f.status.len(),
+            f.spec.file.display(),
+            f.status.iter().filter(|s| **s == FLUID).count()
+        );
+    }
     let t = &res.times;
     let _ = writeln!(
         s,
         "\nDOF: Laplace {}, Stokes {}\n\n| stage | s |\n|---|---|\n| Laplace set-up | {:.3} |\n\
          | Laplace solve | {:.3} |\n| Stokes set-up | {:.3} |\n| Stokes full solve | {:.3} |\n\
-         | concentration on grid (BEM) | {:.3} |\n| flow on grid (BEM) | {:.3} |\n\
+         | concentration on grid and points (BEM) | {:.3} |\n| flow on grid and points (BEM) | {:.3} |\n\
          | series checks on grid (Eq. A9, squirmer) | {:.3} |\n| **solves** | {:.3} |\n| **field evaluation** | {:.3} |",
         res.dofs.0,
         res.dofs.1,
