@@ -350,7 +350,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     let flow_asked = grid.is_some_and(|g| g.flow) || scene.points.as_ref().is_some_and(|q| q.flow);
     if let (Some(m), true) = (&p.mesh, flow_asked) {
         return Err(SceneError::Unsupported(format!(
-            "particle mesh {}: the flow field is available for the built-in sphere only (the slip pipeline assumes it); the concentration and the velocities (Stokes resistance route) are",
+            "particle mesh {}: the flow field is available for the built-in sphere only (the slip pipeline assumes it); for a mesh-file particle ask for the concentration, the velocities (Stokes resistance route) or the surface fields (`janus field`)",
             m.path.display()
         )));
     }

@@ -187,3 +187,24 @@ fn malformed_points_files_are_clear_errors() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Every shipped scene parses (its points and mesh files are found relative to it).
+#[test]
+fn shipped_scenes_parse() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenes");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let s = Scene::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            if path.ends_with("flow_points.toml") {
+                assert_eq!(s.points.as_ref().unwrap().points.len(), 10);
+            }
+            if path.ends_with("stl_sphere.toml") {
+                assert_eq!(s.particle.mesh.as_ref().unwrap().mesh.num_vertices(), 510);
+            }
+            n += 1;
+        }
+    }
+    assert_eq!(n, 8);
+}
