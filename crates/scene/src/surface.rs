@@ -142,3 +142,54 @@ pub fn inside_mesh(mesh: &TriMesh, x: &Vector3<f64>, tol: f64) -> bool {
     }
     omega / (4.0 * std::f64::consts::PI) > 0.5
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus_particle::{JanusBem, MeshSpec};
+
+    /// A smooth traction moves from a Stokes mesh of another level onto the Laplace nodes by
+    /// interpolation: a constant field exactly (partition of unity), a linear one to the P2
+    /// interpolation error; on the same mesh it is copied.
+    #[test]
+    #[allow(clippy::unwrap_used)]
+    fn traction_interpolation_between_levels() {
+        let coarse = JanusBem::new(0.3, &MeshSpec::new(1)).unwrap();
+        let fine = JanusBem::new(0.3, &MeshSpec::new(2)).unwrap();
+        let (sc, sf) = (coarse.operator().space(), fine.operator().space());
+        let frame = Frame::new(0.7);
+        let a = Vector3::new(0.3, -1.2, 2.0);
+        let constant: Vec<f64> = (0..sc.n_dofs()).flat_map(|_| [a.x, a.y, a.z]).collect();
+        let out = traction_at_nodes(sc, &constant, sf, &frame).unwrap();
+        let ag = frame.to_global(&a);
+        for v in &out {
+            assert!((Vector3::from(*v) - ag).norm() < 1e-12);
+        }
+        // f = (z, 0, x) at the nodes.
+        let lin = |s: &BoundarySpace| -> Vec<f64> {
+            s.nodes().iter().flat_map(|p| [p.z, 0.0, p.x]).collect()
+        };
+        let out = traction_at_nodes(sc, &lin(sc), sf, &frame).unwrap();
+        let mut err = 0.0f64;
+        for (v, p) in out.iter().zip(sf.nodes()) {
+            let exact = frame.to_global(&Vector3::new(p.z, 0.0, p.x));
+            err = err.max((Vector3::from(*v) - exact).norm());
+        }
+        println!("linear field interpolated: {err:.2e}");
+        assert!(err < 1e-2, "{err:e}"); // measured 3.2e-3 (level-1 P2 on the exact sphere)
+        let same = traction_at_nodes(sf, &lin(sf), sf, &frame).unwrap();
+        for (v, p) in same.iter().zip(sf.nodes()) {
+            let exact = frame.to_global(&Vector3::new(p.z, 0.0, p.x));
+            assert!((Vector3::from(*v) - exact).norm() < 1e-15);
+        }
+        // The winding number: the centre is inside, a far point is not.
+        let mesh = janus_mesh::sphere(&janus_mesh::SphereOptions {
+            kind: janus_mesh::SphereKind::Icosahedron,
+            level: 1,
+        })
+        .unwrap();
+        assert!(inside_mesh(&mesh, &Vector3::new(0.1, 0.2, -0.3), 1e-9));
+        assert!(!inside_mesh(&mesh, &Vector3::new(1.2, 0.2, -0.3), 1e-9));
+        assert!(inside_mesh(&mesh, &mesh.vertices()[3].coords, 1e-9));
+    }
+}
