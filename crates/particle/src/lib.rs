@@ -32,7 +32,9 @@ pub mod stokes_route;
 pub mod velocity;
 
 pub use error::ParticleError;
-pub use problem::{JanusBem, JanusSolution, MeshSpec, Refinement, Singularity, SurfaceSample};
+pub use problem::{
+    JanusBem, JanusSolution, MeshSpec, Refinement, Singularity, SlipGradient, SurfaceSample,
+};
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 pub use velocity::BemVelocity;
 

@@ -369,6 +369,18 @@ pub struct JanusSolution<'a> {
     pub(crate) recovered: OnceLock<Result<RecoveredGradient, janus_bem::BemError>>,
 }
 
+/// Which surface gradient of the Laplace solution a slip uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SlipGradient {
+    /// The recovered (per-cap least-squares) gradient: superconvergent inside the caps, but its moments
+    /// are off by a few per cent next to the rim, where `C` is log-singular.
+    Recovered,
+    /// The gradient of the P2 interpolant on its own element (discontinuous across element edges): less
+    /// accurate pointwise, but its element integrals are those of `C` on the element boundary, so its
+    /// moments stay right next to the rim.
+    Interpolant,
+}
+
 impl JanusSolution<'_> {
     /// The singularity.
     pub fn singularity(&self) -> Singularity {
@@ -452,6 +464,35 @@ impl JanusSolution<'_> {
             beta
         };
         Ok(g * (-2.0 * b))
+    }
+
+    /// Slip `u_s / U0 = -2 (b/b_e) grad_s C` at `(theta_s, phi_s)` (global frame) seen from one cap: the
+    /// polar angle is clamped `1e-7` inside the chosen cap, so the gradient and the mobility are that
+    /// cap's even at (or across) the rim. `gradient` picks the recovered gradient (as [`Self::slip`]) or
+    /// the P2 interpolant's own element-wise gradient ([`SlipGradient`]).
+    pub fn slip_on_cap(
+        &self,
+        theta_s: f64,
+        phi_s: f64,
+        beta: f64,
+        emitting: bool,
+        gradient: SlipGradient,
+    ) -> Result<Vector3<f64>, ParticleError> {
+        let rim = (-self.bem.chi).acos();
+        let t = if emitting {
+            theta_s.min(rim - 1e-7)
+        } else {
+            theta_s.max(rim + 1e-7)
+        };
+        let (e, p) = locate_radial(self.bem.op.space(), mesh_point(t, phi_s))
+            .ok_or(ParticleError::NotOnMesh { theta_s: t, phi_s })?;
+        let at = self.at_element(e, p[0], p[1])?;
+        let g = match gradient {
+            SlipGradient::Recovered => at.grad,
+            SlipGradient::Interpolant => at.grad_raw,
+        };
+        let b = if emitting { 1.0 } else { beta };
+        Ok(self.frame.to_global(&g) * (-2.0 * b))
     }
 
     /// `C` at exterior points `(r_p, theta_s, phi_s)`, `r_p > 1` (representation formula for `C'`).

@@ -5,12 +5,20 @@
 //! - Concentration on the grid: the Laplace BEM representation formula
 //!   ([`janus_particle::JanusSolution::exterior_concentration`]), optionally checked point by point
 //!   against the series (Eq. A9).
-//! - Flow on the grid: the Laplace slip `-2 (b/b_e) grad_s C U0` (recovered gradient) L2-projected onto
-//!   the nodal space of a Janus Stokes mesh (exact sphere) ([`projected_slip`]), corrected by rigid-mode
-//!   slips so that it drives the by-parts route's velocity ([`corrected_slip`]; the recovered gradient's
-//!   moments are off by a few per cent near the rim, where it is log-singular), then the full Stokes
-//!   route ([`janus_bem::stokes::StokesProblem::solve_full`]) and the boundary-integral representation
-//!   ([`janus_bem::stokes::FlowField`]).
+//! - Flow on the grid: the Laplace slip `u_s = -2 (b/b_e) grad_s C U0`, with each cap's own recovered
+//!   gradient and mobility ([`JanusSolution::slip_on_cap`]), L2-projected onto the P2 functions
+//!   of a Janus Stokes mesh (exact sphere) that are continuous within each cap and doubled on the rim
+//!   ([`element_slip`] with [`ElementSlip::CapProjected`]: the slip keeps its jump at the rim and each
+//!   cap's moments), given the by-parts degree-2 moments (stresslet; [`moment_corrected_slip`]) and
+//!   corrected by rigid-mode slips so that it drives the by-parts route's velocity
+//!   ([`corrected_element_slip`]): the recovered gradient's moments are off by a few per cent next to
+//!   the rim, where `C` is log-singular (2.5 % in `U`, 3.4 % in `B2` at level 2), while the by-parts
+//!   moments need `C` only. Then the full Stokes route with
+//!   the discontinuous slip ([`janus_bem::stokes::SlipData::PerElement`],
+//!   [`janus_bem::stokes::StokesProblem::solve_full`]) and the boundary-integral representation, each
+//!   element integrating its own surface velocity ([`janus_bem::stokes::FlowField`]). The former
+//!   continuous route ([`projected_slip`], [`corrected_slip`]) cannot carry the jump; it is kept for
+//!   comparison (`docs/fields.md`).
 //!
 //! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame); points with
 //! `|p| < 1 + 1e-9` are inside (masked, status 1); the point at the singularity is masked (status 2).
@@ -24,11 +32,12 @@ use janus_bem::stokes::{
 };
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity};
+use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity, SlipGradient};
 use janus_series::concentration::{concentration, Placement};
 use janus_series::{FieldPoint, JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use nalgebra::Vector3;
 use rayon::prelude::*;
+use std::f64::consts::PI;
 use std::time::Instant;
 
 /// Point status: in the fluid.
@@ -291,6 +300,357 @@ pub fn corrected_slip(
         .collect()
 }
 
+/// How [`element_slip`] represents the slip on each element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ElementSlip {
+    /// The one-sided Laplace slip at the element's own nodes.
+    Interpolated,
+    /// The element-wise L2 projection onto the element's P2 functions (on the Stokes surface rule):
+    /// keeps every element's moments of the slip; discontinuous at every element edge.
+    Projected,
+    /// The L2 projection onto the P2 functions continuous within each cap and doubled on the rim
+    /// (on the Stokes surface rule): keeps each cap's moments, jumps only at the rim.
+    CapProjected,
+}
+
+/// The Laplace BEM slip `-2 (b/b_e) grad_s C u0` at `x` (mesh frame) seen from one cap
+/// ([`JanusSolution::slip_on_cap`]), in the mesh frame.
+fn one_sided_slip(
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    beta: f64,
+    u0: f64,
+    x: &Vector3<f64>,
+    emitting: bool,
+    gradient: SlipGradient,
+) -> Result<Vector3<f64>, SceneError> {
+    let (ts, ps) = angles(x);
+    Ok(frame.to_mesh(&sol.slip_on_cap(ts, ps, beta, emitting, gradient)?) * u0)
+}
+
+/// The slip (mesh frame, units of `U0`) at each Stokes element's own nodes, discontinuous at the rim
+/// (input of [`SlipData::PerElement`]): every element takes the Laplace slip of its own cap (the cap of
+/// its centre, `z > -chi` emitting), so the mobility jump and the one-sided gradients are kept.
+/// [`SlipGradient::Interpolant`] needs [`ElementSlip::Projected`] (its points are inside the element, so on
+/// a Stokes mesh equal to the Laplace mesh each element sees its own Laplace element's gradient).
+#[allow(clippy::too_many_arguments)]
+pub fn element_slip(
+    problem: &StokesProblem,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    chi: f64,
+    beta: f64,
+    u0: f64,
+    kind: ElementSlip,
+    gradient: SlipGradient,
+) -> Result<Vec<[Vector3<f64>; 6]>, SceneError> {
+    let space = problem.space();
+    let nb = space.order().nodes();
+    let ne = space.elements().len();
+    let emitting: Vec<bool> = space.prepared().iter().map(|p| p.centre.z > -chi).collect();
+    if kind == ElementSlip::CapProjected {
+        return cap_projected(problem, sol, frame, beta, u0, &emitting, gradient);
+    }
+    match kind {
+        ElementSlip::CapProjected => unreachable!("handled above"),
+        ElementSlip::Interpolated => (0..ne)
+            .into_par_iter()
+            .map(|e| {
+                let mut out = [Vector3::zeros(); 6];
+                for (a, o) in out.iter_mut().enumerate().take(nb) {
+                    let x = space.nodes()[space.elements()[e][a]].coords;
+                    *o = one_sided_slip(sol, frame, beta, u0, &x, emitting[e], gradient)?;
+                }
+                Ok(out)
+            })
+            .collect(),
+        ElementSlip::Projected => {
+            let mut by_element = vec![Vec::new(); ne];
+            for q in problem.surface_rule() {
+                by_element[q.point.element].push(q);
+            }
+            by_element
+                .par_iter()
+                .enumerate()
+                .map(|(e, qs)| {
+                    let mut m = nalgebra::DMatrix::<f64>::zeros(nb, nb);
+                    let mut b = nalgebra::DMatrix::<f64>::zeros(nb, 3);
+                    for q in qs {
+                        let v = one_sided_slip(
+                            sol,
+                            frame,
+                            beta,
+                            u0,
+                            &q.point.x,
+                            emitting[e],
+                            gradient,
+                        )?;
+                        for i in 0..nb {
+                            for j in 0..nb {
+                                m[(i, j)] += q.w * q.shape[i] * q.shape[j];
+                            }
+                            for c in 0..3 {
+                                b[(i, c)] += q.w * q.shape[i] * v[c];
+                            }
+                        }
+                    }
+                    let x = m
+                        .lu()
+                        .solve(&b)
+                        .ok_or(SceneError::Bem(janus_bem::BemError::Singular { index: e }))?;
+                    let mut out = [Vector3::zeros(); 6];
+                    for (a, o) in out.iter_mut().enumerate().take(nb) {
+                        *o = Vector3::new(x[(a, 0)], x[(a, 1)], x[(a, 2)]);
+                    }
+                    Ok(out)
+                })
+                .collect()
+        }
+    }
+}
+
+/// [`ElementSlip::CapProjected`]: `M s = int phi_k u_s dS` over the functions `phi_k` continuous within a
+/// cap (one per node and cap it touches), by conjugate gradients on the element mass blocks.
+fn cap_projected(
+    problem: &StokesProblem,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    beta: f64,
+    u0: f64,
+    emitting: &[bool],
+    gradient: SlipGradient,
+) -> Result<Vec<[Vector3<f64>; 6]>, SceneError> {
+    let space = problem.space();
+    let nb = space.order().nodes();
+    let ne = space.elements().len();
+    // Unknown of (element, local node): the node's index, or a second index on the absorbing side of a
+    // node shared by both caps.
+    let n = space.n_dofs();
+    let mut twin = vec![usize::MAX; n];
+    let mut m = n;
+    for (j, inc) in space.incidence().iter().enumerate() {
+        let em = inc.iter().any(|&(e, _)| emitting[e]);
+        let ab = inc.iter().any(|&(e, _)| !emitting[e]);
+        if em && ab {
+            twin[j] = m;
+            m += 1;
+        }
+    }
+    let dof = |e: usize, a: usize| {
+        let j = space.elements()[e][a];
+        if !emitting[e] && twin[j] != usize::MAX {
+            twin[j]
+        } else {
+            j
+        }
+    };
+    let mut blocks = vec![[[0.0; 6]; 6]; ne];
+    let mut rhs = vec![Vector3::zeros(); m];
+    let vals: Vec<Vector3<f64>> = problem
+        .surface_rule()
+        .par_iter()
+        .map(|q| {
+            let e = q.point.element;
+            one_sided_slip(sol, frame, beta, u0, &q.point.x, emitting[e], gradient)
+        })
+        .collect::<Result<_, _>>()?;
+    for (q, v) in problem.surface_rule().iter().zip(&vals) {
+        let e = q.point.element;
+        for (i, row) in blocks[e].iter_mut().enumerate().take(nb) {
+            for (j, m) in row.iter_mut().enumerate().take(nb) {
+                *m += q.w * q.shape[i] * q.shape[j];
+            }
+            rhs[dof(e, i)] += v * (q.w * q.shape[i]);
+        }
+    }
+    let apply = |x: &[Vector3<f64>]| {
+        let mut y = vec![Vector3::zeros(); m];
+        for (e, blk) in blocks.iter().enumerate() {
+            for i in 0..nb {
+                let mut s = Vector3::zeros();
+                for j in 0..nb {
+                    s += x[dof(e, j)] * blk[i][j];
+                }
+                y[dof(e, i)] += s;
+            }
+        }
+        y
+    };
+    // Conjugate gradients, three right-hand sides at once (the mass matrix is well conditioned).
+    let dot = |a: &[Vector3<f64>], b: &[Vector3<f64>]| {
+        a.iter()
+            .zip(b)
+            .fold(Vector3::zeros(), |s, (x, y)| s + x.component_mul(y))
+    };
+    let mut x = vec![Vector3::zeros(); m];
+    let mut r = rhs.clone();
+    let mut p = r.clone();
+    let mut rr = dot(&r, &r);
+    let r0 = rr.map(f64::sqrt);
+    for _ in 0..10 * m {
+        if (0..3).all(|c| rr[c].sqrt() <= 1e-13 * r0[c].max(1e-300)) {
+            break;
+        }
+        let ap = apply(&p);
+        let pap = dot(&p, &ap);
+        let alpha = rr.zip_map(&pap, |a, b| if b > 0.0 { a / b } else { 0.0 });
+        for k in 0..m {
+            x[k] += p[k].component_mul(&alpha);
+            r[k] -= ap[k].component_mul(&alpha);
+        }
+        let rr_new = dot(&r, &r);
+        let beta_cg = rr_new.zip_map(&rr, |a, b| if b > 0.0 { a / b } else { 0.0 });
+        for k in 0..m {
+            p[k] = r[k] + p[k].component_mul(&beta_cg);
+        }
+        rr = rr_new;
+    }
+    Ok((0..ne)
+        .map(|e| {
+            let mut out = [Vector3::zeros(); 6];
+            for (a, o) in out.iter_mut().enumerate().take(nb) {
+                *o = x[dof(e, a)];
+            }
+            out
+        })
+        .collect())
+}
+
+/// The ten tangent fields of degree 2 on the unit sphere: `w = (I - n n) E n` (the surface gradient of
+/// `phi = n.E.n / 2`, `div_s w = -3 n.E.n`) and `n x w` (divergence-free), for the five symmetric
+/// traceless `E`. Returns `(w, div_s w)` at the unit vector `n`.
+fn quadrupole_fields(n: &Vector3<f64>) -> [(Vector3<f64>, f64); 10] {
+    let e: [[f64; 6]; 5] = [
+        // (xx, yy, zz, xy, xz, yz)
+        [1.0, -1.0, 0.0, 0.0, 0.0, 0.0],
+        [1.0, 1.0, -2.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+    ];
+    let mut out = [(Vector3::zeros(), 0.0); 10];
+    for (k, c) in e.iter().enumerate() {
+        let en = Vector3::new(
+            c[0] * n.x + c[3] * n.y + c[4] * n.z,
+            c[3] * n.x + c[1] * n.y + c[5] * n.z,
+            c[4] * n.x + c[5] * n.y + c[2] * n.z,
+        );
+        let w = en - n * n.dot(&en);
+        out[k] = (w, -3.0 * n.dot(&en));
+        out[5 + k] = (n.cross(&w), 0.0);
+    }
+    out
+}
+
+/// `slip` (per element, mesh frame) plus the degree-2 tangent fields `(I - n n) E n` and `n x (I - n n) E n`
+/// (the five symmetric traceless `E`) that give
+/// it the by-parts moments `int u_s . w dS`: on each cap `K` (mobility `b_K`, outward conormal `nu_K`),
+/// `int_K grad_s C . w dS = oint C w . nu_K dl - int_K C div_s w dS`, which needs `C` only (not its
+/// gradient, whose moments are off next to the rim). These moments carry the stresslet (and the
+/// rotlet dipole); the fields are orthogonal to the rigid-mode slips of [`corrected_element_slip`], so
+/// `U` and `Omega` are unchanged. Unit sphere about the origin (the Janus Stokes mesh).
+pub fn moment_corrected_slip(
+    problem: &StokesProblem,
+    sol: &JanusSolution<'_>,
+    chi: f64,
+    beta: f64,
+    u0: f64,
+    slip: &[[Vector3<f64>; 6]],
+) -> Result<Vec<[Vector3<f64>; 6]>, SceneError> {
+    let space = problem.space();
+    let nb = space.order().nodes();
+    let rule = problem.surface_rule();
+    let emitting: Vec<bool> = space.prepared().iter().map(|p| p.centre.z > -chi).collect();
+    let cs: Vec<f64> = rule
+        .par_iter()
+        .map(|q| {
+            let (ts, ps) = angles(&q.point.x);
+            sol.surface_concentration(ts, ps)
+        })
+        .collect::<Result<_, _>>()?;
+    let mut target = nalgebra::SVector::<f64, 10>::zeros();
+    let mut current = nalgebra::SVector::<f64, 10>::zeros();
+    let mut gram = nalgebra::SMatrix::<f64, 10, 10>::zeros();
+    for (q, c) in rule.iter().zip(&cs) {
+        let e = q.point.element;
+        let n = q.point.x.normalize();
+        let b = if emitting[e] { 1.0 } else { beta };
+        let v: Vector3<f64> = slip[e]
+            .iter()
+            .zip(&q.shape)
+            .take(nb)
+            .map(|(s, w)| s * *w)
+            .sum();
+        let f = quadrupole_fields(&n);
+        for k in 0..10 {
+            target[k] += -2.0 * u0 * b * (-c * f[k].1) * q.w;
+            current[k] += v.dot(&f[k].0) * q.w;
+            for l in 0..10 {
+                gram[(k, l)] += f[k].0.dot(&f[l].0) * q.w;
+            }
+        }
+    }
+    // The rim term (b_e - b_a) oint C w . e_theta dl (e_theta points out of the emitting cap).
+    let rim = (-chi).acos();
+    let rho = rim.sin();
+    let m = 720;
+    let rim_c: Vec<f64> = (0..m)
+        .into_par_iter()
+        .map(|i| sol.surface_concentration(rim, 2.0 * PI * i as f64 / m as f64))
+        .collect::<Result<_, _>>()?;
+    for (i, c) in rim_c.iter().enumerate() {
+        let ph = 2.0 * PI * i as f64 / m as f64;
+        let n = Vector3::new(rho * ph.cos(), rho * ph.sin(), -chi);
+        let et = Vector3::new(-chi * ph.cos(), -chi * ph.sin(), -rho);
+        let f = quadrupole_fields(&n);
+        for k in 0..10 {
+            target[k] += -2.0 * u0 * (1.0 - beta) * c * f[k].0.dot(&et) * rho * 2.0 * PI / m as f64;
+        }
+    }
+    let coef = gram
+        .lu()
+        .solve(&(target - current))
+        .ok_or(SceneError::Bem(janus_bem::BemError::Singular { index: 0 }))?;
+    Ok(slip
+        .iter()
+        .zip(space.elements())
+        .map(|(ve, dofs)| {
+            let mut out = *ve;
+            for (o, &j) in out.iter_mut().zip(dofs).take(nb) {
+                let f = quadrupole_fields(&space.nodes()[j].coords.normalize());
+                for k in 0..10 {
+                    *o += f[k].0 * coef[k];
+                }
+            }
+            out
+        })
+        .collect())
+}
+
+/// [`corrected_slip`] for per-element slips: the same smooth rigid-mode correction at every element node.
+pub fn corrected_element_slip(
+    problem: &StokesProblem,
+    slip: &[[Vector3<f64>; 6]],
+    current: &RigidVelocity,
+    target: &RigidVelocity,
+) -> Vec<[Vector3<f64>; 6]> {
+    let du = target.u - current.u;
+    let dw = target.omega - current.omega;
+    let x0 = problem.options().centre;
+    let space = problem.space();
+    slip.iter()
+        .zip(space.elements())
+        .map(|(ve, dofs)| {
+            let mut out = *ve;
+            for (o, &j) in out.iter_mut().zip(dofs).take(space.order().nodes()) {
+                let n = (space.nodes()[j].coords - x0).normalize();
+                *o -= (du - n * n.dot(&du)) * 1.5 + dw.cross(&n);
+            }
+            out
+        })
+        .collect()
+}
+
 /// Run a scene: only the solves and evaluations it requests.
 pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     let p = &scene.particle;
@@ -425,15 +785,25 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
                 velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
             }
             let t = Instant::now();
-            let proj = projected_slip(problem, &sol, &frame, p.beta, p.u0)?;
-            let first = problem.solve_full(&SlipData::Nodal(&proj))?;
+            let es = element_slip(
+                problem,
+                &sol,
+                &frame,
+                p.chi,
+                p.beta,
+                p.u0,
+                ElementSlip::CapProjected,
+                SlipGradient::Recovered,
+            )?;
+            let es = moment_corrected_slip(problem, &sol, p.chi, p.beta, p.u0, &es)?;
+            let first = problem.solve_full(&SlipData::PerElement(&es))?;
             let by_parts = route.rigid_velocity(&sol, p.beta)?;
             let target = RigidVelocity {
                 u: by_parts.u * p.u0,
                 omega: by_parts.omega * p.u0,
             };
-            let slip = corrected_slip(problem, &proj, &first.velocity, &target);
-            let full = problem.solve_full(&SlipData::Nodal(&slip))?;
+            let slip = corrected_element_slip(problem, &es, &first.velocity, &target);
+            let full = problem.solve_full(&SlipData::PerElement(&slip))?;
             times.stokes_solve_s = t.elapsed().as_secs_f64();
             let global = |v: &RigidVelocity| {
                 let (ug, wg) = (frame.to_global(&v.u), frame.to_global(&v.omega));

@@ -3,19 +3,63 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
 
-use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions, SurfacePoint};
+use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
 use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{JanusBem, MeshSpec, Singularity};
-use janus_scene::compute::{corrected_slip, nodal_slip, projected_slip};
+use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
+use janus_scene::compute::{
+    corrected_element_slip, corrected_slip, element_slip, moment_corrected_slip, projected_slip,
+    ElementSlip,
+};
 use janus_scene::squirmer::Squirmer;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-/// `FLOW_LAP` / `FLOW_STK` override the Laplace / Stokes mesh levels (default 2 / 2) for the study in
-/// docs/fields.md; the tolerances hold at the defaults. `B_n` grows like `n^(1/2)` (the slip jumps and is
-/// log-singular at the rim), so 500 modes give the exact field to about 1e-3 at r = 1.02 and far better
-/// beyond.
+fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// Relative errors `|u - u_exact| / |u_exact|` of the scene pipeline (per-cap projected recovered slip,
+/// discontinuous at the rim, by-parts degree-2 moments, rigid-mode correction), Laplace and Stokes level
+/// 2, measured; the test allows twice these. The former continuous route (`projected_slip`) had
+/// 1.9-2.4e-2 on the front line at r <= 1.2, 2.6e-2 on pi/4 at r = 1.02, 0.37 at r = 1.05 by the rim,
+/// 0.11 on 3 pi/4 at r = 1.02 (printed by this test; docs/fields.md).
+const MEASURED: [(&str, f64, [f64; 6]); 5] = [
+    (
+        "front pole",
+        0.05,
+        [4.3e-3, 5.9e-3, 7.9e-3, 9.1e-3, 1.1e-3, 4.0e-3],
+    ),
+    (
+        "theta = pi/4",
+        0.25 * PI,
+        [1.5e-2, 1.9e-2, 2.1e-2, 2.0e-2, 6.2e-3, 2.7e-3],
+    ),
+    (
+        "rim",
+        0.5 * PI + 0.03,
+        [2.3e-1, 1.9e-1, 1.8e-1, 8.7e-2, 3.2e-3, 3.2e-3],
+    ),
+    (
+        "theta = 3 pi/4",
+        0.75 * PI,
+        [3.3e-2, 4.2e-2, 4.7e-2, 4.2e-2, 9.1e-3, 4.0e-3],
+    ),
+    (
+        "back pole",
+        PI - 0.05,
+        [7.2e-3, 1.4e-2, 2.6e-2, 5.4e-2, 1.5e-2, 3.0e-3],
+    ),
+];
+
+/// `FLOW_LAP` / `FLOW_STK` override the Laplace / Stokes mesh levels (default 2 / 2), `FLOW_GRAD` the rim
+/// grading (default 1; above 1 the Stokes problem uses the graded Laplace mesh) for the study in
+/// docs/fields.md; the tolerances are checked at the defaults only. `B_n` grows like `n^(1/2)` (the slip
+/// jumps and is log-singular at the rim), so 500 modes give the exact field to about 1e-3 at r = 1.02
+/// and far better beyond.
 #[test]
 fn free_space_flow_matches_the_exact_squirmer_field() {
     let (chi, beta) = (0.0, -2.0);
@@ -23,15 +67,15 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
     let b = &sq.modes;
     // U = 2 B1 / 3 along d against the series. free-space velocity (1 + beta) / 2 = -1/2 here.
     assert!((2.0 / 3.0 * b[1] + 0.5).abs() < 1e-6, "B1 = {}", b[1]);
-    let lap: u32 = std::env::var("FLOW_LAP")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(2);
-    let stk: u32 = std::env::var("FLOW_STK")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(2);
-    let bem = JanusBem::new(chi, &MeshSpec::new(lap)).unwrap();
+    let (lap, stk, grading) = (
+        env("FLOW_LAP", 2u32),
+        env("FLOW_STK", 2u32),
+        env("FLOW_GRAD", 1.0),
+    );
+    let defaults = (lap, stk, grading) == (2, 2, 1.0);
+    let mut spec = MeshSpec::new(lap);
+    spec.grading = grading;
+    let bem = JanusBem::new(chi, &spec).unwrap();
     let sol = bem
         .solve(Singularity {
             alpha: 0.0,
@@ -39,61 +83,99 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
             theta: 0.0,
         })
         .unwrap();
-    let route = StokesRoute::with_mesh(
-        &bem,
+    let mesh = if grading > 1.0 {
+        StokesMesh::Same
+    } else {
         StokesMesh::Janus {
             level: stk,
             exact_sphere: true,
-        },
-        &StokesOptions::default().fast_quadrature(),
-    )
-    .unwrap();
+        }
+    };
+    let route =
+        StokesRoute::with_mesh(&bem, mesh, &StokesOptions::default().fast_quadrature()).unwrap();
     let frame = Frame::new(0.0);
     let p = route.problem();
-    // The scene pipeline: projected slip, rigid-mode correction to the by-parts velocity, full route.
-    let proj = projected_slip(p, &sol, &frame, beta, 1.0).unwrap();
-    let first = p.solve_full(&SlipData::Nodal(&proj)).unwrap();
+    // The scene pipeline: the per-cap projected recovered slip (jumps at the rim) with the by-parts
+    // degree-2 moments, its full route, the rigid-mode correction to the by-parts velocity, the full
+    // route again.
+    let es = element_slip(
+        p,
+        &sol,
+        &frame,
+        chi,
+        beta,
+        1.0,
+        ElementSlip::CapProjected,
+        SlipGradient::Recovered,
+    )
+    .unwrap();
+    // B2 of the slip (the stresslet) against the exact 2.6162: 3.4 % high with the recovered gradient,
+    // 1.2 % after the by-parts moments (the Laplace solution's own error at level 2).
+    let b2 = |s: &[[Vector3<f64>; 6]]| {
+        p.surface_rule()
+            .iter()
+            .map(|q| {
+                let v: Vector3<f64> = (0..6).map(|a| s[q.point.element][a] * q.shape[a]).sum();
+                let n = q.point.x.normalize();
+                let st = (1.0 - n.z * n.z).sqrt();
+                let et = Vector3::new(n.z * n.x / st, n.z * n.y / st, -st);
+                q.w * 5.0 / (8.0 * PI) * v.dot(&et) * st * 3.0 * n.z
+            })
+            .sum::<f64>()
+    };
+    let b2_recovered = b2(&es);
+    let es = moment_corrected_slip(p, &sol, chi, beta, 1.0, &es).unwrap();
+    let b2_moments = b2(&es);
+    println!(
+        "B2: exact {:.5}, recovered {b2_recovered:.5}, by-parts moments {b2_moments:.5}",
+        b[2]
+    );
+    if defaults {
+        assert!((b2_recovered / b[2] - 1.0).abs() > 0.02);
+        assert!((b2_moments / b[2] - 1.0).abs() < 0.02);
+    }
+    let first = p.solve_full(&SlipData::PerElement(&es)).unwrap();
     let target = route.rigid_velocity(&sol, beta).unwrap();
-    let corr = corrected_slip(p, &proj, &first.velocity, &target);
-    let full = p.solve_full(&SlipData::Nodal(&corr)).unwrap();
+    let corr = corrected_element_slip(p, &es, &first.velocity, &target);
+    let full = p.solve_full(&SlipData::PerElement(&corr)).unwrap();
+    // U: 1.2e-2 off before the rigid-mode correction (the recovered gradient's moment), 1.1e-4 after
+    // it (the by-parts route's error).
     assert!(
         (full.velocity.u.z + 0.5).abs() < 2e-4,
         "{:?}",
         full.velocity.u
     );
     let field = FlowField::new(p, &full, &FlowOptions::default());
-    // The plain nodal interpolant of the recovered slip, for comparison (printed only).
-    let slip = |q: &SurfacePoint| nodal_slip(&sol, &frame, chi, beta, 1.0, q);
-    let plain = p.solve_full(&SlipData::Function(&slip)).unwrap();
-    let field_plain = FlowField::new(p, &plain, &FlowOptions::default());
+    // The former continuous route, for comparison (printed only).
+    let proj = projected_slip(p, &sol, &frame, beta, 1.0).unwrap();
+    let f0 = p.solve_full(&SlipData::Nodal(&proj)).unwrap();
+    let cont = corrected_slip(p, &proj, &f0.velocity, &target);
+    let old = p.solve_full(&SlipData::Nodal(&cont)).unwrap();
+    let field_old = FlowField::new(p, &old, &FlowOptions::default());
     println!(
-        "U: plain nodal {:.5}, projected {:.5}, corrected {:.5} (exact -0.5)",
-        plain.velocity.u.z, first.velocity.u.z, full.velocity.u.z
+        "U: per-element {:.6} (uncorrected {:.6}), continuous {:.6} (uncorrected {:.6}); exact -0.5",
+        full.velocity.u.z, first.velocity.u.z, old.velocity.u.z, f0.velocity.u.z
     );
     let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
-    for (name, theta, tol) in [
-        ("front pole", 0.05, 0.04),
-        ("theta = pi/4", 0.25 * PI, 0.07),
-        ("rim", 0.5 * PI + 0.03, 0.5),
-        ("theta = 3 pi/4", 0.75 * PI, 0.15),
-        ("back pole", PI - 0.05, 0.05),
-    ] {
+    for (name, theta, measured) in MEASURED {
         let mut errs = Vec::new();
-        let mut errs_plain = Vec::new();
+        let mut errs_old = Vec::new();
         for &r in &rs {
             let x = Vector3::new(theta.sin() * 0.8, theta.sin() * 0.6, theta.cos()) * r;
             let want = sq.velocity(&x);
             errs.push((field.velocity(&x).unwrap() - want).norm() / want.norm());
-            errs_plain.push((field_plain.velocity(&x).unwrap() - want).norm() / want.norm());
+            errs_old.push((field_old.velocity(&x).unwrap() - want).norm() / want.norm());
         }
-        let show = |e: &[f64]| e.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>();
+        let show = |e: &[f64]| e.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>();
         println!(
-            "{name}: {:?}   (plain nodal slip: {:?})",
+            "{name}: {:?}   (continuous slip: {:?})",
             show(&errs),
-            show(&errs_plain)
+            show(&errs_old)
         );
-        for (r, e) in rs.iter().zip(&errs) {
-            assert!(*e < tol, "{name} r = {r}: {e:e}");
+        if defaults {
+            for ((r, e), m) in rs.iter().zip(&errs).zip(measured) {
+                assert!(*e < 2.0 * m, "{name} r = {r}: {e:e} (measured {m:e})");
+            }
         }
     }
 }

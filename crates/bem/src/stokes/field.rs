@@ -8,6 +8,11 @@
 //! subtraction removes the leading near-singular part of the double layer; the element integrals use
 //! the adaptive near-singular rules of [`crate::integrate`], so the field stays accurate close to `S`.
 //!
+//! A solution of a [`super::SlipData::PerElement`] slip carries the surface velocity per element
+//! ([`super::TractionSolution::element_velocity`]): each element integrates its own values (the density
+//! may jump across element edges), and `u_c` is the value at the nearest node on the incident element
+//! whose centre is nearest to `x` (the side of a jump the point faces).
+//!
 //! Points inside the body are detected by the same double-layer integrals (`(1/8pi) int T n = I`
 //! inside, `0` outside) and rejected with [`BemError::NotExterior`].
 
@@ -89,10 +94,20 @@ impl<'a> FlowField<'a> {
         }
         let us = &self.solution.surface_velocity;
         let f = &self.solution.traction;
-        let uc = if self.opts.subtract {
-            Vector3::new(us[3 * nearest], us[3 * nearest + 1], us[3 * nearest + 2])
-        } else {
-            Vector3::zeros()
+        let ev = self.solution.element_velocity.as_deref();
+        let nodal = |j: usize| Vector3::new(us[3 * j], us[3 * j + 1], us[3 * j + 2]);
+        let uc = match (self.opts.subtract, ev) {
+            (false, _) => Vector3::zeros(),
+            (true, None) => nodal(nearest),
+            // Per-element velocity: the value at the nearest node of the incident element whose centre
+            // is nearest to x (the side of a jump that x faces).
+            (true, Some(ev)) => space.incidence()[nearest]
+                .iter()
+                .min_by(|p, q| {
+                    let d = |e: usize| (space.prepared()[e].centre - x).norm();
+                    d(p.0).total_cmp(&d(q.0))
+                })
+                .map_or_else(|| nodal(nearest), |&(e, a)| ev[e][a]),
         };
         let inv_mu = 1.0 / self.problem.viscosity();
         let target = Target {
@@ -108,7 +123,10 @@ impl<'a> FlowField<'a> {
             for a in 0..nb {
                 let j = dofs[a];
                 let fj = Vector3::new(f[3 * j], f[3 * j + 1], f[3 * j + 2]) * inv_mu;
-                let uj = Vector3::new(us[3 * j], us[3 * j + 1], us[3 * j + 2]) - uc;
+                let uj = match ev {
+                    Some(ev) => ev[e][a],
+                    None => nodal(j),
+                } - uc;
                 for r in 0..3 {
                     let mut s = 0.0;
                     for c in 0..3 {

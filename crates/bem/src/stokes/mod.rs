@@ -60,8 +60,13 @@
 //! polynomial interpolant or the exact sphere), collocation at the nodes, 3 unknowns per node, the element
 //! integrals of [`crate::integrate`] with the tensor kernels. The rigid-mode right-hand sides integrate
 //! the exact rotation field ([`operators::rigid_rhs`]), so exact geometries keep their accuracy.
+//! The slip may also be given per element ([`SlipData::PerElement`], [`discontinuous`]): a piecewise
+//! P1/P2 density that jumps across element edges (the double layer of a smooth surface is weakly
+//! singular, so it is integrable); at a collocation node on a jump the free term takes the
+//! angle-weighted mean of the one-sided values, and the flow field integrates each element's own values.
 
 pub mod adjoint;
+pub mod discontinuous;
 pub mod field;
 pub mod kernels;
 pub mod operators;

@@ -3,6 +3,7 @@
 //! (module doc of [`crate::stokes`]).
 
 use super::adjoint::MassMatrix;
+use super::discontinuous;
 use super::operators::{assemble_stokes, double_layer_operator, rigid_rhs};
 use super::surface::{
     generalized_force, interpolate, nodal_weights, rigid_mode, surface_rule, QuadPoint,
@@ -133,6 +134,10 @@ pub enum SlipData<'a> {
     /// A function of the surface point, evaluated at the quadrature points of the surface rule
     /// (reciprocal route) or at the nodes (full route). Must return finite values there.
     Function(&'a (dyn Fn(&SurfacePoint) -> Vector3<f64> + Sync)),
+    /// Values at each element's own nodes (entry `e`, local node `a` in the order of
+    /// [`BoundarySpace::elements`]; unused entries of P1 elements ignored): a piecewise P1/P2 density that
+    /// may jump across element edges ([`super::discontinuous`]).
+    PerElement(&'a [[Vector3<f64>; 6]]),
 }
 
 impl std::fmt::Debug for SlipData<'_> {
@@ -140,6 +145,7 @@ impl std::fmt::Debug for SlipData<'_> {
         match self {
             SlipData::Nodal(v) => write!(f, "SlipData::Nodal({} nodes)", v.len()),
             SlipData::Function(_) => write!(f, "SlipData::Function"),
+            SlipData::PerElement(v) => write!(f, "SlipData::PerElement({} elements)", v.len()),
         }
     }
 }
@@ -179,8 +185,12 @@ pub struct TractionSolution {
     pub velocity: RigidVelocity,
     /// Traction `f = sigma . n` (fluid on body) at the nodes, layout `3 j + c`.
     pub traction: Vec<f64>,
-    /// Surface velocity `U + Omega x (x - x0) + u_s` at the nodes, layout `3 j + c`.
+    /// Surface velocity `U + Omega x (x - x0) + u_s` at the nodes, layout `3 j + c` (for a
+    /// [`SlipData::PerElement`] slip with the angle-weighted nodal means of the slip).
     pub surface_velocity: Vec<f64>,
+    /// For a [`SlipData::PerElement`] slip: the surface velocity at each element's own nodes (what the
+    /// double layer of the flow field integrates); `None` otherwise.
+    pub element_velocity: Option<Vec<[Vector3<f64>; 6]>>,
     /// Relative residual of the traction solve `|b - A f| / |b|`.
     pub residual: f64,
     /// Net force and torque of the traction (zero up to discretization error).
@@ -214,6 +224,7 @@ pub struct StokesProblem {
     modes_at_q: Vec<[Vector3<f64>; 6]>,
     resistance: Matrix6<f64>,
     resistance_inv: Matrix6<f64>,
+    element_weights: Vec<[f64; 6]>,
     timings: StokesTimings,
 }
 
@@ -340,6 +351,7 @@ impl StokesProblem {
             })
             .collect();
         let modes_s = t2.elapsed().as_secs_f64();
+        let element_weights = discontinuous::node_weights(&space);
         Ok(Self {
             space,
             opts,
@@ -354,6 +366,7 @@ impl StokesProblem {
             modes_at_q,
             resistance,
             resistance_inv,
+            element_weights,
             timings: StokesTimings {
                 assembly_s,
                 factor_s,
@@ -428,6 +441,14 @@ impl StokesProblem {
                     s
                 }
                 SlipData::Function(f) => f(&q.point),
+                SlipData::PerElement(v) => {
+                    discontinuous::check(&self.space, v)?;
+                    let mut s = Vector3::zeros();
+                    for a in 0..self.space.order().nodes() {
+                        s += v[q.point.element][a] * q.shape[a];
+                    }
+                    s
+                }
             };
             if let Some(c) = (0..3).find(|&c| !us[c].is_finite()) {
                 return Err(BemError::NonFinite {
@@ -510,8 +531,17 @@ impl StokesProblem {
         Ok(())
     }
 
-    /// The slip at the nodes (layout `3 j + c`).
+    /// The slip at the nodes (layout `3 j + c`); for [`SlipData::PerElement`] the angle-weighted means of
+    /// the one-sided values ([`super::discontinuous`]).
     pub fn nodal_slip(&self, slip: &SlipData) -> Result<Vec<f64>, BemError> {
+        if let SlipData::PerElement(v) = slip {
+            discontinuous::check(&self.space, v)?;
+            return Ok(discontinuous::nodal_mean(
+                &self.space,
+                &self.element_weights,
+                v,
+            ));
+        }
         let n = self.space.n_dofs();
         let mut out = vec![0.0; 3 * n];
         for j in 0..n {
@@ -520,6 +550,7 @@ impl StokesProblem {
                     self.check_nodal(v)?;
                     v[j]
                 }
+                SlipData::PerElement(_) => unreachable!("handled above"),
                 SlipData::Function(f) => {
                     let (e, a) = self.space.incidence()[j]
                         .first()
@@ -548,13 +579,23 @@ impl StokesProblem {
     }
 
     /// Full route: the traction solve for the slip on the factorization, then the six constraints by
-    /// block elimination: `R [U; Omega] = F_s`, `f = f_s + sum_k V_k f^(k)`.
+    /// block elimination: `R [U; Omega] = F_s`, `f = f_s + sum_k V_k f^(k)`. A [`SlipData::PerElement`]
+    /// slip enters the right-hand side with its jumps ([`super::discontinuous`]).
     pub fn solve_full(&self, slip: &SlipData) -> Result<TractionSolution, BemError> {
         let us = self.nodal_slip(slip)?;
-        let b: Vec<f64> = matvec(&self.l, &us)
-            .iter()
-            .map(|v| v * self.opts.viscosity)
-            .collect();
+        let mut lu_s = matvec(&self.l, &us);
+        if let SlipData::PerElement(v) = slip {
+            let quad = self
+                .opts
+                .quadrature
+                .as_ref()
+                .unwrap_or(self.space.quadrature());
+            let jump = discontinuous::jump_rhs(&self.space, quad, v, &us);
+            for (b, j) in lu_s.iter_mut().zip(&jump) {
+                *b += j;
+            }
+        }
+        let b: Vec<f64> = lu_s.iter().map(|v| v * self.opts.viscosity).collect();
         let mut fm = Mat::from_fn(b.len(), 1, |i, _| b[i]);
         self.lu.solve_in_place(fm.as_mut());
         check_finite(&fm, "traction")?;
@@ -584,10 +625,27 @@ impl StokesProblem {
             }
         }
         let net_force = generalized_force(&self.space, &self.rule, &traction, &x0);
+        let element_velocity = match slip {
+            SlipData::PerElement(v) => Some(
+                v.iter()
+                    .zip(self.space.elements())
+                    .map(|(ve, dofs)| {
+                        let mut out = *ve;
+                        for (o, &j) in out.iter_mut().zip(dofs).take(self.space.order().nodes()) {
+                            let p = self.space.nodes()[j].coords;
+                            *o += velocity.u + velocity.omega.cross(&(p - x0));
+                        }
+                        out
+                    })
+                    .collect(),
+            ),
+            _ => None,
+        };
         Ok(TractionSolution {
             velocity,
             traction,
             surface_velocity,
+            element_velocity,
             residual,
             net_force,
         })

@@ -312,3 +312,196 @@ fn gmres_iterations_are_moderate() {
             .fold(0.0, f64::max);
     assert!(d < 1e-7, "GMRES vs LU {d:e}");
 }
+
+/// A per-element density that is actually continuous (the squirmer slip at every element's nodes) gives
+/// the nodal path's traction, velocity and flow to round-off (no jump part; the angle weights of the
+/// nodal mean sum to one).
+#[test]
+fn per_element_continuous_slip_equals_the_nodal_path() {
+    let (b1, b2) = (1.0, 0.7);
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let s = p.space();
+    let nodal: Vec<Vector3<f64>> = s
+        .nodes()
+        .iter()
+        .map(|x| squirmer_slip(&x.coords, b1, b2))
+        .collect();
+    let per: Vec<[Vector3<f64>; 6]> = s.elements().iter().map(|d| d.map(|j| nodal[j])).collect();
+    let a = p.solve_full(&SlipData::Nodal(&nodal)).unwrap();
+    let b = p.solve_full(&SlipData::PerElement(&per)).unwrap();
+    assert!(a.element_velocity.is_none() && b.element_velocity.is_some());
+    let fmax = a.traction.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (x, y) in a.traction.iter().zip(&b.traction) {
+        assert!((x - y).abs() < 1e-12 * fmax, "{x} {y}");
+    }
+    assert!((a.velocity.u - b.velocity.u).norm() < 1e-13);
+    let ra = p.velocity_reciprocal(&SlipData::Nodal(&nodal)).unwrap();
+    let rb = p.velocity_reciprocal(&SlipData::PerElement(&per)).unwrap();
+    assert!((ra.u - rb.u).norm() < 1e-14 && (ra.omega - rb.omega).norm() < 1e-14);
+    let (fa, fb) = (
+        FlowField::new(&p, &a, &FlowOptions::default()),
+        FlowField::new(&p, &b, &FlowOptions::default()),
+    );
+    for x in [
+        Vector3::new(0.3, 0.2, 1.0),
+        Vector3::new(-1.5, 0.4, 0.2),
+        Vector3::new(0.0, 0.1, -4.0),
+    ] {
+        let (ua, ub) = (fa.velocity(&x).unwrap(), fb.velocity(&x).unwrap());
+        assert!((ua - ub).norm() < 1e-12 * ua.norm(), "{ua:?} {ub:?}");
+        // and the field is the squirmer's (the existing accuracy, as in the nodal test).
+        let want = blake(&x, b1, b2);
+        assert!((ub - want).norm() < 3e-2 * want.norm());
+    }
+}
+
+/// The flow of a per-element rigid-body surface velocity without traction is minus its double layer,
+/// which vanishes outside: also with the per-element constant subtraction.
+#[test]
+fn per_element_double_layer_of_a_rigid_motion_vanishes_outside() {
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let s = p.space();
+    let (u, w) = (Vector3::new(0.3, -0.5, 0.8), Vector3::new(-0.2, 0.6, 0.1));
+    let rigid = |x: &Vector3<f64>| u + w.cross(x);
+    let n = s.n_dofs();
+    let sol = TractionSolution {
+        velocity: RigidVelocity { u, omega: w },
+        traction: vec![0.0; 3 * n],
+        surface_velocity: s
+            .nodes()
+            .iter()
+            .flat_map(|x| {
+                let v = rigid(&x.coords);
+                [v.x, v.y, v.z]
+            })
+            .collect(),
+        element_velocity: Some(
+            s.elements()
+                .iter()
+                .map(|d| d.map(|j| rigid(&s.nodes()[j].coords)))
+                .collect(),
+        ),
+        residual: 0.0,
+        net_force: [0.0; 6],
+    };
+    let ff = FlowField::new(&p, &sol, &FlowOptions::default());
+    for x in [
+        Vector3::new(0.0, 0.0, 1.03),
+        Vector3::new(0.8, -0.7, 0.3),
+        Vector3::new(2.0, 1.0, -1.0),
+    ] {
+        let v = ff.velocity(&x).unwrap();
+        // 7.7e-5 at r = 1.03 (the rotation is not constant, so its double layer keeps a
+        // near-singular part there), round-off far away.
+        assert!(v.norm() < 2e-4, "{x:?}: {v:?}");
+    }
+}
+
+/// `U` error 4.9e-6 and worst field error 3.0e-2 (r = 1.1) measured at Janus level 1; twice that.
+const TOL_U_JUMP: f64 = 1e-5;
+const TOL_FIELD_JUMP: f64 = 6e-2;
+
+/// `(1 - x^2) P_n'(x)` for n = 0..=nmax at `x`.
+fn sin2_dlegendre(x: f64, nmax: usize) -> Vec<f64> {
+    let mut p = vec![1.0, x];
+    for n in 1..nmax {
+        p.push(((2 * n + 1) as f64 * x * p[n] - n as f64 * p[n - 1]) / (n + 1) as f64);
+    }
+    (0..=nmax)
+        .map(|n| {
+            if n == 0 {
+                0.0
+            } else {
+                n as f64 * (p[n - 1] - x * p[n])
+            }
+        })
+        .collect()
+}
+
+/// A slip that jumps at the equator of a rim-conforming Janus mesh, `u_theta = s sin(theta)` with
+/// `s = 1` on `z > 0` and `s = beta` below, given per element (each element its own side's values),
+/// against Lamb's exact solution of the same slip (squirmer modes
+/// `B_n = (2n+1)/4 int_-1^1 (1 - x^2) P_n'(x) s(x) dx`, polynomial on each half, so Gauss is exact):
+/// `U = (1 + beta) / 3`. The nodal interpolant (mean at the rim) is off by 9 % in `U` at this level.
+#[test]
+fn per_element_slip_with_a_jump_matches_lamb() {
+    let beta = -2.0;
+    let flat = janus_mesh::janus_sphere(&janus_mesh::JanusOptions::new(0.0, 1)).unwrap();
+    let q = QuadMesh::from_flat(&flat, &Shape::JanusSphere { chi: 0.0 }).unwrap();
+    let space = BoundarySpace::quadratic_on_sphere(
+        &q,
+        Point3::origin(),
+        1.0,
+        &QuadratureOptions::default(),
+    )
+    .unwrap();
+    let p = StokesProblem::new(space, &StokesOptions::default().fast_quadrature()).unwrap();
+    let s = p.space();
+    let slip = |x: &Vector3<f64>, upper: bool| {
+        let n = x.normalize();
+        let st = (1.0 - n.z * n.z).max(0.0).sqrt();
+        let phi = n.y.atan2(n.x);
+        let sgn = if upper { 1.0 } else { beta };
+        Vector3::new(n.z * phi.cos(), n.z * phi.sin(), -st) * (sgn * st)
+    };
+    let per: Vec<[Vector3<f64>; 6]> = s
+        .elements()
+        .iter()
+        .zip(s.prepared())
+        .map(|(d, el)| d.map(|j| slip(&s.nodes()[j].coords, el.centre.z > 0.0)))
+        .collect();
+    let full = p.solve_full(&SlipData::PerElement(&per)).unwrap();
+    let nmax = 80;
+    let mut b = vec![0.0; nmax + 1];
+    for (lo, sgn) in [(0.0, 1.0), (-1.0, beta)] {
+        for (t, w) in crate::quadrature::gauss_legendre(60) {
+            let v = sin2_dlegendre(lo + t, nmax);
+            for n in 1..=nmax {
+                b[n] += w * (2 * n + 1) as f64 / 4.0 * sgn * v[n];
+            }
+        }
+    }
+    let exact_u = (1.0 + beta) / 3.0;
+    assert!((2.0 / 3.0 * b[1] - exact_u).abs() < 1e-13, "B1 {}", b[1]);
+    assert!(
+        (full.velocity.u - Vector3::z() * exact_u).norm() < TOL_U_JUMP,
+        "U {:?}",
+        full.velocity.u
+    );
+    let lamb = |x: &Vector3<f64>| {
+        let r = x.norm();
+        let ct = x.z / r;
+        let st = (1.0 - ct * ct).max(0.0).sqrt();
+        let phi = x.y.atan2(x.x);
+        let mut p = vec![1.0, ct];
+        for n in 1..nmax {
+            p.push(((2 * n + 1) as f64 * ct * p[n] - n as f64 * p[n - 1]) / (n + 1) as f64);
+        }
+        let (mut ur, mut ut) = (
+            2.0 / 3.0 * b[1] * ct / r.powi(3),
+            b[1] / 3.0 * st / r.powi(3),
+        );
+        for n in 2..=nmax {
+            let nf = n as f64;
+            let vn = 2.0 * nf * (p[n - 1] - ct * p[n]) / (st * nf * (nf + 1.0));
+            let (a, c) = (r.powi(-(n as i32) - 2), r.powi(-(n as i32)));
+            ur += b[n] * p[n] * (a - c);
+            ut += b[n] * vn * (0.5 * nf * a - 0.5 * (nf - 2.0) * c);
+        }
+        x / r * ur + Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
+    };
+    let ff = FlowField::new(&p, &full, &FlowOptions::default());
+    let mut worst: f64 = 0.0;
+    for r in [1.1, 2.0, 5.0] {
+        for th in [0.3f64, 1.0, 2.2, 2.9] {
+            let x = Vector3::new(th.sin() * 0.8, th.sin() * 0.6, th.cos()) * r;
+            let want = lamb(&x);
+            let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
+            worst = worst.max(e);
+        }
+    }
+    assert!(
+        worst < TOL_FIELD_JUMP,
+        "worst relative field error {worst:e}"
+    );
+}
