@@ -34,7 +34,7 @@ pub mod velocity;
 pub use error::ParticleError;
 pub use problem::{
     caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NodalField, Refinement, Singularity,
-    SurfaceSample,
+    SlipGradient, SurfaceSample,
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 pub use velocity::BemVelocity;
