@@ -139,8 +139,14 @@ fn surface_traction_comes_with_the_flow() {
     }
     println!("net force {:.2e} of {scale:.2e}", force.norm());
 
+    // The solver's own net force is zero to round-off (1e-13, its quadrature); these lumped P1 weights
+    // on the interpolated nodal values are not: the rim-discontinuous slip (docs/fields.md) carries
+    // the slip's jump and log singularity, so the traction is singular like 1/s at the rim and the
+    // lumped rule misses it (measured 0.11 of the scale here at level 2; the former continuous slip,
+    // smoothed over the rim, gave 0.022). The bound catches a wrong or misplaced traction, not the
+    // rim quadrature.
     assert!(
-        scale > 0.0 && force.norm() < 5e-2 * scale,
+        scale > 0.0 && force.norm() < 0.2 * scale,
         "{force:?} vs {scale}"
     );
     assert!(surface_vtk(sf, "s").contains("VECTORS traction double"));

@@ -16,7 +16,10 @@
 //!   err_est`. `--route eq3` (default): the sphere's reciprocal-theorem formulas (Eq. 3) on the
 //!   Laplace slip; `--route resistance` (alias `stokes`): the Stokes BEM resistance route
 //!   (`janus_particle::stokes_route`: six rigid-body tractions on a Janus mesh one level coarser with
-//!   exact sphere geometry, factored once per mesh, then O(N) per row), valid for any body. Rows with
+//!   exact sphere geometry, factored once per mesh, then O(N) per row), valid for any body;
+//!   `--route full`: the traction solve with the rim-discontinuous slip on the same Stokes mesh
+//!   (`janus_scene::compute::element_slip`), about 2 s per row, accurate to the recovered slip's rim
+//!   error (a few 1e-3, docs/bem-stokes.md). Rows with
 //!   `r >= 1.5` share one rim-graded mesh per chi; a near-contact row (`r < 1.5`) gets a mesh one level
 //!   coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
@@ -25,9 +28,12 @@ use crate::output::write_atomic;
 use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
-use janus_bem::stokes::StokesOptions;
+use janus_bem::stokes::{SlipData, StokesOptions};
+use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{richardson_error, JanusBem, MeshSpec, ParticleError, Singularity};
+use janus_particle::{
+    richardson_error, JanusBem, MeshSpec, ParticleError, Singularity, SlipGradient,
+};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -38,7 +44,7 @@ use std::time::Instant;
 pub enum BemCommand {
     /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM).
     Concentration(BatchArgs),
-    /// U_R, U_phi, Omega_z from the BEM slip by the reciprocal theorem (Eq. 3), for a CSV of cases.
+    /// U_R, U_phi, Omega_z from the BEM slip (Eq. 3, or the Stokes BEM with --route), for a CSV of cases.
     Velocity(BatchArgs),
     /// Flow and concentration of a scene on its plane grid and at points (CSV with columns x,y,z in the
     /// scene's lab frame): writes STEM.points.csv (x,y,z,c,ux,uy,uz,inside,c_series), STEM.points.vtk
@@ -63,7 +69,7 @@ pub struct BatchArgs {
     /// the velocity error of a Janus particle about 4x for 1.3x the DOF (docs/bem-stokes.md).
     #[arg(long, default_value_t = 2.0)]
     pub grading: f64,
-    /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM resistance route.
+    /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM (resistance or full).
     #[arg(long, value_enum, default_value_t = Route::Eq3)]
     pub route: Route,
     /// Overwrite an existing output file.
@@ -80,6 +86,11 @@ pub enum Route {
     /// row (`stokes` is accepted as an alias).
     #[value(alias = "stokes")]
     Resistance,
+    /// The Stokes BEM full route: the traction solve with the six force- and torque-free constraints
+    /// for the Laplace slip, discontinuous at the rim (each cap's recovered slip, its stresslet moments
+    /// from the by-parts rule), on the same mesh as the resistance route. No rigid-mode correction, so
+    /// it is an independent check of the resistance route, limited by the recovered slip's moments.
+    Full,
 }
 
 /// Run a BEM subcommand.
@@ -241,6 +252,43 @@ fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, boo
     spec
 }
 
+/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh.
+fn full_route_velocity(
+    route: &StokesRoute,
+    sol: &janus_particle::JanusSolution<'_>,
+    chi: f64,
+    beta: f64,
+    u0: f64,
+) -> std::result::Result<janus_particle::BemVelocity, String> {
+    use janus_scene::compute::{element_slip, moment_corrected_slip, ElementSlip};
+    let problem = route.problem();
+    let frame = Frame::new(sol.singularity().theta);
+    let es = element_slip(
+        problem,
+        sol,
+        &frame,
+        chi,
+        beta,
+        u0,
+        ElementSlip::CapProjected,
+        SlipGradient::Recovered,
+    )
+    .map_err(|e| e.to_string())?;
+    let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es).map_err(|e| e.to_string())?;
+    let full = problem
+        .solve_full(&SlipData::PerElement(&es))
+        .map_err(|e| e.to_string())?;
+    let (u, w) = (
+        frame.to_global(&full.velocity.u),
+        frame.to_global(&full.velocity.omega),
+    );
+    Ok(janus_particle::BemVelocity {
+        u_r: u.x,
+        u_phi: u.y,
+        omega_z: w.z,
+    })
+}
+
 fn velocity(args: &BatchArgs) -> Result<ExitCode> {
     check_output(args)?;
     let (rows, mut errors) = read_rows(&args.cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
@@ -277,7 +325,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
                         .velocity(beta, u0)
                         .map(|v| (v, bem.dofs()))
                         .map_err(|e: ParticleError| e.to_string()),
-                    Route::Resistance => {
+                    Route::Resistance | Route::Full => {
                         let route = routes.entry(key.clone()).or_insert_with(|| {
                             let mesh = StokesMesh::Janus {
                                 level: level.saturating_sub(1).max(1),
@@ -287,10 +335,12 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
                                 .map_err(|e| e.to_string())
                         });
                         let route = route.as_ref().map_err(Clone::clone)?;
-                        route
-                            .velocity(&sol, beta, u0)
-                            .map(|v| (v, bem.dofs()))
-                            .map_err(|e| e.to_string())
+                        let v = if args.route == Route::Full {
+                            full_route_velocity(route, &sol, chi, beta, u0)
+                        } else {
+                            route.velocity(&sol, beta, u0).map_err(|e| e.to_string())
+                        };
+                        v.map(|v| (v, bem.dofs()))
                     }
                 }
             });
@@ -393,24 +443,31 @@ mod tests {
 
     #[test]
     fn stokes_route_matches_the_series() {
-        let input = "chi,beta,alpha,u0,r,theta\n0,-2,10,1,2.5,0.9\n";
-        let (code, text) = run_batch_route("velocity", input, 2, Route::Resistance);
-        assert_eq!(code, ExitCode::SUCCESS);
-        let cells: Vec<f64> = text
-            .lines()
-            .nth(1)
-            .unwrap()
-            .split(',')
-            .take(9)
-            .map(|c| c.parse().unwrap())
-            .collect();
-        let v = janus_series::JanusParticle::new(0.0, -2.0, 1.0)
-            .unwrap()
-            .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
-            .unwrap();
-        let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
-        for (got, want) in cells[6..9].iter().zip([v.u_r, v.u_phi, v.omega_z]) {
-            assert!((got - want).abs() < 2e-3 * scale, "{got} vs {want}");
+        // Resistance route: the Laplace error (2e-4 here); full route: the recovered slip's moment
+        // error at the rim (6.7e-3 measured at level 2, 3.7e-3 at level 3).
+        for (route, tol) in [(Route::Resistance, 2e-3), (Route::Full, 2e-2)] {
+            let input = "chi,beta,alpha,u0,r,theta\n0,-2,10,1,2.5,0.9\n";
+            let (code, text) = run_batch_route("velocity", input, 2, route);
+            assert_eq!(code, ExitCode::SUCCESS);
+            let cells: Vec<f64> = text
+                .lines()
+                .nth(1)
+                .unwrap()
+                .split(',')
+                .take(9)
+                .map(|c| c.parse().unwrap())
+                .collect();
+            let v = janus_series::JanusParticle::new(0.0, -2.0, 1.0)
+                .unwrap()
+                .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
+                .unwrap();
+            let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
+            for (got, want) in cells[6..9].iter().zip([v.u_r, v.u_phi, v.omega_z]) {
+                assert!(
+                    (got - want).abs() < tol * scale,
+                    "{route:?}: {got} vs {want}"
+                );
+            }
         }
     }
 
