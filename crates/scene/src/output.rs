@@ -305,7 +305,7 @@ pub fn summary(res: &SceneResult) -> String {
     }
     if let Some(b) = &v.stokes_full_uncorrected {
         s += &rigid_row(
-            "Stokes BEM, full route on the projected slip (uncorrected)",
+            "Stokes BEM, full route on the rim-discontinuous slip (uncorrected)",
             b,
             r,
         );
