@@ -719,7 +719,11 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         Some(m) => {
             JanusBem::from_mesh(p.chi, &m.mesh, &MeshSpec::new(1).with_order(Order::Linear))?
         }
-        None => JanusBem::new(p.chi, &MeshSpec::new(p.mesh_level))?,
+        None => {
+            let mut spec = MeshSpec::new(p.mesh_level);
+            spec.grading = p.grading;
+            JanusBem::new(p.chi, &spec)?
+        }
     };
     times.laplace_setup_s = t.elapsed().as_secs_f64();
     let t = Instant::now();
@@ -888,14 +892,15 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     if !u_idx.is_empty() {
         let t = Instant::now();
         let opts = StokesOptions::default().fast_quadrature();
-        let route = StokesRoute::with_mesh(
-            &bem,
+        let mesh = if p.grading > 1.0 {
+            StokesMesh::Same
+        } else {
             StokesMesh::Janus {
                 level: p.stokes_level,
                 exact_sphere: true,
-            },
-            &opts,
-        )?;
+            }
+        };
+        let route = StokesRoute::with_mesh(&bem, mesh, &opts)?;
         times.stokes_setup_s = t.elapsed().as_secs_f64();
         let problem = route.problem();
         dofs.1 = problem.space().n_dofs();

@@ -259,6 +259,10 @@ pub fn summary(res: &SceneResult) -> String {
             "particle mesh {} (flat P1, caps by element centroid; Stokes on the same mesh)",
             m.path.display()
         ),
+        None if p.grading > 1.0 => format!(
+            "Laplace mesh level {} graded {} toward the rim, Stokes on the same mesh",
+            p.mesh_level, p.grading
+        ),
         None => format!(
             "Laplace mesh level {}, Stokes mesh level {}",
             p.mesh_level, p.stokes_level

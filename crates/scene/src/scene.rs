@@ -8,6 +8,7 @@
 //! theta_over_pi = 0.5  # orientation Theta / pi (or `theta` in radians; not both)
 //! mesh_level = 2       # Laplace mesh level (1..=4)
 //! stokes_level = 1     # Stokes mesh level (1..=3), only used for the flow
+//! grading = 1.0        # rim grading of the Laplace mesh, 1..=8 (> 1: the flow is solved on it too)
 //! # mesh = "p.stl"     # an STL particle instead (relative to the scene file; no levels then)
 //!
 //! [singularity]        # omit for free space
@@ -77,6 +78,8 @@ struct RawParticle {
     mesh_level: Option<Spanned<i64>>,
     #[serde(default)]
     stokes_level: Option<Spanned<i64>>,
+    #[serde(default)]
+    grading: Option<Spanned<f64>>,
     #[serde(default)]
     mesh: Option<Spanned<String>>,
 }
@@ -160,8 +163,12 @@ pub struct ParticleSpec {
     pub theta: f64,
     /// Laplace mesh level.
     pub mesh_level: u32,
-    /// Stokes mesh level (flow only).
+    /// Stokes mesh level (flow only; unused when `grading > 1`).
     pub stokes_level: u32,
+    /// Rim grading of the Laplace mesh (1: uniform). Above 1 the flow's Stokes problem is solved on
+    /// the same graded mesh (the rim-discontinuous slip then meets rim elements as small as the
+    /// Laplace solve's, docs/fields.md).
+    pub grading: f64,
     /// A mesh file for the particle instead of the built-in sphere (`particle.mesh`).
     pub mesh: Option<ParticleMesh>,
 }
@@ -490,8 +497,39 @@ impl Scene {
             Some(v) => c.level("particle.stokes_level", v, 1, 3)?,
             None => 1,
         };
+        let grading = match &p.grading {
+            Some(v) => {
+                let g = c.finite("particle.grading", v)?;
+                if !(1.0..=8.0).contains(&g) {
+                    return c.err(
+                        "particle.grading",
+                        v.span(),
+                        format!("must lie in [1, 8], got {g}"),
+                    );
+                }
+                if g > 1.0 {
+                    if let Some(sl) = &p.stokes_level {
+                        return c.err(
+                            "particle.stokes_level",
+                            sl.span(),
+                            "has no meaning with particle.grading > 1 (the flow is solved on the graded Laplace mesh)".into(),
+                        );
+                    }
+                }
+                g
+            }
+            None => 1.0,
+        };
         let mesh = match &p.mesh {
             Some(m) => {
+                if let Some(v) = &p.grading {
+                    return c.err(
+                        "particle.grading",
+                        v.span(),
+                        "has no meaning with particle.mesh (the file's mesh is used as it is)"
+                            .into(),
+                    );
+                }
                 for (key, given) in [
                     ("particle.mesh_level", p.mesh_level.as_ref()),
                     ("particle.stokes_level", p.stokes_level.as_ref()),
@@ -604,6 +642,7 @@ impl Scene {
                 theta,
                 mesh_level,
                 stokes_level,
+                grading,
                 mesh,
             },
             singularity,

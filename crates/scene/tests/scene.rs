@@ -72,6 +72,18 @@ fn out_of_range_values_name_the_key_and_line() {
         ("mesh_level = 1", "mesh_level = 9", "particle.mesh_level", 8),
         ("u0 = 1.0", "u0 = 0.0", "particle.u0", 6),
         (
+            "stokes_level = 1",
+            "stokes_level = 1\ngrading = 0.5",
+            "particle.grading",
+            10,
+        ),
+        (
+            "stokes_level = 1",
+            "stokes_level = 1\ngrading = 3.0",
+            "particle.stokes_level",
+            9,
+        ),
+        (
             "theta_over_pi = 0.3",
             "theta_over_pi = 0.3\ntheta = 1.0",
             "particle.theta_over_pi",
