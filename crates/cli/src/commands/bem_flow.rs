@@ -18,9 +18,7 @@
 use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use janus_scene::output::{
-    figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
-};
+use janus_scene::output::{figures_png, grid_csv, grid_vtk, summary};
 use janus_scene::{run as run_scene, PointsSpec, Scene};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -107,22 +105,7 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
         )?;
         write_atomic(&out("png"), &figures_png(&[&res], args.panel)?, args.force)?;
     }
-    if let Some(sf) = &res.surface {
-        write_atomic(&out("surface.csv"), surface_csv(sf).as_bytes(), args.force)?;
-        write_atomic(
-            &out("surface.vtk"),
-            surface_vtk(sf, &scene.title).as_bytes(),
-            args.force,
-        )?;
-    }
-    if let Some(p) = &res.points {
-        write_atomic(&out("points.csv"), points_csv(p).as_bytes(), args.force)?;
-        write_atomic(
-            &out("points.vtk"),
-            points_vtk(p, &scene.title).as_bytes(),
-            args.force,
-        )?;
-    }
+    super::field::write_surface_and_points(&res, &scene.title, out, args.force)?;
     let md = summary(&res);
     write_atomic(&out("md"), md.as_bytes(), args.force)?;
     print!("{md}");

@@ -56,6 +56,29 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
 }
 
 /// Run one scene, write its outputs and return its result.
+/// The surface-field and points outputs of a scene result, if it has them (`STEM.surface.csv/.vtk`,
+/// `STEM.points.csv/.vtk`; `path` maps an extension to the file), written atomically.
+pub(crate) fn write_surface_and_points(
+    res: &SceneResult,
+    title: &str,
+    path: impl Fn(&str) -> PathBuf,
+    force: bool,
+) -> Result<()> {
+    if let Some(sf) = &res.surface {
+        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), force)?;
+        write_atomic(
+            &path("surface.vtk"),
+            surface_vtk(sf, title).as_bytes(),
+            force,
+        )?;
+    }
+    if let Some(p) = &res.points {
+        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), force)?;
+        write_atomic(&path("points.vtk"), points_vtk(p, title).as_bytes(), force)?;
+    }
+    Ok(())
+}
+
 fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
     let scene =
         Scene::from_file(scene_path).with_context(|| format!("in {}", scene_path.display()))?;
@@ -90,22 +113,7 @@ fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
         let png = figures_png(&panels, args.panel)?;
         write_atomic(&path("png"), &png, args.force)?;
     }
-    if let Some(sf) = &res.surface {
-        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), args.force)?;
-        write_atomic(
-            &path("surface.vtk"),
-            surface_vtk(sf, &scene.title).as_bytes(),
-            args.force,
-        )?;
-    }
-    if let Some(p) = &res.points {
-        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), args.force)?;
-        write_atomic(
-            &path("points.vtk"),
-            points_vtk(p, &scene.title).as_bytes(),
-            args.force,
-        )?;
-    }
+    write_surface_and_points(&res, &scene.title, path, args.force)?;
     write_atomic(&path("md"), md.as_bytes(), args.force)?;
     print!("{md}");
     println!("\nwrote {}/{stem}.*", args.out.display());
