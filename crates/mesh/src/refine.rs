@@ -128,12 +128,6 @@ pub fn refine_near_point(
     }
 }
 
-/// The new vertex on edge `a-b`: [`Shape::midpoint`] (on a Janus sphere the rim-circle midpoint for two
-/// rim vertices, otherwise the great-circle midpoint unless it would cross the rim).
-fn new_vertex(shape: &Shape, a: &Point3<f64>, b: &Point3<f64>) -> Point3<f64> {
-    shape.midpoint(a, b)
-}
-
 fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {
     let [x, y, z] = crate::quality::triangle_angles_deg(a, b, c);
     x.min(y).min(z)
@@ -149,7 +143,7 @@ fn split_point(
 ) -> Point3<f64> {
     match split.get(&key(a, b)) {
         Some(&m) if m != usize::MAX => v[m],
-        _ => new_vertex(shape, &v[a], &v[b]),
+        _ => shape.midpoint(&v[a], &v[b]),
     }
 }
 
@@ -325,7 +319,7 @@ fn build(
             let kk = key(tri[e], tri[(e + 1) % 3]);
             if let Some(slot) = split.get_mut(&kk) {
                 if *slot == usize::MAX {
-                    let p = new_vertex(shape, &nv[kk.0], &nv[kk.1]);
+                    let p = shape.midpoint(&nv[kk.0], &nv[kk.1]);
                     nv.push(p);
                     *slot = nv.len() - 1;
                 }

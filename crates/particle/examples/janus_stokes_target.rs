@@ -13,8 +13,7 @@
 
 use janus_bem::stokes::StokesOptions;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{JanusBem, MeshSpec, Singularity};
-use janus_series::{JanusParticle, SeriesOptions};
+use janus_particle::{velocity_error, JanusBem, MeshSpec, Singularity};
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -72,31 +71,14 @@ fn main() -> Res<()> {
                 if alpha == 0.0 && theta != 0.0 {
                     continue;
                 }
-                let series = JanusParticle::new(chi, beta, 1.0)?.velocity(
-                    alpha,
-                    r,
-                    theta,
-                    &SeriesOptions::default(),
-                )?;
                 let t2 = Instant::now();
                 let sol = bem.solve(Singularity { alpha, r, theta })?;
                 let v = route.velocity(&sol, beta, 1.0)?;
                 let tc = t2.elapsed().as_secs_f64();
                 per_config.push(tc);
                 let e3 = sol.velocity(beta, 1.0)?;
-                let scale = series
-                    .u_r
-                    .abs()
-                    .max(series.u_phi.abs())
-                    .max(series.omega_z.abs());
-                let err = |u_r: f64, u_phi: f64, om: f64| {
-                    [u_r - series.u_r, u_phi - series.u_phi, om - series.omega_z]
-                        .iter()
-                        .fold(0.0f64, |a, x| a.max(x.abs()))
-                        / scale
-                };
-                let e = err(v.u_r, v.u_phi, v.omega_z);
-                let e_eq3 = err(e3.u_r, e3.u_phi, e3.omega_z);
+                let (series, e) = velocity_error(chi, beta, alpha, r, theta, &v)?;
+                let (_, e_eq3) = velocity_error(chi, beta, alpha, r, theta, &e3)?;
                 worst = worst.max(e);
                 worst_eq3 = worst_eq3.max(e_eq3);
                 println!(

@@ -13,6 +13,7 @@ use janus_mesh::{
     Shape, SphereKind, SphereOptions, TriMesh, ValidateOptions,
 };
 use nalgebra::{Point3, Vector3};
+use std::collections::HashSet;
 use std::sync::OnceLock;
 
 /// Local refinement toward a surface point (mesh frame).
@@ -176,6 +177,30 @@ pub fn caps_by_centroid(mesh: &TriMesh, chi: f64) -> Vec<Cap> {
         .collect()
 }
 
+/// Element groups of the cap labels: 0 emitting, 1 absorbing.
+fn cap_groups(caps: &[Cap]) -> Vec<usize> {
+    caps.iter()
+        .map(|c| match c {
+            Cap::Emitting => 0,
+            Cap::Absorbing => 1,
+        })
+        .collect()
+}
+
+/// The corner-node pairs (sorted) of every edge of an absorbing element (group 1): an emitting element's
+/// edge in this set is a rim edge of a mesh whose caps meet along a zigzag.
+fn absorbing_edges(space: &BoundarySpace) -> HashSet<(usize, usize)> {
+    let mut out = HashSet::new();
+    for (e, dofs) in space.elements().iter().enumerate() {
+        if space.groups()[e] == 1 {
+            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                out.insert((dofs[a].min(dofs[b]), dofs[a].max(dofs[b])));
+            }
+        }
+    }
+    out
+}
+
 impl JanusBem {
     /// Mesh the particle with balance `chi`, assemble and (for LU) factor.
     pub fn new(chi: f64, spec: &MeshSpec) -> Result<Self, ParticleError> {
@@ -195,18 +220,7 @@ impl JanusBem {
                 kind: SphereKind::Icosahedron,
                 level: spec.level,
             })?;
-            let caps = flat
-                .triangles()
-                .iter()
-                .map(|t| {
-                    let z = t.iter().map(|&i| flat.vertices()[i].z).sum::<f64>() / 3.0;
-                    if z > -chi {
-                        Cap::Emitting
-                    } else {
-                        Cap::Absorbing
-                    }
-                })
-                .collect();
+            let caps = caps_by_centroid(&flat, chi);
             (flat.with_caps(caps)?, Shape::Sphere)
         };
         if let Some(r) = spec.refine {
@@ -237,27 +251,16 @@ impl JanusBem {
             }
         };
         let caps = caps.unwrap_or_default();
-        let groups: Vec<usize> = caps
-            .iter()
-            .map(|c| match c {
-                Cap::Emitting => 0,
-                Cap::Absorbing => 1,
-            })
-            .collect();
+        let groups = cap_groups(&caps);
         let space = space.with_groups(groups)?;
         // Rim edges of the emitting cap: both corners on the rim z = -chi (conforming), or every edge
         // an emitting element shares with an absorbing one (non-conforming).
         let on_rim = |p: &Point3<f64>| (p.z + chi).abs() < 1e-10;
-        let mut absorbing_edges = std::collections::HashSet::new();
-        if !spec.conforming {
-            for (e, dofs) in space.elements().iter().enumerate() {
-                if space.groups()[e] == 1 {
-                    for (a, b) in [(0, 1), (1, 2), (2, 0)] {
-                        absorbing_edges.insert((dofs[a].min(dofs[b]), dofs[a].max(dofs[b])));
-                    }
-                }
-            }
-        }
+        let absorbing_edges = if spec.conforming {
+            HashSet::new()
+        } else {
+            absorbing_edges(&space)
+        };
         let mut rim = Vec::new();
         let nn = space.order().nodes();
         for (e, el) in space.prepared().iter().enumerate() {
@@ -308,35 +311,27 @@ impl JanusBem {
             value: 0.0,
             reason: "the mesh carries no emitting/absorbing cap labels",
         })?;
-        let groups: Vec<usize> = caps
-            .iter()
-            .map(|c| match c {
-                Cap::Emitting => 0,
-                Cap::Absorbing => 1,
-            })
-            .collect();
-        for (g, name) in [(0, "emitting"), (1, "absorbing")] {
+        let groups = cap_groups(caps);
+        for (g, reason) in [
+            (
+                0,
+                "no emitting element (the rim plane z = -chi misses the mesh)",
+            ),
+            (
+                1,
+                "no absorbing element (the rim plane z = -chi misses the mesh)",
+            ),
+        ] {
             if !groups.contains(&g) {
                 return Err(ParticleError::InvalidParameter {
                     name: "cap labels",
                     value: g as f64,
-                    reason: if name == "emitting" {
-                        "no emitting element (the rim plane z = -chi misses the mesh)"
-                    } else {
-                        "no absorbing element (the rim plane z = -chi misses the mesh)"
-                    },
+                    reason,
                 });
             }
         }
         let space = BoundarySpace::linear(mesh, &spec.quadrature)?.with_groups(groups)?;
-        let mut absorbing_edges = std::collections::HashSet::new();
-        for (e, dofs) in space.elements().iter().enumerate() {
-            if space.groups()[e] == 1 {
-                for (a, b) in [(0, 1), (1, 2), (2, 0)] {
-                    absorbing_edges.insert((dofs[a].min(dofs[b]), dofs[a].max(dofs[b])));
-                }
-            }
-        }
+        let absorbing_edges = absorbing_edges(&space);
         let mut rim = Vec::new();
         for (e, dofs) in space.elements().iter().enumerate() {
             if space.groups()[e] != 0 {

@@ -45,7 +45,6 @@ pub fn grid_csv(g: &GridField) -> String {
 /// where computed. Masked points carry 0 in `C` and `u`: threshold on `inside == 0` in ParaView.
 pub fn grid_vtk(g: &GridField, title: &str) -> String {
     let (dx, dy) = g.spec.spacing();
-    let n = g.spec.nx * g.spec.ny;
     let mut s = String::new();
     let _ = writeln!(s, "# vtk DataFile Version 3.0");
     let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
@@ -54,19 +53,29 @@ pub fn grid_vtk(g: &GridField, title: &str) -> String {
     let _ = writeln!(s, "DIMENSIONS {} {} 1", g.spec.nx, g.spec.ny);
     let _ = writeln!(s, "ORIGIN {} {} 0", g.spec.x[0], g.spec.y[0]);
     let _ = writeln!(s, "SPACING {dx} {dy} 1");
-    let _ = writeln!(s, "POINT_DATA {n}");
-    let _ = writeln!(s, "SCALARS inside int 1\nLOOKUP_TABLE default");
-    for st in &g.status {
+    point_data(&mut s, &g.status, g.c.as_deref(), g.u.as_deref());
+    s
+}
+
+/// The legacy-VTK `POINT_DATA` block shared by the grid and the points: the `inside` status, `C` and
+/// `u` when computed (masked values written as 0; the status tells them apart).
+fn point_data(s: &mut String, status: &[u8], c: Option<&[f64]>, u: Option<&[[f64; 3]]>) {
+    let _ = writeln!(
+        s,
+        "POINT_DATA {}\nSCALARS inside int 1\nLOOKUP_TABLE default",
+        status.len()
+    );
+    for st in status {
         let _ = writeln!(s, "{st}");
     }
     let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    if let Some(c) = &g.c {
+    if let Some(c) = c {
         let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
         for v in c {
             let _ = writeln!(s, "{:.10e}", fin(*v));
         }
     }
-    if let Some(u) = &g.u {
+    if let Some(u) = u {
         let _ = writeln!(s, "VECTORS u double");
         for v in u {
             let _ = writeln!(
@@ -78,7 +87,6 @@ pub fn grid_vtk(g: &GridField, title: &str) -> String {
             );
         }
     }
-    s
 }
 
 /// The points as CSV: `x,y,z,c,ux,uy,uz,inside,c_series` in the order of the points file (`inside` is
@@ -123,32 +131,7 @@ pub fn points_vtk(f: &PointsField, title: &str) -> String {
     for k in 0..n {
         let _ = writeln!(s, "1 {k}");
     }
-    let _ = writeln!(
-        s,
-        "POINT_DATA {n}\nSCALARS inside int 1\nLOOKUP_TABLE default"
-    );
-    for st in &f.status {
-        let _ = writeln!(s, "{st}");
-    }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    if let Some(c) = &f.c {
-        let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
-        for v in c {
-            let _ = writeln!(s, "{:.10e}", fin(*v));
-        }
-    }
-    if let Some(u) = &f.u {
-        let _ = writeln!(s, "VECTORS u double");
-        for v in u {
-            let _ = writeln!(
-                s,
-                "{:.10e} {:.10e} {:.10e}",
-                fin(v[0]),
-                fin(v[1]),
-                fin(v[2])
-            );
-        }
-    }
+    point_data(&mut s, &f.status, f.c.as_deref(), f.u.as_deref());
     s
 }
 

@@ -443,8 +443,8 @@ mod tests {
 
     #[test]
     fn stokes_route_matches_the_series() {
-        // Resistance route: the Laplace error (2e-4 here); full route: the recovered slip's moment
-        // error at the rim (6.7e-3 measured at level 2, 3.7e-3 at level 3).
+        // Measured at level 2 for this row: resistance route 5.9e-5 (the Laplace error), full route
+        // 6.0e-3 (the recovered slip's moment error at the rim).
         for (route, tol) in [(Route::Resistance, 2e-3), (Route::Full, 2e-2)] {
             let input = "chi,beta,alpha,u0,r,theta\n0,-2,10,1,2.5,0.9\n";
             let (code, text) = run_batch_route("velocity", input, 2, route);
