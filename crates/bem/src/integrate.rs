@@ -110,6 +110,12 @@ impl PreparedElement {
     pub fn regular_points(&self) -> &[QuadData] {
         &self.far
     }
+
+    /// The collapsed Gauss rule's points (what [`element_moments`] uses for targets between
+    /// `mid_ratio` and `far_ratio` bounding radii away).
+    pub fn mid_points(&self) -> &[QuadData] {
+        &self.mid
+    }
 }
 
 #[inline]

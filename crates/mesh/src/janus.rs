@@ -35,6 +35,12 @@ pub struct JanusOptions {
     pub grading: f64,
     /// Growth of the target edge length per unit arc length away from the rim, in `(0, 2]`.
     pub grading_rate: f64,
+    /// Anisotropic rim layers: the grading shrinks only the ring spacing (across the rim), while every
+    /// ring keeps at least the uniform azimuthal spacing `H` (capped by the rim's six-point minimum), so
+    /// the rings next to the rim are thin bands of elements long along it. The rim singularity of the
+    /// Janus fields (flux and mobility jump: `grad_s C ~ ln s`, the slip jumps, the traction `~ 1/s`)
+    /// varies across the rim, not along it, so this resolves it at a fraction of the isotropic cost.
+    pub anisotropic: bool,
 }
 
 impl Default for JanusOptions {
@@ -44,6 +50,7 @@ impl Default for JanusOptions {
             level: 3,
             grading: 1.0,
             grading_rate: 0.3,
+            anisotropic: false,
         }
     }
 }
@@ -61,6 +68,14 @@ impl JanusOptions {
     /// Set the grading toward the rim (see [`JanusOptions::grading`]).
     pub fn with_grading(mut self, grading: f64) -> Self {
         self.grading = grading;
+        self
+    }
+
+    /// Anisotropic rim layers (see [`JanusOptions::anisotropic`]) with the given grading and growth rate.
+    pub fn with_rim_layers(mut self, grading: f64, rate: f64) -> Self {
+        self.grading = grading;
+        self.grading_rate = rate;
+        self.anisotropic = true;
         self
     }
 
@@ -103,12 +118,14 @@ pub fn janus_sphere(opts: &JanusOptions) -> Result<TriMesh, MeshError> {
     let chi = opts.chi;
     let h = ring_edge_length(opts.level);
     let rho = (1.0 - chi * chi).sqrt();
+    let six = 2.0 * std::f64::consts::PI * rho / 6.0;
     let rim = Rim {
         t: (-chi).acos(),
         r: rho,
         z: -chi,
-        h: (h / opts.grading).min(2.0 * std::f64::consts::PI * rho / 6.0),
+        h: (h / opts.grading).min(six),
         rate: opts.grading_rate,
+        azimuthal: if opts.anisotropic { h.min(six) } else { 0.0 },
     };
     let point = |t: f64| (t.sin(), t.cos());
     let speed = |_t: f64| 1.0;
@@ -118,7 +135,15 @@ pub fn janus_sphere(opts: &JanusOptions) -> Result<TriMesh, MeshError> {
     };
     let rm = ring_mesh(&m, h, Some(&rim));
     let caps = rm.caps.unwrap_or_default();
-    TriMesh::new(rm.vertices, rm.triangles)?.with_caps(caps)
+    let mesh = TriMesh::new(rm.vertices, rm.triangles)?.with_caps(caps)?;
+    if opts.anisotropic && !crate::validate(&mesh, &crate::ValidateOptions::default()).is_valid() {
+        return Err(MeshError::InvalidOption {
+            name: "grading",
+            value: opts.grading,
+            reason: "rim layers this thin fold the flat mesh on this small rim (the chords sag by more than the layers are thick); lower the grading or raise the level",
+        });
+    }
+    Ok(mesh)
 }
 
 /// Exact cap area on the unit sphere: `2 pi (1 + chi)` emitting, `2 pi (1 - chi)` absorbing.

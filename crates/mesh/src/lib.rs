@@ -34,7 +34,7 @@ mod topology;
 pub mod validate;
 
 pub use error::MeshError;
-pub use janus::{exact_cap_area, janus_sphere, JanusOptions};
+pub use janus::{exact_cap_area, janus_sphere, ring_edge_length, JanusOptions};
 pub use msh::{msh_string, parse_msh, read_msh, write_msh};
 pub use orient::{fix_orientation, OrientationFix};
 pub use quality::QualityStats;

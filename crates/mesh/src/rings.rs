@@ -5,8 +5,11 @@
 //! separately, so the rim is a ring of mesh edges. Ring positions follow a size field `h(s)` of the
 //! meridian arc length `s`: `h = H` away from the rim and `h = min(H, h_rim + rate |s - s_rim|)` near it;
 //! each side gets `n = max(1, round(int ds / h))` equal steps of `int ds / h`. Ring `k` carries
-//! `N_k = max(3, round(2 pi r_k / h_k))` equally spaced points (`h_k` the local ring spacing), rotated half a
-//! step against the previous ring; consecutive rings are zipped into triangles by the shorter-diagonal rule
+//! `N_k = max(3, round(2 pi r_k / h_k))` equally spaced points (`h_k` the local ring spacing, or the rim's
+//! azimuthal spacing if that is larger: anisotropic rim layers), rotated half a
+//! step against the previous ring (rim layers whose chords sag by more than 1.5 times their spacing copy
+//! the previous ring's points instead); consecutive rings are zipped into triangles by the
+//! shorter-diagonal rule
 //! (monotone in azimuth, so every triangle is valid); a pole is a fan. Each band of triangles lies between
 //! two rings, so no triangle crosses the rim. Triangles are counter-clockwise seen from outside.
 //! Everything is a fixed sequence of floating-point operations: the same input gives the same mesh bit
@@ -15,6 +18,10 @@
 use crate::Cap;
 use nalgebra::Point3;
 use std::f64::consts::PI;
+
+/// A ring whose chord sag exceeds this many times its distance to the previous ring copies that ring's
+/// points (anisotropic rim layers only).
+const THIN_SAG: f64 = 1.5;
 
 /// Samples per meridian segment for the size-field integral.
 const SAMPLES: usize = 4096;
@@ -36,6 +43,9 @@ pub(crate) struct Rim {
     pub h: f64,
     /// Growth of the target edge length per unit arc length away from the rim.
     pub rate: f64,
+    /// Smallest azimuthal point spacing of a ring (0: isotropic, the ring spacing); above 0 the rings
+    /// near the rim are thin bands, long along it.
+    pub azimuthal: f64,
 }
 
 /// The generated rings: vertices, triangles and (with a rim) cap tags.
@@ -137,9 +147,22 @@ pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
             prev_n = 1;
             continue;
         }
-        let hloc = 0.5 * (rings[k + 1].1 - rings[k - 1].1);
-        let n = ((2.0 * PI * r / hloc).round() as usize).max(3);
-        phase += PI / n.max(prev_n) as f64;
+        let hloc = (0.5 * (rings[k + 1].1 - rings[k - 1].1)).max(rim.map_or(0.0, |r| r.azimuthal));
+        let mut n = ((2.0 * PI * r / hloc).round() as usize).max(3);
+        // Thin rim layers keep the previous ring's points (same count, same azimuths) where a
+        // half-step rotation or a change of count would tilt the flat triangles too far: their chords
+        // sag by r (1 - cos(pi / n)), which on a small rim exceeds the layer thickness and folds the
+        // flat mesh. (Where it does not, the rotated, isosceles layers give the better fields:
+        // docs/fields.md.)
+        let sag = r * (1.0 - (PI / n as f64).cos());
+        let thin = rim.is_some_and(|r| r.azimuthal > 0.0)
+            && prev_n > 1
+            && sag > THIN_SAG * (rings[k].1 - rings[k - 1].1);
+        if thin {
+            n = prev_n;
+        } else {
+            phase += PI / n.max(prev_n) as f64;
+        }
         for j in 0..n {
             let phi = phase + 2.0 * PI * j as f64 / n as f64;
             vertices.push(Point3::new(r * phi.cos(), r * phi.sin(), z));

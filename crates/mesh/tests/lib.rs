@@ -285,6 +285,80 @@ mod janus {
         assert!(janus_sphere(&JanusOptions::new(0.0, 3).with_grading(0.5)).is_err());
     }
 
+    /// Anisotropic rim layers: the ring spacing next to the rim shrinks by the grading while the
+    /// azimuthal spacing stays the uniform one, so the rim is resolved across at a fraction of the
+    /// isotropic element count; the mesh stays a valid Janus sphere.
+    #[test]
+    fn anisotropic_rim_layers_are_thin_bands_along_the_rim() {
+        for chi in CHIS {
+            let h = ring_edge_length(2);
+            let m = janus_sphere(&JanusOptions::new(chi, 2).with_rim_layers(30.0, 0.5)).unwrap();
+            let rep = validate(&m, &ValidateOptions::default());
+            assert!(rep.is_valid(), "chi {chi}: {:?}", rep.errors);
+            let rho = (1.0 - chi * chi).sqrt();
+            // Rim vertices: the azimuthal spacing of the uniform mesh (capped at a six-point rim).
+            let rim: Vec<_> = m
+                .vertices()
+                .iter()
+                .filter(|p| (p.z + chi).abs() < 1e-14)
+                .collect();
+            let spacing = 2.0 * PI * rho / rim.len() as f64;
+            let want = h.min(2.0 * PI * rho / 6.0);
+            assert!(
+                spacing > 0.7 * want && spacing < 1.4 * want,
+                "chi {chi}: rim spacing {spacing} (uniform {want})"
+            );
+            // The nearest ring off the rim on each side: about h / 30 away (arc length).
+            let t_rim = (-chi).acos();
+            for side in [-1.0, 1.0] {
+                let gap = m
+                    .vertices()
+                    .iter()
+                    .map(|p| p.z.clamp(-1.0, 1.0).acos() - t_rim)
+                    .filter(|d| d * side > 1e-12)
+                    .map(f64::abs)
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    gap > 0.5 * h / 30.0 && gap < 2.0 * h / 30.0,
+                    "chi {chi} side {side}: first layer {gap} (h / 30 = {})",
+                    h / 30.0
+                );
+            }
+            // Far fewer elements than the isotropic mesh with the same rim spacing across.
+            let iso = janus_sphere(&JanusOptions::new(chi, 2).with_grading(30.0)).unwrap();
+            assert!(
+                3 * m.triangles().len() < iso.triangles().len(),
+                "chi {chi}: {} layered vs {} isotropic",
+                m.triangles().len(),
+                iso.triangles().len()
+            );
+            let total = m.area();
+            assert!(
+                (total - 4.0 * PI).abs() < 0.05 * 4.0 * PI,
+                "chi {chi}: area {total}"
+            );
+        }
+        for chi in CHIS {
+            for level in 1..=4 {
+                for (g, rate) in [(10.0, 0.5), (30.0, 0.5), (100.0, 0.3)] {
+                    // Valid, or (small rims, thin layers: measured for chi = +-0.9 at grading
+                    // 100, and at level 1 for -0.9 with 30) an error naming the grading.
+                    match janus_sphere(&JanusOptions::new(chi, level).with_rim_layers(g, rate)) {
+                        Ok(m) => assert!(validate(&m, &ValidateOptions::default()).is_valid()),
+                        Err(MeshError::InvalidOption { name, value, .. }) => {
+                            assert!(chi.abs() > 0.8, "chi {chi} level {level} grading {g}");
+                            assert_eq!((name, value), ("grading", g));
+                        }
+                        Err(e) => panic!("chi {chi} level {level} grading {g}: {e}"),
+                    }
+                }
+            }
+        }
+        let plain = janus_sphere(&JanusOptions::new(0.0, 2)).unwrap();
+        let same = janus_sphere(&JanusOptions::new(0.0, 2).with_rim_layers(1.0, 0.3)).unwrap();
+        assert_eq!(plain.triangles().len(), same.triangles().len());
+    }
+
     #[test]
     fn generation_is_deterministic() {
         let a = janus_sphere(&JanusOptions::new(0.3, 4).with_grading(2.0)).unwrap();

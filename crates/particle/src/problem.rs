@@ -32,8 +32,13 @@ pub struct Refinement {
 pub struct MeshSpec {
     /// Ring-generator level (target edge `1.2 / 2^level`).
     pub level: u32,
-    /// Grading toward the rim (1: uniform).
+    /// Grading toward the rim (1: uniform): the rim edge is `1/grading` of the uniform one.
     pub grading: f64,
+    /// Growth of the edge length per unit arc length away from the rim (default 0.3).
+    pub grading_rate: f64,
+    /// Anisotropic rim layers (default `false`): the grading shrinks only the spacing across the rim,
+    /// the elements keep the uniform length along it ([`janus_mesh::JanusOptions::anisotropic`]).
+    pub rim_layers: bool,
     /// Optional local refinement.
     pub refine: Option<Refinement>,
     /// Element order: curved P2 (default) or flat P1.
@@ -59,6 +64,8 @@ impl MeshSpec {
         Self {
             level,
             grading: 1.0,
+            grading_rate: 0.3,
+            rim_layers: false,
             refine: None,
             order: Order::Quadratic,
             solver: SolverKind::Lu,
@@ -212,8 +219,10 @@ impl JanusBem {
             });
         }
         let (mut flat, shape) = if spec.conforming {
-            let flat =
-                janus_sphere(&JanusOptions::new(chi, spec.level).with_grading(spec.grading))?;
+            let mut opts = JanusOptions::new(chi, spec.level).with_grading(spec.grading);
+            opts.grading_rate = spec.grading_rate;
+            opts.anisotropic = spec.rim_layers;
+            let flat = janus_sphere(&opts)?;
             (flat, Shape::JanusSphere { chi })
         } else {
             let flat = sphere(&SphereOptions {

@@ -681,6 +681,10 @@ pub fn corrected_element_slip(
         .collect()
 }
 
+/// Growth of the ring spacing per unit arc length away from the rim with `particle.rim_layers`
+/// (consecutive layers about 1.5 times wider).
+pub const RIM_LAYER_RATE: f64 = 0.5;
+
 /// Run a scene: only the solves and evaluations it requests.
 pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     let p = &scene.particle;
@@ -722,6 +726,10 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         None => {
             let mut spec = MeshSpec::new(p.mesh_level);
             spec.grading = p.grading;
+            if p.rim_layers {
+                spec.rim_layers = true;
+                spec.grading_rate = RIM_LAYER_RATE;
+            }
             JanusBem::new(p.chi, &spec)?
         }
     };
@@ -892,7 +900,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     if !u_idx.is_empty() {
         let t = Instant::now();
         let opts = StokesOptions::default().fast_quadrature();
-        let mesh = if p.grading > 1.0 {
+        let mesh = if p.grading > 1.0 || p.rim_layers {
             StokesMesh::Same
         } else {
             StokesMesh::Janus {

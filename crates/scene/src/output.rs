@@ -242,6 +242,10 @@ pub fn summary(res: &SceneResult) -> String {
             "particle mesh {} (flat P1, caps by element centroid; Stokes on the same mesh)",
             m.path.display()
         ),
+        None if p.rim_layers => format!(
+            "Laplace mesh level {} with anisotropic rim layers (first layer 1/{} of the uniform edge), Stokes on the same mesh",
+            p.mesh_level, p.grading
+        ),
         None if p.grading > 1.0 => format!(
             "Laplace mesh level {} graded {} toward the rim, Stokes on the same mesh",
             p.mesh_level, p.grading

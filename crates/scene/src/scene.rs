@@ -9,6 +9,7 @@
 //! mesh_level = 2       # Laplace mesh level (1..=4)
 //! stokes_level = 1     # Stokes mesh level (1..=3), only used for the flow
 //! grading = 1.0        # rim grading of the Laplace mesh, 1..=8 (> 1: the flow is solved on it too)
+//! rim_layers = false   # anisotropic rim layers (grading then 1..=200, default 30; flow on that mesh)
 //! # mesh = "p.stl"     # an STL particle instead (relative to the scene file; no levels then)
 //!
 //! [singularity]        # omit for free space
@@ -80,6 +81,8 @@ struct RawParticle {
     stokes_level: Option<Spanned<i64>>,
     #[serde(default)]
     grading: Option<Spanned<f64>>,
+    #[serde(default)]
+    rim_layers: Option<Spanned<bool>>,
     #[serde(default)]
     mesh: Option<Spanned<String>>,
 }
@@ -169,6 +172,10 @@ pub struct ParticleSpec {
     /// the same graded mesh (the rim-discontinuous slip then meets rim elements as small as the
     /// Laplace solve's, docs/fields.md).
     pub grading: f64,
+    /// Anisotropic rim layers (`particle.rim_layers`): the grading shrinks only the ring spacing
+    /// across the rim (`janus_mesh::JanusOptions::anisotropic`, growth 0.5 per unit arc length), the
+    /// flow is solved on that mesh.
+    pub rim_layers: bool,
     /// A mesh file for the particle instead of the built-in sphere (`particle.mesh`).
     pub mesh: Option<ParticleMesh>,
 }
@@ -497,34 +504,51 @@ impl Scene {
             Some(v) => c.level("particle.stokes_level", v, 1, 3)?,
             None => 1,
         };
+        let rim_layers = p.rim_layers.as_ref().is_some_and(|v| *v.get_ref());
+        let (g_max, g_default) = if rim_layers {
+            (200.0, 30.0)
+        } else {
+            (8.0, 1.0)
+        };
         let grading = match &p.grading {
             Some(v) => {
                 let g = c.finite("particle.grading", v)?;
-                if !(1.0..=8.0).contains(&g) {
+                if !(1.0..=g_max).contains(&g) {
                     return c.err(
                         "particle.grading",
                         v.span(),
-                        format!("must lie in [1, 8], got {g}"),
+                        format!(
+                            "must lie in [1, {g_max}]{}, got {g}",
+                            if rim_layers { " with rim_layers" } else { "" }
+                        ),
                     );
-                }
-                if g > 1.0 {
-                    if let Some(sl) = &p.stokes_level {
-                        return c.err(
-                            "particle.stokes_level",
-                            sl.span(),
-                            "has no meaning with particle.grading > 1 (the flow is solved on the graded Laplace mesh)".into(),
-                        );
-                    }
                 }
                 g
             }
-            None => 1.0,
+            None => g_default,
         };
+        if grading > 1.0 || rim_layers {
+            if let Some(sl) = &p.stokes_level {
+                return c.err(
+                    "particle.stokes_level",
+                    sl.span(),
+                    "has no meaning with particle.grading > 1 or rim_layers (the flow is solved on the Laplace mesh)".into(),
+                );
+            }
+        }
         let mesh = match &p.mesh {
             Some(m) => {
                 if let Some(v) = &p.grading {
                     return c.err(
                         "particle.grading",
+                        v.span(),
+                        "has no meaning with particle.mesh (the file's mesh is used as it is)"
+                            .into(),
+                    );
+                }
+                if let Some(v) = &p.rim_layers {
+                    return c.err(
+                        "particle.rim_layers",
                         v.span(),
                         "has no meaning with particle.mesh (the file's mesh is used as it is)"
                             .into(),
@@ -643,6 +667,7 @@ impl Scene {
                 mesh_level,
                 stokes_level,
                 grading,
+                rim_layers,
                 mesh,
             },
             singularity,

@@ -55,6 +55,92 @@ const MEASURED: [(&str, f64, [f64; 6]); 5] = [
     ),
 ];
 
+/// The scene pipeline's flow on `route`'s Stokes mesh: the per-cap projected recovered slip (jumps at
+/// the rim), the by-parts degree-2 moments, the rigid-mode correction to the by-parts velocity.
+fn pipeline_flow(
+    route: &StokesRoute,
+    sol: &janus_particle::JanusSolution<'_>,
+    chi: f64,
+    beta: f64,
+) -> janus_bem::stokes::TractionSolution {
+    let p = route.problem();
+    let frame = Frame::new(0.0);
+    let es = element_slip(
+        p,
+        sol,
+        &frame,
+        chi,
+        beta,
+        1.0,
+        ElementSlip::CapProjected,
+        SlipGradient::Recovered,
+    )
+    .unwrap();
+    let es = moment_corrected_slip(p, sol, chi, beta, 1.0, &es).unwrap();
+    let first = p.solve_full(&SlipData::PerElement(&es)).unwrap();
+    let target = route.rigid_velocity(sol, beta).unwrap();
+    let corr = corrected_element_slip(p, &es, &first.velocity, &target);
+    p.solve_full(&SlipData::PerElement(&corr)).unwrap()
+}
+
+/// Anisotropic rim layers (`particle.rim_layers`: level 2, first layer 1/30 of the edge, growth 0.5,
+/// Stokes on the same mesh; 674 elements): the near field as accurate as the far field off the rim,
+/// and within a few times it next to the rim (uniform level 2: 0.23 at r = 1.02 on the rim line).
+/// Measured relative errors; the test allows twice these.
+#[test]
+fn rim_layers_resolve_the_near_field() {
+    let (chi, beta) = (0.0, -2.0);
+    let sq = Squirmer::from_series(chi, beta, 1.0, 500, 1500).unwrap();
+    let mut spec = MeshSpec::new(2);
+    spec.grading = 30.0;
+    spec.rim_layers = true;
+    spec.grading_rate = janus_scene::compute::RIM_LAYER_RATE;
+    let bem = JanusBem::new(chi, &spec).unwrap();
+    let sol = bem
+        .solve(Singularity {
+            alpha: 0.0,
+            r: 10.0,
+            theta: 0.0,
+        })
+        .unwrap();
+    let route = StokesRoute::with_mesh(
+        &bem,
+        StokesMesh::Same,
+        &StokesOptions::default().fast_quadrature(),
+    )
+    .unwrap();
+    let full = pipeline_flow(&route, &sol, chi, beta);
+    assert!(
+        (full.velocity.u.z + 0.5).abs() < 3e-4,
+        "{:?}",
+        full.velocity.u
+    );
+    let field = FlowField::new(route.problem(), &full, &FlowOptions::default());
+    let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
+    let measured: [(f64, [f64; 6]); 5] = [
+        (0.05, [1.5e-3, 2.5e-3, 3.9e-3, 5.3e-3, 3.8e-3, 1.5e-3]),
+        (0.25 * PI, [4.8e-3, 4.2e-3, 3.2e-3, 2.3e-3, 1.0e-3, 5.4e-4]),
+        (
+            0.5 * PI + 0.03,
+            [2.8e-2, 3.3e-2, 1.7e-2, 1.1e-2, 9.4e-4, 3.5e-4],
+        ),
+        (0.75 * PI, [6.0e-3, 6.3e-3, 6.8e-3, 6.8e-3, 2.0e-3, 8.8e-4]),
+        (PI - 0.05, [1.2e-3, 2.5e-3, 5.2e-3, 1.1e-2, 3.0e-3, 2.9e-4]),
+    ];
+    for (theta, m) in measured {
+        for (&r, want_err) in rs.iter().zip(m) {
+            let x = Vector3::new(theta.sin() * 0.8, theta.sin() * 0.6, theta.cos()) * r;
+            let want = sq.velocity(&x);
+            let e = (field.velocity(&x).unwrap() - want).norm() / want.norm();
+            println!("theta {theta:.3} r {r}: {e:.1e}");
+            assert!(
+                e < 2.0 * want_err,
+                "theta {theta} r {r}: {e:e} (measured {want_err:e})"
+            );
+        }
+    }
+}
+
 /// `FLOW_LAP` / `FLOW_STK` override the Laplace / Stokes mesh levels (default 2 / 2), `FLOW_GRAD` the rim
 /// grading (default 1; above 1 the Stokes problem uses the graded Laplace mesh) for the study in
 /// docs/fields.md; the tolerances are checked at the defaults only. `B_n` grows like `n^(1/2)` (the slip

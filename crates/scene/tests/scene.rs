@@ -84,6 +84,19 @@ fn out_of_range_values_name_the_key_and_line() {
             9,
         ),
         (
+            "stokes_level = 1",
+            "stokes_level = 1\nrim_layers = true",
+            "particle.stokes_level",
+            9,
+        ),
+        (
+            "stokes_level = 1",
+            "rim_layers = true\ngrading = 300.0",
+            "particle.grading",
+            10,
+        ),
+        ("stokes_level = 1", "grading = 30.0", "particle.grading", 9),
+        (
             "theta_over_pi = 0.3",
             "theta_over_pi = 0.3\ntheta = 1.0",
             "particle.theta_over_pi",

@@ -15,6 +15,12 @@
 //!
 //! Points inside the body are detected by the same double-layer integrals (`(1/8pi) int T n = I`
 //! inside, `0` outside) and rejected with [`BemError::NotExterior`].
+//!
+//! Fast path: on elements far enough for the 7-point or the collapsed Gauss rule (the choice
+//! [`element_moments`] makes), the traction and surface velocity are interpolated once at the rule's
+//! points ([`FlowField::new`]) and the kernels contracted with them directly, instead of forming the
+//! six shape-function moments per point; the same sums in another order, tested against the
+//! moment path ([`FlowField::velocity_reference`]) to rounding.
 
 use super::kernels::StokesPair;
 use super::problem::{StokesProblem, TractionSolution};
@@ -23,11 +29,16 @@ use crate::integrate::{element_moments, QuadratureOptions, TargetLocation};
 use crate::kernel::Target;
 use nalgebra::Vector3;
 use rayon::prelude::*;
+use std::f64::consts::PI;
+
+const INV_8PI: f64 = 1.0 / (8.0 * PI);
+const THREE_OVER_4PI: f64 = 3.0 / (4.0 * PI);
 
 /// Options of the field evaluation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlowOptions {
-    /// Element quadrature (default: the space's options).
+    /// Element quadrature (default: the options the Stokes problem was assembled with, else the
+    /// space's).
     pub quadrature: Option<QuadratureOptions>,
     /// Subtract the nearest nodal surface velocity from the double layer (default true).
     pub subtract: bool,
@@ -45,12 +56,25 @@ impl Default for FlowOptions {
     }
 }
 
+/// A rule point with the densities interpolated: position, normal, weight, `f / mu`, surface velocity.
+#[derive(Debug, Clone, Copy)]
+struct DensityPoint {
+    y: Vector3<f64>,
+    n: Vector3<f64>,
+    w: f64,
+    f: Vector3<f64>,
+    u: Vector3<f64>,
+}
+
 /// Evaluates the flow of one solution.
 #[derive(Debug)]
 pub struct FlowField<'a> {
     problem: &'a StokesProblem,
     solution: &'a TractionSolution,
     opts: FlowOptions,
+    /// Per element: the 7-point rule's and the collapsed Gauss rule's density points.
+    far: Vec<Vec<DensityPoint>>,
+    mid: Vec<Vec<DensityPoint>>,
 }
 
 impl<'a> FlowField<'a> {
@@ -60,15 +84,63 @@ impl<'a> FlowField<'a> {
         solution: &'a TractionSolution,
         opts: &FlowOptions,
     ) -> Self {
+        let space = problem.space();
+        let nb = space.order().nodes();
+        let inv_mu = 1.0 / problem.viscosity();
+        let f = &solution.traction;
+        let us = &solution.surface_velocity;
+        let ev = solution.element_velocity.as_deref();
+        let densities = |e: usize, pts: &[crate::integrate::QuadData]| -> Vec<DensityPoint> {
+            let dofs = &space.elements()[e];
+            pts.iter()
+                .map(|q| {
+                    let (mut fq, mut uq) = (Vector3::zeros(), Vector3::zeros());
+                    for a in 0..nb {
+                        let j = dofs[a];
+                        fq += Vector3::new(f[3 * j], f[3 * j + 1], f[3 * j + 2]) * q.n[a];
+                        uq += match ev {
+                            Some(ev) => ev[e][a],
+                            None => Vector3::new(us[3 * j], us[3 * j + 1], us[3 * j + 2]),
+                        } * q.n[a];
+                    }
+                    DensityPoint {
+                        y: q.source.y,
+                        n: q.source.n,
+                        w: q.w,
+                        f: fq * inv_mu,
+                        u: uq,
+                    }
+                })
+                .collect()
+        };
+        let prepared = space.prepared();
+        let far = (0..prepared.len())
+            .map(|e| densities(e, prepared[e].regular_points()))
+            .collect();
+        let mid = (0..prepared.len())
+            .map(|e| densities(e, prepared[e].mid_points()))
+            .collect();
         Self {
             problem,
             solution,
             opts: opts.clone(),
+            far,
+            mid,
         }
     }
 
     /// The velocity at one exterior point.
     pub fn velocity(&self, x: &Vector3<f64>) -> Result<Vector3<f64>, BemError> {
+        self.evaluate(x, true)
+    }
+
+    /// [`FlowField::velocity`] by the shape-function moments on every element (no fast path): the
+    /// slow, obvious reference of the fast path.
+    pub fn velocity_reference(&self, x: &Vector3<f64>) -> Result<Vector3<f64>, BemError> {
+        self.evaluate(x, false)
+    }
+
+    fn evaluate(&self, x: &Vector3<f64>, fast: bool) -> Result<Vector3<f64>, BemError> {
         if let Some(c) = (0..3).find(|&c| !x[c].is_finite()) {
             return Err(BemError::NonFinite {
                 what: "field point",
@@ -77,7 +149,12 @@ impl<'a> FlowField<'a> {
             });
         }
         let space = self.problem.space();
-        let quad = self.opts.quadrature.as_ref().unwrap_or(space.quadrature());
+        let quad = self
+            .opts
+            .quadrature
+            .as_ref()
+            .or(self.problem.options().quadrature.as_ref())
+            .unwrap_or(space.quadrature());
         let (mut nearest, mut dmin) = (0, f64::INFINITY);
         for (j, p) in space.nodes().iter().enumerate() {
             let d = (p.coords - x).norm();
@@ -118,6 +195,31 @@ impl<'a> FlowField<'a> {
         let mut u = Vector3::zeros();
         let mut trace = 0.0;
         for (e, elem) in space.prepared().iter().enumerate() {
+            if fast {
+                let d = (x - elem.centre).norm();
+                let pts = if d > quad.far_ratio * elem.radius {
+                    Some(&self.far[e])
+                } else if d > quad.mid_ratio * elem.radius {
+                    Some(&self.mid[e])
+                } else {
+                    None
+                };
+                if let Some(pts) = pts {
+                    // -(G f + T n (u - u_c)) w, G = (I/r + r r^T/r^3)/(8 pi),
+                    // T n = -(3/(4 pi)) (r.n) r r^T / r^5, r = x - y.
+                    for q in pts {
+                        let r = x - q.y;
+                        let ir = 1.0 / r.norm();
+                        let ir2 = ir * ir;
+                        let c = -THREE_OVER_4PI * r.dot(&q.n) * ir2 * ir2 * ir;
+                        let du = q.u - uc;
+                        u -= (q.f * ir + r * (r.dot(&q.f) * ir2 * ir)) * (INV_8PI * q.w)
+                            + r * (c * r.dot(&du) * q.w);
+                        trace += c * q.w / ir2;
+                    }
+                    continue;
+                }
+            }
             let m = element_moments(&StokesPair, &target, elem, TargetLocation::Off, quad);
             let dofs = &space.elements()[e];
             for a in 0..nb {

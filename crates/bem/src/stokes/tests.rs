@@ -355,6 +355,44 @@ fn per_element_continuous_slip_equals_the_nodal_path() {
     }
 }
 
+/// The field's fast path (densities interpolated once at the rule points) against the moment path, for
+/// nodal and per-element solutions, at points that use the far, the mid and the adaptive rules.
+#[test]
+fn flow_fast_path_equals_the_moment_path() {
+    let (b1, b2) = (1.0, 0.7);
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let s = p.space();
+    let nodal: Vec<Vector3<f64>> = s
+        .nodes()
+        .iter()
+        .map(|x| squirmer_slip(&x.coords, b1, b2))
+        .collect();
+    // A per-element slip that jumps across every edge (each element's own constant added).
+    let per: Vec<[Vector3<f64>; 6]> = s
+        .elements()
+        .iter()
+        .enumerate()
+        .map(|(e, d)| d.map(|j| nodal[j] + Vector3::new(0.01 * e as f64, 0.0, -0.02)))
+        .collect();
+    for sol in [
+        p.solve_full(&SlipData::Nodal(&nodal)).unwrap(),
+        p.solve_full(&SlipData::PerElement(&per)).unwrap(),
+    ] {
+        let ff = FlowField::new(&p, &sol, &FlowOptions::default());
+        for r in [1.01, 1.05, 1.3, 2.0, 8.0] {
+            for (th, ph) in [(0.3f64, 0.2f64), (1.5, 2.0), (2.6, -1.0)] {
+                let x = Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r;
+                let (a, b) = (ff.velocity(&x).unwrap(), ff.velocity_reference(&x).unwrap());
+                assert!(
+                    (a - b).norm() < 1e-12 * b.norm().max(1e-3),
+                    "r {r}: {a:?} {b:?}"
+                );
+            }
+        }
+        assert!(ff.velocity(&Vector3::new(0.1, 0.2, 0.3)).is_err());
+    }
+}
+
 /// The flow of a per-element rigid-body surface velocity without traction is minus its double layer,
 /// which vanishes outside: also with the per-element constant subtraction.
 #[test]
