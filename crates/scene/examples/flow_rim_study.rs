@@ -9,10 +9,8 @@
 use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
 use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
-use janus_scene::compute::{
-    corrected_element_slip, element_slip, moment_corrected_slip, ElementSlip,
-};
+use janus_particle::{JanusBem, MeshSpec, Singularity};
+use janus_scene::compute::scene_flow;
 use janus_scene::squirmer::Squirmer;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, Truncation};
@@ -20,7 +18,12 @@ use nalgebra::Vector3;
 use std::f64::consts::PI;
 use std::time::Instant;
 
-fn main() {
+type Res<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// A meridian-grid sample: `(r, distance to the rim, |u - u_exact|, |u_exact|)`.
+type Sample = (f64, f64, f64, f64);
+
+fn main() -> Res<()> {
     let a: Vec<String> = std::env::args().collect();
     let lap: u32 = a.get(1).and_then(|s| s.parse().ok()).unwrap_or(2);
     let grading: f64 = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(1.0);
@@ -29,21 +32,19 @@ fn main() {
     let beta: f64 = a.get(5).and_then(|s| s.parse().ok()).unwrap_or(-2.0);
     let chi = 0.0;
     let t0 = Instant::now();
-    let sq = Squirmer::from_series(chi, beta, 1.0, 500, 1500).unwrap();
+    let sq = Squirmer::from_series(chi, beta, 1.0, 500, 1500)?;
     let mut spec = MeshSpec::new(lap);
     spec.grading = grading;
     if let Ok(rate) = std::env::var("STUDY_LAYERS") {
         spec.rim_layers = true;
-        spec.grading_rate = rate.parse().unwrap();
+        spec.grading_rate = rate.parse::<f64>()?;
     }
-    let bem = JanusBem::new(chi, &spec).unwrap();
-    let sol = bem
-        .solve(Singularity {
-            alpha: 0.0,
-            r: 10.0,
-            theta: 0.0,
-        })
-        .unwrap();
+    let bem = JanusBem::new(chi, &spec)?;
+    let sol = bem.solve(Singularity {
+        alpha: 0.0,
+        r: 10.0,
+        theta: 0.0,
+    })?;
     let mesh = if stk == 0 {
         StokesMesh::Same
     } else {
@@ -57,21 +58,21 @@ fn main() {
     } else {
         StokesOptions::default().fast_quadrature()
     };
-    let route = StokesRoute::with_mesh(&bem, mesh, &sopts).unwrap();
+    let route = StokesRoute::with_mesh(&bem, mesh, &sopts)?;
     let p = route.problem();
     let frame = Frame::new(0.0);
     let space = p.space();
     let nb = space.order().nodes();
     let emitting: Vec<bool> = space.prepared().iter().map(|q| q.centre.z > -chi).collect();
     let t_setup = t0.elapsed().as_secs_f64();
-    let balance = JanusBalance::new(chi).unwrap();
+    let balance = JanusBalance::new(chi)?;
     let placement = Placement {
         alpha: 0.0,
         r: 10.0,
         theta: 0.0,
     };
     let rim = (-chi).acos();
-    let exact_slip = |x: &Vector3<f64>, em: bool| -> Vector3<f64> {
+    let exact_slip = |x: &Vector3<f64>, em: bool| -> Res<Vector3<f64>> {
         let n = x.normalize();
         let mut theta = n.z.clamp(-1.0, 1.0).acos();
         let phi = n.y.atan2(n.x);
@@ -80,11 +81,11 @@ fn main() {
         } else {
             theta.max(rim + 1e-9)
         };
-        let f = surface_field(balance, placement, theta, 0.0, Truncation::default()).unwrap();
+        let f = surface_field(balance, placement, theta, 0.0, Truncation::default())?;
         let s = f.slip(beta);
         let (st, ct) = theta.sin_cos();
         let ut = -st * s[0] - ct * s[1];
-        Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
+        Ok(Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut)
     };
     let es: Vec<[Vector3<f64>; 6]> = if source == "exact" {
         // Element-wise L2 projection of the exact slip on the Stokes surface rule.
@@ -93,7 +94,7 @@ fn main() {
         let mut b = vec![nalgebra::DMatrix::<f64>::zeros(nb, 3); ne];
         for q in p.surface_rule() {
             let e = q.point.element;
-            let v = exact_slip(&q.point.x, emitting[e]);
+            let v = exact_slip(&q.point.x, emitting[e])?;
             for i in 0..nb {
                 for j in 0..nb {
                     m[e][(i, j)] += q.w * q.shape[i] * q.shape[j];
@@ -105,32 +106,26 @@ fn main() {
         }
         (0..ne)
             .map(|e| {
-                let x = m[e].clone().lu().solve(&b[e]).unwrap();
+                let x = m[e]
+                    .clone()
+                    .lu()
+                    .solve(&b[e])
+                    .ok_or("singular mass matrix")?;
                 let mut out = [Vector3::zeros(); 6];
                 for (k, o) in out.iter_mut().enumerate().take(nb) {
                     *o = Vector3::new(x[(k, 0)], x[(k, 1)], x[(k, 2)]);
                 }
-                out
+                Ok(out)
             })
-            .collect()
+            .collect::<Res<Vec<_>>>()?
     } else {
-        let es = element_slip(
-            p,
-            &sol,
-            &frame,
-            chi,
-            beta,
-            1.0,
-            ElementSlip::CapProjected,
-            SlipGradient::Recovered,
-        )
-        .unwrap();
-        let es = moment_corrected_slip(p, &sol, chi, beta, 1.0, &es).unwrap();
-        let first = p.solve_full(&SlipData::PerElement(&es)).unwrap();
-        let target = route.rigid_velocity(&sol, beta).unwrap();
-        corrected_element_slip(p, &es, &first.velocity, &target)
+        Vec::new()
     };
-    let full = p.solve_full(&SlipData::PerElement(&es)).unwrap();
+    let full = if source == "exact" {
+        p.solve_full(&SlipData::PerElement(&es))?
+    } else {
+        scene_flow(&route, &sol, &frame, chi, beta, 1.0)?.1
+    };
     let t_solve = t0.elapsed().as_secs_f64() - t_setup;
     let mut fopts = FlowOptions::default();
     if std::env::var("STUDY_ACC").is_ok() {
@@ -158,7 +153,7 @@ fn main() {
     );
     let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
     if std::env::var("STUDY_MODES").is_ok() {
-        let sq2 = Squirmer::from_series(chi, beta, 1.0, 2000, 4000).unwrap();
+        let sq2 = Squirmer::from_series(chi, beta, 1.0, 2000, 4000)?;
         for theta in [0.5 * PI + 0.03, 0.5 * PI - 0.03] {
             for &r in &rs {
                 let x = Vector3::new(theta.sin(), 0.0, theta.cos()) * r;
@@ -184,12 +179,12 @@ fn main() {
             .map(|&r| {
                 let x = Vector3::new(theta.sin() * 0.8, theta.sin() * 0.6, theta.cos()) * r;
                 let want = sq.velocity(&x);
-                format!(
+                Ok(format!(
                     "{:.1e}",
-                    (field.velocity(&x).unwrap() - want).norm() / want.norm()
-                )
+                    (field.velocity(&x)? - want).norm() / want.norm()
+                ))
             })
-            .collect();
+            .collect::<Res<Vec<_>>>()?;
         println!("  {name:9} {}", e.join(" "));
     }
     // Meridian grid: r in [1.02, 3] (120), theta in (0, pi) (60); errors relative to max |u_exact| at r >= 1.2.
@@ -199,22 +194,22 @@ fn main() {
             (0..60).map(move |j| (1.02 + 1.98 * i as f64 / 119.0, PI * (j as f64 + 0.5) / 60.0))
         })
         .collect();
-    let res: Vec<(f64, f64, f64, f64)> = pts
+    let res: Vec<Sample> = pts
         .iter()
         .map(|&(r, t)| {
             let x = Vector3::new(t.sin(), 0.0, t.cos()) * r;
             let want = sq.velocity(&x);
-            let err = (field.velocity(&x).unwrap() - want).norm();
+            let err = (field.velocity(&x)? - want).norm();
             let d = ((x.x - rim.sin()).powi(2) + (x.z + chi).powi(2)).sqrt();
-            (r, d, err, want.norm())
+            Ok((r, d, err, want.norm()))
         })
-        .collect();
+        .collect::<Res<Vec<_>>>()?;
     let scale = res
         .iter()
         .filter(|v| v.0 >= 1.2)
         .map(|v| v.3)
         .fold(0.0, f64::max);
-    let mx = |f: &dyn Fn(&(f64, f64, f64, f64)) -> bool| {
+    let mx = |f: &dyn Fn(&Sample) -> bool| {
         res.iter().filter(|v| f(v)).map(|v| v.2).fold(0.0, f64::max) / scale
     };
     println!(
@@ -234,4 +229,5 @@ fn main() {
         mx(&|v| v.0 < 1.025),
         mx(&|v| v.0 >= 1.04 && v.0 < 1.2),
     );
+    Ok(())
 }

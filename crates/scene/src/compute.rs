@@ -39,6 +39,7 @@ use crate::surface::{inside_mesh, surface_field, traction_at_nodes, SurfaceField
 use janus_bem::stokes::adjoint::MassMatrix;
 use janus_bem::stokes::{
     FlowField, FlowOptions, RigidVelocity, SlipData, StokesOptions, StokesProblem, SurfacePoint,
+    TractionSolution,
 };
 use janus_bem::Order;
 use janus_particle::frame::{angles, Frame};
@@ -681,6 +682,42 @@ pub fn corrected_element_slip(
         .collect()
 }
 
+/// The scene's flow on `route`'s Stokes mesh: the per-cap projected recovered slip (discontinuous at the
+/// rim, [`element_slip`] with [`ElementSlip::CapProjected`]), its by-parts degree-2 moments
+/// ([`moment_corrected_slip`]), the full route, the rigid-mode correction to the by-parts velocity
+/// ([`corrected_element_slip`]) and the full route again. Returns the first solve's velocity
+/// (uncorrected) and the corrected solution, which carries the flow.
+pub fn scene_flow(
+    route: &StokesRoute,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    chi: f64,
+    beta: f64,
+    u0: f64,
+) -> Result<(RigidVelocity, TractionSolution), SceneError> {
+    let problem = route.problem();
+    let es = element_slip(
+        problem,
+        sol,
+        frame,
+        chi,
+        beta,
+        u0,
+        ElementSlip::CapProjected,
+        SlipGradient::Recovered,
+    )?;
+    let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es)?;
+    let first = problem.solve_full(&SlipData::PerElement(&es))?;
+    let by_parts = route.rigid_velocity(sol, beta)?;
+    let target = RigidVelocity {
+        u: by_parts.u * u0,
+        omega: by_parts.omega * u0,
+    };
+    let slip = corrected_element_slip(problem, &es, &first.velocity, &target);
+    let full = problem.solve_full(&SlipData::PerElement(&slip))?;
+    Ok((first.velocity, full))
+}
+
 /// Growth of the ring spacing per unit arc length away from the rim with `particle.rim_layers`
 /// (consecutive layers about 1.5 times wider).
 pub const RIM_LAYER_RATE: f64 = 0.5;
@@ -916,25 +953,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
         }
         let t = Instant::now();
-        let es = element_slip(
-            problem,
-            &sol,
-            &frame,
-            p.chi,
-            p.beta,
-            p.u0,
-            ElementSlip::CapProjected,
-            SlipGradient::Recovered,
-        )?;
-        let es = moment_corrected_slip(problem, &sol, p.chi, p.beta, p.u0, &es)?;
-        let first = problem.solve_full(&SlipData::PerElement(&es))?;
-        let by_parts = route.rigid_velocity(&sol, p.beta)?;
-        let target = RigidVelocity {
-            u: by_parts.u * p.u0,
-            omega: by_parts.omega * p.u0,
-        };
-        let slip = corrected_element_slip(problem, &es, &first.velocity, &target);
-        let full = problem.solve_full(&SlipData::PerElement(&slip))?;
+        let (first, full) = scene_flow(&route, &sol, &frame, p.chi, p.beta, p.u0)?;
         times.stokes_solve_s = t.elapsed().as_secs_f64();
         if let Some(sf) = surface.as_mut() {
             let lap = bem.operator().space();
@@ -953,7 +972,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
                 omega_z: wg.z,
             }
         };
-        velocities.stokes_full_uncorrected = Some(global(&first.velocity));
+        velocities.stokes_full_uncorrected = Some(global(&first));
         velocities.stokes_full = Some(global(&full.velocity));
         let (um, wm) = (full.velocity.u, full.velocity.omega);
         let field = FlowField::new(problem, &full, &FlowOptions::default());

@@ -8,8 +8,7 @@ use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
 use janus_scene::compute::{
-    corrected_element_slip, corrected_slip, element_slip, moment_corrected_slip, projected_slip,
-    ElementSlip,
+    corrected_slip, element_slip, moment_corrected_slip, projected_slip, scene_flow, ElementSlip,
 };
 use janus_scene::squirmer::Squirmer;
 use nalgebra::Vector3;
@@ -55,34 +54,6 @@ const MEASURED: [(&str, f64, [f64; 6]); 5] = [
     ),
 ];
 
-/// The scene pipeline's flow on `route`'s Stokes mesh: the per-cap projected recovered slip (jumps at
-/// the rim), the by-parts degree-2 moments, the rigid-mode correction to the by-parts velocity.
-fn pipeline_flow(
-    route: &StokesRoute,
-    sol: &janus_particle::JanusSolution<'_>,
-    chi: f64,
-    beta: f64,
-) -> janus_bem::stokes::TractionSolution {
-    let p = route.problem();
-    let frame = Frame::new(0.0);
-    let es = element_slip(
-        p,
-        sol,
-        &frame,
-        chi,
-        beta,
-        1.0,
-        ElementSlip::CapProjected,
-        SlipGradient::Recovered,
-    )
-    .unwrap();
-    let es = moment_corrected_slip(p, sol, chi, beta, 1.0, &es).unwrap();
-    let first = p.solve_full(&SlipData::PerElement(&es)).unwrap();
-    let target = route.rigid_velocity(sol, beta).unwrap();
-    let corr = corrected_element_slip(p, &es, &first.velocity, &target);
-    p.solve_full(&SlipData::PerElement(&corr)).unwrap()
-}
-
 /// Anisotropic rim layers (`particle.rim_layers`: level 2, first layer 1/30 of the edge, growth 0.5,
 /// Stokes on the same mesh; 674 elements): the near field as accurate as the far field off the rim,
 /// and within a few times it next to the rim (uniform level 2: 0.23 at r = 1.02 on the rim line).
@@ -109,7 +80,7 @@ fn rim_layers_resolve_the_near_field() {
         &StokesOptions::default().fast_quadrature(),
     )
     .unwrap();
-    let full = pipeline_flow(&route, &sol, chi, beta);
+    let (_, full) = scene_flow(&route, &sol, &Frame::new(0.0), chi, beta, 1.0).unwrap();
     assert!(
         (full.velocity.u.z + 0.5).abs() < 3e-4,
         "{:?}",
@@ -220,10 +191,9 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
         assert!((b2_recovered / b[2] - 1.0).abs() > 0.02);
         assert!((b2_moments / b[2] - 1.0).abs() < 0.02);
     }
-    let first = p.solve_full(&SlipData::PerElement(&es)).unwrap();
+    // The pipeline's own steps from the start (the same slip as `es`), then the flow.
+    let (first, full) = scene_flow(&route, &sol, &frame, chi, beta, 1.0).unwrap();
     let target = route.rigid_velocity(&sol, beta).unwrap();
-    let corr = corrected_element_slip(p, &es, &first.velocity, &target);
-    let full = p.solve_full(&SlipData::PerElement(&corr)).unwrap();
     // U: 1.2e-2 off before the rigid-mode correction (the recovered gradient's moment), 1.1e-4 after
     // it (the by-parts route's error).
     assert!(
@@ -240,7 +210,7 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
     let field_old = FlowField::new(p, &old, &FlowOptions::default());
     println!(
         "U: per-element {:.6} (uncorrected {:.6}), continuous {:.6} (uncorrected {:.6}); exact -0.5",
-        full.velocity.u.z, first.velocity.u.z, old.velocity.u.z, f0.velocity.u.z
+        full.velocity.u.z, first.u.z, old.velocity.u.z, f0.velocity.u.z
     );
     let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
     for (name, theta, measured) in MEASURED {
