@@ -140,6 +140,40 @@ fn uniform_flux_sphere_has_c_equal_one_over_r() {
     }
 }
 
+/// The representation formula's fast path (u and g interpolated once at the rule points) against the
+/// moment path, with nodal and group data, at points on all three rules.
+#[test]
+fn exterior_fast_path_equals_the_moment_path() {
+    let s = exact_space(1);
+    let n_el = s.elements().len();
+    let s = s.with_groups((0..n_el).map(|e| e % 2).collect()).unwrap();
+    let op = ExteriorNeumann::new(s, SolverKind::Lu).unwrap();
+    let data = NeumannData {
+        nodal: op
+            .space()
+            .nodes()
+            .iter()
+            .map(|x| legendre(2, x.z) + 0.3 * x.x)
+            .collect(),
+        group: vec![0.2, -0.5],
+    };
+    let sol = op.solve(&data).unwrap();
+    let pts: Vec<_> = [1.005, 1.05, 1.3, 2.0, 9.0]
+        .iter()
+        .flat_map(|&r| {
+            [(0.3f64, 0.2f64), (1.5, 2.0), (2.6, -1.0)].map(|(t, p)| {
+                nalgebra::Vector3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos()) * r
+            })
+        })
+        .collect();
+    let a = janus_bem::field::exterior_values(op.space(), &sol.u, &data, &pts).unwrap();
+    let b = janus_bem::field::exterior_values_reference(op.space(), &sol.u, &data, &pts).unwrap();
+    let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-13 * scale, "{x} {y}");
+    }
+}
+
 #[test]
 fn gmres_matches_lu_and_reports_its_residual() {
     let s = exact_space(1);

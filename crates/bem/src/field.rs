@@ -8,7 +8,7 @@
 
 use crate::error::BemError;
 use crate::exterior::NeumannData;
-use crate::integrate::{element_moments, TargetLocation};
+use crate::integrate::{element_moments, QuadData, TargetLocation};
 use crate::kernel::{LaplaceKernel, Target};
 use crate::space::BoundarySpace;
 use nalgebra::Vector3;
@@ -16,11 +16,46 @@ use rayon::prelude::*;
 
 /// `u` at exterior points from its surface values `u` (nodal) and Neumann data.
 /// Errors if a point is within `1e-10` of a node (on the surface).
+///
+/// Fast path: on elements far enough for the 7-point or the collapsed Gauss rule (the choice
+/// [`element_moments`] makes), `u` and `g` are interpolated once at the rule's points and the kernel
+/// contracted with them directly; [`exterior_values_reference`] forms the shape-function moments on
+/// every element (the slow, obvious reference; equal to rounding, tested).
 pub fn exterior_values(
     space: &BoundarySpace,
     u: &[f64],
     data: &NeumannData,
     points: &[Vector3<f64>],
+) -> Result<Vec<f64>, BemError> {
+    evaluate(space, u, data, points, true)
+}
+
+/// [`exterior_values`] by the shape-function moments on every element (no fast path).
+pub fn exterior_values_reference(
+    space: &BoundarySpace,
+    u: &[f64],
+    data: &NeumannData,
+    points: &[Vector3<f64>],
+) -> Result<Vec<f64>, BemError> {
+    evaluate(space, u, data, points, false)
+}
+
+/// A rule point with `u` and `g` interpolated: position, normal, weight, `u`, `g`.
+#[derive(Debug, Clone, Copy)]
+struct DensityPoint {
+    y: Vector3<f64>,
+    n: Vector3<f64>,
+    w: f64,
+    u: f64,
+    g: f64,
+}
+
+fn evaluate(
+    space: &BoundarySpace,
+    u: &[f64],
+    data: &NeumannData,
+    points: &[Vector3<f64>],
+    fast: bool,
 ) -> Result<Vec<f64>, BemError> {
     if u.len() != space.n_dofs() {
         return Err(BemError::Length {
@@ -43,6 +78,32 @@ pub fn exterior_values(
         }
     }
     let nb = space.order().nodes();
+    let quad = space.quadrature();
+    let densities = |e: usize, pts: &[QuadData]| -> Vec<DensityPoint> {
+        let (ul, gl) = (space.local(e, u), data.local(space, e));
+        pts.iter()
+            .map(|q| DensityPoint {
+                y: q.source.y,
+                n: q.source.n,
+                w: q.w,
+                u: (0..nb).map(|a| q.n[a] * ul[a]).sum(),
+                g: (0..nb).map(|a| q.n[a] * gl[a]).sum(),
+            })
+            .collect()
+    };
+    let prepared = space.prepared();
+    let (far, mid): (Vec<_>, Vec<_>) = if fast {
+        (0..prepared.len())
+            .map(|e| {
+                (
+                    densities(e, prepared[e].regular_points()),
+                    densities(e, prepared[e].mid_points()),
+                )
+            })
+            .unzip()
+    } else {
+        (Vec::new(), Vec::new())
+    };
     Ok(points
         .par_iter()
         .map(|p| {
@@ -51,14 +112,28 @@ pub fn exterior_values(
                 n: Vector3::zeros(),
             };
             let mut acc = 0.0;
-            for (e, el) in space.prepared().iter().enumerate() {
-                let m = element_moments(
-                    &LaplaceKernel,
-                    &t,
-                    el,
-                    TargetLocation::Off,
-                    space.quadrature(),
-                );
+            for (e, el) in prepared.iter().enumerate() {
+                if fast {
+                    let d = (p - el.centre).norm();
+                    let pts = if d > quad.far_ratio * el.radius {
+                        Some(&far[e])
+                    } else if d > quad.mid_ratio * el.radius {
+                        Some(&mid[e])
+                    } else {
+                        None
+                    };
+                    if let Some(pts) = pts {
+                        // (dG/dn_y u - G g) w, G = 1/(4 pi |x - y|).
+                        for q in pts {
+                            let r = p - q.y;
+                            let ir = 1.0 / r.norm();
+                            let gk = INV_4PI * ir;
+                            acc += q.w * gk * (r.dot(&q.n) * ir * ir * q.u - q.g);
+                        }
+                        continue;
+                    }
+                }
+                let m = element_moments(&LaplaceKernel, &t, el, TargetLocation::Off, quad);
                 let ul = space.local(e, u);
                 let gl = data.local(space, e);
                 for a in 0..nb {
@@ -69,6 +144,8 @@ pub fn exterior_values(
         })
         .collect())
 }
+
+const INV_4PI: f64 = 1.0 / (4.0 * std::f64::consts::PI);
 
 /// The interpolant of nodal `u` on element `e` at `(xi, eta)`.
 pub fn surface_value(space: &BoundarySpace, u: &[f64], e: usize, xi: f64, eta: f64) -> f64 {

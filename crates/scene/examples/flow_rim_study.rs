@@ -3,13 +3,17 @@
 //!     cargo run --release -p janus-scene --example flow_rim_study -- LAP GRADING STK SOURCE
 //!
 //! LAP, GRADING: the Laplace mesh; STK: a Janus Stokes level, or 0 for the Laplace mesh itself;
-//! SOURCE: `exact` (the series slip interpolated at each element's nodes, one-sided) or `bem` (the
-//! scene pipeline). Prints line errors and the meridian far / near / rim maxima.
+//! SOURCE: `exact` (the series slip L2-projected element by element, one-sided) or `bem` (the
+//! scene pipeline); a fifth argument sets beta (default -2). Prints line errors and the meridian
+//! far / near / rim maxima. Environment: `STUDY_LAYERS=RATE` anisotropic rim layers (GRADING is then
+//! the first layer's 1/width, RATE the growth), `STUDY_SLIP=recovered|interpolant` the gradient,
+//! `STUDY_ACC` / `STUDY_FAST` finer / coarser field quadrature, `STUDY_ASM` the default (not fast)
+//! assembly quadrature, `STUDY_MODES` the reference's 500 against 2000 modes.
 
 use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
 use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{JanusBem, MeshSpec, Singularity};
+use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
 use janus_scene::compute::scene_flow;
 use janus_scene::squirmer::Squirmer;
 use janus_series::concentration::{surface_field, Placement};
@@ -124,7 +128,16 @@ fn main() -> Res<()> {
     let full = if source == "exact" {
         p.solve_full(&SlipData::PerElement(&es))?
     } else {
-        scene_flow(&route, &sol, &frame, chi, beta, 1.0)?.1
+        // The scenes' choice: the P2 interpolant's gradient on the Laplace mesh itself (rim layers),
+        // each cap's recovered gradient on a Janus Stokes mesh; STUDY_SLIP=recovered|interpolant
+        // overrides (the interpolant needs STK = 0).
+        let gradient = match std::env::var("STUDY_SLIP").as_deref() {
+            Ok("recovered") => SlipGradient::Recovered,
+            Ok("interpolant") => SlipGradient::Interpolant,
+            _ if stk == 0 => SlipGradient::Interpolant,
+            _ => SlipGradient::Recovered,
+        };
+        scene_flow(&route, &sol, &frame, (chi, beta, 1.0), gradient)?.1
     };
     let t_solve = t0.elapsed().as_secs_f64() - t_setup;
     let mut fopts = FlowOptions::default();
@@ -221,6 +234,18 @@ fn main() -> Res<()> {
         mx(&|v| v.0 < 1.2 && v.1 >= 0.15),
         t1.elapsed().as_secs_f64()
     );
+    let worst = pts
+        .iter()
+        .zip(&res)
+        .filter(|(_, v)| v.0 < 1.2 && v.1 >= 0.15)
+        .max_by(|a, b| a.1 .2.total_cmp(&b.1 .2));
+    if let Some(((r, t), v)) = worst {
+        println!(
+            "  worst off the rim zone at r = {r:.3}, theta = {t:.3}: {:.2e} (|u_exact| {:.3})",
+            v.2 / scale,
+            v.3
+        );
+    }
     println!(
         "  rim bands: d<0.04 {:.2e}  0.04-0.08 {:.2e}  0.08-0.15 {:.2e}; r=1.02 ring {:.2e}, r>=1.04 {:.2e}",
         mx(&|v| v.1 < 0.04),

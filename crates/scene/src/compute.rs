@@ -16,7 +16,10 @@
 //!   moments need `C` only. Then the full Stokes route with
 //!   the discontinuous slip ([`janus_bem::stokes::SlipData::PerElement`],
 //!   [`janus_bem::stokes::StokesProblem::solve_full`]) and the boundary-integral representation, each
-//!   element integrating its own surface velocity ([`janus_bem::stokes::FlowField`]). The former
+//!   element integrating its own surface velocity ([`janus_bem::stokes::FlowField`]); all of it in
+//!   [`scene_flow`]. With `particle.rim_layers` the Stokes problem is solved on the layered Laplace mesh
+//!   itself and the slip takes the P2 interpolant's gradient (better there than the recovered one,
+//!   docs/fields.md). The former
 //!   continuous route ([`projected_slip`], [`corrected_slip`]) cannot carry the jump; it is kept for
 //!   comparison (`docs/fields.md`).
 //!
@@ -362,8 +365,9 @@ fn one_sided_slip(
 /// The slip (mesh frame, units of `U0`) at each Stokes element's own nodes, discontinuous at the rim
 /// (input of [`SlipData::PerElement`]): every element takes the Laplace slip of its own cap (the cap of
 /// its centre, `z > -chi` emitting), so the mobility jump and the one-sided gradients are kept.
-/// [`SlipGradient::Interpolant`] needs [`ElementSlip::Projected`] (its points are inside the element, so on
-/// a Stokes mesh equal to the Laplace mesh each element sees its own Laplace element's gradient).
+/// [`SlipGradient::Interpolant`] needs a projection ([`ElementSlip::Projected`] or
+/// [`ElementSlip::CapProjected`]): their points are inside the elements, so on a Stokes mesh equal to the
+/// Laplace mesh each element sees its own Laplace element's gradient.
 #[allow(clippy::too_many_arguments)]
 pub fn element_slip(
     problem: &StokesProblem,
@@ -682,30 +686,23 @@ pub fn corrected_element_slip(
         .collect()
 }
 
-/// The scene's flow on `route`'s Stokes mesh: the per-cap projected recovered slip (discontinuous at the
-/// rim, [`element_slip`] with [`ElementSlip::CapProjected`]), its by-parts degree-2 moments
-/// ([`moment_corrected_slip`]), the full route, the rigid-mode correction to the by-parts velocity
-/// ([`corrected_element_slip`]) and the full route again. Returns the first solve's velocity
-/// (uncorrected) and the corrected solution, which carries the flow.
+/// The scene's flow on `route`'s Stokes mesh: the slip, discontinuous at the rim, from each cap's
+/// `gradient` ([`SlipGradient::Recovered`], or [`SlipGradient::Interpolant`] for a Stokes mesh equal to
+/// the Laplace mesh), L2-projected per cap ([`element_slip`] with [`ElementSlip::CapProjected`]), its
+/// by-parts degree-2 moments ([`moment_corrected_slip`]), the full route, the rigid-mode correction
+/// to the by-parts velocity ([`corrected_element_slip`]) and the full route again. Returns the first
+/// solve's velocity (uncorrected) and the corrected solution, which carries the flow.
 pub fn scene_flow(
     route: &StokesRoute,
     sol: &JanusSolution<'_>,
     frame: &Frame,
-    chi: f64,
-    beta: f64,
-    u0: f64,
+    slip: (f64, f64, f64),
+    gradient: SlipGradient,
 ) -> Result<(RigidVelocity, TractionSolution), SceneError> {
+    let (chi, beta, u0) = slip;
     let problem = route.problem();
-    let es = element_slip(
-        problem,
-        sol,
-        frame,
-        chi,
-        beta,
-        u0,
-        ElementSlip::CapProjected,
-        SlipGradient::Recovered,
-    )?;
+    let kind = ElementSlip::CapProjected;
+    let es = element_slip(problem, sol, frame, chi, beta, u0, kind, gradient)?;
     let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es)?;
     let first = problem.solve_full(&SlipData::PerElement(&es))?;
     let by_parts = route.rigid_velocity(sol, beta)?;
@@ -953,7 +950,15 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
         }
         let t = Instant::now();
-        let (first, full) = scene_flow(&route, &sol, &frame, p.chi, p.beta, p.u0)?;
+        // On rim layers (the Laplace mesh carries the flow) the P2 interpolant's gradient beats the
+        // recovered one (docs/fields.md: near field 1.3e-2 against 2.4e-2 at beta = -2, 1.1e-2
+        // against 4.3e-2 at beta = 1).
+        let gradient = if p.rim_layers {
+            SlipGradient::Interpolant
+        } else {
+            SlipGradient::Recovered
+        };
+        let (first, full) = scene_flow(&route, &sol, &frame, (p.chi, p.beta, p.u0), gradient)?;
         times.stokes_solve_s = t.elapsed().as_secs_f64();
         if let Some(sf) = surface.as_mut() {
             let lap = bem.operator().space();

@@ -55,9 +55,10 @@ const MEASURED: [(&str, f64, [f64; 6]); 5] = [
 ];
 
 /// Anisotropic rim layers (`particle.rim_layers`: level 2, first layer 1/30 of the edge, growth 0.5,
-/// Stokes on the same mesh; 674 elements): the near field as accurate as the far field off the rim,
-/// and within a few times it next to the rim (uniform level 2: 0.23 at r = 1.02 on the rim line).
-/// Measured relative errors; the test allows twice these.
+/// Stokes on the same mesh, 674 elements; the slip from the P2 interpolant's gradient, as the scenes
+/// take it there): the near field (r = 1.02-1.2) as accurate as the far field (r = 2, 5), also on the
+/// rim line from r = 1.05 (1.2e-2 at 1.02; uniform level 2: 0.23). Measured relative errors; the test
+/// allows twice these.
 #[test]
 fn rim_layers_resolve_the_near_field() {
     let (chi, beta) = (0.0, -2.0);
@@ -80,7 +81,15 @@ fn rim_layers_resolve_the_near_field() {
         &StokesOptions::default().fast_quadrature(),
     )
     .unwrap();
-    let (_, full) = scene_flow(&route, &sol, &Frame::new(0.0), chi, beta, 1.0).unwrap();
+    let frame = Frame::new(0.0);
+    let (_, full) = scene_flow(
+        &route,
+        &sol,
+        &frame,
+        (chi, beta, 1.0),
+        SlipGradient::Interpolant,
+    )
+    .unwrap();
     assert!(
         (full.velocity.u.z + 0.5).abs() < 3e-4,
         "{:?}",
@@ -89,14 +98,14 @@ fn rim_layers_resolve_the_near_field() {
     let field = FlowField::new(route.problem(), &full, &FlowOptions::default());
     let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
     let measured: [(f64, [f64; 6]); 5] = [
-        (0.05, [1.5e-3, 2.5e-3, 3.9e-3, 5.3e-3, 3.8e-3, 1.5e-3]),
-        (0.25 * PI, [4.8e-3, 4.2e-3, 3.2e-3, 2.3e-3, 1.0e-3, 5.4e-4]),
+        (0.05, [1.4e-3, 1.0e-3, 6.5e-4, 8.7e-4, 2.0e-3, 2.3e-3]),
+        (0.25 * PI, [3.7e-3, 5.5e-3, 5.3e-3, 3.2e-3, 2.1e-3, 2.2e-3]),
         (
             0.5 * PI + 0.03,
-            [2.8e-2, 3.3e-2, 1.7e-2, 1.1e-2, 9.4e-4, 3.5e-4],
+            [1.2e-2, 3.8e-3, 2.9e-3, 2.8e-3, 2.5e-3, 2.6e-3],
         ),
-        (0.75 * PI, [6.0e-3, 6.3e-3, 6.8e-3, 6.8e-3, 2.0e-3, 8.8e-4]),
-        (PI - 0.05, [1.2e-3, 2.5e-3, 5.2e-3, 1.1e-2, 3.0e-3, 2.9e-4]),
+        (0.75 * PI, [6.1e-3, 8.4e-3, 9.4e-3, 5.2e-3, 2.9e-3, 2.8e-3]),
+        (PI - 0.05, [4.1e-3, 3.2e-3, 2.8e-3, 1.3e-3, 4.3e-3, 2.8e-3]),
     ];
     for (theta, m) in measured {
         for (&r, want_err) in rs.iter().zip(m) {
@@ -192,7 +201,14 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
         assert!((b2_moments / b[2] - 1.0).abs() < 0.02);
     }
     // The pipeline's own steps from the start (the same slip as `es`), then the flow.
-    let (first, full) = scene_flow(&route, &sol, &frame, chi, beta, 1.0).unwrap();
+    let (first, full) = scene_flow(
+        &route,
+        &sol,
+        &frame,
+        (chi, beta, 1.0),
+        SlipGradient::Recovered,
+    )
+    .unwrap();
     let target = route.rigid_velocity(&sol, beta).unwrap();
     // U: 1.2e-2 off before the rigid-mode correction (the recovered gradient's moment), 1.1e-4 after
     // it (the by-parts route's error).
