@@ -7,9 +7,40 @@
 //!
 //! Only this crate prints; the libraries return typed errors.
 
+/// `print!` that ends the process quietly when standard output is closed (`janus ... | head`): status
+/// 141, as a SIGPIPE would (the default signal disposition needs `unsafe`, which the workspace forbids).
+macro_rules! out {
+    ($($t:tt)*) => {
+        $crate::emit(format_args!($($t)*))
+    };
+}
+
+/// `println!` with the closed-pipe handling of [`out!`].
+macro_rules! outln {
+    () => {
+        $crate::emit(format_args!("\n"))
+    };
+    ($($t:tt)*) => {
+        $crate::emit(format_args!("{}\n", format_args!($($t)*)))
+    };
+}
+
 mod commands;
 mod output;
 mod table;
+
+/// Write to standard output; on a closed pipe exit with status 141 without a message, on any other
+/// write error report it and exit with status 2.
+fn emit(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(141);
+        }
+        eprintln!("error: writing to standard output: {e}");
+        std::process::exit(2);
+    }
+}
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -108,8 +108,8 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
     super::field::write_surface_and_points(&res, &scene.title, out, args.force)?;
     let md = summary(&res);
     write_atomic(&out("md"), md.as_bytes(), args.force)?;
-    print!("{md}");
-    println!("\nwrote {}/{stem}.*", args.out.display());
+    out!("{md}");
+    outln!("\nwrote {}/{stem}.*", args.out.display());
     Ok(ExitCode::SUCCESS)
 }
 

@@ -280,9 +280,9 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
     let png = janus_plot::render_png(&trajectory_figure(&[&tr], &a.p.title()), 800, 800)?;
     write_atomic(&a.out.join("trajectory.png"), &png, a.force)?;
     let last = tr.last().copied();
-    println!("end: {}", tr.end);
+    outln!("end: {}", tr.end);
     if let Some(s) = last {
-        println!(
+        outln!(
             "t = {:.6}, R = {:.9}, Theta = {:.9}, steps = {}, rejected = {}, evaluations = {}",
             s.t,
             s.state.r,
@@ -327,9 +327,9 @@ fn fixed_points_cmd(a: FixedPointArgs) -> Result<ExitCode> {
                 ty: p.stability.as_str(),
             })
             .collect();
-        println!("{}", serde_json::to_string_pretty(&js)?);
+        outln!("{}", serde_json::to_string_pretty(&js)?);
     } else {
-        println!("{}", fixed_point_table(&pts));
+        outln!("{}", fixed_point_table(&pts));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -661,7 +661,7 @@ fn portrait(a: PortraitArgs) -> Result<ExitCode> {
     )?;
     let png = janus_plot::render_png(&portrait_figure(&d, &grid, &a.p.title()), 900, 700)?;
     write_atomic(&a.out.join("portrait.png"), &png, a.force)?;
-    println!("{}", fixed_point_table(&d.points));
+    outln!("{}", fixed_point_table(&d.points));
     Ok(ExitCode::SUCCESS)
 }
 
@@ -816,7 +816,7 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
     }
     let png = janus_plot::render_panels_png(&figs, 3, 560, 520)?;
     write_atomic(&a.out.join("diagram.png"), &png, a.force)?;
-    println!("{} grid points written to {}", cells.len(), a.out.display());
+    outln!("{} grid points written to {}", cells.len(), a.out.display());
     Ok(ExitCode::SUCCESS)
 }
 
@@ -1446,6 +1446,6 @@ fn report(a: ReportArgs) -> Result<ExitCode> {
     out.push_str(&md);
     out.push_str("## State diagram (Fig. 3)\n\n![state diagram](diagram.png)\n");
     write_atomic(&a.out.join("report.md"), out.as_bytes(), a.force)?;
-    println!("report written to {}", a.out.join("report.md").display());
+    outln!("report written to {}", a.out.join("report.md").display());
     Ok(ExitCode::SUCCESS)
 }

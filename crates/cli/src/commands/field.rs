@@ -49,7 +49,7 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
             let png = figures_png(&panels, args.panel)?;
             let path = args.out.join(format!("{name}.png"));
             write_atomic(&path, &png, args.force)?;
-            println!("wrote {}", path.display());
+            outln!("wrote {}", path.display());
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -115,8 +115,8 @@ fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
     }
     write_surface_and_points(&res, &scene.title, path, args.force)?;
     write_atomic(&path("md"), md.as_bytes(), args.force)?;
-    print!("{md}");
-    println!("\nwrote {}/{stem}.*", args.out.display());
+    out!("{md}");
+    outln!("\nwrote {}/{stem}.*", args.out.display());
     Ok(res)
 }
 

@@ -249,7 +249,7 @@ fn write_mesh(mesh: &TriMesh, shape: &Shape, out: &OutputArgs) -> Result<ExitCod
     };
     write_atomic(&out.out, &bytes, out.force)?;
     let q = mesh.quality();
-    println!(
+    outln!(
         "wrote {}: {} vertices, {} triangles, min angle {:.2} deg, max aspect ratio {:.3}",
         out.out.display(),
         mesh.num_vertices(),
@@ -360,7 +360,7 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
         }
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&info)?);
+        outln!("{}", serde_json::to_string_pretty(&info)?);
     } else {
         print_text(&info);
     }
@@ -374,26 +374,27 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
 
 fn print_text(info: &InfoJson) {
     let f = |x: Option<f64>, p: usize| x.map_or("n/a".to_string(), |v| format!("{v:.p$}"));
-    println!("file:             {}", info.file);
-    println!("vertices:         {}", info.vertices);
-    println!("triangles:        {}", info.triangles);
-    println!("area:             {}", f(info.area, 9));
-    println!("volume:           {}", f(info.volume, 9));
-    println!("min angle (deg):  {}", f(info.min_angle_deg, 3));
-    println!("max aspect ratio: {}", f(info.max_aspect_ratio, 4));
-    println!(
+    outln!("file:             {}", info.file);
+    outln!("vertices:         {}", info.vertices);
+    outln!("triangles:        {}", info.triangles);
+    outln!("area:             {}", f(info.area, 9));
+    outln!("volume:           {}", f(info.volume, 9));
+    outln!("min angle (deg):  {}", f(info.min_angle_deg, 3));
+    outln!("max aspect ratio: {}", f(info.max_aspect_ratio, 4));
+    outln!(
         "euler:            {}",
         info.euler_characteristic
             .map_or("n/a".to_string(), |e| e.to_string())
     );
-    println!("closed:           {}", info.closed);
-    println!("oriented:         {}", info.oriented);
-    println!("outward:          {}", info.outward);
-    println!("components:       {}", info.components);
+    outln!("closed:           {}", info.closed);
+    outln!("oriented:         {}", info.oriented);
+    outln!("outward:          {}", info.outward);
+    outln!("components:       {}", info.components);
     if let Some(fx) = &info.fixed {
-        println!(
+        outln!(
             "fixed:            {} ({} triangles flipped)",
-            fx.out, fx.flipped
+            fx.out,
+            fx.flipped
         );
         for e in &fx.errors {
             eprintln!("error (after fix): {e}");

@@ -165,7 +165,7 @@ fn velocity(args: VelocityArgs) -> Result<ExitCode> {
     let p = JanusParticle::new(chi, beta, args.u0)?;
     let v = p.velocity(alpha, r, theta, &opts)?;
     if args.json {
-        println!(
+        outln!(
             "{}",
             serde_json::json!({
                 "u_r": v.u_r, "u_phi": v.u_phi, "omega_z": v.omega_z,
@@ -173,7 +173,7 @@ fn velocity(args: VelocityArgs) -> Result<ExitCode> {
             })
         );
     } else {
-        println!(
+        outln!(
             "U_R = {:.15e}  U_phi = {:.15e}  Omega_z = {:.15e}  (err_bound {:.2e}, {} terms{})",
             v.u_r,
             v.u_phi,

@@ -76,7 +76,7 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("truncation.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&truncation::figures(&curves), 3, 560, 420)?;
             write_atomic(&a.out.join("truncation.png"), &png, a.force)?;
-            print!("{md}");
+            out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::Speed(SpeedArgs { out: a, max_level }) => {
@@ -91,7 +91,7 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("speed.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&speed::figures(&ladders), 2, 640, 480)?;
             write_atomic(&a.out.join("speed.png"), &png, a.force)?;
-            print!("{md}");
+            out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::Mesh(MeshArgs { out: a, max_level }) => {
@@ -106,7 +106,7 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("mesh.md"), md.as_bytes(), a.force)?;
             let png = janus_plot::render_panels_png(&mesh::figures(&rows), 2, 640, 480)?;
             write_atomic(&a.out.join("mesh.png"), &png, a.force)?;
-            print!("{md}");
+            out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::HardCases(a) => {
@@ -126,7 +126,7 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
                 a.force,
             )?;
             write_atomic(&a.out.join("hard_cases.txt"), text.as_bytes(), a.force)?;
-            print!("{text}");
+            out!("{text}");
             let bad = ok.iter().any(|r| r.verdict == Verdict::Disagree)
                 || ok.iter().any(|r| {
                     !(r.series.u_r.is_finite()

@@ -90,9 +90,9 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             }
         }
     }
-    print!("{}", report::text_table(&ok));
+    out!("{}", report::text_table(&ok));
     let elapsed = start.elapsed().as_secs_f64();
-    println!(
+    outln!(
         "wall time {elapsed:.1} s (series and reference {series_s:.1} s, BEM {:.1} s)",
         elapsed - series_s
     );
