@@ -14,7 +14,7 @@ use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
 use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
-use janus_scene::compute::scene_flow;
+use janus_scene::compute::{flow_target, scene_flow};
 use janus_scene::squirmer::Squirmer;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, Truncation};
@@ -137,7 +137,8 @@ fn main() -> Res<()> {
             _ if stk == 0 => SlipGradient::Interpolant,
             _ => SlipGradient::Recovered,
         };
-        scene_flow(&route, &sol, &frame, (chi, beta, 1.0), gradient)?.1
+        let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0)?;
+        scene_flow(&route, &sol, &frame, (chi, beta, 1.0), gradient, &target)?.1
     };
     let t_solve = t0.elapsed().as_secs_f64() - t_setup;
     let mut fopts = FlowOptions::default();

@@ -10,8 +10,8 @@
 //!   of a Janus Stokes mesh (exact sphere) that are continuous within each cap and doubled on the rim
 //!   ([`element_slip`] with [`ElementSlip::CapProjected`]: the slip keeps its jump at the rim and each
 //!   cap's moments), given the by-parts degree-2 moments (stresslet; [`moment_corrected_slip`]) and
-//!   corrected by rigid-mode slips so that it drives the by-parts route's velocity
-//!   ([`corrected_element_slip`]): the recovered gradient's moments are off by a few per cent next to
+//!   corrected by rigid-mode slips so that it drives Eq. 3's velocity ([`flow_target`],
+//!   [`corrected_element_slip`]): the recovered gradient's moments are off by a few per cent next to
 //!   the rim, where `C` is log-singular (2.5 % in `U`, 3.4 % in `B2` at level 2), while the by-parts
 //!   moments need `C` only. Then the full Stokes route with
 //!   the discontinuous slip ([`janus_bem::stokes::SlipData::PerElement`],
@@ -686,18 +686,48 @@ pub fn corrected_element_slip(
         .collect()
 }
 
+/// The rigid motion the scene's flow carries (mesh frame, times `u0`): on the sphere Eq. 3's
+/// reciprocal-theorem velocity of the Laplace solution ([`JanusSolution::velocity`]), otherwise the
+/// Stokes by-parts route's ([`StokesRoute::rigid_velocity`]). Both need `C` only, not its gradient; on
+/// the sphere Eq. 3 is the more accurate (with rim layers at level 2: 2e-5 against the by-parts
+/// route's 2.6e-4 for the free particle, docs/fields.md).
+pub fn flow_target(
+    bem: &JanusBem,
+    route: &StokesRoute,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    beta: f64,
+    u0: f64,
+) -> Result<RigidVelocity, SceneError> {
+    if bem.is_sphere() {
+        // In the plane of motion: U_z = Omega_x = Omega_y = 0 by the mirror symmetry z -> -z.
+        let v = sol.velocity(beta, u0)?;
+        Ok(RigidVelocity {
+            u: frame.to_mesh(&Vector3::new(v.u_r, v.u_phi, 0.0)),
+            omega: frame.to_mesh(&Vector3::new(0.0, 0.0, v.omega_z)),
+        })
+    } else {
+        let by_parts = route.rigid_velocity(sol, beta)?;
+        Ok(RigidVelocity {
+            u: by_parts.u * u0,
+            omega: by_parts.omega * u0,
+        })
+    }
+}
+
 /// The scene's flow on `route`'s Stokes mesh: the slip, discontinuous at the rim, from each cap's
 /// `gradient` ([`SlipGradient::Recovered`], or [`SlipGradient::Interpolant`] for a Stokes mesh equal to
 /// the Laplace mesh), L2-projected per cap ([`element_slip`] with [`ElementSlip::CapProjected`]), its
 /// by-parts degree-2 moments ([`moment_corrected_slip`]), the full route, the rigid-mode correction
-/// to the by-parts velocity ([`corrected_element_slip`]) and the full route again. Returns the first
-/// solve's velocity (uncorrected) and the corrected solution, which carries the flow.
+/// to `target` ([`flow_target`]; [`corrected_element_slip`]) and the full route again. Returns the
+/// first solve's velocity (uncorrected) and the corrected solution, which carries the flow.
 pub fn scene_flow(
     route: &StokesRoute,
     sol: &JanusSolution<'_>,
     frame: &Frame,
     slip: (f64, f64, f64),
     gradient: SlipGradient,
+    target: &RigidVelocity,
 ) -> Result<(RigidVelocity, TractionSolution), SceneError> {
     let (chi, beta, u0) = slip;
     let problem = route.problem();
@@ -705,12 +735,7 @@ pub fn scene_flow(
     let es = element_slip(problem, sol, frame, chi, beta, u0, kind, gradient)?;
     let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es)?;
     let first = problem.solve_full(&SlipData::PerElement(&es))?;
-    let by_parts = route.rigid_velocity(sol, beta)?;
-    let target = RigidVelocity {
-        u: by_parts.u * u0,
-        omega: by_parts.omega * u0,
-    };
-    let slip = corrected_element_slip(problem, &es, &first.velocity, &target);
+    let slip = corrected_element_slip(problem, &es, &first.velocity, target);
     let full = problem.solve_full(&SlipData::PerElement(&slip))?;
     Ok((first.velocity, full))
 }
@@ -958,7 +983,15 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         } else {
             SlipGradient::Recovered
         };
-        let (first, full) = scene_flow(&route, &sol, &frame, (p.chi, p.beta, p.u0), gradient)?;
+        let target = flow_target(&bem, &route, &sol, &frame, p.beta, p.u0)?;
+        let (first, full) = scene_flow(
+            &route,
+            &sol,
+            &frame,
+            (p.chi, p.beta, p.u0),
+            gradient,
+            &target,
+        )?;
         times.stokes_solve_s = t.elapsed().as_secs_f64();
         if let Some(sf) = surface.as_mut() {
             let lap = bem.operator().space();

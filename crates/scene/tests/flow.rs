@@ -8,7 +8,8 @@ use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
 use janus_scene::compute::{
-    corrected_slip, element_slip, moment_corrected_slip, projected_slip, scene_flow, ElementSlip,
+    corrected_slip, element_slip, flow_target, moment_corrected_slip, projected_slip, scene_flow,
+    ElementSlip,
 };
 use janus_scene::squirmer::Squirmer;
 use nalgebra::Vector3;
@@ -82,12 +83,14 @@ fn rim_layers_resolve_the_near_field() {
     )
     .unwrap();
     let frame = Frame::new(0.0);
+    let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0).unwrap();
     let (_, full) = scene_flow(
         &route,
         &sol,
         &frame,
         (chi, beta, 1.0),
         SlipGradient::Interpolant,
+        &target,
     )
     .unwrap();
     assert!(
@@ -162,8 +165,8 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
     let frame = Frame::new(0.0);
     let p = route.problem();
     // The scene pipeline: the per-cap projected recovered slip (jumps at the rim) with the by-parts
-    // degree-2 moments, its full route, the rigid-mode correction to the by-parts velocity, the full
-    // route again.
+    // degree-2 moments, its full route, the rigid-mode correction to Eq. 3's velocity, the full route
+    // again.
     let es = element_slip(
         p,
         &sol,
@@ -201,17 +204,18 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
         assert!((b2_moments / b[2] - 1.0).abs() < 0.02);
     }
     // The pipeline's own steps from the start (the same slip as `es`), then the flow.
+    let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0).unwrap();
     let (first, full) = scene_flow(
         &route,
         &sol,
         &frame,
         (chi, beta, 1.0),
         SlipGradient::Recovered,
+        &target,
     )
     .unwrap();
-    let target = route.rigid_velocity(&sol, beta).unwrap();
     // U: 1.2e-2 off before the rigid-mode correction (the recovered gradient's moment), 1.1e-4 after
-    // it (the by-parts route's error).
+    // it (Eq. 3's error at level 2).
     assert!(
         (full.velocity.u.z + 0.5).abs() < 2e-4,
         "{:?}",
