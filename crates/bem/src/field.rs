@@ -8,7 +8,7 @@
 
 use crate::error::BemError;
 use crate::exterior::NeumannData;
-use crate::integrate::{element_moments, QuadData, TargetLocation};
+use crate::integrate::{element_moments, OffRule, QuadData, TargetLocation};
 use crate::kernel::{LaplaceKernel, Target};
 use crate::space::BoundarySpace;
 use nalgebra::Vector3;
@@ -114,13 +114,10 @@ fn evaluate(
             let mut acc = 0.0;
             for (e, el) in prepared.iter().enumerate() {
                 if fast {
-                    let d = (p - el.centre).norm();
-                    let pts = if d > quad.far_ratio * el.radius {
-                        Some(&far[e])
-                    } else if d > quad.mid_ratio * el.radius {
-                        Some(&mid[e])
-                    } else {
-                        None
+                    let pts = match el.off_rule(p, quad) {
+                        OffRule::Far => Some(&far[e]),
+                        OffRule::Mid => Some(&mid[e]),
+                        OffRule::Adaptive => None,
                     };
                     if let Some(pts) = pts {
                         // (dG/dn_y u - G g) w, G = 1/(4 pi |x - y|).

@@ -116,6 +116,29 @@ impl PreparedElement {
     pub fn mid_points(&self) -> &[QuadData] {
         &self.mid
     }
+
+    /// The rule [`element_moments`] uses for an off-surface target at `x`.
+    pub fn off_rule(&self, x: &Vector3<f64>, opts: &QuadratureOptions) -> OffRule {
+        let d = (x - self.centre).norm();
+        if d > opts.far_ratio * self.radius {
+            OffRule::Far
+        } else if d > opts.mid_ratio * self.radius {
+            OffRule::Mid
+        } else {
+            OffRule::Adaptive
+        }
+    }
+}
+
+/// The rule for an off-surface target ([`PreparedElement::off_rule`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OffRule {
+    /// The 7-point rule ([`PreparedElement::regular_points`]).
+    Far,
+    /// The collapsed Gauss rule ([`PreparedElement::mid_points`]).
+    Mid,
+    /// Adaptive subdivision (near-singular).
+    Adaptive,
 }
 
 #[inline]
@@ -224,16 +247,11 @@ pub fn element_moments<K: Kernel>(
                 &mut out,
             );
         }
-        TargetLocation::Off => {
-            let d = (target.x - elem.centre).norm();
-            if d > opts.far_ratio * elem.radius {
-                accumulate(kernel, target, &elem.far, nb, &mut out);
-            } else if d > opts.mid_ratio * elem.radius {
-                accumulate(kernel, target, &elem.mid, nb, &mut out);
-            } else {
-                adaptive(kernel, target, &elem.geom, &FULL, 0, opts, nb, &mut out);
-            }
-        }
+        TargetLocation::Off => match elem.off_rule(&target.x, opts) {
+            OffRule::Far => accumulate(kernel, target, &elem.far, nb, &mut out),
+            OffRule::Mid => accumulate(kernel, target, &elem.mid, nb, &mut out),
+            OffRule::Adaptive => adaptive(kernel, target, &elem.geom, &FULL, 0, opts, nb, &mut out),
+        },
     }
     out
 }

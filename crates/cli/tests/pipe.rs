@@ -10,15 +10,15 @@ fn closed_stdout_exits_quietly() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../meshes/janus_chi0_l3.stl"
     );
-    let mut child = Command::new(env!("CARGO_BIN_EXE_janus"))
+    // A pipe whose reading end is closed before the child starts: its first write fails.
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let out = Command::new(env!("CARGO_BIN_EXE_janus"))
         .args(["mesh", "info", mesh])
-        .stdout(Stdio::piped())
+        .stdout(Stdio::from(writer))
         .stderr(Stdio::piped())
-        .spawn()
+        .output()
         .unwrap();
-    // Close the reading end before the first line is written.
-    drop(child.stdout.take());
-    let out = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!stderr.contains("panicked"), "stderr: {stderr}");
     assert_eq!(out.status.code(), Some(141), "stderr: {stderr}");

@@ -383,11 +383,10 @@ pub fn element_slip(
     let nb = space.order().nodes();
     let ne = space.elements().len();
     let emitting: Vec<bool> = space.prepared().iter().map(|p| p.centre.z > -chi).collect();
-    if kind == ElementSlip::CapProjected {
-        return cap_projected(problem, sol, frame, beta, u0, &emitting, gradient);
-    }
     match kind {
-        ElementSlip::CapProjected => unreachable!("handled above"),
+        ElementSlip::CapProjected => {
+            cap_projected(problem, sol, frame, beta, u0, &emitting, gradient)
+        }
         ElementSlip::Interpolated => (0..ne)
             .into_par_iter()
             .map(|e| {
@@ -715,10 +714,24 @@ pub fn flow_target(
     }
 }
 
-/// The scene's flow on `route`'s Stokes mesh: the slip, discontinuous at the rim, from each cap's
-/// `gradient` ([`SlipGradient::Recovered`], or [`SlipGradient::Interpolant`] for a Stokes mesh equal to
-/// the Laplace mesh), L2-projected per cap ([`element_slip`] with [`ElementSlip::CapProjected`]), its
-/// by-parts degree-2 moments ([`moment_corrected_slip`]), the full route, the rigid-mode correction
+/// The slip the scenes' flow starts from, for `slip = (chi, beta, u0)` on `problem`'s mesh: discontinuous
+/// at the rim, from each cap's `gradient` ([`SlipGradient::Recovered`], or [`SlipGradient::Interpolant`]
+/// for a Stokes mesh equal to the Laplace mesh), L2-projected per cap ([`element_slip`] with
+/// [`ElementSlip::CapProjected`]), with the by-parts degree-2 moments ([`moment_corrected_slip`]).
+pub fn rim_slip(
+    problem: &StokesProblem,
+    sol: &JanusSolution<'_>,
+    frame: &Frame,
+    slip: (f64, f64, f64),
+    gradient: SlipGradient,
+) -> Result<Vec<[Vector3<f64>; 6]>, SceneError> {
+    let (chi, beta, u0) = slip;
+    let kind = ElementSlip::CapProjected;
+    let es = element_slip(problem, sol, frame, chi, beta, u0, kind, gradient)?;
+    moment_corrected_slip(problem, sol, chi, beta, u0, &es)
+}
+
+/// The scene's flow on `route`'s Stokes mesh: [`rim_slip`], the full route, the rigid-mode correction
 /// to `target` ([`flow_target`]; [`corrected_element_slip`]) and the full route again. Returns the
 /// first solve's velocity (uncorrected) and the corrected solution, which carries the flow.
 pub fn scene_flow(
@@ -729,11 +742,8 @@ pub fn scene_flow(
     gradient: SlipGradient,
     target: &RigidVelocity,
 ) -> Result<(RigidVelocity, TractionSolution), SceneError> {
-    let (chi, beta, u0) = slip;
     let problem = route.problem();
-    let kind = ElementSlip::CapProjected;
-    let es = element_slip(problem, sol, frame, chi, beta, u0, kind, gradient)?;
-    let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es)?;
+    let es = rim_slip(problem, sol, frame, slip, gradient)?;
     let first = problem.solve_full(&SlipData::PerElement(&es))?;
     let slip = corrected_element_slip(problem, &es, &first.velocity, target);
     let full = problem.solve_full(&SlipData::PerElement(&slip))?;

@@ -25,7 +25,7 @@
 use super::kernels::StokesPair;
 use super::problem::{StokesProblem, TractionSolution};
 use crate::error::BemError;
-use crate::integrate::{element_moments, QuadratureOptions, TargetLocation};
+use crate::integrate::{element_moments, OffRule, QuadratureOptions, TargetLocation};
 use crate::kernel::Target;
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -196,13 +196,10 @@ impl<'a> FlowField<'a> {
         let mut trace = 0.0;
         for (e, elem) in space.prepared().iter().enumerate() {
             if fast {
-                let d = (x - elem.centre).norm();
-                let pts = if d > quad.far_ratio * elem.radius {
-                    Some(&self.far[e])
-                } else if d > quad.mid_ratio * elem.radius {
-                    Some(&self.mid[e])
-                } else {
-                    None
+                let pts = match elem.off_rule(x, quad) {
+                    OffRule::Far => Some(&self.far[e]),
+                    OffRule::Mid => Some(&self.mid[e]),
+                    OffRule::Adaptive => None,
                 };
                 if let Some(pts) = pts {
                     // -(G f + T n (u - u_c)) w, G = (I/r + r r^T/r^3)/(8 pi),

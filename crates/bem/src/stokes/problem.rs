@@ -428,11 +428,15 @@ impl StokesProblem {
     /// toward [`super::SingularSet`] nodes), O(N). Equals the full route for nodal slips; for smooth
     /// slips far more accurate than pairing with the collocation tractions.
     pub fn velocity_reciprocal(&self, slip: &SlipData) -> Result<RigidVelocity, BemError> {
+        match slip {
+            SlipData::Nodal(v) => self.check_nodal(v)?,
+            SlipData::PerElement(v) => discontinuous::check(&self.space, v)?,
+            SlipData::Function(_) => {}
+        }
         let mut b = Vector6::zeros();
         for (qi, q) in self.rule.iter().enumerate() {
             let us = match slip {
                 SlipData::Nodal(v) => {
-                    self.check_nodal(v)?;
                     let dofs = &self.space.elements()[q.point.element];
                     let mut s = Vector3::zeros();
                     for a in 0..self.space.order().nodes() {
@@ -442,7 +446,6 @@ impl StokesProblem {
                 }
                 SlipData::Function(f) => f(&q.point),
                 SlipData::PerElement(v) => {
-                    discontinuous::check(&self.space, v)?;
                     let mut s = Vector3::zeros();
                     for a in 0..self.space.order().nodes() {
                         s += v[q.point.element][a] * q.shape[a];

@@ -260,21 +260,16 @@ fn full_route_velocity(
     beta: f64,
     u0: f64,
 ) -> std::result::Result<janus_particle::BemVelocity, String> {
-    use janus_scene::compute::{element_slip, moment_corrected_slip, ElementSlip};
     let problem = route.problem();
     let frame = Frame::new(sol.singularity().theta);
-    let es = element_slip(
+    let es = janus_scene::compute::rim_slip(
         problem,
         sol,
         &frame,
-        chi,
-        beta,
-        u0,
-        ElementSlip::CapProjected,
+        (chi, beta, u0),
         SlipGradient::Recovered,
     )
     .map_err(|e| e.to_string())?;
-    let es = moment_corrected_slip(problem, sol, chi, beta, u0, &es).map_err(|e| e.to_string())?;
     let full = problem
         .solve_full(&SlipData::PerElement(&es))
         .map_err(|e| e.to_string())?;
