@@ -32,11 +32,7 @@ fn case_matrix_matches_the_series() {
                     for beta in [-2.0, 0.0, 5.0] {
                         let v = sol.velocity(beta, 1.0).unwrap();
                         let (sv, _) = velocity_error(chi, beta, alpha, r, theta, &v).unwrap();
-                        pairs.push((
-                            beta,
-                            [v.u_r, v.u_phi, v.omega_z],
-                            [sv.u_r, sv.u_phi, sv.omega_z],
-                        ));
+                        pairs.push((beta, [v.u_r, v.u_phi, v.omega_z], sv.velocity.components()));
                     }
                     let scale = pairs
                         .iter()

@@ -223,7 +223,7 @@ fn point_source_matches_the_closed_form_neumann_image() {
         let pts = [(1.05, 0.4, 0.3), (1.5, 2.0, -1.0), (3.0, 1.0, 2.0)];
         let got = sol.exterior_concentration(&pts).unwrap();
         for (&(rp, ts, ps), c) in pts.iter().zip(got) {
-            let n = janus_series::geometry::OrientationFrame::new(theta)
+            let n = janus_core::frame::OrientationFrame::new(theta)
                 .normal_and_e_theta(ts, ps)
                 .0;
             let want = janus_series::singular_field::concentration(r, rp, n[0]);

@@ -99,9 +99,9 @@ fn surface_gradient_is_the_derivative_of_the_surface_concentration() {
         // Along e_theta: vary theta_s; compare with grad . e_theta.
         let cp = c_at(b, pl, 1.0, theta_s + h, phi_s);
         let cm = c_at(b, pl, 1.0, theta_s - h, phi_s);
-        let frame = janus_series::geometry::OrientationFrame::new(pl.theta);
+        let frame = janus_core::frame::OrientationFrame::new(pl.theta);
         let (_, e_theta) = frame.normal_and_e_theta(theta_s, phi_s);
-        let g_theta = janus_series::geometry::dot(f.grad, e_theta);
+        let g_theta = janus_core::frame::dot(f.grad, e_theta);
         assert!(
             ((cp - cm) / (2.0 * h) - g_theta).abs() < 1e-7,
             "theta_s={theta_s}"
@@ -110,14 +110,14 @@ fn surface_gradient_is_the_derivative_of_the_surface_concentration() {
         let cp = c_at(b, pl, 1.0, theta_s, phi_s + h);
         let cm = c_at(b, pl, 1.0, theta_s, phi_s - h);
         let (n, _) = frame.normal_and_e_theta(theta_s, phi_s);
-        let e_phi = janus_series::geometry::cross(n, e_theta);
-        let g_phi = janus_series::geometry::dot(f.grad, e_phi);
+        let e_phi = janus_core::frame::cross(n, e_theta);
+        let g_phi = janus_core::frame::dot(f.grad, e_phi);
         assert!(
             ((cp - cm) / (2.0 * h * theta_s.sin()) - g_phi).abs() < 1e-7,
             "theta_s={theta_s}"
         );
         // Tangential: no normal component.
-        assert!(janus_series::geometry::dot(f.grad, n).abs() < 1e-14);
+        assert!(janus_core::frame::dot(f.grad, n).abs() < 1e-14);
     }
 }
 
@@ -174,8 +174,8 @@ fn gradient_on_the_rim_is_an_error() {
         .unwrap()
         .grad;
     let (m1, m2) = (
-        janus_series::geometry::dot(g1, g1).sqrt(),
-        janus_series::geometry::dot(g2, g2).sqrt(),
+        janus_core::frame::dot(g1, g1).sqrt(),
+        janus_core::frame::dot(g2, g2).sqrt(),
     );
     assert!(m1.is_finite() && m2.is_finite() && m2 > m1);
     // Near the rim dC/dtheta ~ -(1 + q) / pi * ln(1 / gap) with the flux jump 1 + q = 2 / (1 - chi)
@@ -183,7 +183,7 @@ fn gradient_on_the_rim_is_an_error() {
     let g3 = surface_field(b, pl, b.rim_angle() + 1e-6, 0.0, TOL)
         .unwrap()
         .grad;
-    let m3 = janus_series::geometry::dot(g3, g3).sqrt();
+    let m3 = janus_core::frame::dot(g3, g3).sqrt();
     let slope_a = (m3 - m1) / (100f64).ln();
     let slope_b = (m2 - m3) / (100f64).ln();
     let exact = 2.0 / (PI * (1.0 - 0.3));

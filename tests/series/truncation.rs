@@ -24,16 +24,21 @@ fn error_bounds_are_honest_at_every_distance() {
             let v = p.velocity(10.0, r, 0.8, &tol(t)).unwrap();
             assert!(v.converged, "R={r} tol={t}");
             for (a, b) in [
-                (v.u_r, exact.u_r),
-                (v.u_phi, exact.u_phi),
-                (v.omega_z, exact.omega_z),
+                (v.velocity.u_r, exact.velocity.u_r),
+                (v.velocity.u_phi, exact.velocity.u_phi),
+                (v.velocity.omega_z, exact.velocity.omega_z),
             ] {
                 assert!(
                     (a - b).abs() <= v.err_bound + exact.err_bound,
                     "R={r} tol={t}: {a} vs {b}"
                 );
             }
-            let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
+            let scale = v
+                .velocity
+                .u_r
+                .abs()
+                .max(v.velocity.u_phi.abs())
+                .max(v.velocity.omega_z.abs());
             assert!(
                 v.err_bound <= 1.01 * t * scale.max(1.0) * 10.0,
                 "R={r} tol={t}: {}",
@@ -63,7 +68,7 @@ fn paper_mode_sums_400_terms() {
     let v = p.velocity(10.0, 2.0, 0.8, &o).unwrap();
     let exact = p.velocity(10.0, 2.0, 0.8, &tol(1e-13)).unwrap();
     assert_eq!(v.terms, 400);
-    let diff = (v.u_r - exact.u_r).abs();
+    let diff = (v.velocity.u_r - exact.velocity.u_r).abs();
     assert!(
         diff > 1e-7 && diff <= v.err_bound,
         "{diff} vs {}",

@@ -34,25 +34,30 @@ fn corrected_forms_match_reference_quadrature() {
             &ReferenceOptions::default(),
         )
         .unwrap();
-        let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
+        let scale = v
+            .velocity
+            .u_r
+            .abs()
+            .max(v.velocity.u_phi.abs())
+            .max(v.velocity.omega_z.abs());
         let tol = 1e-11 * scale + 10.0 * q.err_estimate;
         let ctx = format!("chi={chi} beta={beta} alpha={alpha} R={r} Theta={theta}");
         assert!(
-            (v.u_r - q.u[0]).abs() < tol,
+            (v.velocity.u_r - q.u[0]).abs() < tol,
             "U_R {ctx}: {} vs {}",
-            v.u_r,
+            v.velocity.u_r,
             q.u[0]
         );
         assert!(
-            (v.u_phi - q.u[1]).abs() < tol,
+            (v.velocity.u_phi - q.u[1]).abs() < tol,
             "U_phi {ctx}: {} vs {}",
-            v.u_phi,
+            v.velocity.u_phi,
             q.u[1]
         );
         assert!(
-            (v.omega_z - q.omega[2]).abs() < tol,
+            (v.velocity.omega_z - q.omega[2]).abs() < tol,
             "Omega_z {ctx}: {} vs {}",
-            v.omega_z,
+            v.velocity.omega_z,
             q.omega[2]
         );
         // Motion stays in the plane of R-hat and d-hat: the other components vanish.
@@ -88,11 +93,11 @@ fn printed_forms_fail_exactly_where_the_errata_say() {
         )
         .unwrap();
         assert!(
-            (v.u_r - q.u[0]).abs() < 1e-10,
+            (v.velocity.u_r - q.u[0]).abs() < 1e-10,
             "printed M must be right (chi={chi})"
         );
-        let du = (v.u_phi - q.u[1]).abs();
-        let dw = (v.omega_z - q.omega[2]).abs();
+        let du = (v.velocity.u_phi - q.u[1]).abs();
+        let dw = (v.velocity.omega_z - q.omega[2]).abs();
         if expect_wrong {
             assert!(du > 1e-2 && dw > 1e-2, "chi={chi}: {du} {dw}");
         } else {
@@ -107,11 +112,11 @@ fn equal_mobilities_give_the_closed_form() {
     for (chi, alpha, u0, r, theta) in [(0.3, 10.0, 1.0, 2.0, 0.4), (-0.7, -3.0, -2.5, 1.05, 2.9)] {
         let p = JanusParticle::new(chi, 1.0, u0).unwrap();
         let v = p.velocity(alpha, r, theta, &OPTS).unwrap();
-        assert_eq!(v.omega_z, 0.0);
+        assert_eq!(v.velocity.omega_z, 0.0);
         let ur = (1.0 + chi) * u0 * theta.cos() - 2.0 * alpha * u0 / (r * r);
         let up = (1.0 + chi) * u0 * theta.sin();
-        assert!((v.u_r - ur).abs() < 1e-14 * ur.abs().max(1.0));
-        assert!((v.u_phi - up).abs() < 1e-14 * up.abs().max(1.0));
+        assert!((v.velocity.u_r - ur).abs() < 1e-14 * ur.abs().max(1.0));
+        assert!((v.velocity.u_phi - up).abs() < 1e-14 * up.abs().max(1.0));
     }
 }
 
@@ -122,9 +127,9 @@ fn far_field_is_free_swimming() {
     let gamma = p.gamma().value;
     let theta = 1.1;
     let v = p.velocity(10.0, 1e7, theta, &OPTS).unwrap();
-    assert!((v.u_r - 1.5 * gamma * theta.cos()).abs() < 1e-12);
-    assert!((v.u_phi - 1.5 * gamma * theta.sin()).abs() < 1e-12);
-    assert!(v.omega_z.abs() < 1e-12);
+    assert!((v.velocity.u_r - 1.5 * gamma * theta.cos()).abs() < 1e-12);
+    assert!((v.velocity.u_phi - 1.5 * gamma * theta.sin()).abs() < 1e-12);
+    assert!(v.velocity.omega_z.abs() < 1e-12);
 }
 
 /// U0 -> -U0 reverses every velocity.
@@ -134,9 +139,9 @@ fn reversing_u0_reverses_everything() {
     let b = JanusParticle::new(-0.4, 5.0, -1.0).unwrap();
     let va = a.velocity(-10.0, 1.7, 2.2, &OPTS).unwrap();
     let vb = b.velocity(-10.0, 1.7, 2.2, &OPTS).unwrap();
-    assert_eq!(va.u_r, -vb.u_r);
-    assert_eq!(va.u_phi, -vb.u_phi);
-    assert_eq!(va.omega_z, -vb.omega_z);
+    assert_eq!(va.velocity.u_r, -vb.velocity.u_r);
+    assert_eq!(va.velocity.u_phi, -vb.velocity.u_phi);
+    assert_eq!(va.velocity.omega_z, -vb.velocity.omega_z);
 }
 
 /// At Theta = 0 and pi the particle cannot turn or move sideways.
@@ -145,8 +150,8 @@ fn symmetric_orientations_have_no_tangential_motion() {
     let p = JanusParticle::new(0.5, -2.0, 1.0).unwrap();
     for theta in [0.0, PI] {
         let v = p.velocity(10.0, 1.5, theta, &OPTS).unwrap();
-        assert_eq!(v.u_phi, 0.0);
-        assert_eq!(v.omega_z, 0.0);
+        assert_eq!(v.velocity.u_phi, 0.0);
+        assert_eq!(v.velocity.omega_z, 0.0);
     }
 }
 

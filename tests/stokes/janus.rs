@@ -40,7 +40,7 @@ fn janus_velocities_through_the_stokes_solver_match_the_series() {
             .unwrap()
             .velocity(alpha, r, theta, &SeriesOptions::default())
             .unwrap();
-        let want = [s.u_r, s.u_phi, s.omega_z];
+        let want = s.velocity.components();
         let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
         for (name, route, tol) in [("same", &same, 1e-3), ("coarse exact", &coarse, 1e-3)] {
             let v = route.velocity(&sol, beta, 1.0).unwrap();
@@ -90,7 +90,7 @@ fn janus_velocities_for_unequal_caps() {
                 .unwrap();
             let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
             let v = route.velocity(&sol, beta, 1.0).unwrap();
-            let want = [s.u_r, s.u_phi, s.omega_z];
+            let want = s.velocity.components();
             let e = max_rel([v.u_r, v.u_phi, v.omega_z], want);
             assert!(e < 5e-3, "chi {chi} beta {beta} alpha {alpha} R {r}: {e:e}");
             // Against Eq. 3 on the same concentration: the error the Stokes side adds.

@@ -14,8 +14,9 @@
 //! says whether its velocities vanish within the BEM's own error estimate.
 
 use crate::error::{finite, DynamicsError};
-use crate::field::{FieldVelocity, VelocityField};
+use crate::field::VelocityField;
 use crate::fixed_points::{FixedPoint, FixedPointKind};
+use janus_core::PlanarVelocity;
 use janus_particle::{JanusBem, MeshSpec, Singularity};
 use serde::Serialize;
 
@@ -78,7 +79,7 @@ impl BemField {
 }
 
 impl VelocityField for BemField {
-    fn velocity(&self, r: f64, theta: f64) -> Result<FieldVelocity, DynamicsError> {
+    fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, DynamicsError> {
         let sol = self
             .bem
             .solve(Singularity {
@@ -91,7 +92,7 @@ impl VelocityField for BemField {
         if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }
-        Ok(FieldVelocity {
+        Ok(PlanarVelocity {
             u_r: v.u_r,
             u_phi: v.u_phi,
             omega_z: v.omega_z,
@@ -150,7 +151,7 @@ pub fn confirm_fixed_point(
     fine: &BemField,
     p: &FixedPoint,
 ) -> Result<Confirmation, DynamicsError> {
-    let rates = |v: FieldVelocity| [v.u_r, v.u_phi, v.theta_rate(p.r)];
+    let rates = |v: PlanarVelocity| [v.u_r, v.u_phi, v.theta_rate(p.r)];
     let vc = rates(coarse.velocity(p.r, p.theta)?);
     let vf = rates(fine.velocity(p.r, p.theta)?);
     let err_est = [0, 1, 2].map(|k| (vf[k] - vc[k]).abs());

@@ -16,30 +16,13 @@
 //! in U0 / a. The mirror symmetry Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
 
 use crate::error::{finite, DynamicsError};
+use janus_core::PlanarVelocity;
 use janus_series::{JanusParticle, SeriesOptions};
-
-/// The three rigid-body velocity components at one configuration.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FieldVelocity {
-    /// U . R-hat (units of U0).
-    pub u_r: f64,
-    /// U . phi-hat (units of U0).
-    pub u_phi: f64,
-    /// Omega . z-hat (units of U0 / a).
-    pub omega_z: f64,
-}
-
-impl FieldVelocity {
-    /// dTheta/dt = Omega_z - U_phi / R (paper, text after Eq. 1).
-    pub fn theta_rate(&self, r: f64) -> f64 {
-        self.omega_z - self.u_phi / r
-    }
-}
 
 /// A source of rigid-body velocities at (R, Theta). Must be usable from several threads.
 pub trait VelocityField: Sync {
     /// (U_R, U_phi, Omega_z) at distance `r` > 1 and orientation `theta` (radians, any real value).
-    fn velocity(&self, r: f64, theta: f64) -> Result<FieldVelocity, DynamicsError>;
+    fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, DynamicsError>;
 
     /// A typical speed (units of U0), used to make tolerances relative. Default 1.
     fn speed_scale(&self) -> f64 {
@@ -96,17 +79,20 @@ impl SeriesField {
 }
 
 impl VelocityField for SeriesField {
-    fn velocity(&self, r: f64, theta: f64) -> Result<FieldVelocity, DynamicsError> {
+    fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, DynamicsError> {
         let v = self
             .particle
             .velocity(self.alpha, r, theta, &self.options)?;
-        if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
+        if !(v.velocity.u_r.is_finite()
+            && v.velocity.u_phi.is_finite()
+            && v.velocity.omega_z.is_finite())
+        {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }
-        Ok(FieldVelocity {
-            u_r: v.u_r,
-            u_phi: v.u_phi,
-            omega_z: v.omega_z,
+        Ok(PlanarVelocity {
+            u_r: v.velocity.u_r,
+            u_phi: v.velocity.u_phi,
+            omega_z: v.velocity.omega_z,
         })
     }
 

@@ -31,7 +31,7 @@ pub mod portrait;
 pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
 pub use diagram::{state_diagram, DiagramCell, DiagramOptions, OrientationClass};
 pub use error::DynamicsError;
-pub use field::{FieldVelocity, SeriesField, VelocityField, VelocitySource};
+pub use field::{SeriesField, VelocityField, VelocitySource};
 pub use fixed_points::{
     classify, find_fixed_points, jacobian, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
 };

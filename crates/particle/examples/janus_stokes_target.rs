@@ -84,9 +84,9 @@ fn main() -> Res<()> {
                 println!(
                     "| {beta} | {alpha} | {:.2} | {:.6} | {:.6} | {:.6} | {e:.2e} | {e_eq3:.2e} | {tc:.3} |",
                     theta / PI,
-                    series.u_r,
-                    series.u_phi,
-                    series.omega_z
+                    series.velocity.u_r,
+                    series.velocity.u_phi,
+                    series.velocity.omega_z
                 );
             }
         }

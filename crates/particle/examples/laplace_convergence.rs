@@ -105,7 +105,7 @@ fn velocity_table(
     if let Some(v) = series {
         println!(
             "| series | - | {:.10} | {:.10} | {:.10} | - | - | - |",
-            v.u_r, v.u_phi, v.omega_z
+            v.velocity.u_r, v.velocity.u_phi, v.velocity.omega_z
         );
     }
     Ok(())

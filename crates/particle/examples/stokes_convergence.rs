@@ -53,7 +53,7 @@ fn order(prev: Option<(f64, usize)>, e: f64, dof: usize) -> String {
 
 fn sphere_table(levels: &[(SphereKind, u32)], exact: bool) -> Res<()> {
     println!(
-        "\n### Rigid sphere (a = 1, mu = 1), {}: drag 6 pi, traction -3/2 U, torque 8 pi\n",
+        "\n### PlanarVelocity sphere (a = 1, mu = 1), {}: drag 6 pi, traction -3/2 U, torque 8 pi\n",
         geometry_name(exact)
     );
     println!("| mesh | elements | DOF | drag rel err | order | traction max err | adjoint traction tangential max err | torque rel err | order | GMRES its (1e-10) | assembly s | factor s | six solves s |");
@@ -278,15 +278,16 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<()> {
                 None
             };
             let scale = series
+                .velocity
                 .u_r
                 .abs()
-                .max(series.u_phi.abs())
-                .max(series.omega_z.abs());
+                .max(series.velocity.u_phi.abs())
+                .max(series.velocity.omega_z.abs());
             let err = |u_r: f64, u_phi: f64, om: f64| {
                 [
-                    (u_r - series.u_r),
-                    (u_phi - series.u_phi),
-                    (om - series.omega_z),
+                    (u_r - series.velocity.u_r),
+                    (u_phi - series.velocity.u_phi),
+                    (om - series.velocity.omega_z),
                 ]
                 .iter()
                 .fold(0.0f64, |a, x| a.max(x.abs()))
@@ -471,14 +472,19 @@ fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<()> {
                         tsum += t1.elapsed().as_secs_f64();
                         count += 1;
                         let q = sol.velocity(beta, 1.0)?;
-                        let scale = s.u_r.abs().max(s.u_phi.abs()).max(s.omega_z.abs());
+                        let scale = s
+                            .velocity
+                            .u_r
+                            .abs()
+                            .max(s.velocity.u_phi.abs())
+                            .max(s.velocity.omega_z.abs());
                         let d = |a: [f64; 3], b: [f64; 3]| {
                             a.iter()
                                 .zip(&b)
                                 .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
                                 / scale
                         };
-                        let sv = [s.u_r, s.u_phi, s.omega_z];
+                        let sv = s.velocity.components();
                         let vv = [v.u_r, v.u_phi, v.omega_z];
                         let qv = [q.u_r, q.u_phi, q.omega_z];
                         es = es.max(d(vv, sv));

@@ -32,12 +32,12 @@ pub mod stokes_route;
 pub mod velocity;
 
 pub use error::ParticleError;
+pub use janus_core::PlanarVelocity;
 pub use problem::{
     caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NodalField, Refinement, Singularity,
     SlipGradient, SurfaceSample,
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
-pub use velocity::BemVelocity;
 
 /// Richardson estimate of the error of `fine` from two levels with mesh ratio 2 and order `p`:
 /// `|fine - coarse| / (2^p - 1)`.

@@ -6,9 +6,9 @@
 
 use crate::error::ParticleError;
 use crate::problem::JanusSolution;
-use crate::velocity::BemVelocity;
+use janus_core::frame::OrientationFrame;
+use janus_core::PlanarVelocity;
 use janus_series::concentration::{surface_field, Placement};
-use janus_series::geometry::OrientationFrame;
 use janus_series::{JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use nalgebra::Vector3;
 
@@ -96,14 +96,11 @@ pub fn velocity_error(
     alpha: f64,
     r: f64,
     theta: f64,
-    bem: &BemVelocity,
-) -> Result<(janus_series::Velocity, f64), ParticleError> {
+    bem: &PlanarVelocity,
+) -> Result<(janus_series::SeriesVelocity, f64), ParticleError> {
     let v =
         JanusParticle::new(chi, beta, 1.0)?.velocity(alpha, r, theta, &SeriesOptions::default())?;
-    let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
-    let d = (bem.u_r - v.u_r)
-        .abs()
-        .max((bem.u_phi - v.u_phi).abs())
-        .max((bem.omega_z - v.omega_z).abs());
+    let scale = v.velocity.max_abs();
+    let d = bem.max_abs_diff(&v.velocity);
     Ok((v, if scale > 0.0 { d / scale } else { d }))
 }

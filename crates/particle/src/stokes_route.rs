@@ -25,12 +25,12 @@
 use crate::error::ParticleError;
 use crate::frame::Frame;
 use crate::problem::{JanusBem, JanusSolution};
-use crate::velocity::BemVelocity;
 use janus_bem::element::shape;
 use janus_bem::field::locate_radial;
 use janus_bem::quadrature::{collapsed_gauss, gauss_legendre, triangle_degree5};
 use janus_bem::stokes::{RigidVelocity, SlipSample, StokesOptions, StokesProblem};
 use janus_bem::BoundarySpace;
+use janus_core::PlanarVelocity;
 use janus_mesh::{janus_sphere, Cap, JanusOptions, QuadMesh, Shape};
 use nalgebra::{Point3, Vector3, Vector6};
 use rayon::prelude::*;
@@ -382,7 +382,7 @@ impl StokesRoute {
         sol: &JanusSolution<'_>,
         beta: f64,
         u0: f64,
-    ) -> Result<BemVelocity, ParticleError> {
+    ) -> Result<PlanarVelocity, ParticleError> {
         let v = self.rigid_velocity(sol, beta)?;
         Self::to_global(sol, &v, u0)
     }
@@ -393,7 +393,7 @@ impl StokesRoute {
         sol: &JanusSolution<'_>,
         beta: f64,
         u0: f64,
-    ) -> Result<BemVelocity, ParticleError> {
+    ) -> Result<PlanarVelocity, ParticleError> {
         let v = self.rigid_velocity_sampled(sol, beta)?;
         Self::to_global(sol, &v, u0)
     }
@@ -402,7 +402,7 @@ impl StokesRoute {
         sol: &JanusSolution<'_>,
         v: &RigidVelocity,
         u0: f64,
-    ) -> Result<BemVelocity, ParticleError> {
+    ) -> Result<PlanarVelocity, ParticleError> {
         if !u0.is_finite() {
             return Err(ParticleError::InvalidParameter {
                 name: "u0",
@@ -413,7 +413,7 @@ impl StokesRoute {
         let frame = Frame::new(sol.singularity().theta);
         let u = frame.to_global(&v.u) * u0;
         let w = frame.to_global(&v.omega) * u0;
-        Ok(BemVelocity {
+        Ok(PlanarVelocity {
             u_r: u.x,
             u_phi: u.y,
             omega_z: w.z,

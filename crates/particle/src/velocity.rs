@@ -23,19 +23,9 @@ use crate::problem::{c_sin, JanusSolution};
 use janus_bem::integrate::{element_moments, TargetLocation};
 use janus_bem::kernel::{Kernel, Source, Target};
 use janus_bem::quadrature::gauss_legendre;
+use janus_core::PlanarVelocity;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
-
-/// Velocities from the BEM concentration (global frame; units U0 and U0/a, times `u0`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BemVelocity {
-    /// U . R-hat.
-    pub u_r: f64,
-    /// U . phi-hat.
-    pub u_phi: f64,
-    /// Omega . z-hat.
-    pub omega_z: f64,
-}
 
 /// `n_y / |y - x_s|`: the kernel whose element integrals give `int C_sin n dS`.
 struct SinNormal;
@@ -118,7 +108,7 @@ fn rim_sin(
 
 impl JanusSolution<'_> {
     /// The reciprocal-theorem velocity for mobility ratio `beta`, scaled by `u0`.
-    pub fn velocity(&self, beta: f64, u0: f64) -> Result<BemVelocity, ParticleError> {
+    pub fn velocity(&self, beta: f64, u0: f64) -> Result<PlanarVelocity, ParticleError> {
         for (name, value) in [("beta", beta), ("u0", u0)] {
             if !value.is_finite() {
                 return Err(ParticleError::InvalidParameter {
@@ -206,7 +196,7 @@ impl JanusSolution<'_> {
         let w_mesh = r_t * (0.75 * (1.0 - beta) / PI);
         let u = self.frame.to_global(&u_mesh) * u0;
         let w = self.frame.to_global(&w_mesh) * u0;
-        Ok(BemVelocity {
+        Ok(PlanarVelocity {
             u_r: u.x,
             u_phi: u.y,
             omega_z: w.z,

@@ -45,9 +45,10 @@ use janus_bem::stokes::{
     TractionSolution,
 };
 use janus_bem::Order;
+use janus_core::PlanarVelocity;
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{BemVelocity, JanusBem, JanusSolution, MeshSpec, Singularity, SlipGradient};
+use janus_particle::{JanusBem, JanusSolution, MeshSpec, Singularity, SlipGradient};
 use janus_series::concentration::{concentration, Placement};
 use janus_series::{FieldPoint, JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use nalgebra::Vector3;
@@ -62,51 +63,23 @@ pub const INSIDE: u8 = 1;
 /// Point status: at the singularity.
 pub const AT_SINGULARITY: u8 = 2;
 
-/// Rigid-body velocities in the global frame: `U_R`, `U_phi` (units `U0`), `Omega_z` (`U0 / a`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Rigid {
-    /// `U . R-hat`.
-    pub u_r: f64,
-    /// `U . phi-hat`.
-    pub u_phi: f64,
-    /// `Omega . z-hat`.
-    pub omega_z: f64,
-}
-
-impl Rigid {
-    /// `dTheta/dt = Omega_z - U_phi / R` (the rotation of d-hat relative to R-hat).
-    pub fn theta_rate(&self, r: f64) -> f64 {
-        self.omega_z - self.u_phi / r
-    }
-}
-
-impl From<BemVelocity> for Rigid {
-    fn from(v: BemVelocity) -> Self {
-        Self {
-            u_r: v.u_r,
-            u_phi: v.u_phi,
-            omega_z: v.omega_z,
-        }
-    }
-}
-
 /// The velocities by every route the scene computed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VelocityReport {
     /// The series (Eq. 7).
-    pub series: Rigid,
+    pub series: PlanarVelocity,
     /// Bound on the series' absolute error.
     pub series_err_bound: f64,
     /// The Laplace BEM with Eq. 3, if the Laplace problem was solved.
-    pub bem_eq3: Option<Rigid>,
+    pub bem_eq3: Option<PlanarVelocity>,
     /// The Stokes BEM by-parts (resistance) route, if the flow was requested.
-    pub stokes_by_parts: Option<Rigid>,
+    pub stokes_by_parts: Option<PlanarVelocity>,
     /// The Stokes BEM full route on the L2-projected slip before the rigid-mode correction (a
     /// diagnostic of the recovered slip near the rim), if the flow was requested.
-    pub stokes_full_uncorrected: Option<Rigid>,
+    pub stokes_full_uncorrected: Option<PlanarVelocity>,
     /// The Stokes BEM full route after the correction (the velocity the flow field carries), if the flow
     /// was requested.
-    pub stokes_full: Option<Rigid>,
+    pub stokes_full: Option<PlanarVelocity>,
 }
 
 /// Fields on the grid (row-major: index `j * nx + i`, `j` along y).
@@ -766,10 +739,10 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         &SeriesOptions::default(),
     )?;
     let mut velocities = VelocityReport {
-        series: Rigid {
-            u_r: series_v.u_r,
-            u_phi: series_v.u_phi,
-            omega_z: series_v.omega_z,
+        series: PlanarVelocity {
+            u_r: series_v.velocity.u_r,
+            u_phi: series_v.velocity.u_phi,
+            omega_z: series_v.velocity.omega_z,
         },
         series_err_bound: series_v.err_bound,
         bem_eq3: None,
@@ -813,7 +786,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     let mut dofs = (bem.dofs(), 0);
     if scene.velocities {
         if p.mesh.is_none() {
-            velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?.into());
+            velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?);
         } else {
             // A general body: the Stokes resistance route on the particle's own mesh (Eq. 3 is
             // sphere-only).
@@ -822,7 +795,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             let route = StokesRoute::with_mesh(&bem, StokesMesh::Same, &opts)?;
             times.stokes_setup_s = t.elapsed().as_secs_f64();
             dofs.1 = route.problem().space().n_dofs();
-            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
+            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?);
         }
     }
     let mut surface = if scene.surface {
@@ -982,7 +955,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         let problem = route.problem();
         dofs.1 = problem.space().n_dofs();
         if scene.velocities {
-            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?.into());
+            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?);
         }
         let t = Instant::now();
         // On rim layers (the Laplace mesh carries the flow) the P2 interpolant's gradient beats the
@@ -1014,7 +987,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         }
         let global = |v: &RigidVelocity| {
             let (ug, wg) = (frame.to_global(&v.u), frame.to_global(&v.omega));
-            Rigid {
+            PlanarVelocity {
                 u_r: ug.x,
                 u_phi: ug.y,
                 omega_z: wg.z,

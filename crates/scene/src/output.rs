@@ -2,9 +2,10 @@
 //! PNG figure in the style of the paper's Figs. 2 and 7. Functions return bytes or text; the caller
 //! writes them (the CLI atomically).
 
-use crate::compute::{GridField, PointsField, Rigid, SceneResult, FLUID};
+use crate::compute::{GridField, PointsField, SceneResult, FLUID};
 use crate::scene::FlowStyle;
 use crate::surface::SurfaceField;
+use janus_core::PlanarVelocity;
 use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
 use std::fmt::Write;
 
@@ -215,7 +216,7 @@ pub fn surface_vtk(f: &SurfaceField, title: &str) -> String {
     s
 }
 
-fn rigid_row(name: &str, v: &Rigid, r: Option<f64>) -> String {
+fn rigid_row(name: &str, v: &PlanarVelocity, r: Option<f64>) -> String {
     let rate = r.map_or(String::from("-"), |r| format!("{:.6e}", v.theta_rate(r)));
     format!(
         "| {name} | {:.6e} | {:.6e} | {:.6e} | {rate} |\n",

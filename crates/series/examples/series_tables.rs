@@ -29,7 +29,12 @@ fn main() {
         let ex = particle
             .velocity(10.0, r, theta, &opts(Truncation::Tolerance(1e-14)))
             .expect("exact");
-        let scale = ex.u_r.abs().max(ex.u_phi.abs()).max(ex.omega_z.abs());
+        let scale = ex
+            .velocity
+            .u_r
+            .abs()
+            .max(ex.velocity.u_phi.abs())
+            .max(ex.velocity.omega_z.abs());
         for (label, t) in [
             ("tol 1e-3", Truncation::Tolerance(1e-3)),
             ("tol 1e-6", Truncation::Tolerance(1e-6)),
@@ -45,14 +50,14 @@ fn main() {
             for _ in 0..reps {
                 acc += particle
                     .velocity(10.0, std::hint::black_box(r), theta, &o)
-                    .map_or(0.0, |v| v.u_r);
+                    .map_or(0.0, |v| v.velocity.u_r);
             }
             let dt = start.elapsed().as_secs_f64() / reps as f64;
             std::hint::black_box(acc);
             let err = [
-                (v.u_r - ex.u_r),
-                (v.u_phi - ex.u_phi),
-                (v.omega_z - ex.omega_z),
+                (v.velocity.u_r - ex.velocity.u_r),
+                (v.velocity.u_phi - ex.velocity.u_phi),
+                (v.velocity.omega_z - ex.velocity.omega_z),
             ]
             .iter()
             .fold(0.0f64, |m, x| m.max(x.abs()))

@@ -14,12 +14,12 @@
 
 use crate::activity_field;
 use crate::error::{finite, SeriesError};
-use crate::geometry::{dot, lin, OrientationFrame, Vec3};
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::singular_field;
 use crate::truncation::{Certified, Truncation};
 use crate::velocity::check_position;
+use janus_core::frame::{dot, lin, OrientationFrame, Vec3};
 use serde::Serialize;
 
 /// A point in the fluid or on the surface, in the particle's frame.

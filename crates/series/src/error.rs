@@ -61,6 +61,17 @@ pub enum SeriesError {
     },
 }
 
+impl From<janus_core::ParamError> for SeriesError {
+    fn from(e: janus_core::ParamError) -> Self {
+        match e {
+            janus_core::ParamError::NonFinite { name, value } => Self::NonFinite { name, value },
+            janus_core::ParamError::JanusBalanceOutOfRange { value } => {
+                Self::JanusBalanceOutOfRange { value }
+            }
+        }
+    }
+}
+
 /// Check that `value` is finite.
 pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, SeriesError> {
     if value.is_finite() {

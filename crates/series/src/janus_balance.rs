@@ -40,6 +40,11 @@ impl JanusBalance {
         Ok(Self { chi })
     }
 
+    /// The balance of validated particle parameters.
+    pub fn from_params(params: &janus_core::JanusParams) -> Self {
+        Self { chi: params.chi() }
+    }
+
     /// chi.
     pub fn chi(&self) -> f64 {
         self.chi

@@ -25,7 +25,6 @@
 pub mod activity_field;
 pub mod concentration;
 pub mod error;
-pub mod geometry;
 pub mod janus_balance;
 pub mod legendre;
 pub mod printed;
@@ -38,7 +37,8 @@ pub mod velocity;
 pub use concentration::{FieldPoint, SurfaceField};
 pub use error::SeriesError;
 pub use janus_balance::JanusBalance;
+pub use janus_core::{JanusParams, PlanarVelocity};
 pub use truncation::{Certified, Truncation};
 pub use velocity::{
-    shape_functions, Formula, JanusParticle, SeriesOptions, ShapeFunctions, Velocity,
+    shape_functions, Formula, JanusParticle, SeriesOptions, SeriesVelocity, ShapeFunctions,
 };

@@ -13,10 +13,10 @@
 //! Coefficient bounds (with (1 - chi)|K_k| <= 2, |sin P_k'| <= k, |P_k'| <= k(k+1)/2): 4 in M, 2 in
 //! sin(Theta) N, 1 + n in N, 2 in sin(Theta) omega, n in omega.
 
-use crate::geometry::sin_cos_exact;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::velocity::{Bounds, Partial};
+use janus_core::frame::sin_cos_exact;
 
 /// Sum the printed series until `stop` (or `max_terms`).
 pub(crate) fn sum_printed<S: FnMut(&Partial) -> bool>(

@@ -17,10 +17,10 @@
 
 use crate::activity_field;
 use crate::error::SeriesError;
-use crate::geometry::{cross, dot, lin, OrientationFrame, Vec3};
 use crate::janus_balance::JanusBalance;
 use crate::singular_field;
 use crate::velocity::check_position;
+use janus_core::frame::{cross, dot, lin, OrientationFrame, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Resolution of the reference quadrature.

@@ -1,4 +1,4 @@
-//! Rigid-body velocities of the Janus particle near a point singularity (main text Eq. 7).
+//! PlanarVelocity-body velocities of the Janus particle near a point singularity (main text Eq. 7).
 //!
 //!   U_R / U0     = Gamma cos(Theta) - alpha (2 rho^2 - (1 - beta) M)                       (7a)
 //!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N)                                  (7b)
@@ -31,11 +31,12 @@
 //! sin(Theta) omega and n in omega; `truncation::linear_geometric_tail` sums those bounds exactly.
 
 use crate::error::{finite, SeriesError};
-use crate::geometry::sin_cos_exact;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::printed;
 use crate::truncation::{linear_geometric_tail_from, Certified, Truncation, MAX_TERMS};
+use janus_core::frame::sin_cos_exact;
+use janus_core::{JanusParams, PlanarVelocity};
 use serde::Serialize;
 
 /// Which transcription of the SI's closed forms to evaluate.
@@ -68,15 +69,11 @@ pub struct ShapeFunctions {
     pub omega: Certified,
 }
 
-/// The three velocity components of Eq. 7.
+/// The velocity of Eq. 7 with its truncation error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Velocity {
-    /// U . R-hat, in units of U0.
-    pub u_r: f64,
-    /// U . phi-hat, in units of U0.
-    pub u_phi: f64,
-    /// Omega . z-hat, in units of U0 / a.
-    pub omega_z: f64,
+pub struct SeriesVelocity {
+    /// U_R, U_phi (units of U0) and Omega_z (units of U0 / a).
+    pub velocity: PlanarVelocity,
     /// Bound on the absolute error of every component (truncation bound plus the B(chi) estimate).
     pub err_bound: f64,
     /// Terms summed in the M, N, omega series (0 when no series was needed).
@@ -270,9 +267,8 @@ pub fn shape_functions(
 /// its free-space factor B(chi) and the first series factors computed once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JanusParticle {
+    params: JanusParams,
     balance: JanusBalance,
-    beta: f64,
-    u0: f64,
     b: Certified,
     table: [TermCoef; TABLE_TERMS],
 }
@@ -280,20 +276,27 @@ pub struct JanusParticle {
 impl JanusParticle {
     /// Validate the parameters and compute B(chi) from its integral representation.
     pub fn new(chi: f64, beta: f64, u0: f64) -> Result<Self, SeriesError> {
-        let balance = JanusBalance::new(chi)?;
-        let beta = finite("beta", beta)?;
-        let u0 = finite("u0", u0)?;
+        Ok(Self::from_params(JanusParams::new(chi, beta, u0)?))
+    }
+
+    /// The particle of validated parameters, with B(chi) from its integral representation.
+    pub fn from_params(params: JanusParams) -> Self {
+        let balance = JanusBalance::from_params(&params);
         let mut table = [TermCoef::default(); TABLE_TERMS];
         for (slot, f) in table.iter_mut().zip(streamed(balance)) {
             *slot = f;
         }
-        Ok(Self {
+        Self {
+            params,
             balance,
-            beta,
-            u0,
             b: balance.b_integral(),
             table,
-        })
+        }
+    }
+
+    /// The particle's parameters (chi, beta, U0).
+    pub fn params(&self) -> JanusParams {
+        self.params
     }
 
     /// The Janus balance.
@@ -303,12 +306,12 @@ impl JanusParticle {
 
     /// beta = b_a / b_e.
     pub fn beta(&self) -> f64 {
-        self.beta
+        self.params.beta()
     }
 
     /// U0.
     pub fn u0(&self) -> f64 {
-        self.u0
+        self.params.u0()
     }
 
     /// B(chi) (integral representation).
@@ -335,7 +338,7 @@ impl JanusParticle {
 
     /// Gamma(chi, beta) = 1 + chi - (1 - beta) B(chi): the free-space speed in units of U0.
     pub fn gamma(&self) -> Certified {
-        let omb = 1.0 - self.beta;
+        let omb = 1.0 - self.params.beta();
         Certified {
             value: 1.0 + self.balance.chi() - omb * self.b.value,
             err_bound: omb.abs() * self.b.err_bound,
@@ -351,14 +354,14 @@ impl JanusParticle {
         r: f64,
         theta: f64,
         options: &SeriesOptions,
-    ) -> Result<Velocity, SeriesError> {
+    ) -> Result<SeriesVelocity, SeriesError> {
         let alpha = finite("alpha", alpha)?;
         let (r, theta) = check_position(r, theta)?;
         let truncation = options.truncation.validate()?;
         let (sin_t, cos_t) = sin_cos_exact(theta);
         let chi = self.balance.chi();
-        let omb = 1.0 - self.beta;
-        let u0 = self.u0;
+        let omb = 1.0 - self.params.beta();
+        let u0 = self.params.u0();
         let rho2 = 1.0 / (r * r);
         let b = self.b_for(truncation);
         let gamma = 1.0 + chi - omb * b.value;
@@ -368,10 +371,12 @@ impl JanusParticle {
         let free_phi = gamma * sin_t;
         // Exact zeros: no singularity, or equal mobilities (then M, N, omega are multiplied by 0).
         if alpha == 0.0 || omb == 0.0 {
-            return Ok(Velocity {
-                u_r: u0 * (free_r - 2.0 * alpha * rho2),
-                u_phi: u0 * free_phi,
-                omega_z: 0.0,
+            return Ok(SeriesVelocity {
+                velocity: PlanarVelocity::new(
+                    u0 * (free_r - 2.0 * alpha * rho2),
+                    u0 * free_phi,
+                    0.0,
+                ),
                 err_bound: err_b,
                 terms: 0,
                 converged: true,
@@ -421,10 +426,8 @@ impl JanusParticle {
             }
             Truncation::Terms(_) => true,
         };
-        Ok(Velocity {
-            u_r,
-            u_phi,
-            omega_z,
+        Ok(SeriesVelocity {
+            velocity: PlanarVelocity::new(u_r, u_phi, omega_z),
             err_bound,
             terms: p.terms,
             converged,

@@ -17,7 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let s = p.velocity(alpha, r, theta, &SeriesOptions::default())?;
     println!(
         "series {:.12e} {:.12e} {:.12e} (bound {:.1e})",
-        s.u_r, s.u_phi, s.omega_z, s.err_bound
+        s.velocity.u_r, s.velocity.u_phi, s.velocity.omega_z, s.err_bound
     );
     for level in 1..=top {
         let t = Instant::now();
@@ -28,9 +28,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "level {level} dof {:6} err {:9.2e} {:9.2e} {:9.2e}  {:.2} s",
             bem.dofs(),
-            v.u_r - s.u_r,
-            v.u_phi - s.u_phi,
-            v.omega_z - s.omega_z,
+            v.u_r - s.velocity.u_r,
+            v.u_phi - s.velocity.u_phi,
+            v.omega_z - s.velocity.omega_z,
             t.elapsed().as_secs_f64()
         );
     }

@@ -23,8 +23,8 @@ pub fn text_table(results: &[CaseResult]) -> String {
         };
         s.push_str(&format!(
             "{:<16} {:>5} {:>6} {:>6} {:>5} {:>7.4} | {:>13.6e} {:>13.6e} {:>13.6e} | {:>8.1e} {:>6} | {:>8.1e} {:>8.1e} | {:>8.1e} | {:>8} {:>8} {:>5} {:>5} | {:?}\n",
-            c.name, c.chi, c.beta, c.alpha, c.r, c.theta, r.series.u_r, r.series.u_phi,
-            r.series.omega_z, r.series.err_bound, r.series.terms, r.discrepancy, r.reference_err,
+            c.name, c.chi, c.beta, c.alpha, c.r, c.theta, r.series.velocity.u_r, r.series.velocity.u_phi,
+            r.series.velocity.omega_z, r.series.err_bound, r.series.terms, r.discrepancy, r.reference_err,
             r.printed_discrepancy, bd, be, bo, bn, r.overall()
         ));
         if let Some(why) = &r.reason {
@@ -54,8 +54,8 @@ pub fn csv(results: &[CaseResult]) -> String {
         let c = &r.case;
         s.push_str(&format!(
             "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:?}\n",
-            c.name, c.chi, c.beta, c.alpha, c.u0, c.r, c.theta, r.series.u_r, r.series.u_phi,
-            r.series.omega_z, r.series.err_bound, r.series.terms, r.series_time_s, r.reference[0],
+            c.name, c.chi, c.beta, c.alpha, c.u0, c.r, c.theta, r.series.velocity.u_r, r.series.velocity.u_phi,
+            r.series.velocity.omega_z, r.series.err_bound, r.series.terms, r.series_time_s, r.reference[0],
             r.reference[1], r.reference[2], r.reference_err, r.reference_time_s, r.discrepancy,
             r.printed_discrepancy, r.verdict
         ));

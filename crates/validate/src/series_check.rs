@@ -8,7 +8,7 @@
 use crate::cases::Case;
 use crate::error::ValidateError;
 use janus_series::reference::{velocity as reference, ReferenceOptions};
-use janus_series::{Formula, JanusParticle, SeriesOptions, Truncation, Velocity};
+use janus_series::{Formula, JanusParticle, SeriesOptions, SeriesVelocity, Truncation};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -29,7 +29,7 @@ pub struct CaseResult {
     /// The scene.
     pub case: Case,
     /// Series (corrected forms, tolerance 1e-12).
-    pub series: Velocity,
+    pub series: SeriesVelocity,
     /// Wall time of the series evaluation (s), B(chi) excluded (computed once per particle).
     pub series_time_s: f64,
     /// Reference quadrature: U_R, U_phi, Omega_z.
@@ -56,7 +56,7 @@ impl CaseResult {
     /// The series side of a BEM comparison.
     pub fn series_side(&self) -> crate::bem_check::SeriesSide {
         crate::bem_check::SeriesSide {
-            value: [self.series.u_r, self.series.u_phi, self.series.omega_z],
+            value: self.series.velocity.components(),
             err_bound: self.series.err_bound,
             scale: self.scale,
         }
@@ -144,8 +144,8 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
     let reference_time_s = t1.elapsed().as_secs_f64();
     let max_diff =
         |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
-    let sv = [series.u_r, series.u_phi, series.omega_z];
-    let pv = [printed.u_r, printed.u_phi, printed.omega_z];
+    let sv = series.velocity.components();
+    let pv = printed.velocity.components();
     // Conservative: the coarse-to-fine change bounds the fine result's error in practice, and the fine
     // rule's own full-against-half estimate is kept if larger.
     let reference_err = max_diff(vc, vf).max(qf.err_estimate * case.u0.abs());

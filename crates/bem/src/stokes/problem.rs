@@ -150,7 +150,7 @@ impl std::fmt::Debug for SlipData<'_> {
     }
 }
 
-/// Rigid-body velocities.
+/// PlanarVelocity-body velocities.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidVelocity {
     /// Translational velocity `U`.

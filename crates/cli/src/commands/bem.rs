@@ -259,7 +259,7 @@ fn full_route_velocity(
     chi: f64,
     beta: f64,
     u0: f64,
-) -> std::result::Result<janus_particle::BemVelocity, String> {
+) -> std::result::Result<janus_core::PlanarVelocity, String> {
     let problem = route.problem();
     let frame = Frame::new(sol.singularity().theta);
     let es = janus_scene::compute::rim_slip(
@@ -277,7 +277,7 @@ fn full_route_velocity(
         frame.to_global(&full.velocity.u),
         frame.to_global(&full.velocity.omega),
     );
-    Ok(janus_particle::BemVelocity {
+    Ok(janus_core::PlanarVelocity {
         u_r: u.x,
         u_phi: u.y,
         omega_z: w.z,
@@ -431,7 +431,11 @@ mod tests {
             .unwrap();
         let u_r: f64 = cells[6].parse().unwrap();
         let est: f64 = cells[13].parse().unwrap();
-        assert!((u_r - v.u_r).abs() < 1e-3, "{u_r} vs {}", v.u_r);
+        assert!(
+            (u_r - v.velocity.u_r).abs() < 1e-3,
+            "{u_r} vs {}",
+            v.velocity.u_r
+        );
         assert!(est > 0.0 && est < 1e-2);
         assert_eq!(cells[9], "");
     }
@@ -456,8 +460,13 @@ mod tests {
                 .unwrap()
                 .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
                 .unwrap();
-            let scale = v.u_r.abs().max(v.u_phi.abs()).max(v.omega_z.abs());
-            for (got, want) in cells[6..9].iter().zip([v.u_r, v.u_phi, v.omega_z]) {
+            let scale = v
+                .velocity
+                .u_r
+                .abs()
+                .max(v.velocity.u_phi.abs())
+                .max(v.velocity.omega_z.abs());
+            for (got, want) in cells[6..9].iter().zip(v.velocity.components()) {
                 assert!(
                     (got - want).abs() < tol * scale,
                     "{route:?}: {got} vs {want}"

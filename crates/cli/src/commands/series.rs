@@ -168,16 +168,16 @@ fn velocity(args: VelocityArgs) -> Result<ExitCode> {
         outln!(
             "{}",
             serde_json::json!({
-                "u_r": v.u_r, "u_phi": v.u_phi, "omega_z": v.omega_z,
+                "u_r": v.velocity.u_r, "u_phi": v.velocity.u_phi, "omega_z": v.velocity.omega_z,
                 "err_bound": v.err_bound, "terms": v.terms, "converged": v.converged,
             })
         );
     } else {
         outln!(
             "U_R = {:.15e}  U_phi = {:.15e}  Omega_z = {:.15e}  (err_bound {:.2e}, {} terms{})",
-            v.u_r,
-            v.u_phi,
-            v.omega_z,
+            v.velocity.u_r,
+            v.velocity.u_phi,
+            v.velocity.omega_z,
             v.err_bound,
             v.terms,
             if v.converged {
@@ -231,9 +231,9 @@ fn velocity_batch(
                     u0,
                     r,
                     theta,
-                    v.u_r,
-                    v.u_phi,
-                    v.omega_z,
+                    v.velocity.u_r,
+                    v.velocity.u_phi,
+                    v.velocity.omega_z,
                     v.err_bound,
                 ];
                 let joined: Vec<String> = cells.iter().map(|&x| num(x)).collect();

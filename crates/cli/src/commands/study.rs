@@ -129,9 +129,9 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             out!("{text}");
             let bad = ok.iter().any(|r| r.verdict == Verdict::Disagree)
                 || ok.iter().any(|r| {
-                    !(r.series.u_r.is_finite()
-                        && r.series.u_phi.is_finite()
-                        && r.series.omega_z.is_finite())
+                    !(r.series.velocity.u_r.is_finite()
+                        && r.series.velocity.u_phi.is_finite()
+                        && r.series.velocity.omega_z.is_finite())
                 });
             Ok(if bad {
                 ExitCode::from(1)

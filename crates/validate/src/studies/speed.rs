@@ -101,7 +101,7 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
             ..Default::default()
         };
         let ex = particle.velocity(ALPHA, r, THETA, &opts(Truncation::Tolerance(1e-14)))?;
-        let exact = [ex.u_r, ex.u_phi, ex.omega_z];
+        let exact = ex.velocity.components();
         let mut tol_pts = Vec::new();
         for k in (2..=14).step_by(2) {
             let tol = 10f64.powi(-k);
@@ -111,7 +111,7 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
             tol_pts.push(CostPoint {
                 setting: format!("tol=1e-{k} ({} terms)", v.terms),
                 time_s: t,
-                error: rel_err([v.u_r, v.u_phi, v.omega_z], exact),
+                error: rel_err(v.velocity.components(), exact),
             });
         }
         out.push(Ladder {
@@ -127,7 +127,7 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
             n_pts.push(CostPoint {
                 setting: format!("N={n}"),
                 time_s: t,
-                error: rel_err([v.u_r, v.u_phi, v.omega_z], exact),
+                error: rel_err(v.velocity.components(), exact),
             });
             n *= 2;
         }

@@ -1,4 +1,4 @@
-//! The scene geometry and the frame every vector output is expressed in.
+//! The global frame every vector output is expressed in, and the particle-attached frame.
 //!
 //! Global frame (the public contract): e_x = R-hat (from the singularity to the particle centre),
 //! e_y = phi-hat, e_z = R-hat x phi-hat. The orientation is d-hat = cos(Theta) R-hat + sin(Theta) phi-hat.

@@ -1,0 +1,26 @@
+//! # janus-core: the public contract of the suite
+//!
+//! The types every other crate speaks in, defined once: the global frame and the particle-attached
+//! frame ([`frame`]), the particle's parameters ([`JanusParams`]) and the planar rigid-body velocity
+//! ([`PlanarVelocity`]). The series (`janus-series`) and the boundary elements (`janus-particle`)
+//! both return a [`PlanarVelocity`]; nothing numerical lives here.
+//!
+//! Conventions (the README's Conventions section, stated once):
+//! - particle radius a = 1, lengths in a; concentration in C0 = a Q_e / D;
+//! - velocities in U0 = Q_e b_e / (2 D) (an input, may be negative: U0 = -1 reverses every velocity),
+//!   Omega in U0 / a;
+//! - alpha is the paper's alpha-tilde = alpha / (4 pi a^2 Q_e), alpha = 0 means no singularity;
+//!   beta = b_a / b_e; the Janus balance chi lies in (-1, 1) and the emitting cap is n.d > -chi;
+//! - angles in radians; R-hat points from the singularity to the particle centre,
+//!   d-hat = cos(Theta) R-hat + sin(Theta) phi-hat, Omega_z is about z-hat = R-hat x phi-hat;
+//! - the surface normal points out of the particle into the fluid.
+
+pub mod error;
+pub mod frame;
+pub mod params;
+pub mod velocity;
+
+pub use error::ParamError;
+pub use frame::{OrientationFrame, Vec3};
+pub use params::JanusParams;
+pub use velocity::PlanarVelocity;
