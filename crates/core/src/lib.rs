@@ -2,7 +2,7 @@
 //!
 //! The types every other crate speaks in, defined once: the global frame and the particle-attached
 //! frame ([`frame`]), the particle's parameters ([`JanusParams`]) and the planar rigid-body velocity
-//! ([`PlanarVelocity`]). The series (`janus-series`) and the boundary elements (`janus-particle`)
+//! ([`PlanarVelocity`]), and the one Markdown-table writer ([`MarkdownTable`]). The series (`janus-series`) and the boundary elements (`janus-particle`)
 //! both return a [`PlanarVelocity`]; nothing numerical lives here.
 //!
 //! Conventions (the README's Conventions section, stated once):
@@ -18,9 +18,11 @@
 pub mod error;
 pub mod frame;
 pub mod params;
+pub mod table;
 pub mod velocity;
 
 pub use error::ParamError;
 pub use frame::{OrientationFrame, Vec3};
 pub use params::JanusParams;
+pub use table::MarkdownTable;
 pub use velocity::PlanarVelocity;
