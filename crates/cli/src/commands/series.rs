@@ -8,7 +8,7 @@
 //! Malformed or invalid rows are reported with their line number; the other rows are still computed;
 //! the exit status is 1 if any row failed.
 
-use crate::output::write_atomic;
+use crate::output::OutputFile;
 use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
@@ -61,30 +61,55 @@ impl TruncationArgs {
 #[derive(Debug, Args)]
 pub struct VelocityArgs {
     /// Janus balance chi in (-1, 1).
-    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "cases",
+        conflicts_with = "cases"
+    )]
     pub chi: Option<f64>,
     /// Mobility ratio beta = b_a / b_e.
-    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "cases",
+        conflicts_with = "cases"
+    )]
     pub beta: Option<f64>,
     /// Singularity strength (the paper's alpha-tilde); 0 for free space.
-    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "cases",
+        conflicts_with = "cases"
+    )]
     pub alpha: Option<f64>,
-    /// Characteristic velocity U0 (may be negative).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
+    /// Characteristic velocity U0 (may be negative); single cases only (batch rows carry their own).
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        default_value_t = 1.0,
+        conflicts_with = "cases"
+    )]
     pub u0: f64,
     /// Distance R / a from the singularity to the particle centre (> 1).
-    #[arg(long, required_unless_present = "cases")]
+    #[arg(long, required_unless_present = "cases", conflicts_with = "cases")]
     pub r: Option<f64>,
     /// Orientation Theta (radians) from R-hat to d-hat.
-    #[arg(long, allow_negative_numbers = true, required_unless_present = "cases")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "cases",
+        conflicts_with = "cases"
+    )]
     pub theta: Option<f64>,
     #[command(flatten)]
     pub truncation: TruncationArgs,
     /// Closed forms to evaluate.
     #[arg(long, value_enum, default_value_t = FormulaArg::Corrected)]
     pub formula: FormulaArg,
-    /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms).
-    #[arg(long)]
+    /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms); single cases only.
+    #[arg(long, conflicts_with = "cases")]
     pub json: bool,
     /// Batch input CSV with header chi,beta,alpha,u0,r,theta.
     #[arg(long, requires = "out")]
@@ -200,12 +225,7 @@ fn velocity_batch(
     opts: &SeriesOptions,
     force: bool,
 ) -> Result<ExitCode> {
-    if out.exists() && !force {
-        bail!(
-            "output file {} exists; pass --force to overwrite it",
-            out.display()
-        );
-    }
+    let out = OutputFile::check(out, force)?;
     let (rows, mut errors) = read_rows(cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
     let mut cache = ParticleCache::default();
     let mut text = String::from("chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms\n");
@@ -242,17 +262,12 @@ fn velocity_batch(
             Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
     }
-    write_atomic(out, text.as_bytes(), force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
 fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
-    if args.out.exists() && !args.force {
-        bail!(
-            "output file {} exists; pass --force to overwrite it",
-            args.out.display()
-        );
-    }
+    let out = OutputFile::check(&args.out, args.force)?;
     let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
     let has_rp = header
         .lines()
@@ -290,6 +305,6 @@ fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
             Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
     }
-    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
