@@ -53,7 +53,7 @@ fn order(prev: Option<(f64, usize)>, e: f64, dof: usize) -> String {
 
 fn sphere_table(levels: &[(SphereKind, u32)], exact: bool) -> Res<()> {
     println!(
-        "\n### PlanarVelocity sphere (a = 1, mu = 1), {}: drag 6 pi, traction -3/2 U, torque 8 pi\n",
+        "\n### Rigid sphere (a = 1, mu = 1), {}: drag 6 pi, traction -3/2 U, torque 8 pi\n",
         geometry_name(exact)
     );
     println!("| mesh | elements | DOF | drag rel err | order | traction max err | adjoint traction tangential max err | torque rel err | order | GMRES its (1e-10) | assembly s | factor s | six solves s |");

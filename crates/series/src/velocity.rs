@@ -1,4 +1,4 @@
-//! PlanarVelocity-body velocities of the Janus particle near a point singularity (main text Eq. 7).
+//! Rigid-body velocities of the Janus particle near a point singularity (main text Eq. 7).
 //!
 //!   U_R / U0     = Gamma cos(Theta) - alpha (2 rho^2 - (1 - beta) M)                       (7a)
 //!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N)                                  (7b)

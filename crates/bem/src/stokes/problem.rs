@@ -150,7 +150,7 @@ impl std::fmt::Debug for SlipData<'_> {
     }
 }
 
-/// PlanarVelocity-body velocities.
+/// Rigid-body velocities.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidVelocity {
     /// Translational velocity `U`.

@@ -160,7 +160,7 @@ pub fn surface_rule(space: &BoundarySpace, opts: &SlipQuadrature) -> Vec<QuadPoi
     out
 }
 
-/// PlanarVelocity-body mode `k` (0..3 translations `e_k`, 3..6 rotations `e_(k-3) x (x - x0)`) at `x`.
+/// Rigid-body mode `k` (0..3 translations `e_k`, 3..6 rotations `e_(k-3) x (x - x0)`) at `x`.
 pub fn rigid_mode(k: usize, x: &Vector3<f64>, x0: &Vector3<f64>) -> Vector3<f64> {
     let mut e = Vector3::zeros();
     e[k % 3] = 1.0;

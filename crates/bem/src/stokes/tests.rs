@@ -133,7 +133,7 @@ fn single_layer_of_a_constant_on_the_sphere() {
     }
 }
 
-/// PlanarVelocity sphere: drag `6 pi mu a U`, uniform traction `-3 mu U / (2a)`, torque `8 pi mu a^3 Omega`, a
+/// Rigid sphere: drag `6 pi mu a U`, uniform traction `-3 mu U / (2a)`, torque `8 pi mu a^3 Omega`, a
 /// diagonal resistance matrix; with viscosity 2 and a shifted centre everything scales and shifts.
 #[test]
 fn rigid_sphere_drag_traction_torque() {

@@ -57,60 +57,43 @@ impl TruncationArgs {
     }
 }
 
+/// One case of `janus series velocity`: every flag conflicts with `--cases` (batch rows carry their own).
+#[derive(Debug, Args)]
+#[group(id = "single", multiple = true, conflicts_with = "cases")]
+pub struct SingleCase {
+    /// Janus balance chi in (-1, 1).
+    #[arg(long, allow_negative_numbers = true)]
+    pub chi: Option<f64>,
+    /// Mobility ratio beta = b_a / b_e.
+    #[arg(long, allow_negative_numbers = true)]
+    pub beta: Option<f64>,
+    /// Singularity strength (the paper's alpha-tilde); 0 for free space.
+    #[arg(long, allow_negative_numbers = true)]
+    pub alpha: Option<f64>,
+    /// Characteristic velocity U0 (may be negative).
+    #[arg(long, allow_negative_numbers = true)]
+    pub u0: Option<f64>,
+    /// Distance R / a from the singularity to the particle centre (> 1).
+    #[arg(long)]
+    pub r: Option<f64>,
+    /// Orientation Theta (radians) from R-hat to d-hat.
+    #[arg(long, allow_negative_numbers = true)]
+    pub theta: Option<f64>,
+    /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms).
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// Arguments of `janus series velocity`.
 #[derive(Debug, Args)]
 pub struct VelocityArgs {
-    /// Janus balance chi in (-1, 1).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "cases",
-        conflicts_with = "cases"
-    )]
-    pub chi: Option<f64>,
-    /// Mobility ratio beta = b_a / b_e.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "cases",
-        conflicts_with = "cases"
-    )]
-    pub beta: Option<f64>,
-    /// Singularity strength (the paper's alpha-tilde); 0 for free space.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "cases",
-        conflicts_with = "cases"
-    )]
-    pub alpha: Option<f64>,
-    /// Characteristic velocity U0 (may be negative); single cases only (batch rows carry their own).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        default_value_t = 1.0,
-        conflicts_with = "cases"
-    )]
-    pub u0: f64,
-    /// Distance R / a from the singularity to the particle centre (> 1).
-    #[arg(long, required_unless_present = "cases", conflicts_with = "cases")]
-    pub r: Option<f64>,
-    /// Orientation Theta (radians) from R-hat to d-hat.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "cases",
-        conflicts_with = "cases"
-    )]
-    pub theta: Option<f64>,
+    #[command(flatten)]
+    pub case: SingleCase,
     #[command(flatten)]
     pub truncation: TruncationArgs,
     /// Closed forms to evaluate.
     #[arg(long, value_enum, default_value_t = FormulaArg::Corrected)]
     pub formula: FormulaArg,
-    /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms); single cases only.
-    #[arg(long, conflicts_with = "cases")]
-    pub json: bool,
     /// Batch input CSV with header chi,beta,alpha,u0,r,theta.
     #[arg(long, requires = "out")]
     pub cases: Option<PathBuf>,
@@ -182,14 +165,15 @@ fn velocity(args: VelocityArgs) -> Result<ExitCode> {
     if let (Some(cases), Some(out)) = (&args.cases, &args.out) {
         return velocity_batch(cases, out, &opts, args.force);
     }
+    let c = &args.case;
     let (Some(chi), Some(beta), Some(alpha), Some(r), Some(theta)) =
-        (args.chi, args.beta, args.alpha, args.r, args.theta)
+        (c.chi, c.beta, c.alpha, c.r, c.theta)
     else {
         bail!("give --chi --beta --alpha --r --theta, or --cases IN.csv --out OUT.csv");
     };
-    let p = JanusParticle::new(chi, beta, args.u0)?;
+    let p = JanusParticle::new(chi, beta, c.u0.unwrap_or(1.0))?;
     let v = p.velocity(alpha, r, theta, &opts)?;
-    if args.json {
+    if c.json {
         outln!(
             "{}",
             serde_json::json!({
