@@ -1,7 +1,9 @@
 //! Minimal CSV tables for the batch commands: a required header, numeric cells, errors with line numbers.
 //!
 //! Input rows that fail to parse are reported (line number and reason) and skipped; the caller writes an
-//! output row for every good input row and exits non-zero if any row failed.
+//! output row for every good input row and exits non-zero if any row failed. A UTF-8 byte-order mark
+//! before the header (as spreadsheet programs write) is skipped; a header that names a column twice is
+//! an error; cells quoted in messages are cut to 40 characters.
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;
@@ -37,13 +39,20 @@ pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String
             ),
         }
     };
+    let header = header.strip_prefix('\u{feff}').unwrap_or(header);
     let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            bail!("header `{}` names the column `{n}` twice", clip(header));
+        }
+    }
     let mut index = Vec::with_capacity(required.len());
     for want in required {
         match names.iter().position(|n| n == want) {
             Some(i) => index.push(i),
             None => bail!(
-                "header `{header}` lacks the column `{want}` (required: {})",
+                "header `{}` lacks the column `{want}` (required: {})",
+                clip(header),
                 required.join(",")
             ),
         }
@@ -72,7 +81,8 @@ pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String
                 Err(_) => {
                     bad = Some(format!(
                         "line {line_no}: column `{}` is not a number: `{}`",
-                        required[k], cells[ci]
+                        required[k],
+                        clip(cells[ci])
                     ));
                     break;
                 }
@@ -87,6 +97,15 @@ pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String
         }
     }
     Ok((rows, errors))
+}
+
+/// `text` cut to 40 characters (with an ellipsis) for an error message.
+fn clip(text: &str) -> String {
+    const MAX: usize = 40;
+    match text.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
 }
 
 /// Format a float so that it reads back to the same bits.
@@ -124,6 +143,22 @@ mod tests {
         assert!(errors[1].starts_with("line 5"));
         assert!(parse_rows("a\n1\n", &["a", "b"]).is_err());
         assert!(parse_rows("", &["a"]).is_err());
+    }
+
+    #[test]
+    fn skips_a_byte_order_mark_and_refuses_a_doubled_column() {
+        let (rows, errors) = parse_rows("\u{feff}a,b\n1,2\n", &["a", "b"]).unwrap();
+        assert_eq!((rows.len(), errors.len()), (1, 0));
+        let e = parse_rows("a,a,b\n1,2,3\n", &["a", "b"]).unwrap_err();
+        assert!(e.to_string().contains("names the column `a` twice"), "{e}");
+    }
+
+    #[test]
+    fn long_cells_are_cut_in_messages() {
+        let long = "9".repeat(300);
+        let (_, errors) = parse_rows(&format!("a\n{long}x\n"), &["a"]).unwrap();
+        assert_eq!(errors.len(), 1);
+        assert!(errors[0].len() < 120, "{}", errors[0]);
     }
 
     #[test]

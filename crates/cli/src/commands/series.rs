@@ -9,11 +9,12 @@
 //! the exit status is 1 if any row failed.
 
 use crate::output::OutputFile;
-use crate::table::{num, read_rows, report};
+use crate::table::{num, read_rows, report, Row};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_series::concentration::{concentration, FieldPoint, Placement};
 use janus_series::{Formula, JanusBalance, JanusParticle, SeriesOptions, Truncation};
+use rayon::prelude::*;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -203,6 +204,57 @@ fn velocity(args: VelocityArgs) -> Result<ExitCode> {
     })
 }
 
+/// Rows per parallel work item of the batch commands: large enough that the per-chunk particle cache
+/// pays, small enough that two cores stay balanced.
+const CHUNK_ROWS: usize = 4096;
+
+/// One batch row, computed independently of every other row: its CSV line (absent when the row
+/// failed) and its error (present when it failed, or was written with a warning).
+struct RowResult {
+    line: Option<String>,
+    error: Option<String>,
+}
+
+impl RowResult {
+    fn failed(error: impl std::fmt::Display) -> Self {
+        Self {
+            line: None,
+            error: Some(error.to_string()),
+        }
+    }
+}
+
+/// The CSV text of the rows (in input order) and the errors, from the per-row results.
+fn collect_rows(mut text: String, rows: &[Row], results: Vec<RowResult>) -> (String, Vec<String>) {
+    let mut errors = Vec::new();
+    for (row, r) in rows.iter().zip(results) {
+        if let Some(line) = r.line {
+            text.push_str(&line);
+        }
+        if let Some(e) = r.error {
+            errors.push(format!("line {}: {e}", row.line));
+        }
+    }
+    (text, errors)
+}
+
+/// The per-row results of `row` over `rows`, in parallel chunks that each keep their own state
+/// (`S::default()`, e.g. a particle cache).
+fn par_rows<S: Default>(
+    rows: &[Row],
+    row: impl Fn(&mut S, &[f64]) -> RowResult + Sync,
+) -> Vec<RowResult> {
+    rows.par_chunks(CHUNK_ROWS)
+        .flat_map_iter(|chunk| {
+            let mut state = S::default();
+            chunk
+                .iter()
+                .map(|r| row(&mut state, &r.values))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 fn velocity_batch(
     cases: &std::path::Path,
     out: &std::path::Path,
@@ -210,44 +262,53 @@ fn velocity_batch(
     force: bool,
 ) -> Result<ExitCode> {
     let out = OutputFile::check(out, force)?;
+    opts.truncation.validate()?;
     let (rows, mut errors) = read_rows(cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
-    let mut cache = ParticleCache::default();
-    let mut text = String::from("chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms\n");
-    for row in &rows {
-        let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
-            continue;
-        };
-        let result = cache
-            .get(chi, beta, u0)
-            .and_then(|p| p.velocity(alpha, r, theta, opts));
-        match result {
-            Ok(v) => {
-                if !v.converged {
-                    errors.push(format!(
-                        "line {}: tolerance not reached (err_bound {:e} after {} terms)",
-                        row.line, v.err_bound, v.terms
-                    ));
-                }
-                let cells = [
-                    chi,
-                    beta,
-                    alpha,
-                    u0,
-                    r,
-                    theta,
-                    v.velocity.u_r,
-                    v.velocity.u_phi,
-                    v.velocity.omega_z,
-                    v.err_bound,
-                ];
-                let joined: Vec<String> = cells.iter().map(|&x| num(x)).collect();
-                text.push_str(&format!("{},{}\n", joined.join(","), v.terms));
-            }
-            Err(e) => errors.push(format!("line {}: {e}", row.line)),
-        }
-    }
+    let results = par_rows(&rows, |cache: &mut ParticleCache, v| {
+        velocity_row(cache, v, opts)
+    });
+    let header = String::from("chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms\n");
+    let (text, row_errors) = collect_rows(header, &rows, results);
+    errors.extend(row_errors);
     out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
+}
+
+/// One batch row of `series velocity`: the CSV line, or why the row failed.
+fn velocity_row(cache: &mut ParticleCache, values: &[f64], opts: &SeriesOptions) -> RowResult {
+    let [chi, beta, alpha, u0, r, theta] = values[..] else {
+        return RowResult::failed(format!("expected 6 values, found {}", values.len()));
+    };
+    let v = match cache
+        .get(chi, beta, u0)
+        .and_then(|p| p.velocity(alpha, r, theta, opts))
+    {
+        Ok(v) => v,
+        Err(e) => return RowResult::failed(e),
+    };
+    let [u_r, u_phi, omega_z] = v.velocity.components();
+    let cells = [
+        chi,
+        beta,
+        alpha,
+        u0,
+        r,
+        theta,
+        u_r,
+        u_phi,
+        omega_z,
+        v.err_bound,
+    ];
+    let joined: Vec<String> = cells.iter().map(|&x| num(x)).collect();
+    RowResult {
+        line: Some(format!("{},{}\n", joined.join(","), v.terms)),
+        error: (!v.converged).then(|| {
+            format!(
+                "tolerance not reached (err_bound {:e} after {} terms)",
+                v.err_bound, v.terms
+            )
+        }),
+    }
 }
 
 fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
@@ -261,11 +322,9 @@ fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
     if has_rp {
         cols.push("r_p");
     }
+    let truncation = args.truncation.truncation().validate()?;
     let (rows, mut errors) = read_rows(&args.cases, &cols)?;
-    let truncation = args.truncation.truncation();
-    let mut text = format!("{},c,err_bound\n", cols.join(","));
-    for row in &rows {
-        let v = &row.values;
+    let results = par_rows(&rows, |_: &mut (), v| {
         let point = FieldPoint {
             r_p: if has_rp { v[6] } else { 1.0 },
             theta_s: v[4],
@@ -276,19 +335,22 @@ fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
             r: v[2],
             theta: v[3],
         };
-        let result =
-            JanusBalance::new(v[0]).and_then(|b| concentration(b, placement, point, truncation));
-        match result {
+        match JanusBalance::new(v[0]).and_then(|b| concentration(b, placement, point, truncation)) {
             Ok(c) => {
                 let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
                 cells.push(num(c.value));
                 cells.push(num(c.err_bound));
-                text.push_str(&cells.join(","));
-                text.push('\n');
+                RowResult {
+                    line: Some(format!("{}\n", cells.join(","))),
+                    error: None,
+                }
             }
-            Err(e) => errors.push(format!("line {}: {e}", row.line)),
+            Err(e) => RowResult::failed(e),
         }
-    }
+    });
+    let (text, row_errors) =
+        collect_rows(format!("{},c,err_bound\n", cols.join(",")), &rows, results);
+    errors.extend(row_errors);
     out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
