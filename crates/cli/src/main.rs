@@ -25,6 +25,7 @@ macro_rules! outln {
     };
 }
 
+mod args;
 mod commands;
 mod output;
 mod table;

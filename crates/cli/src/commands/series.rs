@@ -8,6 +8,7 @@
 //! Malformed or invalid rows are reported with their line number; the other rows are still computed;
 //! the exit status is 1 if any row failed.
 
+use crate::args::BatchFiles;
 use crate::output::OutputFile;
 use crate::table::{num, read_rows, report, Row};
 use anyhow::{bail, Result};
@@ -109,17 +110,11 @@ pub struct VelocityArgs {
 /// Arguments of `janus series concentration`.
 #[derive(Debug, Args)]
 pub struct ConcentrationArgs {
-    /// Input CSV with header chi,alpha,r,theta,theta_s,phi_s (optional column r_p).
-    #[arg(long)]
-    pub cases: PathBuf,
-    /// Output CSV: the input columns plus c, err_bound.
-    #[arg(long)]
-    pub out: PathBuf,
+    /// Header chi,alpha,r,theta,theta_s,phi_s (optional column r_p); the output adds c, err_bound.
+    #[command(flatten)]
+    pub files: BatchFiles,
     #[command(flatten)]
     pub truncation: TruncationArgs,
-    /// Overwrite an existing output file.
-    #[arg(long)]
-    pub force: bool,
 }
 
 /// Run a series subcommand.
@@ -312,8 +307,8 @@ fn velocity_row(cache: &mut ParticleCache, values: &[f64], opts: &SeriesOptions)
 }
 
 fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
-    let out = OutputFile::check(&args.out, args.force)?;
-    let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
+    let out = args.files.output()?;
+    let header = std::fs::read_to_string(&args.files.cases).unwrap_or_default();
     let has_rp = header
         .lines()
         .next()
@@ -323,7 +318,7 @@ fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
         cols.push("r_p");
     }
     let truncation = args.truncation.truncation().validate()?;
-    let (rows, mut errors) = read_rows(&args.cases, &cols)?;
+    let (rows, mut errors) = read_rows(&args.files.cases, &cols)?;
     let results = par_rows(&rows, |_: &mut (), v| {
         let point = FieldPoint {
             r_p: if has_rp { v[6] } else { 1.0 },
