@@ -33,10 +33,6 @@ pub struct BemField {
 /// Mesh level used by `--velocity bem` (2034 DOF at chi = 0; about 1 s to assemble and factor).
 pub const DEFAULT_BEM_LEVEL: u32 = 3;
 
-fn bem_error(e: impl std::fmt::Display) -> DynamicsError {
-    DynamicsError::Bem(e.to_string())
-}
-
 impl BemField {
     /// Mesh, assemble and factor the particle of balance `chi` at mesh `level`.
     pub fn new(
@@ -51,7 +47,7 @@ impl BemField {
             finite("alpha", alpha)?,
             finite("u0", u0)?,
         );
-        let bem = JanusBem::new(finite("chi", chi)?, &MeshSpec::new(level)).map_err(bem_error)?;
+        let bem = JanusBem::new(finite("chi", chi)?, &MeshSpec::new(level))?;
         Ok(Self {
             bem,
             level,
@@ -87,8 +83,8 @@ impl VelocityField for BemField {
                 r,
                 theta,
             })
-            .map_err(bem_error)?;
-        let v = sol.velocity(self.beta, self.u0).map_err(bem_error)?;
+            ?;
+        let v = sol.velocity(self.beta, self.u0)?;
         if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }

@@ -1,10 +1,11 @@
 //! Typed errors of the dynamics crate. Every variant carries the offending value.
 
+use janus_particle::ParticleError;
 use janus_series::SeriesError;
 use thiserror::Error;
 
 /// What can go wrong when integrating trajectories or searching for fixed points.
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
 pub enum DynamicsError {
     /// The velocity source rejected its input.
     #[error(transparent)]
@@ -55,9 +56,10 @@ pub enum DynamicsError {
         /// What is missing.
         detail: &'static str,
     },
-    /// The boundary-element velocity source failed (mesh, assembly, solve or input).
-    #[error("BEM velocity source: {0}")]
-    Bem(String),
+    /// The boundary-element velocity source failed (mesh, assembly, solve or input); the detail is the
+    /// source error.
+    #[error("BEM velocity source")]
+    Bem(#[from] ParticleError),
     /// The velocity source returned a non-finite velocity.
     #[error("non-finite velocity at R = {r}, Theta = {theta}")]
     NonFiniteVelocity {
