@@ -76,14 +76,11 @@ impl BemField {
 
 impl VelocityField for BemField {
     fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, DynamicsError> {
-        let sol = self
-            .bem
-            .solve(Singularity {
-                alpha: self.alpha,
-                r,
-                theta,
-            })
-            ?;
+        let sol = self.bem.solve(Singularity {
+            alpha: self.alpha,
+            r,
+            theta,
+        })?;
         let v = sol.velocity(self.beta, self.u0)?;
         if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });

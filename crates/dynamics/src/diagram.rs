@@ -8,6 +8,7 @@ use crate::fixed_points::{find_fixed_points, FixedPoint, FixedPointKind, SearchO
 use janus_series::{JanusParticle, SeriesOptions};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::fmt::Write as _;
 
 /// Orientation classes of Fig. 3 (a), (b), (c).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -127,4 +128,99 @@ pub fn state_diagram(opts: &DiagramOptions) -> Result<Vec<DiagramCell>, Dynamics
             })
         })
         .collect()
+}
+
+/// `n` equally spaced values from `lo` to `hi` inclusive (`lo` alone if `n` is 1).
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| lo + (hi - lo) * k as f64 / (n - 1).max(1) as f64)
+        .collect()
+}
+
+impl DiagramOptions {
+    /// An `n` x `n` grid over `alpha` x `beta` (both ends included) with the search used by
+    /// `janus dynamics diagram`: R in `r`, 200 radial points, a 60 x 36 orbiting-state grid.
+    pub fn uniform(
+        chi: f64,
+        u0: f64,
+        alpha: (f64, f64),
+        beta: (f64, f64),
+        n: usize,
+        r: (f64, f64),
+    ) -> Result<Self, DynamicsError> {
+        if n < 2 {
+            return Err(DynamicsError::GridTooSmall {
+                name: "n",
+                value: n,
+                min: 2,
+            });
+        }
+        Ok(Self {
+            chi,
+            u0,
+            alphas: linspace(alpha.0, alpha.1, n),
+            betas: linspace(beta.0, beta.1, n),
+            search: SearchOptions {
+                r_min: r.0,
+                r_max: r.1,
+                n_radial: 200,
+                orbit_n_r: 60,
+                orbit_n_theta: 36,
+                orbiting: true,
+            },
+        })
+    }
+}
+
+/// Names of the coarse classes in `flags` joined by `+` ("none" if empty), e.g. `stable+saddle`.
+pub fn flag_name(f: u8) -> String {
+    let mut v = Vec::new();
+    for (b, n) in [
+        (flags::STABLE, "stable"),
+        (flags::UNSTABLE, "unstable"),
+        (flags::SADDLE, "saddle"),
+        (flags::OTHER, "degenerate"),
+    ] {
+        if f & b != 0 {
+            v.push(n);
+        }
+    }
+    if v.is_empty() {
+        "none".into()
+    } else {
+        v.join("+")
+    }
+}
+
+/// CSV of a diagram with header `alpha,beta,theta_0,theta_pi,theta_between,n_points,points`; the
+/// points column lists `kind:R=..:Theta=..:type` separated by `;`.
+pub fn diagram_csv(cells: &[DiagramCell]) -> String {
+    let mut s = String::from("alpha,beta,theta_0,theta_pi,theta_between,n_points,points\n");
+    for c in cells {
+        let pts: Vec<String> = c
+            .points
+            .iter()
+            .map(|p| {
+                format!(
+                    "{}:R={:.5}:Theta={:.5}:{}",
+                    p.kind.as_str(),
+                    p.r,
+                    p.theta,
+                    p.stability.as_str()
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{}",
+            c.alpha,
+            c.beta,
+            flag_name(c.classes[0]),
+            flag_name(c.classes[1]),
+            flag_name(c.classes[2]),
+            c.points.len(),
+            pts.join(";")
+        );
+    }
+    s
 }

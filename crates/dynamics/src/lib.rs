@@ -17,23 +17,31 @@
 //!   (dR/dt, dTheta/dt), eigenvalues and the type.
 //! - [`portrait`]: the (R, Theta) direction field (tops of paper Figs. 4-6).
 //! - [`diagram`]: which fixed points exist over an (alpha, beta) grid (paper Fig. 3), in parallel.
+//! - [`claims`]: the paper's claims (Figs. 3-7, SI) as [`Claim`] records with a [`Verdict`], and the
+//!   report of `janus dynamics report` ([`dynamics_report`]).
+//! - [`figures`]: the plots of all of the above (on `janus-plot`); [`tables`]: fixed points as text.
 //!
 //! Library code returns `Result<_, DynamicsError>` and never prints.
 
 pub mod bem_field;
+pub mod claims;
 pub mod diagram;
 pub mod error;
 pub mod field;
+pub mod figures;
 pub mod fixed_points;
 pub mod integrate;
 pub mod portrait;
+pub mod tables;
 
 pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
-pub use diagram::{state_diagram, DiagramCell, DiagramOptions, OrientationClass};
+pub use claims::{dynamics_report, Claim, DynamicsReport, ReportFigure, ReportOptions, Verdict};
+pub use diagram::{diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass};
 pub use error::DynamicsError;
 pub use field::{SeriesField, VelocityField, VelocitySource};
 pub use fixed_points::{
     classify, find_fixed_points, jacobian, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
 };
 pub use integrate::{integrate, EndReason, Method, Sample, State, Trajectory, TrajectoryOptions};
-pub use portrait::{direction_field, FieldSample, PortraitGrid};
+pub use portrait::{direction_field, phase_portrait, FieldSample, Portrait, PortraitGrid};
+pub use tables::{describe, fixed_point_table};

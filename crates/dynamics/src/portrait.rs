@@ -1,10 +1,15 @@
 //! The (R, Theta) phase portrait: the direction field of F = (dR/dt, dTheta/dt) (paper Eq. 1 with
-//! Theta = gamma - phi; tops of Figs. 4-6) on a regular grid.
+//! Theta = gamma - phi; tops of Figs. 4-6) on a regular grid, and [`phase_portrait`]: that field with
+//! the fixed points near it and a few trajectories across it (what `janus dynamics portrait` draws).
 
 use crate::error::{finite, DynamicsError};
 use crate::field::VelocityField;
+use crate::fixed_points::{find_fixed_points, FixedPoint, SearchOptions};
+use crate::integrate::{integrate, State, Trajectory, TrajectoryOptions};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
 
 /// A regular grid in (R, Theta).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,4 +112,74 @@ pub fn direction_field(
             })
         })
         .collect()
+}
+
+/// A phase portrait: the direction field on a grid, the fixed points near it and a few trajectories.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Portrait {
+    /// The direction field ([`direction_field`]).
+    pub samples: Vec<FieldSample>,
+    /// Fixed points searched over R in [max(r_min, 1.001), max(4 r_max, 50)].
+    pub points: Vec<FixedPoint>,
+    /// Six trajectories from fixed fractions of the grid (t <= 60, escape at 1.3 r_max).
+    pub trajectories: Vec<Trajectory>,
+}
+
+/// Starting points of the portrait's trajectories: (fraction of the R range, Theta / pi).
+const TRAJECTORY_STARTS: [(f64, f64); 6] = [
+    (0.25, 0.1),
+    (0.5, 0.5),
+    (0.75, 0.9),
+    (0.35, -0.3),
+    (0.6, -0.75),
+    (0.9, 0.25),
+];
+
+/// The direction field on `grid`, the fixed points of `field` and six trajectories across the grid.
+pub fn phase_portrait(
+    field: &dyn VelocityField,
+    grid: &PortraitGrid,
+) -> Result<Portrait, DynamicsError> {
+    let samples = direction_field(field, grid)?;
+    let search = SearchOptions {
+        r_min: grid.r_range.0.max(1.001),
+        r_max: (grid.r_range.1 * 4.0).max(50.0),
+        ..SearchOptions::default()
+    };
+    let points = find_fixed_points(field, &search)?;
+    let opts = TrajectoryOptions {
+        t_max: 60.0,
+        r_escape: grid.r_range.1 * 1.3,
+        contact_margin: (grid.r_range.0 - 1.0).max(1e-3),
+        record_every: 1,
+        ..TrajectoryOptions::default()
+    };
+    let (r0, r1) = grid.r_range;
+    let trajectories = TRAJECTORY_STARTS
+        .iter()
+        .map(|&(fr, th)| {
+            let r = r0 + fr * (r1 - r0);
+            integrate(field, State::from_r_phi_theta(r, 0.0, th * PI), &opts)
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(Portrait {
+        samples,
+        points,
+        trajectories,
+    })
+}
+
+impl Portrait {
+    /// CSV of the direction field with header `R,Theta,dR_dt,dTheta_dt,U_phi`.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("R,Theta,dR_dt,dTheta_dt,U_phi\n");
+        for p in &self.samples {
+            let _ = writeln!(
+                s,
+                "{:.10e},{:.10e},{:.10e},{:.10e},{:.10e}",
+                p.r, p.theta, p.dr_dt, p.dtheta_dt, p.u_phi
+            );
+        }
+        s
+    }
 }

@@ -2,6 +2,8 @@
 //! points, symmetries. Tolerances come from the integrators' errors (rtol 1e-12 gives ~1e-10 globally
 //! over the short times used here).
 
+mod claims;
+
 use janus_dynamics::*;
 use std::f64::consts::PI;
 
