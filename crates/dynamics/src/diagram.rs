@@ -4,7 +4,9 @@
 
 use crate::error::{finite, DynamicsError};
 use crate::field::SeriesField;
-use crate::fixed_points::{find_fixed_points, FixedPoint, FixedPointKind, SearchOptions};
+use crate::fixed_points::{
+    find_fixed_points, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
+};
 use janus_series::{JanusParticle, SeriesOptions};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -47,16 +49,98 @@ impl OrientationClass {
     }
 }
 
-/// Bit flags of the coarse stability classes present.
-pub mod flags {
+/// The coarse stability classes present among some fixed points (paper Fig. 3's colours): a set of
+/// {stable, unstable, saddle, degenerate}, stored as bits (1, 2, 4, 8 in that order; the order of
+/// [`Ord`] follows the bits). Displays as the names present joined by `+`, or `none`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Default, Serialize)]
+#[serde(transparent)]
+pub struct StabilityFlags(u8);
+
+impl StabilityFlags {
+    /// No fixed point.
+    pub const NONE: Self = Self(0);
     /// A stable node or focus.
-    pub const STABLE: u8 = 1;
+    pub const STABLE: Self = Self(1);
     /// An unstable node or focus.
-    pub const UNSTABLE: u8 = 2;
+    pub const UNSTABLE: Self = Self(2);
     /// A saddle.
-    pub const SADDLE: u8 = 4;
+    pub const SADDLE: Self = Self(4);
     /// A centre or degenerate point.
-    pub const OTHER: u8 = 8;
+    pub const OTHER: Self = Self(8);
+
+    /// The single classes with their names, in bit order.
+    const NAMED: [(Self, &'static str); 4] = [
+        (Self::STABLE, "stable"),
+        (Self::UNSTABLE, "unstable"),
+        (Self::SADDLE, "saddle"),
+        (Self::OTHER, "degenerate"),
+    ];
+
+    /// The class of one fixed point.
+    pub fn of(p: &FixedPoint) -> Self {
+        match p.stability {
+            StabilityType::StableNode | StabilityType::StableFocus => Self::STABLE,
+            StabilityType::UnstableNode | StabilityType::UnstableFocus => Self::UNSTABLE,
+            StabilityType::Saddle => Self::SADDLE,
+            StabilityType::Centre | StabilityType::Degenerate => Self::OTHER,
+        }
+    }
+
+    /// The classes of `self` and `other`.
+    pub const fn union(self, other: Self) -> Self {
+        Self(self.0 | other.0)
+    }
+
+    /// Add the classes of `other`.
+    pub fn insert(&mut self, other: Self) {
+        self.0 |= other.0;
+    }
+
+    /// Whether every class of `other` is present.
+    pub fn contains(self, other: Self) -> bool {
+        self.0 & other.0 == other.0
+    }
+
+    /// Whether any class of `other` is present.
+    pub fn intersects(self, other: Self) -> bool {
+        self.0 & other.0 != 0
+    }
+
+    /// Whether no class is present.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// The bits (1 stable, 2 unstable, 4 saddle, 8 degenerate).
+    pub fn bits(self) -> u8 {
+        self.0
+    }
+}
+
+impl std::ops::BitOr for StabilityFlags {
+    type Output = Self;
+    fn bitor(self, other: Self) -> Self {
+        self.union(other)
+    }
+}
+
+impl std::fmt::Display for StabilityFlags {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.is_empty() {
+            return f.write_str("none");
+        }
+        let mut first = true;
+        for (flag, name) in Self::NAMED {
+            if self.contains(flag) {
+                if !first {
+                    f.write_str("+")?;
+                }
+                f.write_str(name)?;
+                first = false;
+            }
+        }
+        Ok(())
+    }
 }
 
 /// One (alpha, beta) grid point.
@@ -66,8 +150,8 @@ pub struct DiagramCell {
     pub alpha: f64,
     /// Mobility ratio.
     pub beta: f64,
-    /// Per orientation class (Fig. 3 order): OR of [`flags`] of the fixed points found.
-    pub classes: [u8; 3],
+    /// Per orientation class (Fig. 3 order): the stability classes of the fixed points found.
+    pub classes: [StabilityFlags; 3],
     /// The fixed points found.
     pub points: Vec<FixedPoint>,
 }
@@ -85,16 +169,6 @@ pub struct DiagramOptions {
     pub betas: Vec<f64>,
     /// Fixed-point search per grid point.
     pub search: SearchOptions,
-}
-
-/// Coarse flag of one fixed point.
-pub fn flag_of(p: &FixedPoint) -> u8 {
-    match p.stability.coarse() {
-        "stable" => flags::STABLE,
-        "unstable" => flags::UNSTABLE,
-        "saddle" => flags::SADDLE,
-        _ => flags::OTHER,
-    }
 }
 
 /// Compute the diagram (row-major: betas outer, alphas inner).
@@ -115,10 +189,9 @@ pub fn state_diagram(opts: &DiagramOptions) -> Result<Vec<DiagramCell>, Dynamics
         .map(|&(i, alpha)| {
             let field = SeriesField::from_particle(particles[i], alpha, SeriesOptions::default())?;
             let points = find_fixed_points(&field, &opts.search)?;
-            let mut classes = [0u8; 3];
+            let mut classes = [StabilityFlags::NONE; 3];
             for p in &points {
-                let c = OrientationClass::of(p) as usize;
-                classes[c] |= flag_of(p);
+                classes[OrientationClass::of(p) as usize].insert(StabilityFlags::of(p));
             }
             Ok(DiagramCell {
                 alpha,
@@ -172,26 +245,6 @@ impl DiagramOptions {
     }
 }
 
-/// Names of the coarse classes in `flags` joined by `+` ("none" if empty), e.g. `stable+saddle`.
-pub fn flag_name(f: u8) -> String {
-    let mut v = Vec::new();
-    for (b, n) in [
-        (flags::STABLE, "stable"),
-        (flags::UNSTABLE, "unstable"),
-        (flags::SADDLE, "saddle"),
-        (flags::OTHER, "degenerate"),
-    ] {
-        if f & b != 0 {
-            v.push(n);
-        }
-    }
-    if v.is_empty() {
-        "none".into()
-    } else {
-        v.join("+")
-    }
-}
-
 /// CSV of a diagram with header `alpha,beta,theta_0,theta_pi,theta_between,n_points,points`; the
 /// points column lists `kind:R=..:Theta=..:type` separated by `;`.
 pub fn diagram_csv(cells: &[DiagramCell]) -> String {
@@ -215,9 +268,9 @@ pub fn diagram_csv(cells: &[DiagramCell]) -> String {
             "{},{},{},{},{},{},{}",
             c.alpha,
             c.beta,
-            flag_name(c.classes[0]),
-            flag_name(c.classes[1]),
-            flag_name(c.classes[2]),
+            c.classes[0],
+            c.classes[1],
+            c.classes[2],
             c.points.len(),
             pts.join(";")
         );

@@ -7,7 +7,7 @@
 //! wrapped to [-1, 1]; marker shapes by stability: circle = stable, square = unstable, triangle =
 //! saddle, diamond = degenerate/centre.
 
-use crate::diagram::{flag_name, DiagramCell, OrientationClass};
+use crate::diagram::{DiagramCell, OrientationClass, StabilityFlags};
 use crate::fixed_points::StabilityType;
 use crate::integrate::Trajectory;
 use crate::portrait::{Portrait, PortraitGrid};
@@ -258,19 +258,19 @@ pub fn diagram_figures(cells: &[DiagramCell], n: usize, title: &str) -> Vec<Figu
                 Axis::linear("alpha"),
                 Axis::linear("beta"),
             );
-            let mut by: BTreeMap<u8, Vec<(f64, f64)>> = Default::default();
+            let mut by: BTreeMap<StabilityFlags, Vec<(f64, f64)>> = Default::default();
             for c in cells {
                 by.entry(c.classes[k]).or_default().push((c.alpha, c.beta));
             }
             for (f, pts) in by {
-                if f == 0 {
+                if f.is_empty() {
                     continue;
                 }
                 let color = match f {
-                    1 => Rgb(0, 160, 0),
-                    2 => Rgb(210, 0, 0),
-                    4 => Rgb(40, 80, 230),
-                    _ => janus_plot::palette(f as usize + 3),
+                    StabilityFlags::STABLE => Rgb(0, 160, 0),
+                    StabilityFlags::UNSTABLE => Rgb(210, 0, 0),
+                    StabilityFlags::SADDLE => Rgb(40, 80, 230),
+                    _ => janus_plot::palette(usize::from(f.bits()) + 3),
                 };
                 fig.push(Layer::Markers {
                     points: pts,
@@ -278,7 +278,7 @@ pub fn diagram_figures(cells: &[DiagramCell], n: usize, title: &str) -> Vec<Figu
                     color,
                     size: (170 / n as u32).clamp(2, 12),
                     filled: true,
-                    label: Some(flag_name(f)),
+                    label: Some(f.to_string()),
                 });
             }
             fig.push(Layer::Line {

@@ -36,7 +36,9 @@ pub mod tables;
 
 pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
 pub use claims::{dynamics_report, Claim, DynamicsReport, ReportFigure, ReportOptions, Verdict};
-pub use diagram::{diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass};
+pub use diagram::{
+    diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass, StabilityFlags,
+};
 pub use error::DynamicsError;
 pub use field::{SeriesField, VelocityField, VelocitySource};
 pub use fixed_points::{

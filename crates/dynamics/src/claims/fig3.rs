@@ -3,7 +3,7 @@
 //! stability ([`crate::diagram`]).
 
 use super::{Claim, Verdict};
-use crate::diagram::{flags, DiagramCell};
+use crate::diagram::{DiagramCell, StabilityFlags};
 use crate::fixed_points::{FixedPointKind, StabilityType};
 use std::collections::BTreeSet;
 
@@ -36,7 +36,7 @@ pub fn fig3c_claim(cells: &[DiagramCell], n: usize) -> Claim {
 pub fn fig3a_claim(cells: &[DiagramCell]) -> Claim {
     let theta0_nonsaddle: Vec<String> = cells
         .iter()
-        .filter(|c| c.classes[0] & (flags::STABLE | flags::UNSTABLE) != 0)
+        .filter(|c| c.classes[0].intersects(StabilityFlags::STABLE | StabilityFlags::UNSTABLE))
         .map(|c| format!("({}, {})", c.alpha, c.beta))
         .collect();
     Claim {

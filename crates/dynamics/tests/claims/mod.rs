@@ -6,7 +6,7 @@
 use janus_dynamics::claims::{
     self, bem_confirmation, cases, fig3, fig6, orders, si, Claim, Verdict,
 };
-use janus_dynamics::diagram::DiagramCell;
+use janus_dynamics::diagram::{DiagramCell, StabilityFlags};
 use janus_dynamics::*;
 use janus_series::{JanusParticle, SeriesOptions, Truncation};
 use std::f64::consts::PI;
@@ -152,19 +152,31 @@ fn claims_table_prints_the_verdict_words() {
 
 #[test]
 fn fig3_verdicts_on_hand_built_cells() {
-    let cell = |alpha, points: Vec<FixedPoint>, theta0: u8| DiagramCell {
+    let cell = |alpha, points: Vec<FixedPoint>, theta0: StabilityFlags| DiagramCell {
         alpha,
         beta: 0.0,
-        classes: [theta0, 0, 0],
+        classes: [theta0, StabilityFlags::NONE, StabilityFlags::NONE],
         points,
     };
     let saddles = vec![
-        cell(1.0, vec![fp(Orbiting, 20.0, 1.5, Saddle)], 0),
-        cell(2.0, vec![fp(Stationary, 3.0, 0.0, UnstableNode)], 2),
+        cell(
+            1.0,
+            vec![fp(Orbiting, 20.0, 1.5, Saddle)],
+            StabilityFlags::NONE,
+        ),
+        cell(
+            2.0,
+            vec![fp(Stationary, 3.0, 0.0, UnstableNode)],
+            StabilityFlags::UNSTABLE,
+        ),
     ];
     assert_eq!(fig3::fig3c_claim(&saddles, 2).verdict, Verdict::Confirmed);
     let mut mixed = saddles.clone();
-    mixed.push(cell(3.0, vec![fp(Orbiting, 1.2, 2.8, StableFocus)], 0));
+    mixed.push(cell(
+        3.0,
+        vec![fp(Orbiting, 1.2, 2.8, StableFocus)],
+        StabilityFlags::NONE,
+    ));
     let c = fig3::fig3c_claim(&mixed, 2);
     assert_eq!(c.verdict, Verdict::Refuted);
     assert_eq!(
@@ -352,4 +364,32 @@ fn bem_confirmation_of_fig5c() -> Result<(), DynamicsError> {
         pts.len()
     )));
     Ok(())
+}
+
+/// The flags' names are those of `diagram.csv`, in bit order, and `of` follows the coarse class.
+#[test]
+fn stability_flags_display_and_classify() {
+    assert_eq!(StabilityFlags::NONE.to_string(), "none");
+    assert_eq!(StabilityFlags::OTHER.to_string(), "degenerate");
+    let all = StabilityFlags::SADDLE | StabilityFlags::STABLE | StabilityFlags::OTHER;
+    assert_eq!(all.to_string(), "stable+saddle+degenerate");
+    assert_eq!(all.bits(), 1 + 4 + 8);
+    assert!(all.contains(StabilityFlags::STABLE | StabilityFlags::SADDLE));
+    assert!(!all.intersects(StabilityFlags::UNSTABLE));
+    for t in [
+        StableNode,
+        StableFocus,
+        UnstableNode,
+        StabilityType::UnstableFocus,
+        Saddle,
+        StabilityType::Centre,
+        Degenerate,
+    ] {
+        let f = StabilityFlags::of(&fp(Stationary, 2.0, 0.0, t));
+        let name = match t.coarse() {
+            "other" => "degenerate",
+            c => c,
+        };
+        assert_eq!(f.to_string(), name, "{t:?}");
+    }
 }
