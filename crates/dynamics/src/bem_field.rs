@@ -82,14 +82,10 @@ impl VelocityField for BemField {
             theta,
         })?;
         let v = sol.velocity(self.beta, self.u0)?;
-        if !(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite()) {
+        if !v.is_finite() {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }
-        Ok(PlanarVelocity {
-            u_r: v.u_r,
-            u_phi: v.u_phi,
-            omega_z: v.omega_z,
-        })
+        Ok(v)
     }
 
     fn speed_scale(&self) -> f64 {

@@ -82,18 +82,12 @@ impl VelocityField for SeriesField {
     fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, DynamicsError> {
         let v = self
             .particle
-            .velocity(self.alpha, r, theta, &self.options)?;
-        if !(v.velocity.u_r.is_finite()
-            && v.velocity.u_phi.is_finite()
-            && v.velocity.omega_z.is_finite())
-        {
+            .velocity(self.alpha, r, theta, &self.options)?
+            .velocity;
+        if !v.is_finite() {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }
-        Ok(PlanarVelocity {
-            u_r: v.velocity.u_r,
-            u_phi: v.velocity.u_phi,
-            omega_z: v.velocity.omega_z,
-        })
+        Ok(v)
     }
 
     fn speed_scale(&self) -> f64 {
