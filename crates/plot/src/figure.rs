@@ -1,0 +1,183 @@
+//! The figure model: a [`Figure`] (title, two [`Axis`]es, a list of [`Layer`]s), the layer types
+//! ([`Layer::Line`], [`Layer::Markers`] with [`Marker`] shapes, [`Layer::Arrows`] of [`Arrow`]s,
+//! [`Layer::HeatMap`], [`Layer::Text`]) and the helpers [`line_plot`] and [`scatter_plot`].
+//!
+//! All coordinates are data coordinates (an arrow goes from `(x, y)` to `(x + dx, y + dy)`).
+
+use crate::axis::Axis;
+use crate::color::{palette, ColorMap, Rgb};
+
+/// Marker shapes for scatter layers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Marker {
+    /// Circle.
+    Circle,
+    /// Axis-aligned square.
+    Square,
+    /// Upward triangle.
+    Triangle,
+    /// Diamond.
+    Diamond,
+    /// Diagonal cross.
+    Cross,
+    /// Five-pointed star.
+    Star,
+}
+
+/// One arrow, from `(x, y)` to `(x + dx, y + dy)` in data units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arrow {
+    /// Tail x.
+    pub x: f64,
+    /// Tail y.
+    pub y: f64,
+    /// Extent along x.
+    pub dx: f64,
+    /// Extent along y.
+    pub dy: f64,
+}
+
+/// One thing drawn on a figure.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Layer {
+    /// A polyline; NaN points break it.
+    Line {
+        /// The vertices.
+        points: Vec<(f64, f64)>,
+        /// Colour.
+        color: Rgb,
+        /// Stroke width in pixels.
+        width: u32,
+        /// Legend entry.
+        label: Option<String>,
+    },
+    /// Markers at points.
+    Markers {
+        /// The positions.
+        points: Vec<(f64, f64)>,
+        /// Shape.
+        marker: Marker,
+        /// Colour.
+        color: Rgb,
+        /// Half-size in pixels.
+        size: u32,
+        /// Filled or outline only.
+        filled: bool,
+        /// Legend entry.
+        label: Option<String>,
+    },
+    /// Arrows with heads of `head` pixels.
+    Arrows {
+        /// The arrows.
+        arrows: Vec<Arrow>,
+        /// Colour.
+        color: Rgb,
+        /// Stroke width in pixels.
+        width: u32,
+        /// Head length in pixels.
+        head: u32,
+    },
+    /// A heat map over a rectilinear grid, with a colour bar.
+    HeatMap {
+        /// nx + 1 cell edges along x (increasing).
+        x_edges: Vec<f64>,
+        /// ny + 1 cell edges along y (increasing).
+        y_edges: Vec<f64>,
+        /// ny * nx values, row-major (row j lies between `y_edges[j]` and `y_edges[j + 1]`).
+        values: Vec<f64>,
+        /// Colour map.
+        colormap: ColorMap,
+        /// Value range mapped to [0, 1]; `None` = the finite values' range.
+        range: Option<(f64, f64)>,
+        /// Colour bar label (no bar when empty).
+        label: String,
+    },
+    /// A text label at a data position.
+    Text {
+        /// x.
+        x: f64,
+        /// y.
+        y: f64,
+        /// The text.
+        text: String,
+        /// Font size in pixels.
+        size: u32,
+        /// Colour.
+        color: Rgb,
+    },
+}
+
+/// A figure: title, axes and layers.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Figure {
+    /// Caption above the plot.
+    pub title: String,
+    /// Horizontal axis.
+    pub x: Axis,
+    /// Vertical axis.
+    pub y: Axis,
+    /// What to draw, in order.
+    pub layers: Vec<Layer>,
+    /// Widen one range so that one data unit has the same length on both axes (linear axes only).
+    pub equal_aspect: bool,
+}
+
+impl Figure {
+    /// An empty figure.
+    pub fn new(title: &str, x: Axis, y: Axis) -> Self {
+        Self {
+            title: title.to_string(),
+            x,
+            y,
+            layers: Vec::new(),
+            equal_aspect: false,
+        }
+    }
+    /// Add a layer.
+    pub fn with(mut self, layer: Layer) -> Self {
+        self.layers.push(layer);
+        self
+    }
+    /// Add a layer in place.
+    pub fn push(&mut self, layer: Layer) {
+        self.layers.push(layer);
+    }
+}
+
+/// A line plot: one coloured polyline per `(label, points)`.
+pub fn line_plot(title: &str, x: Axis, y: Axis, series: &[(String, Vec<(f64, f64)>)]) -> Figure {
+    let mut f = Figure::new(title, x, y);
+    for (i, (label, pts)) in series.iter().enumerate() {
+        f.push(Layer::Line {
+            points: pts.clone(),
+            color: palette(i),
+            width: 2,
+            label: Some(label.clone()),
+        });
+    }
+    f
+}
+
+/// A scatter plot: one marker shape and colour per `(label, points)`.
+pub fn scatter_plot(title: &str, x: Axis, y: Axis, series: &[(String, Vec<(f64, f64)>)]) -> Figure {
+    const SHAPES: [Marker; 6] = [
+        Marker::Circle,
+        Marker::Square,
+        Marker::Triangle,
+        Marker::Diamond,
+        Marker::Cross,
+        Marker::Star,
+    ];
+    let mut f = Figure::new(title, x, y);
+    for (i, (label, pts)) in series.iter().enumerate() {
+        f.push(Layer::Markers {
+            points: pts.clone(),
+            marker: SHAPES[i % SHAPES.len()],
+            color: palette(i),
+            size: 5,
+            filled: true,
+            label: Some(label.clone()),
+        });
+    }
+    f
+}
