@@ -46,7 +46,6 @@ pub struct OutputFolder {
 
 impl OutputFolder {
     /// Create the folder; its file names are checked with [`OutputDir::files`] before any work.
-    #[allow(dead_code)] // TEMP until the folder commands adopt it
     pub fn create(&self) -> Result<OutputDir> {
         OutputDir::create(&self.out, self.force)
     }

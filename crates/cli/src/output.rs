@@ -35,7 +35,6 @@ impl OutputFile {
     }
 
     /// The path.
-    #[allow(dead_code)] // TEMP
     pub fn path(&self) -> &Path {
         &self.path
     }
@@ -46,7 +45,6 @@ impl OutputFile {
     }
 }
 
-#[allow(dead_code)] // TEMP until the folder commands adopt it
 /// An output folder: created up front, and every file name it will receive checked up front.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutputDir {
@@ -54,7 +52,6 @@ pub struct OutputDir {
     force: bool,
 }
 
-#[allow(dead_code)] // TEMP
 impl OutputDir {
     /// Create `dir` (and its parents) if needed; refuse a path that exists and is not a folder.
     pub fn create(dir: &Path, force: bool) -> Result<Self> {
@@ -69,11 +66,6 @@ impl OutputDir {
             dir: dir.to_path_buf(),
             force,
         })
-    }
-
-    /// The folder.
-    pub fn path(&self) -> &Path {
-        &self.dir
     }
 
     /// The checked output file `name` inside the folder.
@@ -223,9 +215,9 @@ mod tests {
     fn output_dir_checks_every_name_up_front() {
         let d = scratch("dir");
         let out = OutputDir::create(&d.join("out"), false).unwrap();
-        fs::write(out.path().join("b.md"), b"old").unwrap();
+        fs::write(d.join("out").join("b.md"), b"old").unwrap();
         assert!(out.files(["a.csv", "b.md"]).is_err());
-        assert!(!out.path().join("a.csv").exists());
+        assert!(!d.join("out").join("a.csv").exists());
         let file = d.join("plain");
         fs::write(&file, b"x").unwrap();
         assert!(OutputDir::create(&file, true).is_err());

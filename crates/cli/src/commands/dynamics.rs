@@ -1,15 +1,15 @@
 //! `janus dynamics ...`: trajectories (paper Eq. 1), fixed points, (R, Theta) phase portraits (tops of
 //! Figs. 4-6), the (alpha, beta) state diagram (Fig. 3) and the paper-claims report (docs/dynamics.md).
 //!
-//! Every output file goes through `write_atomic` (refuses to overwrite without `--force`).
+//! Every output file is checked before computing and written atomically ([`crate::output`]).
 
-use crate::output::write_atomic;
+use crate::args::OutputFolder;
+use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_dynamics::figures::{diagram_figures, portrait_figure, trajectory_figure};
 use janus_dynamics::*;
 use serde::Serialize;
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Dynamics subcommands.
@@ -122,12 +122,8 @@ pub struct TrajectoryArgs {
     /// Write every n-th step to the CSV.
     #[arg(long, default_value_t = 1)]
     every: usize,
-    /// Output directory.
-    #[arg(long)]
-    out: PathBuf,
-    /// Overwrite existing files.
-    #[arg(long)]
-    force: bool,
+    #[command(flatten)]
+    out: OutputFolder,
 }
 
 /// `fixed-points` arguments.
@@ -163,12 +159,8 @@ pub struct PortraitArgs {
     /// Grid points along Theta (over (-pi, pi)).
     #[arg(long, default_value_t = 48)]
     n_theta: usize,
-    /// Output directory.
-    #[arg(long)]
-    out: PathBuf,
-    /// Overwrite existing files.
-    #[arg(long)]
-    force: bool,
+    #[command(flatten)]
+    out: OutputFolder,
 }
 
 /// `diagram` arguments.
@@ -195,29 +187,31 @@ pub struct DiagramArgs {
     /// Largest R searched.
     #[arg(long, default_value_t = 100.0)]
     r_max: f64,
-    /// Output directory.
-    #[arg(long)]
-    out: PathBuf,
-    /// Overwrite existing files.
-    #[arg(long)]
-    force: bool,
+    #[command(flatten)]
+    out: OutputFolder,
 }
 
 /// `report` arguments.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Output directory (report.md and PNGs).
-    #[arg(long)]
-    out: PathBuf,
+    /// Output folder: report.md, diagram.csv and the figures' PNGs.
+    #[command(flatten)]
+    out: OutputFolder,
     /// State-diagram grid points per axis.
     #[arg(long, default_value_t = 25)]
     diagram_n: usize,
     /// Skip the BEM confirmation of the fixed points.
     #[arg(long)]
     no_bem: bool,
-    /// Overwrite existing files.
-    #[arg(long)]
-    force: bool,
+}
+
+/// The output folder created and the named files in it checked, before any computing.
+fn files<const N: usize>(out: &OutputFolder, names: [&str; N]) -> Result<[OutputFile; N]> {
+    let dir = out.create()?;
+    let checked = dir.files(names)?;
+    checked
+        .try_into()
+        .map_err(|_| anyhow::anyhow!("internal: output file count"))
 }
 
 /// Run a dynamics subcommand.
@@ -229,10 +223,6 @@ pub fn run(cmd: DynamicsCommand) -> Result<ExitCode> {
         DynamicsCommand::Diagram(a) => diagram(a),
         DynamicsCommand::Report(a) => report(a),
     }
-}
-
-fn out_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
 }
 
 fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
@@ -262,19 +252,15 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
         record_every: a.every,
         ..TrajectoryOptions::default()
     };
+    let [csv, png_file] = files(&a.out, ["trajectory.csv", "trajectory.png"])?;
     let tr = integrate(
         field.as_ref(),
         State::from_r_phi_theta(a.r0, a.phi0, a.theta0),
         &opts,
     )?;
-    out_dir(&a.out)?;
-    write_atomic(
-        &a.out.join("trajectory.csv"),
-        tr.to_csv().as_bytes(),
-        a.force,
-    )?;
+    csv.write(tr.to_csv().as_bytes())?;
     let png = janus_plot::render_png(&trajectory_figure(&[&tr], &a.p.title()), 800, 800)?;
-    write_atomic(&a.out.join("trajectory.png"), &png, a.force)?;
+    png_file.write(&png)?;
     let last = tr.last().copied();
     outln!("end: {}", tr.end);
     if let Some(s) = last {
@@ -338,11 +324,11 @@ fn portrait(a: PortraitArgs) -> Result<ExitCode> {
         n_theta: a.n_theta,
         ..PortraitGrid::default()
     };
+    let [csv, png_file] = files(&a.out, ["portrait.csv", "portrait.png"])?;
     let d = phase_portrait(field.as_ref(), &grid)?;
-    out_dir(&a.out)?;
-    write_atomic(&a.out.join("portrait.csv"), d.to_csv().as_bytes(), a.force)?;
+    csv.write(d.to_csv().as_bytes())?;
     let png = janus_plot::render_png(&portrait_figure(&d, &grid, &a.p.title()), 900, 700)?;
-    write_atomic(&a.out.join("portrait.png"), &png, a.force)?;
+    png_file.write(&png)?;
     outln!("{}", fixed_point_table(&d.points));
     Ok(ExitCode::SUCCESS)
 }
@@ -359,26 +345,27 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
         a.n,
         (a.r_min, a.r_max),
     )?;
+    let [csv, png_file] = files(&a.out, ["diagram.csv", "diagram.png"])?;
     let cells = state_diagram(&opts)?;
-    out_dir(&a.out)?;
-    write_atomic(
-        &a.out.join("diagram.csv"),
-        diagram_csv(&cells).as_bytes(),
-        a.force,
-    )?;
+    csv.write(diagram_csv(&cells).as_bytes())?;
     let mut figs = diagram_figures(&cells, a.n, &format!("chi={} U0={}", a.chi, a.u0));
     for f in &mut figs {
         f.x.range = Some((a.alpha[0] - 1.0, a.alpha[1] + 1.0));
         f.y.range = Some((a.beta[0] - 1.0, a.beta[1] + 1.0));
     }
     let png = janus_plot::render_panels_png(&figs, 3, 560, 520)?;
-    write_atomic(&a.out.join("diagram.png"), &png, a.force)?;
-    outln!("{} grid points written to {}", cells.len(), a.out.display());
+    png_file.write(&png)?;
+    outln!(
+        "{} grid points written to {}",
+        cells.len(),
+        a.out.out.display()
+    );
     Ok(ExitCode::SUCCESS)
 }
 
 fn report(a: ReportArgs) -> Result<ExitCode> {
-    out_dir(&a.out)?;
+    let [csv, md] = files(&a.out, ["diagram.csv", "report.md"])?;
+    let dir = a.out.create()?;
     let rep = dynamics_report(&ReportOptions {
         diagram_n: a.diagram_n,
         bem: !a.no_bem,
@@ -387,14 +374,10 @@ fn report(a: ReportArgs) -> Result<ExitCode> {
         let png = fig
             .render_png()
             .with_context(|| format!("cannot draw {}", fig.file))?;
-        write_atomic(&a.out.join(&fig.file), &png, a.force)?;
+        dir.file(&fig.file)?.write(&png)?;
     }
-    write_atomic(
-        &a.out.join("diagram.csv"),
-        rep.diagram_csv().as_bytes(),
-        a.force,
-    )?;
-    write_atomic(&a.out.join("report.md"), rep.markdown.as_bytes(), a.force)?;
-    outln!("report written to {}", a.out.join("report.md").display());
+    csv.write(rep.diagram_csv().as_bytes())?;
+    md.write(rep.markdown.as_bytes())?;
+    outln!("report written to {}", md.path().display());
     Ok(ExitCode::SUCCESS)
 }
