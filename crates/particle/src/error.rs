@@ -38,7 +38,36 @@ pub enum ParticleError {
         /// Azimuth.
         phi_s: f64,
     },
-    /// Gradient recovery failed (wrapped BEM error message).
-    #[error("gradient recovery: {0}")]
-    Recovery(String),
+    /// The local least-squares gradient recovery failed (computed once per solution and shared, hence
+    /// the `Arc`).
+    #[error("gradient recovery: {source}")]
+    Recovery {
+        /// The BEM's error.
+        #[source]
+        source: std::sync::Arc<janus_bem::BemError>,
+    },
+    /// The mesh carries no emitting/absorbing cap labels.
+    #[error("the mesh carries no emitting/absorbing cap labels")]
+    NoCapLabels,
+    /// One cap has no element (the rim plane `z = -chi` misses the mesh).
+    #[error("no {cap:?} element (the rim plane z = -chi misses the mesh)")]
+    EmptyCap {
+        /// The cap without elements.
+        cap: janus_mesh::Cap,
+    },
+    /// The particle parameters' chi is not the chi the meshes were built for.
+    #[error("particle chi = {params} but the meshes were built for chi = {mesh}")]
+    ChiMismatch {
+        /// The parameters' chi.
+        params: f64,
+        /// The meshes' chi.
+        mesh: f64,
+    },
+    /// The Gram matrix of the ten degree-2 tangent fields on the Stokes surface rule is singular (the
+    /// flow's moment correction, [`crate::flow::moments`]).
+    #[error("singular Gram matrix of the degree-2 tangent fields on a Stokes mesh of {elements} elements")]
+    SingularMomentGram {
+        /// Elements of the Stokes mesh.
+        elements: usize,
+    },
 }

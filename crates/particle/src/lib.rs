@@ -25,6 +25,7 @@
 //! with the cap on the left seen from outside). The rim is a ring of mesh edges.
 
 pub mod error;
+pub mod flow;
 pub mod frame;
 pub mod problem;
 pub mod reference;
@@ -32,10 +33,11 @@ pub mod stokes_route;
 pub mod velocity;
 
 pub use error::ParticleError;
+pub use flow::{FlowSolution, JanusFlow};
 pub use janus_core::PlanarVelocity;
 pub use problem::{
-    caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NodalField, Refinement, Singularity,
-    SlipGradient, SurfaceSample,
+    caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NearContact, NodalField, Refinement,
+    Singularity, SlipGradient, SurfaceSample,
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 

@@ -14,7 +14,7 @@ use janus_mesh::{
 };
 use nalgebra::{Point3, Vector3};
 use std::collections::HashSet;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Local refinement toward a surface point (mesh frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,6 +99,43 @@ impl MeshSpec {
     pub fn with_solver(mut self, solver: SolverKind) -> Self {
         self.solver = solver;
         self
+    }
+}
+
+/// The two tuned policies of [`MeshSpec::for_distance`]: how a mesh is refined toward the surface point
+/// nearest a close singularity (gap `R - 1`). Ring-generator edge at level `l`: `h_l = 1.2 / 2^l`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NearContact {
+    /// `janus bem velocity`'s rows: for `1 < R < 1.5` and `level > 1` the mesh one level coarser,
+    /// refined `ceil(log2(h_(level-1) / gap)) + 1` rounds (at least 1, at most 10) from a first radius
+    /// `4 gap` clamped to `[0.05, 1]`; otherwise the plain mesh at `level`.
+    Batch,
+    /// The validation table's near-contact scenes: the mesh at `level`, always refined, until the edge
+    /// near the point is about `gap / 4`: `ceil(log2(h_level / (gap / 4)))` rounds clamped to `[0, 8]`,
+    /// from a first radius `6 gap` clamped to `[0.2, 0.8]`.
+    Validation,
+}
+
+impl MeshSpec {
+    /// The mesh for a singularity at distance `r` and orientation `theta` by `policy` ([`NearContact`]);
+    /// uniform, curved P2, exact sphere otherwise ([`MeshSpec::new`]).
+    pub fn for_distance(level: u32, r: f64, theta: f64, policy: NearContact) -> Self {
+        let gap = r - 1.0;
+        match policy {
+            NearContact::Batch if r < 1.5 && r > 1.0 && level > 1 => {
+                let h_base = 1.2 / f64::from(1u32 << (level - 1));
+                let rounds = ((h_base / gap).log2().ceil().max(0.0) as u32 + 1).min(10);
+                let r0 = (4.0 * gap).clamp(0.05, 1.0);
+                MeshSpec::new(level - 1).refined_toward(r, theta, r0, rounds)
+            }
+            NearContact::Batch => MeshSpec::new(level),
+            NearContact::Validation => {
+                let edge = 1.2 / f64::from(1u32 << level);
+                let target = 0.25 * gap;
+                let levels = (edge / target).log2().ceil().clamp(0.0, 8.0) as u32;
+                MeshSpec::new(level).refined_toward(r, theta, (6.0 * gap).clamp(0.2, 0.8), levels)
+            }
+        }
     }
 }
 
@@ -315,30 +352,13 @@ impl JanusBem {
             });
         }
         validate(mesh, &ValidateOptions::default()).into_result()?;
-        let caps = mesh.caps().ok_or(ParticleError::InvalidParameter {
-            name: "cap labels",
-            value: 0.0,
-            reason: "the mesh carries no emitting/absorbing cap labels",
-        })?;
-        let groups = cap_groups(caps);
-        for (g, reason) in [
-            (
-                0,
-                "no emitting element (the rim plane z = -chi misses the mesh)",
-            ),
-            (
-                1,
-                "no absorbing element (the rim plane z = -chi misses the mesh)",
-            ),
-        ] {
-            if !groups.contains(&g) {
-                return Err(ParticleError::InvalidParameter {
-                    name: "cap labels",
-                    value: g as f64,
-                    reason,
-                });
+        let caps = mesh.caps().ok_or(ParticleError::NoCapLabels)?;
+        for cap in [Cap::Emitting, Cap::Absorbing] {
+            if !caps.contains(&cap) {
+                return Err(ParticleError::EmptyCap { cap });
             }
         }
+        let groups = cap_groups(caps);
         let space = BoundarySpace::linear(mesh, &spec.quadrature)?.with_groups(groups)?;
         let absorbing_edges = absorbing_edges(&space);
         let mut rim = Vec::new();
@@ -488,7 +508,7 @@ pub struct JanusSolution<'a> {
     pub residual: f64,
     /// Seconds for right-hand side and solve.
     pub solve_s: f64,
-    pub(crate) recovered: OnceLock<Result<RecoveredGradient, janus_bem::BemError>>,
+    pub(crate) recovered: OnceLock<Result<RecoveredGradient, Arc<janus_bem::BemError>>>,
 }
 
 /// Which surface gradient of the Laplace solution a slip uses.
@@ -531,12 +551,11 @@ impl JanusSolution<'_> {
                     }
                 })
                 .collect();
-            recover_gradient(s, &self.u, &normals, &self.bem.recovery)
+            recover_gradient(s, &self.u, &normals, &self.bem.recovery).map_err(Arc::new)
         });
-        match r {
-            Ok(g) => Ok(g),
-            Err(e) => Err(ParticleError::Recovery(e.to_string())),
-        }
+        r.as_ref().map_err(|e| ParticleError::Recovery {
+            source: Arc::clone(e),
+        })
     }
 
     /// `C`, the recovered `grad_s C`, the interpolant's `grad_s C` (mesh frame) and the unit normal on

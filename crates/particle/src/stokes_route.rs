@@ -245,11 +245,7 @@ impl StokesRoute {
             }
         };
         if space.groups().len() != space.elements().len() {
-            return Err(ParticleError::InvalidParameter {
-                name: "cap labels",
-                value: space.groups().len() as f64,
-                reason: "the particle's mesh carries no emitting/absorbing cap labels",
-            });
+            return Err(ParticleError::NoCapLabels);
         }
         let problem = StokesProblem::new(space, opts)?;
         let same = mesh == StokesMesh::Same;

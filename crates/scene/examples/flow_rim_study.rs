@@ -11,10 +11,8 @@
 //! assembly quadrature, `STUDY_MODES` the reference's 500 against 2000 modes.
 
 use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
-use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
-use janus_scene::compute::{flow_target, scene_flow};
 use janus_scene::squirmer::Squirmer;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, Truncation};
@@ -64,7 +62,6 @@ fn main() -> Res<()> {
     };
     let route = StokesRoute::with_mesh(&bem, mesh, &sopts)?;
     let p = route.problem();
-    let frame = Frame::new(0.0);
     let space = p.space();
     let nb = space.order().nodes();
     let emitting: Vec<bool> = space.prepared().iter().map(|q| q.centre.z > -chi).collect();
@@ -137,8 +134,9 @@ fn main() -> Res<()> {
             _ if stk == 0 => SlipGradient::Interpolant,
             _ => SlipGradient::Recovered,
         };
-        let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0)?;
-        scene_flow(&route, &sol, &frame, (chi, beta, 1.0), gradient, &target)?.1
+        let params = janus_core::JanusParams::new(chi, beta, 1.0)?;
+        let flow = janus_particle::JanusFlow::new(&route, &sol, params, gradient)?;
+        flow.solve(&flow.target()?)?.corrected
     };
     let t_solve = t0.elapsed().as_secs_f64() - t_setup;
     let mut fopts = FlowOptions::default();

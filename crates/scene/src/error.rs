@@ -56,6 +56,9 @@ pub enum SceneError {
     /// The analytic series failed.
     #[error("series: {0}")]
     Series(#[from] janus_series::SeriesError),
+    /// Particle parameters out of range.
+    #[error("particle: {0}")]
+    Params(#[from] janus_core::ParamError),
     /// The Laplace BEM or the Janus layer failed.
     #[error("particle BEM: {0}")]
     Particle(#[from] janus_particle::ParticleError),

@@ -3,30 +3,17 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
 
-use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions};
-use janus_particle::frame::Frame;
+use janus_bem::stokes::{FlowField, FlowOptions, StokesOptions};
+use janus_core::JanusParams;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{JanusBem, MeshSpec, Singularity, SlipGradient};
-use janus_scene::compute::{
-    corrected_slip, element_slip, flow_target, moment_corrected_slip, projected_slip, scene_flow,
-    ElementSlip,
-};
+use janus_particle::{JanusBem, JanusFlow, MeshSpec, Singularity, SlipGradient};
 use janus_scene::squirmer::Squirmer;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 /// Relative errors `|u - u_exact| / |u_exact|` of the scene pipeline (per-cap projected recovered slip,
 /// discontinuous at the rim, by-parts degree-2 moments, rigid-mode correction), Laplace and Stokes level
-/// 2, measured; the test allows twice these. The former continuous route (`projected_slip`) had
-/// 1.9-2.4e-2 on the front line at r <= 1.2, 2.6e-2 on pi/4 at r = 1.02, 0.37 at r = 1.05 by the rim,
-/// 0.11 on 3 pi/4 at r = 1.02 (printed by this test; docs/fields.md).
+/// 2, measured; the test allows twice these.
 const MEASURED: [(&str, f64, [f64; 6]); 5] = [
     (
         "front pole",
@@ -82,17 +69,9 @@ fn rim_layers_resolve_the_near_field() {
         &StokesOptions::default().fast_quadrature(),
     )
     .unwrap();
-    let frame = Frame::new(0.0);
-    let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0).unwrap();
-    let (_, full) = scene_flow(
-        &route,
-        &sol,
-        &frame,
-        (chi, beta, 1.0),
-        SlipGradient::Interpolant,
-        &target,
-    )
-    .unwrap();
+    let params = JanusParams::new(chi, beta, 1.0).unwrap();
+    let flow = JanusFlow::new(&route, &sol, params, SlipGradient::Interpolant).unwrap();
+    let full = flow.solve(&flow.target().unwrap()).unwrap().corrected;
     assert!(
         (full.velocity.u.z + 0.5).abs() < 3e-4,
         "{:?}",
@@ -115,7 +94,6 @@ fn rim_layers_resolve_the_near_field() {
             let x = Vector3::new(theta.sin() * 0.8, theta.sin() * 0.6, theta.cos()) * r;
             let want = sq.velocity(&x);
             let e = (field.velocity(&x).unwrap() - want).norm() / want.norm();
-            println!("theta {theta:.3} r {r}: {e:.1e}");
             assert!(
                 e < 2.0 * want_err,
                 "theta {theta} r {r}: {e:e} (measured {want_err:e})"
@@ -124,11 +102,8 @@ fn rim_layers_resolve_the_near_field() {
     }
 }
 
-/// `FLOW_LAP` / `FLOW_STK` override the Laplace / Stokes mesh levels (default 2 / 2), `FLOW_GRAD` the rim
-/// grading (default 1; above 1 the Stokes problem uses the graded Laplace mesh) for the study in
-/// docs/fields.md; the tolerances are checked at the defaults only. `B_n` grows like `n^(1/2)` (the slip
-/// jumps and is log-singular at the rim), so 500 modes give the exact field to about 1e-3 at r = 1.02
-/// and far better beyond.
+/// Laplace and Stokes level 2, uniform. `B_n` grows like `n^(1/2)` (the slip jumps and is log-singular
+/// at the rim), so 500 modes give the exact field to about 1e-3 at r = 1.02 and far better beyond.
 #[test]
 fn free_space_flow_matches_the_exact_squirmer_field() {
     let (chi, beta) = (0.0, -2.0);
@@ -136,15 +111,7 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
     let b = &sq.modes;
     // U = 2 B1 / 3 along d against the series. free-space velocity (1 + beta) / 2 = -1/2 here.
     assert!((2.0 / 3.0 * b[1] + 0.5).abs() < 1e-6, "B1 = {}", b[1]);
-    let (lap, stk, grading) = (
-        env("FLOW_LAP", 2u32),
-        env("FLOW_STK", 2u32),
-        env("FLOW_GRAD", 1.0),
-    );
-    let defaults = (lap, stk, grading) == (2, 2, 1.0);
-    let mut spec = MeshSpec::new(lap);
-    spec.grading = grading;
-    let bem = JanusBem::new(chi, &spec).unwrap();
+    let bem = JanusBem::new(chi, &MeshSpec::new(2)).unwrap();
     let sol = bem
         .solve(Singularity {
             alpha: 0.0,
@@ -152,32 +119,19 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
             theta: 0.0,
         })
         .unwrap();
-    let mesh = if grading > 1.0 {
-        StokesMesh::Same
-    } else {
-        StokesMesh::Janus {
-            level: stk,
-            exact_sphere: true,
-        }
+    let mesh = StokesMesh::Janus {
+        level: 2,
+        exact_sphere: true,
     };
     let route =
         StokesRoute::with_mesh(&bem, mesh, &StokesOptions::default().fast_quadrature()).unwrap();
-    let frame = Frame::new(0.0);
     let p = route.problem();
     // The scene pipeline: the per-cap projected recovered slip (jumps at the rim) with the by-parts
     // degree-2 moments, its full route, the rigid-mode correction to Eq. 3's velocity, the full route
     // again.
-    let es = element_slip(
-        p,
-        &sol,
-        &frame,
-        chi,
-        beta,
-        1.0,
-        ElementSlip::CapProjected,
-        SlipGradient::Recovered,
-    )
-    .unwrap();
+    let params = JanusParams::new(chi, beta, 1.0).unwrap();
+    let flow = JanusFlow::new(&route, &sol, params, SlipGradient::Recovered).unwrap();
+    let es = flow.projected_slip().unwrap();
     // B2 of the slip (the stresslet) against the exact 2.6162: 3.4 % high with the recovered gradient,
     // 1.2 % after the by-parts moments (the Laplace solution's own error at level 2).
     let b2 = |s: &[[Vector3<f64>; 6]]| {
@@ -193,27 +147,20 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
             .sum::<f64>()
     };
     let b2_recovered = b2(&es);
-    let es = moment_corrected_slip(p, &sol, chi, beta, 1.0, &es).unwrap();
+    let es = flow.moment_corrected(&es).unwrap();
     let b2_moments = b2(&es);
-    println!(
-        "B2: exact {:.5}, recovered {b2_recovered:.5}, by-parts moments {b2_moments:.5}",
+    assert!(
+        (b2_recovered / b[2] - 1.0).abs() > 0.02,
+        "B2: exact {}, recovered {b2_recovered}",
         b[2]
     );
-    if defaults {
-        assert!((b2_recovered / b[2] - 1.0).abs() > 0.02);
-        assert!((b2_moments / b[2] - 1.0).abs() < 0.02);
-    }
+    assert!(
+        (b2_moments / b[2] - 1.0).abs() < 0.02,
+        "B2: exact {}, by-parts moments {b2_moments}",
+        b[2]
+    );
     // The pipeline's own steps from the start (the same slip as `es`), then the flow.
-    let target = flow_target(&bem, &route, &sol, &frame, beta, 1.0).unwrap();
-    let (first, full) = scene_flow(
-        &route,
-        &sol,
-        &frame,
-        (chi, beta, 1.0),
-        SlipGradient::Recovered,
-        &target,
-    )
-    .unwrap();
+    let full = flow.solve(&flow.target().unwrap()).unwrap().corrected;
     // U: 1.2e-2 off before the rigid-mode correction (the recovered gradient's moment), 1.1e-4 after
     // it (Eq. 3's error at level 2).
     assert!(
@@ -222,36 +169,13 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
         full.velocity.u
     );
     let field = FlowField::new(p, &full, &FlowOptions::default());
-    // The former continuous route, for comparison (printed only).
-    let proj = projected_slip(p, &sol, &frame, beta, 1.0).unwrap();
-    let f0 = p.solve_full(&SlipData::Nodal(&proj)).unwrap();
-    let cont = corrected_slip(p, &proj, &f0.velocity, &target);
-    let old = p.solve_full(&SlipData::Nodal(&cont)).unwrap();
-    let field_old = FlowField::new(p, &old, &FlowOptions::default());
-    println!(
-        "U: per-element {:.6} (uncorrected {:.6}), continuous {:.6} (uncorrected {:.6}); exact -0.5",
-        full.velocity.u.z, first.u.z, old.velocity.u.z, f0.velocity.u.z
-    );
     let rs = [1.02, 1.05, 1.1, 1.2, 2.0, 5.0];
     for (name, theta, measured) in MEASURED {
-        let mut errs = Vec::new();
-        let mut errs_old = Vec::new();
-        for &r in &rs {
+        for (&r, m) in rs.iter().zip(measured) {
             let x = Vector3::new(theta.sin() * 0.8, theta.sin() * 0.6, theta.cos()) * r;
             let want = sq.velocity(&x);
-            errs.push((field.velocity(&x).unwrap() - want).norm() / want.norm());
-            errs_old.push((field_old.velocity(&x).unwrap() - want).norm() / want.norm());
-        }
-        let show = |e: &[f64]| e.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>();
-        println!(
-            "{name}: {:?}   (continuous slip: {:?})",
-            show(&errs),
-            show(&errs_old)
-        );
-        if defaults {
-            for ((r, e), m) in rs.iter().zip(&errs).zip(measured) {
-                assert!(*e < 2.0 * m, "{name} r = {r}: {e:e} (measured {m:e})");
-            }
+            let e = (field.velocity(&x).unwrap() - want).norm() / want.norm();
+            assert!(e < 2.0 * m, "{name} r = {r}: {e:e} (measured {m:e})");
         }
     }
 }

@@ -23,7 +23,7 @@
 use crate::cases::Case;
 use crate::error::ValidateError;
 use crate::series_check::Verdict;
-use janus_particle::{JanusBem, MeshSpec, Singularity};
+use janus_particle::{JanusBem, MeshSpec, NearContact, Singularity};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::time::Instant;
@@ -90,11 +90,7 @@ fn velocity_on(bem: &JanusBem, case: &Case) -> Result<[f64; 3], ValidateError> {
 /// The meshes of a near-contact scene: refined toward the point nearest the singularity over a patch
 /// of a few times the peak width `R - 1`, down to an edge of about `(R - 1) / 4` there.
 pub fn near_spec(case: &Case, level: u32) -> MeshSpec {
-    let gap = case.r - 1.0;
-    let edge = 1.2 / f64::from(1u32 << level);
-    let target = 0.25 * gap;
-    let levels = (edge / target).log2().ceil().clamp(0.0, 8.0) as u32;
-    MeshSpec::new(level).refined_toward(case.r, case.theta, (6.0 * gap).clamp(0.2, 0.8), levels)
+    MeshSpec::for_distance(level, case.r, case.theta, NearContact::Validation)
 }
 
 /// Compare one scene's series value with its three BEM values (on meshes of `dof` unknowns, coarse to

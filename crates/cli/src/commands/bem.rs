@@ -18,7 +18,7 @@
 //!   (`janus_particle::stokes_route`: six rigid-body tractions on a Janus mesh one level coarser with
 //!   exact sphere geometry, factored once per mesh, then O(N) per row), valid for any body;
 //!   `--route full`: the traction solve with the rim-discontinuous slip on the same Stokes mesh
-//!   (`janus_scene::compute::element_slip`), about 2 s per row, accurate to the recovered slip's rim
+//!   (`janus_particle::JanusFlow`), about 2 s per row, accurate to the recovered slip's rim
 //!   error (a few 1e-3, docs/bem-stokes.md). Rows with
 //!   `r >= 1.5` share one rim-graded mesh per chi; a near-contact row (`r < 1.5`) gets a mesh one level
 //!   coarser refined toward the surface point
@@ -28,15 +28,18 @@ use crate::output::write_atomic;
 use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
-use janus_bem::stokes::{SlipData, StokesOptions};
+use janus_bem::stokes::StokesOptions;
+use janus_core::JanusParams;
 use janus_particle::frame::Frame;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{
-    richardson_error, JanusBem, MeshSpec, ParticleError, Singularity, SlipGradient,
+    richardson_error, JanusBem, JanusFlow, MeshSpec, NearContact, ParticleError, Singularity,
+    SlipGradient,
 };
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// BEM subcommands.
@@ -105,10 +108,13 @@ pub fn run(cmd: BemCommand) -> Result<ExitCode> {
 /// Richardson order assumed for `err_est` (the observed orders are 3 or more, docs/bem-laplace.md).
 const RICHARDSON_ORDER: f64 = 3.0;
 
-/// Meshes built on demand, keyed by a bit pattern; a failed build is remembered as its message.
+/// A mesh with its build time, or its build's error (shared by the rows that need it).
+type BuiltMesh = Result<(JanusBem, f64), Arc<ParticleError>>;
+
+/// Meshes built on demand, keyed by a bit pattern; a failed build is remembered.
 #[derive(Default)]
 struct MeshCache {
-    meshes: HashMap<Vec<u64>, Result<(JanusBem, f64), String>>,
+    meshes: HashMap<Vec<u64>, BuiltMesh>,
 }
 
 impl MeshCache {
@@ -118,16 +124,16 @@ impl MeshCache {
             return 0.0;
         }
         let t0 = Instant::now();
-        let built = JanusBem::new(chi, spec).map_err(|e| e.to_string());
+        let built = JanusBem::new(chi, spec).map_err(Arc::new);
         let t = t0.elapsed().as_secs_f64();
         self.meshes.insert(key, built.map(|b| (b, t)));
         t
     }
-    fn get(&self, key: &[u64]) -> Result<&JanusBem, String> {
+    fn get(&self, key: &[u64]) -> Result<&JanusBem> {
         match self.meshes.get(key) {
             Some(Ok((b, _))) => Ok(b),
-            Some(Err(e)) => Err(e.clone()),
-            None => Err("mesh not built".into()),
+            Some(Err(e)) => Err(Arc::clone(e).into()),
+            None => bail!("mesh not built"),
         }
     }
 }
@@ -188,13 +194,13 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
             let key = vec![chi.to_bits(), u64::from(level)];
             cache.ensure(key.clone(), chi, &concentration_spec(level, args.grading));
             let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing).map_err(|e| e.to_string())?;
+                let sol = bem.solve(sing)?;
                 let c = if rp == 1.0 {
-                    sol.surface_concentration(ts, ps)
+                    sol.surface_concentration(ts, ps)?
                 } else {
-                    sol.exterior_concentration(&[(rp, ts, ps)]).map(|c| c[0])
+                    sol.exterior_concentration(&[(rp, ts, ps)])?[0]
                 };
-                c.map(|c| (c, bem.dofs())).map_err(|e| e.to_string())
+                Ok((c, bem.dofs()))
             });
             match result {
                 Ok((c, n)) => {
@@ -234,45 +240,23 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
 }
 
 /// Mesh for a velocity row: rim-graded per chi, or (near contact) also refined toward the
-/// singularity; exact sphere geometry.
+/// singularity ([`NearContact::Batch`]); exact sphere geometry. The flag says whether it was refined.
 fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, bool) {
-    let mut spec = if r < 1.5 && r > 1.0 && level > 1 {
-        let h_base = 1.2 / f64::from(1u32 << (level - 1));
-        let gap = r - 1.0;
-        let rounds = ((h_base / gap).log2().ceil().max(0.0) as u32 + 1).min(10);
-        let r0 = (4.0 * gap).clamp(0.05, 1.0);
-        (
-            MeshSpec::new(level - 1).refined_toward(r, theta, r0, rounds),
-            true,
-        )
-    } else {
-        (MeshSpec::new(level), false)
-    };
-    spec.0.grading = grading;
-    spec
+    let mut spec = MeshSpec::for_distance(level, r, theta, NearContact::Batch);
+    spec.grading = grading;
+    let local = spec.refine.is_some();
+    (spec, local)
 }
 
-/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh.
+/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh, without the
+/// rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
 fn full_route_velocity(
     route: &StokesRoute,
     sol: &janus_particle::JanusSolution<'_>,
-    chi: f64,
-    beta: f64,
-    u0: f64,
-) -> std::result::Result<janus_core::PlanarVelocity, String> {
-    let problem = route.problem();
+    params: JanusParams,
+) -> Result<janus_core::PlanarVelocity> {
+    let full = JanusFlow::new(route, sol, params, SlipGradient::Recovered)?.solve_uncorrected()?;
     let frame = Frame::new(sol.singularity().theta);
-    let es = janus_scene::compute::rim_slip(
-        problem,
-        sol,
-        &frame,
-        (chi, beta, u0),
-        SlipGradient::Recovered,
-    )
-    .map_err(|e| e.to_string())?;
-    let full = problem
-        .solve_full(&SlipData::PerElement(&es))
-        .map_err(|e| e.to_string())?;
     let (u, w) = (
         frame.to_global(&full.velocity.u),
         frame.to_global(&full.velocity.omega),
@@ -291,7 +275,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
         "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
     );
     let mut cache = MeshCache::default();
-    let mut routes: HashMap<Vec<u64>, Result<StokesRoute, String>> = HashMap::new();
+    let mut routes: HashMap<Vec<u64>, Result<StokesRoute, Arc<ParticleError>>> = HashMap::new();
     for row in &rows {
         let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
             continue;
@@ -314,12 +298,9 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
             }
             cache.ensure(key.clone(), chi, &spec);
             let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing).map_err(|e| e.to_string())?;
-                match args.route {
-                    Route::Eq3 => sol
-                        .velocity(beta, u0)
-                        .map(|v| (v, bem.dofs()))
-                        .map_err(|e: ParticleError| e.to_string()),
+                let sol = bem.solve(sing)?;
+                let v = match args.route {
+                    Route::Eq3 => sol.velocity(beta, u0)?,
                     Route::Resistance | Route::Full => {
                         let route = routes.entry(key.clone()).or_insert_with(|| {
                             let mesh = StokesMesh::Janus {
@@ -327,17 +308,17 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
                                 exact_sphere: true,
                             };
                             StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
-                                .map_err(|e| e.to_string())
+                                .map_err(Arc::new)
                         });
-                        let route = route.as_ref().map_err(Clone::clone)?;
-                        let v = if args.route == Route::Full {
-                            full_route_velocity(route, &sol, chi, beta, u0)
+                        let route = route.as_ref().map_err(Arc::clone)?;
+                        if args.route == Route::Full {
+                            full_route_velocity(route, &sol, JanusParams::new(chi, beta, u0)?)?
                         } else {
-                            route.velocity(&sol, beta, u0).map_err(|e| e.to_string())
-                        };
-                        v.map(|v| (v, bem.dofs()))
+                            route.velocity(&sol, beta, u0)?
+                        }
                     }
-                }
+                };
+                Ok((v, bem.dofs()))
             });
             match result {
                 Ok((v, n)) => {

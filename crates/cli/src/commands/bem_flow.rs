@@ -10,16 +10,16 @@
 //! - `STEM.points.csv`: `x,y,z,c,ux,uy,uz,inside,c_series` per point, in the input's order (`inside`: 0
 //!   fluid, 1 inside the particle, 2 at the singularity; empty cells where masked);
 //! - `STEM.points.vtk`: VTK legacy `POLYDATA`, one vertex per point, point data `inside`, `C`, `u`;
-//! - with a grid: `STEM.csv`, `STEM.vtk`, `STEM.png` exactly as `janus field` writes them;
+//! - with a grid: `STEM.csv`, `STEM.vtk`, `STEM.png` exactly as `janus field` writes them (the scene
+//!   alone: no free-space panel);
 //! - `STEM.md`: velocities by every route, the series checks, timings.
 //!
 //! All output paths are checked before anything is computed; existing files are kept unless `--force`.
+//! The run and the writing are `janus field`'s ([`super::field::run_and_write`]).
 
-use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use janus_scene::output::{figures_png, grid_csv, grid_vtk, summary};
-use janus_scene::{run as run_scene, PointsSpec, Scene};
+use janus_scene::{PointsSpec, Scene};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -70,46 +70,13 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
             path.display()
         );
     }
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "scene".into());
-    let out = |ext: &str| args.out.join(format!("{stem}.{ext}"));
-    let mut files = vec![out("md")];
-    if scene.grid.is_some() {
-        files.extend([out("csv"), out("vtk"), out("png")]);
-    }
-    if scene.points.is_some() {
-        files.extend([out("points.csv"), out("points.vtk")]);
-    }
-    if scene.surface {
-        files.extend([out("surface.csv"), out("surface.vtk")]);
-    }
-    if !args.force {
-        if let Some(f) = files.iter().find(|f| f.exists()) {
-            bail!(
-                "output file {} exists; pass --force to overwrite it",
-                f.display()
-            );
-        }
-    }
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
-    let res = run_scene(&scene)?;
-    if let Some(g) = &res.grid {
-        write_atomic(&out("csv"), grid_csv(g).as_bytes(), args.force)?;
-        write_atomic(
-            &out("vtk"),
-            grid_vtk(g, &scene.title).as_bytes(),
-            args.force,
-        )?;
-        write_atomic(&out("png"), &figures_png(&[&res], args.panel)?, args.force)?;
-    }
-    super::field::write_surface_and_points(&res, &scene.title, out, args.force)?;
-    let md = summary(&res);
-    write_atomic(&out("md"), md.as_bytes(), args.force)?;
-    out!("{md}");
-    outln!("\nwrote {}/{stem}.*", args.out.display());
+    let write = super::field::SceneWrite {
+        out: &args.out,
+        force: args.force,
+        panel: args.panel,
+        free_space_panel: false,
+    };
+    super::field::run_and_write(&scene, &super::field::scene_stem(path), &write)?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -5,10 +5,12 @@
 //! `outputs.free_space_panel`), `STEM.points.csv` and `STEM.points.vtk` (the scene's `[outputs.points]`)
 //! and `STEM.md` (velocities by every route, the series check, timings).
 //! A velocities-only scene writes only `STEM.md`. Several scenes may be given; `--combined NAME` also
-//! writes `NAME.png` with their main panels side by side. Existing files are kept unless `--force`.
+//! writes `NAME.png` with their main panels side by side. Every output path of a scene is checked before
+//! it is computed; existing files are kept unless `--force`. `janus bem flow` shares this code
+//! ([`run_and_write`]).
 
 use crate::output::write_atomic;
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
 use janus_scene::output::{
     figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
@@ -55,42 +57,51 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Run one scene, write its outputs and return its result.
-/// The surface-field and points outputs of a scene result, if it has them (`STEM.surface.csv/.vtk`,
-/// `STEM.points.csv/.vtk`; `path` maps an extension to the file), written atomically.
-pub(crate) fn write_surface_and_points(
-    res: &SceneResult,
-    title: &str,
-    path: impl Fn(&str) -> PathBuf,
-    force: bool,
-) -> Result<()> {
-    if let Some(sf) = &res.surface {
-        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), force)?;
-        write_atomic(
-            &path("surface.vtk"),
-            surface_vtk(sf, title).as_bytes(),
-            force,
-        )?;
-    }
-    if let Some(p) = &res.points {
-        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), force)?;
-        write_atomic(&path("points.vtk"), points_vtk(p, title).as_bytes(), force)?;
-    }
-    Ok(())
+/// Where and how a scene's outputs are written ([`run_and_write`]).
+pub(crate) struct SceneWrite<'a> {
+    /// Output folder (created if missing).
+    pub out: &'a Path,
+    /// Overwrite existing files.
+    pub force: bool,
+    /// PNG panel size in pixels.
+    pub panel: u32,
+    /// Honour the scene's `outputs.free_space_panel` (`janus field`); `janus bem flow` draws the scene
+    /// alone.
+    pub free_space_panel: bool,
 }
 
-fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
-    let scene =
-        Scene::from_file(scene_path).with_context(|| format!("in {}", scene_path.display()))?;
-    let stem = scene_path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "scene".into());
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
-    let res = run_scene(&scene)?;
+/// Run `scene` and write its outputs into `w.out`, named after `stem`: `STEM.csv/.vtk/.png` (grid; the
+/// PNG beside the free-space counterpart if asked), `STEM.points.csv/.vtk`, `STEM.surface.csv/.vtk` and
+/// `STEM.md`. Every output path is checked before anything is computed; existing files are kept unless
+/// `w.force`. Prints the summary.
+pub(crate) fn run_and_write(scene: &Scene, stem: &str, w: &SceneWrite<'_>) -> Result<SceneResult> {
+    let path = |ext: &str| w.out.join(format!("{stem}.{ext}"));
+    let mut files = vec![path("md")];
+    if scene.grid.is_some() {
+        files.extend([path("csv"), path("vtk"), path("png")]);
+    }
+    if scene.points.is_some() {
+        files.extend([path("points.csv"), path("points.vtk")]);
+    }
+    if scene.surface {
+        files.extend([path("surface.csv"), path("surface.vtk")]);
+    }
+    if !w.force {
+        if let Some(f) = files.iter().find(|f| f.exists()) {
+            bail!(
+                "output file {} exists; pass --force to overwrite it",
+                f.display()
+            );
+        }
+    }
+    std::fs::create_dir_all(w.out).with_context(|| format!("cannot create {}", w.out.display()))?;
+    let res = run_scene(scene)?;
     let mut md = summary(&res);
-    let free = if scene.free_space_panel && scene.singularity.is_some() && scene.grid.is_some() {
+    let free = if w.free_space_panel
+        && scene.free_space_panel
+        && scene.singularity.is_some()
+        && scene.grid.is_some()
+    {
         let f = run_scene(&scene.free_space_counterpart())?;
         md.push_str("\n\n## Free-space counterpart\n\n");
         md.push_str(&summary(&f));
@@ -98,26 +109,56 @@ fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
     } else {
         None
     };
-    let path = |ext: &str| args.out.join(format!("{stem}.{ext}"));
     if let Some(g) = &res.grid {
-        write_atomic(&path("csv"), grid_csv(g).as_bytes(), args.force)?;
-        write_atomic(
-            &path("vtk"),
-            grid_vtk(g, &scene.title).as_bytes(),
-            args.force,
-        )?;
+        write_atomic(&path("csv"), grid_csv(g).as_bytes(), w.force)?;
+        write_atomic(&path("vtk"), grid_vtk(g, &scene.title).as_bytes(), w.force)?;
         let mut panels = vec![&res];
         if let Some(f) = &free {
             panels.push(f);
         }
-        let png = figures_png(&panels, args.panel)?;
-        write_atomic(&path("png"), &png, args.force)?;
+        let png = figures_png(&panels, w.panel)?;
+        write_atomic(&path("png"), &png, w.force)?;
     }
-    write_surface_and_points(&res, &scene.title, path, args.force)?;
-    write_atomic(&path("md"), md.as_bytes(), args.force)?;
+    if let Some(sf) = &res.surface {
+        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), w.force)?;
+        write_atomic(
+            &path("surface.vtk"),
+            surface_vtk(sf, &scene.title).as_bytes(),
+            w.force,
+        )?;
+    }
+    if let Some(p) = &res.points {
+        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), w.force)?;
+        write_atomic(
+            &path("points.vtk"),
+            points_vtk(p, &scene.title).as_bytes(),
+            w.force,
+        )?;
+    }
+    write_atomic(&path("md"), md.as_bytes(), w.force)?;
     out!("{md}");
-    outln!("\nwrote {}/{stem}.*", args.out.display());
+    outln!("\nwrote {}/{stem}.*", w.out.display());
     Ok(res)
+}
+
+/// The file stem of a scene path (`scene` if it has none).
+pub(crate) fn scene_stem(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene".into())
+}
+
+/// Run one scene, write its outputs and return its result.
+fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
+    let scene =
+        Scene::from_file(scene_path).with_context(|| format!("in {}", scene_path.display()))?;
+    let write = SceneWrite {
+        out: &args.out,
+        force: args.force,
+        panel: args.panel,
+        free_space_panel: true,
+    };
+    run_and_write(&scene, &scene_stem(scene_path), &write)
 }
 
 #[cfg(test)]
