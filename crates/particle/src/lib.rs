@@ -36,8 +36,8 @@ pub use error::ParticleError;
 pub use flow::{FlowSolution, JanusFlow};
 pub use janus_core::PlanarVelocity;
 pub use problem::{
-    caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NearContact, NodalField, Refinement,
-    Singularity, SlipGradient, SurfaceSample,
+    caps_by_centroid, JanusBem, JanusSolution, MeshSpec, NearContact, NodalField, NodeCap,
+    Refinement, Singularity, SlipGradient, SurfaceSample,
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 

@@ -174,9 +174,8 @@ pub struct JanusBem {
     chi: f64,
     recovery: RecoveryOptions,
     op: ExteriorNeumann,
-    /// Rim edges: (element, local corner a, local corner b, local mid node or usize::MAX) of emitting
-    /// elements, in the element's counter-clockwise order.
-    rim: Vec<(usize, usize, usize, usize)>,
+    /// Rim edges of emitting elements.
+    rim: Vec<RimEdge>,
     /// The built-in unit sphere ([`JanusBem::new`]); `false` for a general body ([`JanusBem::from_mesh`]),
     /// where normals come from the mesh and nothing is projected onto a sphere.
     sphere: bool,
@@ -194,8 +193,41 @@ pub struct NodalField {
     /// Slip `u_s / U0 = -2 (b/b_e) grad_s C`, the mean over the elements containing the node (at rim
     /// nodes the mean of the two one-sided values).
     pub slip: Vector3<f64>,
-    /// 0: all elements around the node emitting, 1: all absorbing, 2: both (a rim node).
-    pub cap: u8,
+    /// The caps of the elements around the node.
+    pub cap: NodeCap,
+}
+
+/// The caps of the elements around a mesh node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NodeCap {
+    /// All emitting.
+    Emitting,
+    /// All absorbing.
+    Absorbing,
+    /// Both: a rim node.
+    Rim,
+}
+
+impl NodeCap {
+    /// The number output files write: 0 emitting, 1 absorbing, 2 rim.
+    pub fn code(self) -> u8 {
+        match self {
+            NodeCap::Emitting => 0,
+            NodeCap::Absorbing => 1,
+            NodeCap::Rim => 2,
+        }
+    }
+}
+
+/// An edge of an emitting element on the rim (the rim integrals of Eq. 3's by-parts form).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct RimEdge {
+    /// The element.
+    pub element: usize,
+    /// Its local corner nodes, in the element's counter-clockwise order.
+    pub corners: [usize; 2],
+    /// Its local mid-edge node (P2 only).
+    pub mid: Option<usize>,
 }
 
 /// `1 / |x - x_s|` and its gradient.
@@ -321,7 +353,11 @@ impl JanusBem {
                     absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b])))
                 };
                 if is_rim {
-                    rim.push((e, a, b, if nn == 6 { m } else { usize::MAX }));
+                    rim.push(RimEdge {
+                        element: e,
+                        corners: [a, b],
+                        mid: (nn == 6).then_some(m),
+                    });
                 }
             }
         }
@@ -368,7 +404,11 @@ impl JanusBem {
             }
             for (a, b) in [(0, 1), (1, 2), (2, 0)] {
                 if absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b]))) {
-                    rim.push((e, a, b, usize::MAX));
+                    rim.push(RimEdge {
+                        element: e,
+                        corners: [a, b],
+                        mid: None,
+                    });
                 }
             }
         }
@@ -399,7 +439,7 @@ impl JanusBem {
     pub fn dofs(&self) -> usize {
         self.op.space().n_dofs()
     }
-    pub(crate) fn rim(&self) -> &[(usize, usize, usize, usize)] {
+    pub(crate) fn rim(&self) -> &[RimEdge] {
         &self.rim
     }
 
@@ -746,9 +786,9 @@ impl JanusSolution<'_> {
                 grad: grad / k,
                 slip: slip / k,
                 cap: match caps {
-                    [true, false] => 0,
-                    [false, true] => 1,
-                    _ => 2,
+                    [true, false] => NodeCap::Emitting,
+                    [false, true] => NodeCap::Absorbing,
+                    _ => NodeCap::Rim,
                 },
             });
         }

@@ -162,15 +162,11 @@ impl JanusSolution<'_> {
             Some(janus_bem::Surface::Sphere { .. })
         );
         let (mut r_t, mut r_nu) = (Vector3::zeros(), Vector3::zeros());
-        for &(e, a, b, m) in self.bem.rim() {
+        for edge in self.bem.rim() {
+            let (e, [a, b]) = (edge.element, edge.corners);
             let el = &space.prepared()[e];
             let ul = space.local(e, &self.u);
-            let (nodes, uvals): (Vec<Vector3<f64>>, Vec<f64>) = if m == usize::MAX {
-                (
-                    vec![el.geom.nodes[a].coords, el.geom.nodes[b].coords],
-                    vec![ul[a], ul[b]],
-                )
-            } else {
+            let (nodes, uvals): (Vec<Vector3<f64>>, Vec<f64>) = if let Some(m) = edge.mid {
                 (
                     vec![
                         el.geom.nodes[a].coords,
@@ -178,6 +174,11 @@ impl JanusSolution<'_> {
                         el.geom.nodes[b].coords,
                     ],
                     vec![ul[a], ul[m], ul[b]],
+                )
+            } else {
+                (
+                    vec![el.geom.nodes[a].coords, el.geom.nodes[b].coords],
+                    vec![ul[a], ul[b]],
                 )
             };
             for &(s, w) in &g {

@@ -15,7 +15,8 @@
 //!
 //! Grid points are `p = x R-hat + y phi-hat` from the particle centre (global frame), the scene's points
 //! `p = (x, y, z)` in the same frame; both are evaluated in one pass (the grid's first). Points with
-//! `|p| < 1 + 1e-9` are inside (masked, status 1); the point at the singularity is masked (status 2).
+//! `|p| < 1 + 1e-9` are inside (masked, [`PointStatus::Inside`]); the point at the singularity is masked
+//! ([`PointStatus::AtSingularity`]).
 //!
 //! A mesh-file particle (`particle.mesh`, [`crate::scene::ParticleMesh`]): the Laplace problem on its
 //! flat P1 mesh ([`janus_particle::JanusBem::from_mesh`]), the velocities by the Stokes resistance route
@@ -41,12 +42,34 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// Point status: in the fluid.
-pub const FLUID: u8 = 0;
-/// Point status: inside (or on) the particle.
-pub const INSIDE: u8 = 1;
-/// Point status: at the singularity.
-pub const AT_SINGULARITY: u8 = 2;
+/// Where an evaluation point lies; output files write [`PointStatus::code`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PointStatus {
+    /// In the fluid (code 0).
+    Fluid,
+    /// Inside (or on) the particle (code 1).
+    Inside,
+    /// At the singularity (code 2).
+    AtSingularity,
+}
+
+impl PointStatus {
+    /// The number output files write: 0 fluid, 1 inside, 2 at the singularity.
+    pub fn code(self) -> u8 {
+        match self {
+            PointStatus::Fluid => 0,
+            PointStatus::Inside => 1,
+            PointStatus::AtSingularity => 2,
+        }
+    }
+}
+
+/// Writes [`PointStatus::code`].
+impl std::fmt::Display for PointStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.code())
+    }
+}
 
 /// The velocities by every route the scene computed.
 #[derive(Debug, Clone, PartialEq)]
@@ -72,8 +95,8 @@ pub struct VelocityReport {
 pub struct GridField {
     /// The grid.
     pub spec: GridSpec,
-    /// Status per point ([`FLUID`], [`INSIDE`], [`AT_SINGULARITY`]).
-    pub status: Vec<u8>,
+    /// Status per point.
+    pub status: Vec<PointStatus>,
     /// BEM concentration `(C - C_inf) / C0` (NaN where masked or not requested).
     pub c: Option<Vec<f64>>,
     /// Series concentration (Eq. A9), if the check was requested.
@@ -87,8 +110,8 @@ pub struct GridField {
 pub struct PointsField {
     /// The points and what was asked.
     pub spec: PointsSpec,
-    /// Status per point ([`FLUID`], [`INSIDE`], [`AT_SINGULARITY`]).
-    pub status: Vec<u8>,
+    /// Status per point.
+    pub status: Vec<PointStatus>,
     /// BEM concentration (NaN where masked), if requested.
     pub c: Option<Vec<f64>>,
     /// Series concentration (Eq. A9), if the check was requested.
@@ -181,19 +204,20 @@ pub struct SceneResult {
 }
 
 /// Status of a point `p` (global frame, from the particle centre) with the singularity at `-R R-hat`:
-/// [`INSIDE`] for `|p| < 1 + 1e-9`, [`AT_SINGULARITY`] within `1e-9` of it, else [`FLUID`].
-pub fn point_status(p: &Vector3<f64>, sing_r: Option<f64>) -> u8 {
+/// [`PointStatus::Inside`] for `|p| < 1 + 1e-9`, [`PointStatus::AtSingularity`] within `1e-9` of it,
+/// else [`PointStatus::Fluid`].
+pub fn point_status(p: &Vector3<f64>, sing_r: Option<f64>) -> PointStatus {
     if p.norm() < 1.0 + 1e-9 {
-        INSIDE
+        PointStatus::Inside
     } else if sing_r.is_some_and(|r| (p - Vector3::new(-r, 0.0, 0.0)).norm() < 1e-9) {
-        AT_SINGULARITY
+        PointStatus::AtSingularity
     } else {
-        FLUID
+        PointStatus::Fluid
     }
 }
 
 /// Status of every grid point (row-major, [`point_status`] in the plane z = 0).
-pub fn grid_status(g: &GridSpec, sing_r: Option<f64>) -> Vec<u8> {
+pub fn grid_status(g: &GridSpec, sing_r: Option<f64>) -> Vec<PointStatus> {
     (0..g.nx * g.ny)
         .map(|k| {
             let (x, y) = g.point(k % g.nx, k / g.nx);
@@ -302,15 +326,15 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     if let Some(ps) = &scene.points {
         pts.extend(ps.points.iter().map(|q| Vector3::new(q[0], q[1], q[2])));
     }
-    let status: Vec<u8> = match &p.mesh {
+    let status: Vec<PointStatus> = match &p.mesh {
         Some(m) => pts
             .par_iter()
             .map(|q| {
                 if inside_mesh(&m.mesh, &frame.to_mesh(q), 1e-9) {
-                    INSIDE
+                    PointStatus::Inside
                 } else {
                     match point_status(q, sing_r) {
-                        INSIDE => FLUID,
+                        PointStatus::Inside => PointStatus::Fluid,
                         st => st,
                     }
                 }
@@ -334,7 +358,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             })
         })
         .collect();
-    let fluid = |k: &usize| status[*k] == FLUID;
+    let fluid = |k: &usize| status[*k] == PointStatus::Fluid;
     let c_idx: Vec<usize> = (0..pts.len()).filter(fluid).filter(|&k| ask[k].0).collect();
     let u_idx: Vec<usize> = (0..pts.len()).filter(fluid).filter(|&k| ask[k].1).collect();
     let mut c_all = vec![f64::NAN; pts.len()];

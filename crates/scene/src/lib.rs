@@ -20,7 +20,9 @@ pub mod scene;
 pub mod squirmer;
 pub mod surface;
 
-pub use compute::{run, GridField, PointsField, SceneResult, StageTimes, VelocityReport};
+pub use compute::{
+    run, GridField, PointStatus, PointsField, SceneResult, StageTimes, VelocityReport,
+};
 pub use error::SceneError;
 pub use scene::{
     FlowFrame, FlowStyle, GridSpec, ParticleMesh, ParticleSpec, PointsSpec, Scene, SingularitySpec,

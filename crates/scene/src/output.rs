@@ -2,10 +2,11 @@
 //! PNG figure in the style of the paper's Figs. 2 and 7. Functions return bytes or text; the caller
 //! writes them (the CLI atomically).
 
-use crate::compute::{GridField, PointsField, SceneResult, FLUID};
+use crate::compute::{GridField, PointStatus, PointsField, SceneResult};
 use crate::scene::FlowStyle;
 use crate::surface::SurfaceField;
 use janus_core::PlanarVelocity;
+use janus_mesh::Cap;
 use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
 use std::fmt::Write;
 
@@ -60,7 +61,7 @@ pub fn grid_vtk(g: &GridField, title: &str) -> String {
 
 /// The legacy-VTK `POINT_DATA` block shared by the grid and the points: the `inside` status, `C` and
 /// `u` when computed (masked values written as 0; the status tells them apart).
-fn point_data(s: &mut String, status: &[u8], c: Option<&[f64]>, u: Option<&[[f64; 3]]>) {
+fn point_data(s: &mut String, status: &[PointStatus], c: Option<&[f64]>, u: Option<&[[f64; 3]]>) {
     let _ = writeln!(
         s,
         "POINT_DATA {}\nSCALARS inside int 1\nLOOKUP_TABLE default",
@@ -150,7 +151,7 @@ pub fn surface_csv(f: &SurfaceField) -> String {
             x[0],
             x[1],
             x[2],
-            f.node_caps[k],
+            f.node_caps[k].code(),
             cell(f.c[k]),
             cell(g[0]),
             cell(g[1]),
@@ -185,12 +186,12 @@ pub fn surface_vtk(f: &SurfaceField, title: &str) -> String {
         let _ = writeln!(s, "3 {} {} {}", t[0], t[1], t[2]);
     }
     let _ = writeln!(s, "CELL_DATA {nt}\nSCALARS cap int 1\nLOOKUP_TABLE default");
-    for c in &f.triangle_caps {
+    for c in f.triangle_caps.iter().map(|&c| cap_code(c)) {
         let _ = writeln!(s, "{c}");
     }
     let _ = writeln!(s, "POINT_DATA {n}\nSCALARS cap int 1\nLOOKUP_TABLE default");
     for c in &f.node_caps {
-        let _ = writeln!(s, "{c}");
+        let _ = writeln!(s, "{}", c.code());
     }
     let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
     let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
@@ -358,7 +359,10 @@ pub fn summary(res: &SceneResult) -> String {
             "\nPoints: {} from {} ({} in the fluid)",
             f.status.len(),
             f.spec.file.display(),
-            f.status.iter().filter(|s| **s == FLUID).count()
+            f.status
+                .iter()
+                .filter(|s| **s == PointStatus::Fluid)
+                .count()
         );
     }
     let t = &res.times;
@@ -447,7 +451,7 @@ pub fn figure(res: &SceneResult) -> Option<Figure> {
         let umax = u
             .iter()
             .zip(&g.status)
-            .filter(|(_, s)| **s == FLUID)
+            .filter(|(_, s)| **s == PointStatus::Fluid)
             .map(|(v, _)| v[0].hypot(v[1]))
             .filter(|m| m.is_finite())
             .fold(0.0f64, f64::max);
@@ -458,7 +462,7 @@ pub fn figure(res: &SceneResult) -> Option<Figure> {
                     let k = j * sp.nx + i;
                     let v = u[k];
                     let m = v[0].hypot(v[1]);
-                    if g.status[k] != FLUID || !m.is_finite() || m == 0.0 {
+                    if g.status[k] != PointStatus::Fluid || !m.is_finite() || m == 0.0 {
                         continue;
                     }
                     let len = 0.85 * step * (m / umax).sqrt();
@@ -561,7 +565,7 @@ fn sample(g: &GridField, u: &[[f64; 3]], x: f64, y: f64) -> Option<(f64, f64)> {
     ] {
         let k = (j + dj) * sp.nx + i + di;
         let (a, b) = (u[k][0], u[k][1]);
-        if g.status[k] != FLUID || !a.is_finite() || !b.is_finite() {
+        if g.status[k] != PointStatus::Fluid || !a.is_finite() || !b.is_finite() {
             return None;
         }
         v.0 += w * a;
@@ -667,4 +671,12 @@ pub fn figures_png(results: &[&SceneResult], panel: u32) -> Result<Vec<u8>, Plot
     }
     let cols = figs.len();
     render_panels_png(&figs, cols, panel, panel)
+}
+
+/// The number output files write for an element's cap: 0 emitting, 1 absorbing.
+fn cap_code(cap: Cap) -> u8 {
+    match cap {
+        Cap::Emitting => 0,
+        Cap::Absorbing => 1,
+    }
 }

@@ -6,9 +6,9 @@ use crate::error::SceneError;
 use janus_bem::element::shape;
 use janus_bem::field::locate_radial;
 use janus_bem::BoundarySpace;
-use janus_mesh::TriMesh;
+use janus_mesh::{Cap, TriMesh};
 use janus_particle::frame::Frame;
-use janus_particle::JanusSolution;
+use janus_particle::{JanusSolution, NodeCap};
 use nalgebra::Vector3;
 
 /// Surface fields at the nodes of the Laplace mesh, global frame (particle centre at the origin).
@@ -19,10 +19,10 @@ pub struct SurfaceField {
     /// Flat triangles over the nodes (a 6-node P2 element is split into its 4 corner/mid-edge
     /// triangles).
     pub triangles: Vec<[usize; 3]>,
-    /// Cap of each triangle: 0 emitting, 1 absorbing.
-    pub triangle_caps: Vec<u8>,
-    /// Cap of each node: 0 emitting, 1 absorbing, 2 rim (elements of both caps around it).
-    pub node_caps: Vec<u8>,
+    /// Cap of each triangle (output files write 0 emitting, 1 absorbing).
+    pub triangle_caps: Vec<Cap>,
+    /// Caps around each node (output files write [`NodeCap::code`]: 0 emitting, 1 absorbing, 2 rim).
+    pub node_caps: Vec<NodeCap>,
     /// Concentration `(C - C_inf) / C0`.
     pub c: Vec<f64>,
     /// Recovered surface gradient `grad_s C` (mean over the node's elements).
@@ -51,7 +51,11 @@ pub fn surface_field(
     let mut triangles = Vec::new();
     let mut triangle_caps = Vec::new();
     for (e, d) in space.elements().iter().enumerate() {
-        let cap = u8::from(space.groups()[e] != 0);
+        let cap = if space.groups()[e] == 0 {
+            Cap::Emitting
+        } else {
+            Cap::Absorbing
+        };
         if space.order().nodes() == 6 {
             for t in [[0, 3, 5], [3, 1, 4], [5, 4, 2], [3, 4, 5]] {
                 triangles.push(t.map(|a| d[a]));

@@ -1,8 +1,6 @@
 //! The free-space flow field (Laplace slip -> Stokes full route -> FlowField) against the exact squirmer
 //! solution (Lamb; Blake 1971) of the series' slip of the same particle, on lines approaching the surface.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
-
 use janus_bem::stokes::{FlowField, FlowOptions, StokesOptions};
 use janus_core::JanusParams;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};

@@ -2,12 +2,10 @@
 //! at the same points, the concentration matches the series (Eq. A9) within the BEM error, masked points
 //! are flagged, and malformed points files are clear errors.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
-
 use janus_particle::frame::{angles, Frame};
-use janus_scene::compute::{AT_SINGULARITY, FLUID, INSIDE};
 use janus_scene::output::{points_csv, points_vtk};
 use janus_scene::scene::parse_points_csv;
+use janus_scene::PointStatus;
 use janus_scene::{run, Scene, SceneError};
 use janus_series::concentration::{concentration, Placement};
 use janus_series::{FieldPoint, JanusBalance, Truncation};
@@ -66,14 +64,14 @@ fn points_match_the_grid_and_the_series() {
     assert_eq!(
         p.status,
         [
-            FLUID,
-            FLUID,
-            FLUID,
-            FLUID,
-            FLUID,
-            INSIDE,
-            AT_SINGULARITY,
-            FLUID
+            PointStatus::Fluid,
+            PointStatus::Fluid,
+            PointStatus::Fluid,
+            PointStatus::Fluid,
+            PointStatus::Fluid,
+            PointStatus::Inside,
+            PointStatus::AtSingularity,
+            PointStatus::Fluid
         ]
     );
     let (gc, gu) = (g.c.as_ref().unwrap(), g.u.as_ref().unwrap());
@@ -85,7 +83,7 @@ fn points_match_the_grid_and_the_series() {
             g.spec.point(i, j),
             (p.spec.points[k][0], p.spec.points[k][1])
         );
-        assert_eq!(g.status[q], FLUID);
+        assert_eq!(g.status[q], PointStatus::Fluid);
         assert!(
             (gc[q] - pc[k]).abs() <= 1e-13 * gc[q].abs().max(1.0),
             "c at {k}"
@@ -105,7 +103,7 @@ fn points_match_the_grid_and_the_series() {
     let balance = JanusBalance::new(pa.chi).unwrap();
     let mut compared = 0;
     for (k, q) in p.spec.points.iter().enumerate() {
-        if p.status[k] != FLUID {
+        if p.status[k] != PointStatus::Fluid {
             continue;
         }
         let m = frame.to_mesh(&Vector3::new(q[0], q[1], q[2]));
@@ -134,7 +132,7 @@ fn points_match_the_grid_and_the_series() {
     assert!(pu
         .iter()
         .zip(&p.status)
-        .all(|(u, s)| (*s == FLUID) == u[0].is_finite()));
+        .all(|(u, s)| (*s == PointStatus::Fluid) == u[0].is_finite()));
     // CSV: header, one row per point, masked cells empty, the status column.
     let csv = points_csv(p);
     let lines: Vec<&str> = csv.lines().collect();

@@ -1,11 +1,9 @@
 //! Scene files: parsing errors name the key and the line; only what is asked is computed; the BEM
 //! concentration field against the series (Eq. A9) on lines approaching the surface.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
-
 use janus_particle::frame::{angles, Frame};
 use janus_particle::{JanusBem, MeshSpec, Singularity};
-use janus_scene::{run, FlowFrame, Scene, SceneError};
+use janus_scene::{run, FlowFrame, PointStatus, Scene, SceneError};
 use janus_series::concentration::{concentration, Placement};
 use janus_series::{FieldPoint, JanusBalance, Truncation};
 use nalgebra::Vector3;
@@ -134,7 +132,7 @@ fn only_what_is_asked_is_computed() {
     let c = g.c.as_ref().unwrap();
     for (k, st) in g.status.iter().enumerate() {
         // Inside points are masked (NaN), fluid points are finite.
-        assert_eq!(c[k].is_nan(), *st != 0, "point {k}");
+        assert_eq!(c[k].is_nan(), *st != PointStatus::Fluid, "point {k}");
     }
     assert!(r.velocities.bem_eq3.is_some() && r.velocities.stokes_full.is_none());
     let csv = janus_scene::output::grid_csv(g);
@@ -162,7 +160,7 @@ fn flow_scene_masks_inside_and_carries_the_particle_velocity_far_away() {
     let g = r.grid.as_ref().unwrap();
     let u = g.u.as_ref().unwrap();
     for (k, st) in g.status.iter().enumerate() {
-        assert_eq!(u[k][0].is_nan(), *st != 0, "point {k}");
+        assert_eq!(u[k][0].is_nan(), *st != PointStatus::Fluid, "point {k}");
     }
     assert!(r.velocities.stokes_full.is_some() && r.dofs.1 > 0);
     let arrows = janus_scene::output::figure(&r).unwrap();

@@ -2,10 +2,8 @@
 //! the mesh error; the concentration around it matches the series; broken meshes are clear errors that
 //! name the key and the file.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
-
 use janus_mesh::{read_stl, write_stl, StlFormat, StlReadOptions, TriMesh};
-use janus_scene::compute::{FLUID, INSIDE};
+use janus_scene::PointStatus;
 use janus_scene::{run, Scene, SceneError};
 use std::path::{Path, PathBuf};
 
@@ -83,8 +81,8 @@ fn stl_icosphere_with_a_zigzag_rim_and_the_concentration() {
     let g = res.grid.as_ref().unwrap();
     // The centre and the points at |x| = 1 (inside or on the polyhedron) are masked by the winding
     // number; the grid corners are in the fluid.
-    assert_eq!(g.status[12], INSIDE);
-    assert_eq!(g.status[0], FLUID);
+    assert_eq!(g.status[12], PointStatus::Inside);
+    assert_eq!(g.status[0], PointStatus::Fluid);
     let d = res.deviation.unwrap();
     println!("C deviation {d:?}");
     assert!(d.max_abs < 1e-2 * d.max_series, "{d:?}");

@@ -2,9 +2,8 @@
 //! nodes of the Laplace mesh against the series (`janus_series::concentration::surface_field`), the
 //! slip's definition, and the traction only when the flow is computed.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
-
 use janus_particle::frame::{angles, Frame};
+use janus_particle::NodeCap;
 use janus_scene::output::{surface_csv, surface_vtk};
 use janus_scene::{run, Scene};
 use janus_series::concentration::{surface_field, Placement};
@@ -73,10 +72,14 @@ fn surface_fields_match_the_series() {
             e_g = e_g.max((g - ge).norm());
             g_max = g_max.max(ge.norm());
             // The slip is -2 (b/b_e) grad_s C u0 off the rim.
-            let b = if sf.node_caps[k] == 0 { 1.0 } else { p.beta };
+            let b = if sf.node_caps[k] == NodeCap::Emitting {
+                1.0
+            } else {
+                p.beta
+            };
             let s = Vector3::from(sf.slip[k]);
             assert!((s - g * (-2.0 * b * p.u0)).norm() < 1e-12 * (1.0 + s.norm()));
-            assert_eq!(sf.node_caps[k], u8::from(ts.cos() <= -p.chi));
+            assert_eq!(sf.node_caps[k].code(), u8::from(ts.cos() <= -p.chi));
         } else {
             e_c_rim = e_c_rim.max(dc);
         }
@@ -91,7 +94,10 @@ fn surface_fields_match_the_series() {
         "grad_s C off the rim: {e_g:e} of {g_max:e}"
     );
     // Rim nodes exist (cap 2, on the rim plane) and every triangle has a cap.
-    assert_eq!(on_rim, sf.node_caps.iter().filter(|c| **c == 2).count());
+    assert_eq!(
+        on_rim,
+        sf.node_caps.iter().filter(|c| **c == NodeCap::Rim).count()
+    );
     assert!(on_rim > 0);
     assert_eq!(sf.triangles.len(), sf.triangle_caps.len());
     let csv = surface_csv(sf);

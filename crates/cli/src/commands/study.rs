@@ -1,4 +1,4 @@
-//! `janus study truncation|hard-cases|speed|mesh --out DIR`: the studies of docs/validation.md, each writing CSV,
+//! `janus study truncation|hard-cases|speed|mesh|flow-rim --out DIR`: the studies of docs/validation.md, each writing CSV,
 //! a markdown summary and (where it has one) a PNG plot into DIR.
 
 use crate::output::write_atomic;
@@ -24,6 +24,84 @@ pub enum StudyCommand {
     /// against DOF with observed orders, for curved P2 (interpolant and exact sphere), flat P1 and
     /// rim-graded P2.
     Mesh(MeshArgs),
+    /// The free-space flow near the rim against the exact squirmer field, by slip source and mesh
+    /// (docs/fields.md's rim-layer table).
+    FlowRim(FlowRimArgs),
+}
+
+/// `flow-rim` arguments (defaults: the scenes' uniform level-2 pipeline, beta = -2).
+#[derive(Debug, Args)]
+pub struct FlowRimArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Laplace mesh level.
+    #[arg(long, default_value_t = 2)]
+    pub laplace_level: u32,
+    /// Rim grading of the Laplace mesh (with --rim-layers: the first layer's 1/width).
+    #[arg(long, default_value_t = 1.0)]
+    pub grading: f64,
+    /// Janus Stokes mesh level; 0 solves the Stokes problem on the Laplace mesh itself.
+    #[arg(long, default_value_t = 2)]
+    pub stokes_level: u32,
+    /// The series' exact slip (projected element by element) instead of the BEM pipeline's.
+    #[arg(long)]
+    pub exact_slip: bool,
+    /// Mobility ratio.
+    #[arg(long, default_value_t = -2.0, allow_negative_numbers = true)]
+    pub beta: f64,
+    /// Anisotropic rim layers with this growth rate.
+    #[arg(long, value_name = "RATE")]
+    pub rim_layers: Option<f64>,
+    /// The slip's gradient (default: interpolant on the Laplace mesh itself, else recovered).
+    #[arg(long, value_parser = ["recovered", "interpolant"])]
+    pub gradient: Option<String>,
+    /// Field quadrature.
+    #[arg(long, default_value = "default", value_parser = ["default", "accurate", "fast"])]
+    pub field_quadrature: String,
+    /// The default (not fast) Stokes assembly quadrature.
+    #[arg(long)]
+    pub default_assembly: bool,
+    /// Also compare the 500-mode reference with 2000 modes next to the rim.
+    #[arg(long)]
+    pub modes_check: bool,
+}
+
+fn flow_rim_study(a: &FlowRimArgs) -> Result<ExitCode> {
+    use janus_validate::studies::flow_rim::{self, FieldQuadrature, FlowRimOptions, SlipSource};
+    let o = FlowRimOptions {
+        laplace_level: a.laplace_level,
+        grading: a.grading,
+        stokes_level: (a.stokes_level > 0).then_some(a.stokes_level),
+        source: if a.exact_slip {
+            SlipSource::Exact
+        } else {
+            SlipSource::Bem
+        },
+        beta: a.beta,
+        rim_layers: a.rim_layers,
+        gradient: a.gradient.as_deref().map(|g| match g {
+            "interpolant" => janus_particle::SlipGradient::Interpolant,
+            _ => janus_particle::SlipGradient::Recovered,
+        }),
+        field_quadrature: match a.field_quadrature.as_str() {
+            "accurate" => FieldQuadrature::Accurate,
+            "fast" => FieldQuadrature::Fast,
+            _ => FieldQuadrature::Default,
+        },
+        default_assembly: a.default_assembly,
+        modes_check: a.modes_check,
+    };
+    prepare(&a.out.out)?;
+    let r = flow_rim::run(&o)?;
+    let md = flow_rim::markdown(&r);
+    write_atomic(
+        &a.out.out.join("flow_rim.csv"),
+        flow_rim::csv(&r).as_bytes(),
+        a.out.force,
+    )?;
+    write_atomic(&a.out.out.join("flow_rim.md"), md.as_bytes(), a.out.force)?;
+    out!("{md}");
+    Ok(ExitCode::SUCCESS)
 }
 
 /// `mesh` arguments.
@@ -109,6 +187,7 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
+        StudyCommand::FlowRim(a) => flow_rim_study(&a),
         StudyCommand::HardCases(a) => {
             prepare(&a.out)?;
             let mut ok = Vec::new();
