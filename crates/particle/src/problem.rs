@@ -14,7 +14,7 @@ use janus_mesh::{
 };
 use nalgebra::{Point3, Vector3};
 use std::collections::HashSet;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Local refinement toward a surface point (mesh frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,6 +102,43 @@ impl MeshSpec {
     }
 }
 
+/// The two tuned policies of [`MeshSpec::for_distance`]: how a mesh is refined toward the surface point
+/// nearest a close singularity (gap `R - 1`). Ring-generator edge at level `l`: `h_l = 1.2 / 2^l`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NearContact {
+    /// `janus bem velocity`'s rows: for `1 < R < 1.5` and `level > 1` the mesh one level coarser,
+    /// refined `ceil(log2(h_(level-1) / gap)) + 1` rounds (at least 1, at most 10) from a first radius
+    /// `4 gap` clamped to `[0.05, 1]`; otherwise the plain mesh at `level`.
+    Batch,
+    /// The validation table's near-contact scenes: the mesh at `level`, always refined, until the edge
+    /// near the point is about `gap / 4`: `ceil(log2(h_level / (gap / 4)))` rounds clamped to `[0, 8]`,
+    /// from a first radius `6 gap` clamped to `[0.2, 0.8]`.
+    Validation,
+}
+
+impl MeshSpec {
+    /// The mesh for a singularity at distance `r` and orientation `theta` by `policy` ([`NearContact`]);
+    /// uniform, curved P2, exact sphere otherwise ([`MeshSpec::new`]).
+    pub fn for_distance(level: u32, r: f64, theta: f64, policy: NearContact) -> Self {
+        let gap = r - 1.0;
+        match policy {
+            NearContact::Batch if r < 1.5 && r > 1.0 && level > 1 => {
+                let h_base = 1.2 / f64::from(1u32 << (level - 1));
+                let rounds = ((h_base / gap).log2().ceil().max(0.0) as u32 + 1).min(10);
+                let r0 = (4.0 * gap).clamp(0.05, 1.0);
+                MeshSpec::new(level - 1).refined_toward(r, theta, r0, rounds)
+            }
+            NearContact::Batch => MeshSpec::new(level),
+            NearContact::Validation => {
+                let edge = 1.2 / f64::from(1u32 << level);
+                let target = 0.25 * gap;
+                let levels = (edge / target).log2().ceil().clamp(0.0, 8.0) as u32;
+                MeshSpec::new(level).refined_toward(r, theta, (6.0 * gap).clamp(0.2, 0.8), levels)
+            }
+        }
+    }
+}
+
 /// The point singularity: strength alpha (alpha-tilde), distance R, orientation Theta.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Singularity {
@@ -137,9 +174,8 @@ pub struct JanusBem {
     chi: f64,
     recovery: RecoveryOptions,
     op: ExteriorNeumann,
-    /// Rim edges: (element, local corner a, local corner b, local mid node or usize::MAX) of emitting
-    /// elements, in the element's counter-clockwise order.
-    rim: Vec<(usize, usize, usize, usize)>,
+    /// Rim edges of emitting elements.
+    rim: Vec<RimEdge>,
     /// The built-in unit sphere ([`JanusBem::new`]); `false` for a general body ([`JanusBem::from_mesh`]),
     /// where normals come from the mesh and nothing is projected onto a sphere.
     sphere: bool,
@@ -157,8 +193,41 @@ pub struct NodalField {
     /// Slip `u_s / U0 = -2 (b/b_e) grad_s C`, the mean over the elements containing the node (at rim
     /// nodes the mean of the two one-sided values).
     pub slip: Vector3<f64>,
-    /// 0: all elements around the node emitting, 1: all absorbing, 2: both (a rim node).
-    pub cap: u8,
+    /// The caps of the elements around the node.
+    pub cap: NodeCap,
+}
+
+/// The caps of the elements around a mesh node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NodeCap {
+    /// All emitting.
+    Emitting,
+    /// All absorbing.
+    Absorbing,
+    /// Both: a rim node.
+    Rim,
+}
+
+impl NodeCap {
+    /// The number output files write: 0 emitting, 1 absorbing, 2 rim.
+    pub fn code(self) -> u8 {
+        match self {
+            NodeCap::Emitting => 0,
+            NodeCap::Absorbing => 1,
+            NodeCap::Rim => 2,
+        }
+    }
+}
+
+/// An edge of an emitting element on the rim (the rim integrals of Eq. 3's by-parts form).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct RimEdge {
+    /// The element.
+    pub element: usize,
+    /// Its local corner nodes, in the element's counter-clockwise order.
+    pub corners: [usize; 2],
+    /// Its local mid-edge node (P2 only).
+    pub mid: Option<usize>,
 }
 
 /// `1 / |x - x_s|` and its gradient.
@@ -284,7 +353,11 @@ impl JanusBem {
                     absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b])))
                 };
                 if is_rim {
-                    rim.push((e, a, b, if nn == 6 { m } else { usize::MAX }));
+                    rim.push(RimEdge {
+                        element: e,
+                        corners: [a, b],
+                        mid: (nn == 6).then_some(m),
+                    });
                 }
             }
         }
@@ -315,30 +388,13 @@ impl JanusBem {
             });
         }
         validate(mesh, &ValidateOptions::default()).into_result()?;
-        let caps = mesh.caps().ok_or(ParticleError::InvalidParameter {
-            name: "cap labels",
-            value: 0.0,
-            reason: "the mesh carries no emitting/absorbing cap labels",
-        })?;
-        let groups = cap_groups(caps);
-        for (g, reason) in [
-            (
-                0,
-                "no emitting element (the rim plane z = -chi misses the mesh)",
-            ),
-            (
-                1,
-                "no absorbing element (the rim plane z = -chi misses the mesh)",
-            ),
-        ] {
-            if !groups.contains(&g) {
-                return Err(ParticleError::InvalidParameter {
-                    name: "cap labels",
-                    value: g as f64,
-                    reason,
-                });
+        let caps = mesh.caps().ok_or(ParticleError::NoCapLabels)?;
+        for cap in [Cap::Emitting, Cap::Absorbing] {
+            if !caps.contains(&cap) {
+                return Err(ParticleError::EmptyCap { cap });
             }
         }
+        let groups = cap_groups(caps);
         let space = BoundarySpace::linear(mesh, &spec.quadrature)?.with_groups(groups)?;
         let absorbing_edges = absorbing_edges(&space);
         let mut rim = Vec::new();
@@ -348,7 +404,11 @@ impl JanusBem {
             }
             for (a, b) in [(0, 1), (1, 2), (2, 0)] {
                 if absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b]))) {
-                    rim.push((e, a, b, usize::MAX));
+                    rim.push(RimEdge {
+                        element: e,
+                        corners: [a, b],
+                        mid: None,
+                    });
                 }
             }
         }
@@ -379,7 +439,7 @@ impl JanusBem {
     pub fn dofs(&self) -> usize {
         self.op.space().n_dofs()
     }
-    pub(crate) fn rim(&self) -> &[(usize, usize, usize, usize)] {
+    pub(crate) fn rim(&self) -> &[RimEdge] {
         &self.rim
     }
 
@@ -488,7 +548,7 @@ pub struct JanusSolution<'a> {
     pub residual: f64,
     /// Seconds for right-hand side and solve.
     pub solve_s: f64,
-    pub(crate) recovered: OnceLock<Result<RecoveredGradient, janus_bem::BemError>>,
+    pub(crate) recovered: OnceLock<Result<RecoveredGradient, Arc<janus_bem::BemError>>>,
 }
 
 /// Which surface gradient of the Laplace solution a slip uses.
@@ -531,12 +591,11 @@ impl JanusSolution<'_> {
                     }
                 })
                 .collect();
-            recover_gradient(s, &self.u, &normals, &self.bem.recovery)
+            recover_gradient(s, &self.u, &normals, &self.bem.recovery).map_err(Arc::new)
         });
-        match r {
-            Ok(g) => Ok(g),
-            Err(e) => Err(ParticleError::Recovery(e.to_string())),
-        }
+        r.as_ref().map_err(|e| ParticleError::Recovery {
+            source: Arc::clone(e),
+        })
     }
 
     /// `C`, the recovered `grad_s C`, the interpolant's `grad_s C` (mesh frame) and the unit normal on
@@ -727,9 +786,9 @@ impl JanusSolution<'_> {
                 grad: grad / k,
                 slip: slip / k,
                 cap: match caps {
-                    [true, false] => 0,
-                    [false, true] => 1,
-                    _ => 2,
+                    [true, false] => NodeCap::Emitting,
+                    [false, true] => NodeCap::Absorbing,
+                    _ => NodeCap::Rim,
                 },
             });
         }
