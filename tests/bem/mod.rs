@@ -1,4 +1,5 @@
-//! The Laplace BEM (janus-bem, janus-particle) against exact solutions and the analytic series.
+//! The Janus particle's Laplace BEM (janus-particle) against the analytic series and the exact
+//! point-source image.
 
 mod cases;
-mod exact;
+mod particle;

@@ -1,6 +1,4 @@
-//! The Stokes BEM against exact answers (sphere, squirmer, prolate spheroid) and the Janus particle
-//! (Laplace BEM slip -> Stokes resistance route) against the series. Meshes are moderate; the
-//! convergence tables are in `docs/bem-stokes.md`.
+//! The Janus particle (Laplace BEM slip -> Stokes resistance route) against the series. Meshes are
+//! moderate; the convergence tables are in `docs/bem-stokes.md`.
 
 mod janus;
-mod rigid;

@@ -1,6 +1,7 @@
 //! Tests of the Stokes solver against exact solutions (sphere, squirmer) and identities. Meshes are
 //! small (the sphere at icosahedron level 1 has 80 curved elements); the convergence tables are in
-//! `docs/bem-stokes.md` and the larger integration tests in the workspace `tests/stokes`.
+//! `docs/bem-stokes.md` and the larger integration tests in `crates/bem/tests/stokes`. Exact answers
+//! from janus-exact.
 
 use super::kernels::Stresslet;
 use super::*;
@@ -8,9 +9,9 @@ use crate::error::BemError;
 use crate::integrate::{element_moments, QuadratureOptions, TargetLocation};
 use crate::kernel::Target;
 use crate::space::BoundarySpace;
+use janus_exact::{rigid_sphere, Squirmer};
 use janus_mesh::{sphere, QuadMesh, Shape, SphereKind, SphereOptions};
 use nalgebra::{Point3, Vector3};
-use std::f64::consts::PI;
 
 fn sphere_space(kind: SphereKind, level: u32, exact: bool) -> BoundarySpace {
     let flat = sphere(&SphereOptions { kind, level }).unwrap();
@@ -32,23 +33,12 @@ fn problem(kind: SphereKind, level: u32, exact: bool) -> StokesProblem {
 }
 
 fn squirmer_slip(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
-    let xn = x.normalize();
-    let ct = xn.z;
-    let st = (1.0 - ct * ct).max(0.0).sqrt();
-    let phi = xn.y.atan2(xn.x);
-    Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * (b1 * st + b2 * st * ct)
+    Squirmer::two_mode(b1, b2).slip(x)
 }
 
 /// Blake (1971), lab frame, swimming along +z with `U = 2 B1 / 3`.
 fn blake(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
-    let r = x.norm();
-    let ct = x.z / r;
-    let st = (1.0 - ct * ct).max(0.0).sqrt();
-    let phi = x.y.atan2(x.x);
-    let p2 = 0.5 * (3.0 * ct * ct - 1.0);
-    let ur = 2.0 / 3.0 * b1 * ct / r.powi(3) + b2 * p2 * (r.powi(-4) - r.powi(-2));
-    let ut = b1 / 3.0 * st / r.powi(3) + b2 * st * ct / r.powi(4);
-    x / r * ur + Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
+    Squirmer::two_mode(b1, b2).velocity(x)
 }
 
 /// `(1/8pi) int_S T_ijk n_k dS = delta_ij` inside, `delta_ij / 2` on `S` (the assembled row sums at the
@@ -139,14 +129,14 @@ fn single_layer_of_a_constant_on_the_sphere() {
 fn rigid_sphere_drag_traction_torque() {
     let p = problem(SphereKind::Icosahedron, 1, true);
     let r = p.resistance();
+    let (drag, torque) = (
+        rigid_sphere::drag_coefficient(1.0, 1.0),
+        rigid_sphere::torque_coefficient(1.0, 1.0),
+    );
     for k in 0..3 {
+        assert!((r[(k, k)] / drag - 1.0).abs() < 2e-6, "drag {}", r[(k, k)]);
         assert!(
-            (r[(k, k)] / (6.0 * PI) - 1.0).abs() < 2e-6,
-            "drag {}",
-            r[(k, k)]
-        );
-        assert!(
-            (r[(k + 3, k + 3)] / (8.0 * PI) - 1.0).abs() < 5e-5,
+            (r[(k + 3, k + 3)] / torque - 1.0).abs() < 5e-5,
             "torque {}",
             r[(k + 3, k + 3)]
         );
@@ -159,8 +149,10 @@ fn rigid_sphere_drag_traction_torque() {
         }
     }
     let f = p.mode_traction(1).unwrap();
+    // Mode 1 is the unit translation along y: the uniform traction -3 mu U / (2a).
+    let traction = rigid_sphere::translating_traction(1.0, 1.0, &Vector3::y());
     for j in 0..p.space().n_dofs() {
-        let d = Vector3::new(f[3 * j], f[3 * j + 1] + 1.5, f[3 * j + 2]).norm();
+        let d = (Vector3::new(f[3 * j], f[3 * j + 1], f[3 * j + 2]) - traction).norm();
         assert!(d < 2e-4, "traction at node {j}: {d:e}");
     }
     let x0 = Vector3::new(0.3, 0.0, 0.0);
@@ -174,8 +166,9 @@ fn rigid_sphere_drag_traction_torque() {
     .unwrap();
     let r = q.resistance();
     // About x0: the torque of a translation is x0-lever, L = (0 - x0) x F.
-    assert!((r[(0, 0)] / (12.0 * PI) - 1.0).abs() < 1e-5);
-    let want = 16.0 * PI + 12.0 * PI * x0.x * x0.x;
+    let exact = rigid_sphere::resistance(2.0, 1.0, &Vector3::zeros(), &x0);
+    assert!((r[(0, 0)] / exact[(0, 0)] - 1.0).abs() < 1e-5);
+    let want = exact[(4, 4)];
     assert!(
         (r[(4, 4)] / want - 1.0).abs() < 1e-3,
         "{} vs {want}",
@@ -439,23 +432,6 @@ fn per_element_double_layer_of_a_rigid_motion_vanishes_outside() {
 const TOL_U_JUMP: f64 = 1e-5;
 const TOL_FIELD_JUMP: f64 = 6e-2;
 
-/// `(1 - x^2) P_n'(x)` for n = 0..=nmax at `x`.
-fn sin2_dlegendre(x: f64, nmax: usize) -> Vec<f64> {
-    let mut p = vec![1.0, x];
-    for n in 1..nmax {
-        p.push(((2 * n + 1) as f64 * x * p[n] - n as f64 * p[n - 1]) / (n + 1) as f64);
-    }
-    (0..=nmax)
-        .map(|n| {
-            if n == 0 {
-                0.0
-            } else {
-                n as f64 * (p[n - 1] - x * p[n])
-            }
-        })
-        .collect()
-}
-
 /// A slip that jumps at the equator of a rim-conforming Janus mesh, `u_theta = s sin(theta)` with
 /// `s = 1` on `z > 0` and `s = beta` below, given per element (each element its own side's values),
 /// against Lamb's exact solution of the same slip (squirmer modes
@@ -490,15 +466,14 @@ fn per_element_slip_with_a_jump_matches_lamb() {
         .collect();
     let full = p.solve_full(&SlipData::PerElement(&per)).unwrap();
     let nmax = 80;
-    let mut b = vec![0.0; nmax + 1];
-    for (lo, sgn) in [(0.0, 1.0), (-1.0, beta)] {
-        for (t, w) in crate::quadrature::gauss_legendre(60) {
-            let v = sin2_dlegendre(lo + t, nmax);
-            for n in 1..=nmax {
-                b[n] += w * (2 * n + 1) as f64 / 4.0 * sgn * v[n];
-            }
-        }
-    }
+    // u_theta = s sin(theta) = s sqrt(1 - x^2), s = 1 on x > 0 and beta below.
+    let lamb = Squirmer::from_slip_in_cos_theta(
+        |x: f64| (if x > 0.0 { 1.0 } else { beta }) * (1.0 - x * x).max(0.0).sqrt(),
+        &[(0.0, 1.0), (-1.0, 0.0)],
+        nmax,
+        &crate::quadrature::gauss_legendre(60),
+    );
+    let b = &lamb.modes;
     let exact_u = (1.0 + beta) / 3.0;
     assert!((2.0 / 3.0 * b[1] - exact_u).abs() < 1e-13, "B1 {}", b[1]);
     assert!(
@@ -506,34 +481,12 @@ fn per_element_slip_with_a_jump_matches_lamb() {
         "U {:?}",
         full.velocity.u
     );
-    let lamb = |x: &Vector3<f64>| {
-        let r = x.norm();
-        let ct = x.z / r;
-        let st = (1.0 - ct * ct).max(0.0).sqrt();
-        let phi = x.y.atan2(x.x);
-        let mut p = vec![1.0, ct];
-        for n in 1..nmax {
-            p.push(((2 * n + 1) as f64 * ct * p[n] - n as f64 * p[n - 1]) / (n + 1) as f64);
-        }
-        let (mut ur, mut ut) = (
-            2.0 / 3.0 * b[1] * ct / r.powi(3),
-            b[1] / 3.0 * st / r.powi(3),
-        );
-        for n in 2..=nmax {
-            let nf = n as f64;
-            let vn = 2.0 * nf * (p[n - 1] - ct * p[n]) / (st * nf * (nf + 1.0));
-            let (a, c) = (r.powi(-(n as i32) - 2), r.powi(-(n as i32)));
-            ur += b[n] * p[n] * (a - c);
-            ut += b[n] * vn * (0.5 * nf * a - 0.5 * (nf - 2.0) * c);
-        }
-        x / r * ur + Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
-    };
     let ff = FlowField::new(&p, &full, &FlowOptions::default());
     let mut worst: f64 = 0.0;
     for r in [1.1, 2.0, 5.0] {
         for th in [0.3f64, 1.0, 2.2, 2.9] {
             let x = Vector3::new(th.sin() * 0.8, th.sin() * 0.6, th.cos()) * r;
-            let want = lamb(&x);
+            let want = lamb.velocity(&x);
             let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
             worst = worst.max(e);
         }

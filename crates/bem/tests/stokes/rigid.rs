@@ -1,32 +1,16 @@
 //! Exact Stokes answers: the squirmer's field (Blake 1971) near and far, the prolate spheroid's
-//! resistance (Oberbeck; Chwang and Wu 1975), and the two routes to (U, Omega).
+//! resistance (Oberbeck; Chwang and Wu 1975), and the two routes to (U, Omega). References from
+//! janus-exact.
 
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::stokes::{
     FlowField, FlowOptions, SlipData, StokesOptions, StokesProblem, SurfacePoint,
 };
 use janus_bem::BoundarySpace;
+use janus_exact::{prolate_spheroid, Squirmer};
 use janus_mesh::{sphere, spheroid, QuadMesh, Shape, SphereKind, SphereOptions, SpheroidOptions};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
-
-fn slip(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
-    let xn = x.normalize();
-    let (ct, phi) = (xn.z, xn.y.atan2(xn.x));
-    let st = (1.0 - ct * ct).max(0.0).sqrt();
-    Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * (b1 * st + b2 * st * ct)
-}
-
-fn blake(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
-    let r = x.norm();
-    let ct = x.z / r;
-    let st = (1.0 - ct * ct).max(0.0).sqrt();
-    let phi = x.y.atan2(x.x);
-    let p2 = 0.5 * (3.0 * ct * ct - 1.0);
-    let ur = 2.0 / 3.0 * b1 * ct / r.powi(3) + b2 * p2 * (r.powi(-4) - r.powi(-2));
-    let ut = b1 / 3.0 * st / r.powi(3) + b2 * st * ct / r.powi(4);
-    x / r * ur + Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * ut
-}
 
 #[test]
 fn squirmer_on_the_exact_sphere_velocity_and_field() {
@@ -44,9 +28,9 @@ fn squirmer_on_the_exact_sphere_velocity_and_field() {
     )
     .unwrap();
     let p = StokesProblem::new(space, &StokesOptions::default().fast_quadrature()).unwrap();
-    let (b1, b2) = (-0.8, 1.3);
-    let f = move |s: &SurfacePoint| slip(&s.x, b1, b2);
-    let u = Vector3::z() * (2.0 * b1 / 3.0);
+    let squirmer = Squirmer::two_mode(-0.8, 1.3);
+    let f = |s: &SurfacePoint| squirmer.slip(&s.x);
+    let u = Vector3::z() * squirmer.speed();
     let rec = p.velocity_reciprocal(&SlipData::Function(&f)).unwrap();
     let full = p.solve_full(&SlipData::Function(&f)).unwrap();
     assert!((rec.u - u).norm() / u.norm() < 1e-6, "{:?}", rec.u);
@@ -62,8 +46,8 @@ fn squirmer_on_the_exact_sphere_velocity_and_field() {
             let st = (1.0f64 - ct * ct).sqrt();
             let ph = 0.7 * i as f64;
             let x = Vector3::new(st * ph.cos(), st * ph.sin(), ct) * r;
-            let e =
-                (ff.velocity(&x).unwrap() - blake(&x, b1, b2)).norm() / blake(&x, b1, b2).norm();
+            let want = squirmer.velocity(&x);
+            let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
             assert!(e < 2e-2, "r {r}, point {i}: {e:e}");
         }
     }
@@ -73,10 +57,7 @@ fn squirmer_on_the_exact_sphere_velocity_and_field() {
 #[test]
 fn prolate_spheroid_resistance_along_and_across() {
     let (a, c) = (1.0f64, 2.0f64);
-    let e = (1.0 - a * a / (c * c)).sqrt();
-    let l = ((1.0 + e) / (1.0 - e)).ln();
-    let c_axial = 8.0 / 3.0 * e.powi(3) / (-2.0 * e + (1.0 + e * e) * l);
-    let c_trans = 16.0 / 3.0 * e.powi(3) / (2.0 * e + (3.0 * e * e - 1.0) * l);
+    let (c_axial, c_trans) = prolate_spheroid::drag_factors(a, c);
     let flat = spheroid(&SpheroidOptions {
         equatorial: a,
         polar: c,

@@ -1,0 +1,3 @@
+//! The Laplace BEM against exact solutions on the unit sphere.
+
+mod exact;

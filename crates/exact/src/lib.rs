@@ -1,0 +1,32 @@
+//! # janus-exact: the analytic references every test checks against
+//!
+//! One place for the closed-form solutions the suite's tests (and studies) compare numerical results
+//! with, in the spirit of argmin's `argmin-testfunctions`: each module opens with its formula and its
+//! source. Nothing here depends on the rest of the workspace, so a reference can never share a bug with
+//! the code it checks.
+//!
+//! Conventions (as in the README): the sphere has radius 1 and its centre at the origin unless a function
+//! takes a radius; the normal points out of the body into the fluid; polar angles `theta` are measured
+//! from `+z` and azimuths `phi` about it, `e_theta = (cos(theta) cos(phi), cos(theta) sin(phi),
+//! -sin(theta))`; Stokes flows are in the lab frame (fluid at rest at infinity), viscosity `mu`.
+//!
+//! - [`legendre`]: `P_n(x)` and `sin(theta) P_n'(cos theta)` by the three-term recurrence.
+//! - [`laplace_sphere`]: exterior harmonics of the unit sphere (Neumann data `P_l`, uniform flux) and the
+//!   single-layer spectrum `1 / (2l + 1)`.
+//! - [`point_source`]: the Neumann image of a point source outside the sphere (Kelvin image plus a line
+//!   sink).
+//! - [`rigid_sphere`]: the translating and the rotating sphere (Stokes 1851): flow, traction, drag,
+//!   torque, the resistance matrix about any reference point.
+//! - [`squirmer`]: Lamb's solution for an axisymmetric tangential slip (the squirmer of Lighthill 1952 and
+//!   Blake 1971), its modes from a given slip, and the two-mode Blake field.
+//! - [`prolate_spheroid`]: the translational resistance of a prolate spheroid (Oberbeck 1876; Chwang and
+//!   Wu 1975).
+
+pub mod laplace_sphere;
+pub mod legendre;
+pub mod point_source;
+pub mod prolate_spheroid;
+pub mod rigid_sphere;
+pub mod squirmer;
+
+pub use squirmer::Squirmer;
