@@ -52,6 +52,32 @@ pub enum BemError {
         /// First non-finite index.
         index: usize,
     },
+    /// The 6x6 resistance matrix of the body has no inverse (a degenerate surface: some rigid-body
+    /// motion meets no resistance), so the force- and torque-free velocity is undefined.
+    #[error("resistance matrix is not invertible (determinant {determinant:e})")]
+    SingularResistance {
+        /// Its determinant.
+        determinant: f64,
+    },
+    /// Conjugate gradients met a direction of non-positive curvature `p . M p`: the matrix (the
+    /// surface mass matrix) is not positive definite.
+    #[error(
+        "{what} is not positive definite: p . M p = {curvature:e} at CG iteration {iteration}"
+    )]
+    NotPositiveDefinite {
+        /// Which matrix.
+        what: &'static str,
+        /// The iteration.
+        iteration: usize,
+        /// The curvature `p . M p` found.
+        curvature: f64,
+    },
+    /// A node that belongs to no element (so no surface point to evaluate a slip function at).
+    #[error("node {index} belongs to no element")]
+    OrphanNode {
+        /// Node index.
+        index: usize,
+    },
     /// An evaluation point on or inside the surface where an exterior point is required.
     #[error("point {point:?} is not in the exterior (distance {distance:e} below the surface tolerance)")]
     NotExterior {

@@ -66,8 +66,9 @@ struct Work<'a> {
     shape: &'a Shape,
     /// Triangles around each vertex (kept current through flips).
     vt: Vec<Vec<usize>>,
-    /// The two triangles of each edge `(min, max)` (kept current through flips).
-    et: HashMap<(usize, usize), [usize; 2]>,
+    /// The triangles of each edge `(min, max)`, the second `None` on a boundary edge (kept current
+    /// through flips).
+    et: HashMap<(usize, usize), (usize, Option<usize>)>,
     /// Vertices that may move: those of at least one active triangle.
     movable: Vec<bool>,
 }
@@ -94,7 +95,7 @@ impl<'a> Work<'a> {
         shape: &'a Shape,
     ) -> Self {
         let mut vt = vec![Vec::new(); v.len()];
-        let mut et: HashMap<(usize, usize), [usize; 2]> = HashMap::new();
+        let mut et: HashMap<(usize, usize), (usize, Option<usize>)> = HashMap::new();
         let mut movable = vec![false; v.len()];
         for (k, tri) in t.iter().enumerate() {
             for e in 0..3 {
@@ -103,8 +104,8 @@ impl<'a> Work<'a> {
                     movable[tri[e]] = true;
                 }
                 et.entry(key(tri[e], tri[(e + 1) % 3]))
-                    .and_modify(|s| s[1] = k)
-                    .or_insert([k, usize::MAX]);
+                    .and_modify(|s| s.1 = Some(k))
+                    .or_insert((k, None));
             }
         }
         Work {
@@ -138,7 +139,7 @@ impl<'a> Work<'a> {
             let mut edges: Vec<(usize, usize)> = self
                 .et
                 .iter()
-                .filter(|(_, s)| s.iter().any(|&k| self.is_active(k)))
+                .filter(|(_, s)| self.is_active(s.0) || s.1.is_some_and(|k| self.is_active(k)))
                 .map(|(e, _)| *e)
                 .collect();
             edges.sort_unstable();
@@ -157,10 +158,10 @@ impl<'a> Work<'a> {
     }
 
     fn try_flip(&mut self, e: (usize, usize)) -> bool {
-        let Some(&[k1, k2]) = self.et.get(&e) else {
+        let Some(&(k1, Some(k2))) = self.et.get(&e) else {
             return false;
         };
-        if k2 == usize::MAX || !(self.is_active(k1) || self.is_active(k2)) {
+        if !(self.is_active(k1) || self.is_active(k2)) {
             return false;
         }
         if self.cap(k1) != self.cap(k2) || (self.on_rim(e.0) && self.on_rim(e.1)) {
@@ -197,13 +198,14 @@ impl<'a> Work<'a> {
         self.t[k1] = [a, d, c];
         self.t[k2] = [d, b, c];
         self.et.remove(&e);
-        self.et.insert(key(c, d), [k1, k2]);
+        self.et.insert(key(c, d), (k1, Some(k2)));
         for (edge, from, to) in [(key(a, d), k2, k1), (key(b, c), k1, k2)] {
             if let Some(s) = self.et.get_mut(&edge) {
-                for x in s.iter_mut() {
-                    if *x == from {
-                        *x = to;
-                    }
+                if s.0 == from {
+                    s.0 = to;
+                }
+                if s.1 == Some(from) {
+                    s.1 = Some(to);
                 }
             }
         }

@@ -133,16 +133,20 @@ fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {
     x.min(y).min(z)
 }
 
+/// The split edges `(min, max)` and their midpoint vertex: the hanging vertex of an already bisected
+/// edge, `None` for a new split (its vertex is made by [`build`]).
+type SplitEdges = HashMap<(usize, usize), Option<usize>>;
+
 /// Where edge `a-b` is (or would be) split: the existing hanging or new vertex, or a fresh position.
 fn split_point(
     v: &[Point3<f64>],
-    split: &HashMap<(usize, usize), usize>,
+    split: &SplitEdges,
     shape: &Shape,
     a: usize,
     b: usize,
 ) -> Point3<f64> {
     match split.get(&key(a, b)) {
-        Some(&m) if m != usize::MAX => v[m],
+        Some(&Some(m)) => v[m],
         _ => shape.midpoint(&v[a], &v[b]),
     }
 }
@@ -165,7 +169,7 @@ fn refine_step(
             for e in 0..3 {
                 let (a, b) = (tri[e], tri[(e + 1) % 3]);
                 if let Some(&m) = s.hanging.get(&key(a, b)) {
-                    let hit = |x: usize| split.get(&key(x, m)) == Some(&usize::MAX);
+                    let hit = |x: usize| split.get(&key(x, m)) == Some(&None);
                     if hit(a) || hit(b) {
                         parents.insert(sorted(tri));
                     }
@@ -242,21 +246,14 @@ fn mark(s: &State, center: &Point3<f64>, radius: f64) -> Vec<bool> {
 }
 
 /// Close a red marking: red for two or more split edges, or for one whose bisection would be poor.
-/// Returns the red flags and the split edges (the hanging vertices, and `usize::MAX` for new ones).
-fn closure(
-    s: &State,
-    shape: &Shape,
-    mut red: Vec<bool>,
-    reach: &Reach,
-) -> (Vec<bool>, HashMap<(usize, usize), usize>) {
+/// Returns the red flags and the split edges (the hanging vertices, and `None` for new ones).
+fn closure(s: &State, shape: &Shape, mut red: Vec<bool>, reach: &Reach) -> (Vec<bool>, SplitEdges) {
     let (v, t) = (&s.vertices, &s.base);
-    let mut split = s.hanging.clone();
+    let mut split: SplitEdges = s.hanging.iter().map(|(&e, &m)| (e, Some(m))).collect();
     for (k, tri) in t.iter().enumerate() {
         if red[k] {
             for e in 0..3 {
-                split
-                    .entry(key(tri[e], tri[(e + 1) % 3]))
-                    .or_insert(usize::MAX);
+                split.entry(key(tri[e], tri[(e + 1) % 3])).or_insert(None);
             }
         }
     }
@@ -282,9 +279,7 @@ fn closure(
             if go_red {
                 red[k] = true;
                 for e in 0..3 {
-                    split
-                        .entry(key(tri[e], tri[(e + 1) % 3]))
-                        .or_insert(usize::MAX);
+                    split.entry(key(tri[e], tri[(e + 1) % 3])).or_insert(None);
                 }
                 changed = true;
             }
@@ -298,12 +293,7 @@ fn closure(
 
 /// Split: vertices for new split edges in triangle order (deterministic), red children, and the new
 /// hanging edges (base triangles with exactly one split edge).
-fn build(
-    s: State,
-    shape: &Shape,
-    red: &[bool],
-    mut split: HashMap<(usize, usize), usize>,
-) -> State {
+fn build(s: State, shape: &Shape, red: &[bool], mut split: SplitEdges) -> State {
     let State {
         vertices: mut nv,
         base: t,
@@ -318,12 +308,15 @@ fn build(
         for e in 0..3 {
             let kk = key(tri[e], tri[(e + 1) % 3]);
             if let Some(slot) = split.get_mut(&kk) {
-                if *slot == usize::MAX {
-                    let p = shape.midpoint(&nv[kk.0], &nv[kk.1]);
-                    nv.push(p);
-                    *slot = nv.len() - 1;
-                }
-                mids[e] = *slot;
+                let m = match *slot {
+                    Some(m) => m,
+                    None => {
+                        nv.push(shape.midpoint(&nv[kk.0], &nv[kk.1]));
+                        nv.len() - 1
+                    }
+                };
+                *slot = Some(m);
+                mids[e] = m;
             }
         }
         let children: Vec<[usize; 3]> = if red.get(k).copied().unwrap_or(false) {

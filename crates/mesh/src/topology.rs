@@ -39,12 +39,12 @@ pub(crate) fn edge_uses(
 }
 
 /// Union-find over vertices; returns, for each included triangle, a component id `0..count`
-/// (numbered in order of the first triangle), and the count. Excluded triangles get `usize::MAX`.
+/// (numbered in order of the first triangle), and the count. Excluded triangles get `None`.
 pub(crate) fn components(
     num_vertices: usize,
     triangles: &[[usize; 3]],
     include: &[bool],
-) -> (Vec<usize>, usize) {
+) -> (Vec<Option<usize>>, usize) {
     let mut parent: Vec<usize> = (0..num_vertices).collect();
     fn find(p: &mut [usize], mut x: usize) -> usize {
         while p[x] != x {
@@ -66,7 +66,7 @@ pub(crate) fn components(
         }
     }
     let mut id_of_root = vec![usize::MAX; num_vertices];
-    let mut comp = vec![usize::MAX; triangles.len()];
+    let mut comp = vec![None; triangles.len()];
     let mut count = 0;
     for (t, tri) in triangles.iter().enumerate() {
         if !include.get(t).copied().unwrap_or(false) || tri.iter().any(|&v| v >= num_vertices) {
@@ -77,7 +77,7 @@ pub(crate) fn components(
             id_of_root[r] = count;
             count += 1;
         }
-        comp[t] = id_of_root[r];
+        comp[t] = Some(id_of_root[r]);
     }
     (comp, count)
 }

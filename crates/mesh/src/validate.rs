@@ -172,12 +172,17 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
         // Per component, the minority orientation is the flipped set.
         let mut counts = vec![[0usize; 2]; ncomp];
         for t in 0..tris.len() {
-            if let Some(c) = comp.get(t).and_then(|&c| counts.get_mut(c)) {
+            if let Some(c) = comp
+                .get(t)
+                .copied()
+                .flatten()
+                .and_then(|c| counts.get_mut(c))
+            {
                 c[usize::from(orient.flip[t])] += 1;
             }
         }
         for (t, &inc) in include.iter().enumerate() {
-            let Some(c) = comp.get(t).and_then(|&c| counts.get(c)) else {
+            let Some(c) = comp.get(t).copied().flatten().and_then(|c| counts.get(c)) else {
                 continue;
             };
             let minority = c[1] <= c[0];
@@ -190,8 +195,8 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
 
     if ncomp > 1 && opts.expect_single_component {
         let mut first_triangles = vec![usize::MAX; ncomp];
-        for (t, &c) in comp.iter().enumerate() {
-            if let Some(f) = first_triangles.get_mut(c) {
+        for (t, c) in comp.iter().enumerate() {
+            if let Some(f) = c.and_then(|c| first_triangles.get_mut(c)) {
                 *f = (*f).min(t);
             }
         }

@@ -74,16 +74,12 @@ pub struct BemResult {
 
 /// The BEM velocities of one scene on one mesh.
 fn velocity_on(bem: &JanusBem, case: &Case) -> Result<[f64; 3], ValidateError> {
-    let sol = bem
-        .solve(Singularity {
-            alpha: case.alpha,
-            r: case.r,
-            theta: case.theta,
-        })
-        .map_err(|e| ValidateError::Bem(e.to_string()))?;
-    let v = sol
-        .velocity(case.beta, case.u0)
-        .map_err(|e| ValidateError::Bem(e.to_string()))?;
+    let sol = bem.solve(Singularity {
+        alpha: case.alpha,
+        r: case.r,
+        theta: case.theta,
+    })?;
+    let v = sol.velocity(case.beta, case.u0)?;
     Ok([v.u_r, v.u_phi, v.omega_z])
 }
 
@@ -181,8 +177,7 @@ pub fn run_bem<F: Fn()>(
         let start = Instant::now();
         let meshes: Result<Vec<JanusBem>, ValidateError> = (0..3)
             .map(|k| {
-                JanusBem::new(chi, &MeshSpec::new(plan.level + k))
-                    .map_err(|e| ValidateError::Bem(e.to_string()))
+                JanusBem::new(chi, &MeshSpec::new(plan.level + k)).map_err(ValidateError::from)
             })
             .collect();
         let share = start.elapsed().as_secs_f64() / idx.len() as f64;
@@ -205,14 +200,15 @@ pub fn run_bem<F: Fn()>(
         let meshes: Result<Vec<JanusBem>, ValidateError> = (0..3)
             .map(|k| {
                 JanusBem::new(c.chi, &near_spec(c, plan.near_level + k))
-                    .map_err(|e| ValidateError::Bem(e.to_string()))
+                    .map_err(ValidateError::from)
             })
             .collect();
         out[i] = Some(meshes.and_then(|m| finish(c, &series[i], &m, 0.0, t)));
         on_done();
     }
     out.into_iter()
-        .map(|r| r.unwrap_or_else(|| Err(ValidateError::Bem("scene skipped".into()))))
+        .enumerate()
+        .map(|(index, r)| r.unwrap_or(Err(ValidateError::BemSkipped { index })))
         .collect()
 }
 

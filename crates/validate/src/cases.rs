@@ -157,6 +157,9 @@ mod tests {
         assert!(matches!(e, ValidateError::BadLine { line: 2, .. }));
         let e = parse_cases("# c\nname,chi\n").unwrap_err();
         assert!(matches!(e, ValidateError::BadLine { line: 2, .. }));
-        assert_eq!(parse_cases("# only\n").unwrap_err(), ValidateError::Empty);
+        assert!(matches!(
+            parse_cases("# only\n").unwrap_err(),
+            ValidateError::Empty
+        ));
     }
 }

@@ -1,9 +1,12 @@
 //! Errors of the harness.
 
+use janus_particle::ParticleError;
+use std::sync::Arc;
 use thiserror::Error;
 
-/// What can go wrong reading a case matrix or running it.
-#[derive(Debug, Clone, PartialEq, Error)]
+/// What can go wrong reading a case matrix or running it. `Clone`: a failed mesh is shared by the
+/// scenes that use it, and each gets the same error (the BEM's behind an `Arc`).
+#[derive(Debug, Clone, Error)]
 pub enum ValidateError {
     /// A case file line is malformed.
     #[error("line {line}: {reason}")]
@@ -25,6 +28,24 @@ pub enum ValidateError {
         source: janus_series::SeriesError,
     },
     /// The BEM failed on a scene (mesh, assembly or solve).
-    #[error("BEM: {0}")]
-    Bem(String),
+    #[error("BEM: {source}")]
+    Bem {
+        /// The BEM's error.
+        source: Arc<ParticleError>,
+    },
+    /// The BEM column produced no result for a scene (every scene is assigned to a mesh group or to
+    /// the near-contact pass, so this is a bookkeeping failure of the harness).
+    #[error("BEM: scene {index} skipped")]
+    BemSkipped {
+        /// The scene's index in the case list.
+        index: usize,
+    },
+}
+
+impl From<ParticleError> for ValidateError {
+    fn from(source: ParticleError) -> Self {
+        Self::Bem {
+            source: Arc::new(source),
+        }
+    }
 }

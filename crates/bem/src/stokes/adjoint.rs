@@ -97,7 +97,11 @@ impl MassMatrix {
             let ap = self.apply(&p);
             let pap: f64 = p.iter().zip(&ap).map(|(a, b)| a * b).sum();
             if pap.is_nan() || pap <= 0.0 {
-                return Err(BemError::Singular { index: it });
+                return Err(BemError::NotPositiveDefinite {
+                    what: "surface mass matrix",
+                    iteration: it,
+                    curvature: pap,
+                });
             }
             let alpha = rz / pap;
             for i in 0..n {

@@ -308,9 +308,12 @@ impl StokesProblem {
                 resistance[(l, k)] = -g[l];
             }
         }
-        let resistance_inv = resistance
-            .try_inverse()
-            .ok_or(BemError::Singular { index: 0 })?;
+        let resistance_inv =
+            resistance
+                .try_inverse()
+                .ok_or_else(|| BemError::SingularResistance {
+                    determinant: resistance.determinant(),
+                })?;
         // Adjoint: Y = A^-T W^T, Z = L^T Y, g = M^-1 Z (module doc of [`super::adjoint`]).
         let mut wt = Mat::zeros(m, 6);
         for q in &rule {
@@ -558,7 +561,7 @@ impl StokesProblem {
                     let (e, a) = self.space.incidence()[j]
                         .first()
                         .copied()
-                        .ok_or(BemError::Singular { index: j })?;
+                        .ok_or(BemError::OrphanNode { index: j })?;
                     f(&SurfacePoint {
                         x: self.space.nodes()[j].coords,
                         n: self.space.node_normals()[j],

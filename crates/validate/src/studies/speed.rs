@@ -21,7 +21,7 @@
 
 use crate::bem_check::near_spec;
 use crate::cases::Case;
-use janus_particle::{JanusBem, MeshSpec, Singularity};
+use janus_particle::{JanusBem, MeshSpec, ParticleError, Singularity};
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -56,7 +56,7 @@ pub enum SpeedError {
     Series(#[from] SeriesError),
     /// The BEM failed.
     #[error("BEM: {0}")]
-    Bem(String),
+    Bem(#[from] ParticleError),
 }
 
 /// The scene distances.
@@ -158,12 +158,9 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
                 MeshSpec::new(level)
             };
             let t = Instant::now();
-            let bem = JanusBem::new(CHI, &spec).map_err(|e| SpeedError::Bem(e.to_string()))?;
+            let bem = JanusBem::new(CHI, &spec)?;
             let solve = || -> Result<[f64; 3], SpeedError> {
-                let v = bem
-                    .solve(sing)
-                    .and_then(|s| s.velocity(BETA, 1.0))
-                    .map_err(|e| SpeedError::Bem(e.to_string()))?;
+                let v = bem.solve(sing).and_then(|s| s.velocity(BETA, 1.0))?;
                 Ok([v.u_r, v.u_phi, v.omega_z])
             };
             let v = solve()?;
