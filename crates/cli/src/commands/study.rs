@@ -1,11 +1,15 @@
 //! `janus study truncation|hard-cases|speed|mesh --out DIR`: the studies of docs/validation.md, each writing CSV,
-//! a markdown summary and (where it has one) a PNG plot into DIR.
+//! a markdown summary and (where it has one) a PNG plot into DIR. `janus study
+//! mesh-table|refine-scan|series-tables|errata --out DIR`: the tables of docs/mesh.md, docs/series.md and
+//! docs/errata.md, each one markdown file in DIR.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use janus_validate::report;
-use janus_validate::studies::{hard_cases, mesh, speed, truncation};
+use janus_validate::studies::{
+    errata, hard_cases, mesh, mesh_table, refine_scan, sections, series_tables, speed, truncation,
+};
 use janus_validate::Verdict;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -24,6 +28,47 @@ pub enum StudyCommand {
     /// against DOF with observed orders, for curved P2 (interpolant and exact sphere), flat P1 and
     /// rim-graded P2.
     Mesh(MeshArgs),
+    /// The measured mesh tables of docs/mesh.md: area and volume errors with observed orders, element
+    /// quality of plain, Janus, graded and locally refined spheres and of the spheroid.
+    MeshTable(MeshTableArgs),
+    /// Element quality of local refinement over a sweep of base meshes, centres and radii (docs/mesh.md);
+    /// validates every refined mesh.
+    RefineScan(RefineScanArgs),
+    /// Speed against achieved error of the series, tolerance and fixed-term modes (docs/series.md).
+    SeriesTables(SeriesTablesArgs),
+    /// The errata evidence: M, N, omega corrected, printed and from the reference quadrature
+    /// (docs/errata.md).
+    Errata(StudyArgs),
+}
+
+/// `mesh-table` arguments.
+#[derive(Debug, Args)]
+pub struct MeshTableArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Finest level of the tables 0..=max-level (the documented tables use 6).
+    #[arg(long, default_value_t = 6)]
+    pub max_level: u32,
+}
+
+/// `refine-scan` arguments.
+#[derive(Debug, Args)]
+pub struct RefineScanArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Refinement rounds 1..=max-rounds (the documented table uses 8).
+    #[arg(long, default_value_t = 8)]
+    pub max_rounds: u32,
+}
+
+/// `series-tables` arguments.
+#[derive(Debug, Args)]
+pub struct SeriesTablesArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Time 200 calls per row instead of 20000 (a smoke run; the times are noisier).
+    #[arg(long)]
+    pub quick: bool,
 }
 
 /// `mesh` arguments.
@@ -59,6 +104,13 @@ pub struct StudyArgs {
 
 fn prepare(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
+}
+
+/// Write a table-only study's markdown as `DIR/name` and print it.
+fn write_markdown(a: &StudyArgs, name: &str, md: &str) -> Result<ExitCode> {
+    write_atomic(&a.out.join(name), md.as_bytes(), a.force)?;
+    out!("{md}");
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Run a study.
@@ -108,6 +160,33 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             write_atomic(&a.out.join("mesh.png"), &png, a.force)?;
             out!("{md}");
             Ok(ExitCode::SUCCESS)
+        }
+        StudyCommand::MeshTable(MeshTableArgs { out: a, max_level }) => {
+            prepare(&a.out)?;
+            let md = sections::markdown(&mesh_table::run(max_level)?);
+            write_markdown(&a, "mesh_table.md", &md)
+        }
+        StudyCommand::RefineScan(RefineScanArgs { out: a, max_rounds }) => {
+            prepare(&a.out)?;
+            let scan = refine_scan::run(max_rounds)?;
+            let md = format!(
+                "{}\n{}",
+                sections::markdown(&refine_scan::sections(&scan)),
+                refine_scan::worst_cases(&scan)
+            );
+            write_markdown(&a, "refine_scan.md", &md)
+        }
+        StudyCommand::SeriesTables(SeriesTablesArgs { out: a, quick }) => {
+            prepare(&a.out)?;
+            let reps = if quick { 200 } else { series_tables::REPS };
+            let md = sections::markdown(&series_tables::run(reps)?);
+            write_markdown(&a, "series_tables.md", &md)
+        }
+        StudyCommand::Errata(a) => {
+            prepare(&a.out)?;
+            let (tables, check) = errata::run()?;
+            let md = format!("{}{check}", sections::markdown(&tables));
+            write_markdown(&a, "errata.md", &md)
         }
         StudyCommand::HardCases(a) => {
             prepare(&a.out)?;

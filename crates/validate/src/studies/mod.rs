@@ -1,7 +1,13 @@
 //! The studies of `docs/validation.md`: each one function that measures, returning data that the CLI
-//! writes as CSV, a markdown summary and a PNG plot.
+//! writes as CSV, a markdown summary and a PNG plot. The table-only studies behind the tables of
+//! `docs/mesh.md`, `docs/series.md` and `docs/errata.md` return [`sections::Section`]s.
 
+pub mod errata;
 pub mod hard_cases;
 pub mod mesh;
+pub mod mesh_table;
+pub mod refine_scan;
+pub mod sections;
+pub mod series_tables;
 pub mod speed;
 pub mod truncation;
