@@ -20,6 +20,7 @@
 //! reciprocal-theorem velocities (+ the series reference evaluation at the L2 samples, a small part).
 
 use janus_bem::Order;
+use janus_core::MarkdownTable;
 use janus_particle::{velocity_error, JanusBem, MeshSpec, ParticleError, Singularity};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -216,34 +217,46 @@ pub fn markdown(rows: &[MeshRow]) -> String {
     let mut s = String::new();
     for chi in CHIS {
         s.push_str(&format!(
-            "#### chi = {chi}, beta = {BETA}, alpha = {ALPHA}, R/a = {R}, Theta = 0.3 pi\n\n\
-             | mesh | level | DOF | C (L2) | order | grad_s C recovered (L2) | order | grad_s C interpolant (L2) | order | (U, Omega) | order | time |\n\
-             |---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+            "#### chi = {chi}, beta = {BETA}, alpha = {ALPHA}, R/a = {R}, Theta = 0.3 pi\n\n"
         ));
+        let mut t = MarkdownTable::new([
+            "mesh",
+            "level",
+            "DOF",
+            "C (L2)",
+            "order",
+            "grad_s C recovered (L2)",
+            "order",
+            "grad_s C interpolant (L2)",
+            "order",
+            "(U, Omega)",
+            "order",
+            "time",
+        ]);
         for variant in VARIANTS {
             let mut prev: Option<&MeshRow> = None;
             for r in rows.iter().filter(|r| r.chi == chi && r.variant == variant) {
                 let o = |f: fn(&MeshRow) -> f64| {
                     fmt_order(prev.and_then(|p| observed_order(p.dofs, f(p), r.dofs, f(r))))
                 };
-                s.push_str(&format!(
-                    "| {} | {} | {} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} | {:.2} s |\n",
-                    variant.name(),
-                    r.level,
-                    r.dofs,
-                    r.c,
+                t.row([
+                    variant.name().to_string(),
+                    r.level.to_string(),
+                    r.dofs.to_string(),
+                    format!("{:.2e}", r.c),
                     o(|r| r.c),
-                    r.grad,
+                    format!("{:.2e}", r.grad),
                     o(|r| r.grad),
-                    r.grad_interpolant,
+                    format!("{:.2e}", r.grad_interpolant),
                     o(|r| r.grad_interpolant),
-                    r.velocity,
+                    format!("{:.2e}", r.velocity),
                     o(|r| r.velocity),
-                    r.time_s
-                ));
+                    format!("{:.2} s", r.time_s),
+                ]);
                 prev = Some(r);
             }
         }
+        s.push_str(&t.to_string());
         s.push('\n');
     }
     s

@@ -21,6 +21,7 @@
 
 use crate::bem_check::near_spec;
 use crate::cases::Case;
+use janus_core::MarkdownTable;
 use janus_particle::{JanusBem, MeshSpec, ParticleError, Singularity};
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};
 use std::f64::consts::PI;
@@ -222,21 +223,27 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
         1e3 * b_time
     );
     for r in DISTANCES {
-        s.push_str(&format!(
-            "#### R/a = {r}\n\n| method | setting | time per evaluation | relative error |\n|---|---|---|---|\n"
-        ));
+        s.push_str(&format!("#### R/a = {r}\n\n"));
+        let mut t =
+            MarkdownTable::new(["method", "setting", "time per evaluation", "relative error"]);
         for l in ladders.iter().filter(|l| l.r == r) {
             for p in &l.points {
-                s.push_str(&format!(
-                    "| {} | {} | {} | {:.1e} |\n",
-                    l.method,
-                    p.setting,
+                t.row([
+                    l.method.to_string(),
+                    p.setting.clone(),
                     fmt_time(p.time_s),
-                    p.error
-                ));
+                    format!("{:.1e}", p.error),
+                ]);
             }
         }
-        s.push_str("\n| target error | cheapest series | cheapest BEM (first) | cheapest BEM (further) |\n|---|---|---|---|\n");
+        s.push_str(&t.to_string());
+        s.push('\n');
+        let mut t = MarkdownTable::new([
+            "target error",
+            "cheapest series",
+            "cheapest BEM (first)",
+            "cheapest BEM (further)",
+        ]);
         for tol in [1e-3, 1e-5, 1e-8, 1e-12] {
             let best = |pred: &dyn Fn(&str) -> bool| {
                 ladders
@@ -248,13 +255,14 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
                         format!("{} ({m}, {})", fmt_time(p.time_s), p.setting)
                     })
             };
-            s.push_str(&format!(
-                "| {tol:.0e} | {} | {} | {} |\n",
+            t.row([
+                format!("{tol:.0e}"),
                 best(&|m| m.starts_with("series")),
                 best(&|m| m == "BEM (first configuration)"),
                 best(&|m| m == "BEM (further configuration)"),
-            ));
+            ]);
         }
+        s.push_str(&t.to_string());
         s.push('\n');
     }
     s

@@ -6,6 +6,7 @@
 //! converged value is the tolerance-1e-14 evaluation (closed forms and integral representations for the
 //! algebraically convergent parts). N runs over a geometric grid (ratio 1.08) up to 20000.
 
+use janus_core::MarkdownTable;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{
     shape_functions, JanusBalance, JanusParticle, SeriesError, SeriesOptions, Truncation,
@@ -144,9 +145,15 @@ pub fn csv(curves: &[Curve]) -> String {
 /// The markdown table: terms needed for 1e-6, 1e-9, 1e-12, what 400 terms leave, tolerance-mode terms.
 pub fn markdown(curves: &[Curve]) -> String {
     let fmt = |n: Option<usize>| n.map_or(format!("> {N_MAX}"), |n| n.to_string());
-    let mut s = String::from(
-        "| quantity | R/a | N for 1e-6 | N for 1e-9 | N for 1e-12 | error left by 400 terms | terms used at tol 1e-12 |\n|---|---|---|---|---|---|---|\n",
-    );
+    let mut t = MarkdownTable::new([
+        "quantity",
+        "R/a",
+        "N for 1e-6",
+        "N for 1e-9",
+        "N for 1e-12",
+        "error left by 400 terms",
+        "terms used at tol 1e-12",
+    ]);
     for c in curves {
         let r = if c.r.is_nan() {
             "any".to_string()
@@ -158,16 +165,17 @@ pub fn markdown(curves: &[Curve]) -> String {
         } else {
             "0 (closed form / integral)".to_string()
         };
-        s.push_str(&format!(
-            "| {} | {r} | {} | {} | {} | {:.1e} | {used} |\n",
-            c.quantity,
+        t.row([
+            c.quantity.to_string(),
+            r,
             fmt(c.needed(1e-6)),
             fmt(c.needed(1e-9)),
             fmt(c.needed(1e-12)),
-            c.at_400
-        ));
+            format!("{:.1e}", c.at_400),
+            used,
+        ]);
     }
-    s
+    t.to_string()
 }
 
 /// One log-log panel per quantity, one line per distance.
