@@ -5,7 +5,7 @@
 //! R/a in {1.05, 1.2, 2, 8}, in tolerance mode (1e-3 to 1e-12) and with the paper's fixed 400 terms:
 //! terms used, the achieved error (largest component error against the tolerance-1e-14 value, relative
 //! to the largest component), the reported bound on the same scale, and the mean time per call over
-//! `reps` calls on one core (B[chi] is computed once per particle and excluded). The truncation
+//! `reps` calls on one core (`B[chi]` is computed once per particle and excluded). The truncation
 //! table of the same document comes from `janus study truncation`.
 
 use janus_core::MarkdownTable;
