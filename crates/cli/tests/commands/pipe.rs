@@ -1,7 +1,5 @@
 //! A closed standard output (`janus ... | head`) ends the process quietly, not with a panic.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)]
-
 use std::process::{Command, Stdio};
 
 #[test]

@@ -1,0 +1,4 @@
+//! Subcommands run end to end.
+
+mod pipe;
+mod study;
