@@ -1,4 +1,6 @@
-//! The Janus particle (Laplace BEM slip -> Stokes resistance route) against the series. Meshes are
-//! moderate; the convergence tables are in `docs/bem-stokes.md`.
+//! The Janus particle (Laplace BEM slip -> Stokes resistance route) against the series, and the exact
+//! squirmer against the scene's. Meshes are moderate; the convergence tables are in
+//! `docs/bem-stokes.md`.
 
 mod janus;
+mod squirmer;
