@@ -21,7 +21,8 @@
 
 use crate::bem_check::near_spec;
 use crate::cases::Case;
-use janus_particle::{JanusBem, MeshSpec, Singularity};
+use janus_core::MarkdownTable;
+use janus_particle::{JanusBem, MeshSpec, ParticleError, Singularity};
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -56,7 +57,7 @@ pub enum SpeedError {
     Series(#[from] SeriesError),
     /// The BEM failed.
     #[error("BEM: {0}")]
-    Bem(String),
+    Bem(#[from] ParticleError),
 }
 
 /// The scene distances.
@@ -158,12 +159,9 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
                 MeshSpec::new(level)
             };
             let t = Instant::now();
-            let bem = JanusBem::new(CHI, &spec).map_err(|e| SpeedError::Bem(e.to_string()))?;
+            let bem = JanusBem::new(CHI, &spec)?;
             let solve = || -> Result<[f64; 3], SpeedError> {
-                let v = bem
-                    .solve(sing)
-                    .and_then(|s| s.velocity(BETA, 1.0))
-                    .map_err(|e| SpeedError::Bem(e.to_string()))?;
+                let v = bem.solve(sing).and_then(|s| s.velocity(BETA, 1.0))?;
                 Ok([v.u_r, v.u_phi, v.omega_z])
             };
             let v = solve()?;
@@ -225,21 +223,27 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
         1e3 * b_time
     );
     for r in DISTANCES {
-        s.push_str(&format!(
-            "#### R/a = {r}\n\n| method | setting | time per evaluation | relative error |\n|---|---|---|---|\n"
-        ));
+        s.push_str(&format!("#### R/a = {r}\n\n"));
+        let mut t =
+            MarkdownTable::new(["method", "setting", "time per evaluation", "relative error"]);
         for l in ladders.iter().filter(|l| l.r == r) {
             for p in &l.points {
-                s.push_str(&format!(
-                    "| {} | {} | {} | {:.1e} |\n",
-                    l.method,
-                    p.setting,
+                t.row([
+                    l.method.to_string(),
+                    p.setting.clone(),
                     fmt_time(p.time_s),
-                    p.error
-                ));
+                    format!("{:.1e}", p.error),
+                ]);
             }
         }
-        s.push_str("\n| target error | cheapest series | cheapest BEM (first) | cheapest BEM (further) |\n|---|---|---|---|\n");
+        s.push_str(&t.to_string());
+        s.push('\n');
+        let mut t = MarkdownTable::new([
+            "target error",
+            "cheapest series",
+            "cheapest BEM (first)",
+            "cheapest BEM (further)",
+        ]);
         for tol in [1e-3, 1e-5, 1e-8, 1e-12] {
             let best = |pred: &dyn Fn(&str) -> bool| {
                 ladders
@@ -251,13 +255,14 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
                         format!("{} ({m}, {})", fmt_time(p.time_s), p.setting)
                     })
             };
-            s.push_str(&format!(
-                "| {tol:.0e} | {} | {} | {} |\n",
+            t.row([
+                format!("{tol:.0e}"),
                 best(&|m| m.starts_with("series")),
                 best(&|m| m == "BEM (first configuration)"),
                 best(&|m| m == "BEM (further configuration)"),
-            ));
+            ]);
         }
+        s.push_str(&t.to_string());
         s.push('\n');
     }
     s
