@@ -14,7 +14,8 @@
 //! B(chi) of SI Eq. B9 is sum_n K_n Z_n / (n+1); it converges only algebraically (oscillating terms,
 //! partial sums within ~N^-2 of the limit: about 1e-6 after the paper's 400 terms, 1e-12 would need
 //! ~10^6), so in tolerance mode B is computed from the integral
-//! representation B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
+//! representation (the reference, [`JanusBalance::b_integral`]; the fast path [`JanusBalance::b`] is a
+//! Chebyshev fit to it, `b_chebyshev.rs`) B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
 //! B = int_{-1}^{x0} (1 - u^2) C_a'(u) du), with the isolated-particle surface concentration C_a from the
 //! sphere's Neumann Green's function (`activity_field.rs`).
 
@@ -65,8 +66,9 @@ impl JanusBalance {
         Coefficients::new(*self)
     }
 
-    /// B(chi) of SI Eq. B9, from the integral representation (tolerance mode). The error is the
-    /// quadrature estimate (outer plus inner).
+    /// B(chi) of SI Eq. B9, from the integral representation: the slow reference (about 4 ms), of
+    /// which [`JanusBalance::b`] is the fast fit. The error is the quadrature estimate (outer plus
+    /// inner).
     pub fn b_integral(&self) -> Certified {
         let rim = activity_field::surface_concentration(*self, self.rim_angle());
         let mut max_inner_err: f64 = rim.error;
@@ -91,6 +93,12 @@ impl JanusBalance {
             err_bound,
             terms: 0,
         }
+    }
+
+    /// B(chi) of SI Eq. B9 from the Chebyshev fit of `b_chebyshev.rs` (tens of nanoseconds), with its
+    /// bound.
+    pub fn b(&self) -> Certified {
+        crate::b_chebyshev::b_chebyshev(*self)
     }
 
     /// B(chi) by the printed series B9 with exactly `terms` terms (the paper's method).

@@ -23,6 +23,7 @@
 //!   sphere, split at the rim. Every closed form is tested against it.
 
 pub mod activity_field;
+pub mod b_chebyshev;
 pub mod concentration;
 pub mod error;
 pub mod janus_balance;
@@ -40,5 +41,6 @@ pub use janus_balance::JanusBalance;
 pub use janus_core::{JanusParams, PlanarVelocity};
 pub use truncation::{Certified, Truncation};
 pub use velocity::{
-    shape_functions, Formula, JanusParticle, SeriesOptions, SeriesVelocity, ShapeFunctions,
+    shape_functions, ErrorLimit, Formula, JanusParticle, SeriesOptions, SeriesVelocity,
+    ShapeFunctions,
 };

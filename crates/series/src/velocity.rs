@@ -4,7 +4,8 @@
 //!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N)                                  (7b)
 //!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega                                 (7c)
 //!
-//! with rho = a / R, Gamma = 1 + chi - (1 - beta) B(chi) (B from `janus_balance.rs`).
+//! with rho = a / R, Gamma = 1 + chi - (1 - beta) B(chi) (B from `b_chebyshev.rs`, the fit to the
+//! integral representation of `janus_balance.rs`).
 //!
 //! # Derivation used here (the "corrected" forms)
 //! With b = 1 - (1 - beta) 1_abs and the surface singular field C_s = alpha sum_n s_n P_n(R-hat . n),
@@ -29,6 +30,24 @@
 //! |sin(Theta) P_n'(c)| <= n (Bernstein), |P_n'| <= n(n+1)/2 and (1 - chi)|K_n| <= 2, the coefficient of
 //! rho^(n+1) is bounded by 6A + 8|chi| in M, 4A + 4|chi| in sin(Theta) N, 4A + 2n|chi| in N, 2 in
 //! sin(Theta) omega and n in omega; `truncation::linear_geometric_tail` sums those bounds exactly.
+//!
+//! # Tolerance: the velocity scale and the stop rule
+//! Eq. 7 adds, in units of U0, the free-space terms (1 + chi) and -(1 - beta) B (Gamma) and the
+//! singularity's terms 2 alpha rho^2 and alpha (1 - beta) M, N, omega, which are of order rho^2. The
+//! velocity scale is the size of what is added,
+//!
+//!   S = |U0| max( (1 + chi) + |1 - beta| |B|,  |alpha| rho^2 (2 + |1 - beta|) ),
+//!
+//! never zero (1 + chi > 0), however much the terms cancel (Gamma = 0, or U_R = 0 at a balance point);
+//! the tolerance is relative to mag = max(S, |U_R|, |U_phi|, |Omega_z|). The error bound is
+//! err_bound = tail + floor, with tail the truncation bound above and floor what more terms cannot
+//! remove: |1 - beta| |U0| err(B) plus the rounding of the evaluation,
+//! eps (4 mag + |U0 alpha (1 - beta)| sum_n |term_n|) (first order: the sum of the terms' magnitudes
+//! is what a floating-point sum of them can lose, which matters near contact where many terms of
+//! either sign are added). Summing stops at the first n with tail + floor <= tol mag (the tolerance is met:
+//! [`ErrorLimit::Tolerance`]) or with tail <= floor (further terms are below the rounding already
+//! committed: [`ErrorLimit::Rounding`], reported with `converged = false` when the tolerance is below
+//! that floor). At the default 1e-12 the floor is a few 1e-16 of mag, so the tolerance is always met.
 
 use crate::error::{finite, SeriesError};
 use crate::janus_balance::JanusBalance;
@@ -69,17 +88,38 @@ pub struct ShapeFunctions {
     pub omega: Certified,
 }
 
+/// What the error bound of a [`SeriesVelocity`] is made of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum ErrorLimit {
+    /// Tolerance mode, tolerance met: err_bound <= tol times the velocity scale.
+    Tolerance,
+    /// Tolerance mode, stopped where the truncation tail fell below the floor of B's bound and
+    /// rounding: err_bound is that rounding-limited bound (above the tolerance when `converged` is
+    /// false).
+    Rounding,
+    /// Tolerance mode, MAX_TERMS summed without meeting either rule.
+    TermCap,
+    /// Fixed-term mode: err_bound is the truncation bound of those terms.
+    FixedTerms,
+}
+
 /// The velocity of Eq. 7 with its truncation error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeriesVelocity {
     /// U_R, U_phi (units of U0) and Omega_z (units of U0 / a).
     pub velocity: PlanarVelocity,
-    /// Bound on the absolute error of every component (truncation bound plus the B(chi) estimate).
+    /// Bound on the absolute error of every component (truncation bound plus the B(chi) bound plus
+    /// rounding).
     pub err_bound: f64,
     /// Terms summed in the M, N, omega series (0 when no series was needed).
     pub terms: usize,
-    /// Whether the requested tolerance was reached (always true in fixed-term mode).
+    /// Whether the requested tolerance was reached, relative to the velocity scale (module docs; always
+    /// true in fixed-term mode).
     pub converged: bool,
+    /// What limits `err_bound`.
+    pub limit: ErrorLimit,
+    /// The velocity scale mag = max(S, |U_R|, |U_phi|, |Omega_z|) the tolerance refers to.
+    pub scale: f64,
 }
 
 /// Running partial sums of M, N, omega and the bounds on their tails.
@@ -95,6 +135,10 @@ pub(crate) struct Partial {
     pub tail_sin_omega: f64,
     pub tail_n: f64,
     pub tail_omega: f64,
+    /// sum_n |term_n| of M, N, omega: the scale of their rounding (0 where not tracked).
+    pub round_m: f64,
+    pub round_n: f64,
+    pub round_omega: f64,
 }
 
 /// Validated (R, Theta).
@@ -198,9 +242,17 @@ where
         let n = i + 1;
         let (pn, dpn) = (leg.p(), leg.dp());
         let s_n = sign * f.s * rho_pow;
-        p.m -= s_n * (one_minus_c2 * dpn * f.xr + c * pn * f.z);
-        p.n += s_n * (pn * f.z - c * dpn * f.xr);
-        p.omega += sign * rho_pow * f.k_omega * dpn;
+        let (dm, dn, dom) = (
+            s_n * (one_minus_c2 * dpn * f.xr + c * pn * f.z),
+            s_n * (pn * f.z - c * dpn * f.xr),
+            sign * rho_pow * f.k_omega * dpn,
+        );
+        p.m -= dm;
+        p.n += dn;
+        p.omega += dom;
+        p.round_m += dm.abs();
+        p.round_n += dn.abs();
+        p.round_omega += dom.abs();
         p.terms = n;
         rho_pow *= rho;
         bounds.tails(rho, n + 1, rho_pow, &mut p);
@@ -264,7 +316,8 @@ pub fn shape_functions(
 }
 
 /// A Janus particle: balance chi, mobility ratio beta = b_a / b_e and characteristic velocity U0, with
-/// its free-space factor B(chi) and the first series factors computed once.
+/// its free-space factor B(chi) (the Chebyshev fit, tens of nanoseconds) and the first series factors
+/// (about a microsecond) computed once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JanusParticle {
     params: JanusParams,
@@ -274,12 +327,12 @@ pub struct JanusParticle {
 }
 
 impl JanusParticle {
-    /// Validate the parameters and compute B(chi) from its integral representation.
+    /// Validate the parameters and compute B(chi) (the fit to its integral representation).
     pub fn new(chi: f64, beta: f64, u0: f64) -> Result<Self, SeriesError> {
         Ok(Self::from_params(JanusParams::new(chi, beta, u0)?))
     }
 
-    /// The particle of validated parameters, with B(chi) from its integral representation.
+    /// The particle of validated parameters, with B(chi) from the fit to its integral representation.
     pub fn from_params(params: JanusParams) -> Self {
         let balance = JanusBalance::from_params(&params);
         let mut table = [TermCoef::default(); TABLE_TERMS];
@@ -289,7 +342,7 @@ impl JanusParticle {
         Self {
             params,
             balance,
-            b: balance.b_integral(),
+            b: balance.b(),
             table,
         }
     }
@@ -314,12 +367,12 @@ impl JanusParticle {
         self.params.u0()
     }
 
-    /// B(chi) (integral representation).
+    /// B(chi) (the Chebyshev fit of `b_chebyshev.rs`; `balance().b_integral()` is the reference).
     pub fn b(&self) -> Certified {
         self.b
     }
 
-    /// B(chi) as the truncation asks: the integral in tolerance mode, the B9 partial sum with the
+    /// B(chi) as the truncation asks: the fit in tolerance mode, the B9 partial sum with the
     /// given number of terms in fixed-term mode.
     fn b_for(&self, truncation: Truncation) -> Certified {
         match truncation {
@@ -328,7 +381,7 @@ impl JanusParticle {
                 let value = self.balance.b_series(n);
                 Certified {
                     value,
-                    // What the algebraic B9 tail leaves: the distance to the integral.
+                    // What the algebraic B9 tail leaves: the distance to the converged value.
                     err_bound: (value - self.b.value).abs() + self.b.err_bound,
                     terms: n,
                 }
@@ -344,6 +397,16 @@ impl JanusParticle {
             err_bound: omb.abs() * self.b.err_bound,
             terms: 0,
         }
+    }
+
+    /// The velocity scale S of the module docs: |U0| max((1 + chi) + |1 - beta| |B|,
+    /// |alpha| rho^2 (2 + |1 - beta|)), the size of the terms Eq. 7 adds.
+    pub fn velocity_scale(&self, alpha: f64, r: f64) -> f64 {
+        let omb = (1.0 - self.params.beta()).abs();
+        let rho2 = 1.0 / (r * r);
+        self.params.u0().abs()
+            * ((1.0 + self.balance.chi()) + omb * self.b.value.abs())
+                .max(alpha.abs() * rho2 * (2.0 + omb))
     }
 
     /// U_R, U_phi and Omega_z of Eq. 7 for a singularity of strength alpha (the paper's alpha-tilde) at
@@ -369,30 +432,43 @@ impl JanusParticle {
 
         let free_r = gamma * cos_t;
         let free_phi = gamma * sin_t;
+        let scale = self.velocity_scale(alpha, r);
+        let magnitude = |u: [f64; 3]| u.iter().fold(scale, |m, x| m.max(x.abs()));
         // Exact zeros: no singularity, or equal mobilities (then M, N, omega are multiplied by 0).
         if alpha == 0.0 || omb == 0.0 {
+            let velocity =
+                PlanarVelocity::new(u0 * (free_r - 2.0 * alpha * rho2), u0 * free_phi, 0.0);
+            let mag = magnitude(velocity.components());
+            let err_bound = err_b + 4.0 * f64::EPSILON * mag;
+            let (converged, limit) = match truncation {
+                Truncation::Tolerance(t) if err_bound <= t * mag => (true, ErrorLimit::Tolerance),
+                Truncation::Tolerance(_) => (false, ErrorLimit::Rounding),
+                Truncation::Terms(_) => (true, ErrorLimit::FixedTerms),
+            };
             return Ok(SeriesVelocity {
-                velocity: PlanarVelocity::new(
-                    u0 * (free_r - 2.0 * alpha * rho2),
-                    u0 * free_phi,
-                    0.0,
-                ),
-                err_bound: err_b,
+                velocity,
+                err_bound,
                 terms: 0,
-                converged: true,
+                converged,
+                limit,
+                scale: mag,
             });
         }
         let coupling = alpha * omb; // multiplies M, N, omega
-        let scale = u0.abs() * gamma.abs().max(alpha.abs() * rho2 * omb.abs().max(1.0));
+        let uc = (u0 * coupling).abs();
+        // (components, magnitude, truncation tail, floor = B's bound plus rounding)
         let assemble = |p: &Partial| {
             let u_r = u0 * (free_r - alpha * 2.0 * rho2 + coupling * p.m);
             let u_phi = u0 * sin_t * (gamma - coupling * p.n);
             let omega_z = -1.5 * u0 * coupling * sin_t * p.omega;
-            let err = (u0 * coupling).abs()
+            let tail = uc
                 * p.tail_m
                     .max(p.tail_sin_n.min(p.tail_n * sin_t.abs()))
                     .max(1.5 * p.tail_sin_omega.min(p.tail_omega * sin_t.abs()));
-            (u_r, u_phi, omega_z, err)
+            let mag = magnitude([u_r, u_phi, omega_z]);
+            let rounding =
+                f64::EPSILON * (4.0 * mag + uc * p.round_m.max(p.round_n).max(1.5 * p.round_omega));
+            ([u_r, u_phi, omega_z], mag, tail, err_b + rounding)
         };
         let (max_terms, tol) = match truncation {
             Truncation::Tolerance(t) => (MAX_TERMS, t),
@@ -402,9 +478,8 @@ impl JanusParticle {
             if tol == 0.0 {
                 return false;
             }
-            let (u_r, u_phi, om, err) = assemble(p);
-            let mag = scale.max(u_r.abs()).max(u_phi.abs()).max(om.abs());
-            err + err_b <= tol * mag
+            let (_, mag, tail, floor) = assemble(p);
+            tail + floor <= tol * mag || tail <= floor
         };
         let p = match options.formula {
             Formula::Corrected => {
@@ -417,20 +492,21 @@ impl JanusParticle {
             }
             Formula::Printed => printed::sum_printed(self.balance, r, theta, max_terms, stop),
         };
-        let (u_r, u_phi, omega_z, err) = assemble(&p);
-        let mag = scale.max(u_r.abs()).max(u_phi.abs()).max(omega_z.abs());
-        let err_bound = err + err_b + 4.0 * f64::EPSILON * mag;
-        let converged = match truncation {
-            Truncation::Tolerance(t) => {
-                err_bound <= t * mag * (1.0 + 1e-9) + 4.0 * f64::EPSILON * mag
-            }
-            Truncation::Terms(_) => true,
+        let ([u_r, u_phi, omega_z], mag, tail, floor) = assemble(&p);
+        let err_bound = tail + floor;
+        let (converged, limit) = match truncation {
+            Truncation::Tolerance(t) if err_bound <= t * mag => (true, ErrorLimit::Tolerance),
+            Truncation::Tolerance(_) if tail <= floor => (false, ErrorLimit::Rounding),
+            Truncation::Tolerance(_) => (false, ErrorLimit::TermCap),
+            Truncation::Terms(_) => (true, ErrorLimit::FixedTerms),
         };
         Ok(SeriesVelocity {
             velocity: PlanarVelocity::new(u_r, u_phi, omega_z),
             err_bound,
             terms: p.terms,
             converged,
+            limit,
+            scale: mag,
         })
     }
 }
