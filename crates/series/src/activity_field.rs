@@ -30,13 +30,15 @@ use std::f64::consts::PI;
 /// Relative tolerance of the tanh-sinh quadratures.
 const QUAD_TOL: f64 = 1e-14;
 
-/// ln[(tau - x + rho) / (1 - x)] without cancellation, with 1 - x = 2 sin^2(gamma/2) and
-/// 1 + x = 2 cos^2(gamma/2) passed in exactly.
-fn log_term(tau: f64, x: f64, one_minus_x: f64, one_plus_x: f64, rho: f64) -> f64 {
+/// ln[(tau - x + rho) / (1 - x)] without cancellation, with 1 - x = 2 sin^2(gamma/2) passed in exactly
+/// (for x > tau it is ln[(1 + x) / (rho - tau + x)]). Far from the sphere (tau -> 0) the argument tends to 1,
+/// so the logarithm is taken as ln_1p of its excess, with rho - 1 = tau (tau - 2x) / (rho + 1).
+fn log_term(tau: f64, x: f64, one_minus_x: f64, rho: f64) -> f64 {
+    let rho_minus_one = tau * (tau - 2.0 * x) / (rho + 1.0);
     if tau - x >= 0.0 {
-        ((tau - x + rho) / one_minus_x).ln()
+        ((tau + rho_minus_one) / one_minus_x).ln_1p()
     } else {
-        (one_plus_x / (rho - tau + x)).ln()
+        ((tau - rho_minus_one) / (rho - tau + x)).ln_1p()
     }
 }
 
@@ -44,7 +46,6 @@ fn log_term(tau: f64, x: f64, one_minus_x: f64, one_plus_x: f64, rho: f64) -> f6
 fn green_times_sine(tau: f64, gamma: f64) -> f64 {
     let (sh, ch) = (0.5 * gamma).sin_cos();
     let one_minus_x = 2.0 * sh * sh;
-    let one_plus_x = 2.0 * ch * ch;
     let x = 1.0 - one_minus_x;
     let sin_g = 2.0 * sh * ch;
     let rho = ((1.0 - tau) * (1.0 - tau) + 4.0 * tau * sh * sh).sqrt();
@@ -56,7 +57,7 @@ fn green_times_sine(tau: f64, gamma: f64) -> f64 {
         }
         return (2.0 - s * (1.0 + 2.0 / s).ln()) * ch;
     }
-    (2.0 * tau / rho - log_term(tau, x, one_minus_x, one_plus_x, rho)) * sin_g
+    (2.0 * tau / rho - log_term(tau, x, one_minus_x, rho)) * sin_g
 }
 
 /// Azimuthal length 2 arccos(w) of the circle of angular radius gamma about the point at polar angle
@@ -221,6 +222,20 @@ mod tests {
                     g.value
                 );
             }
+        }
+    }
+
+    #[test]
+    fn far_field_is_the_dipole() {
+        // tau -> 0: C_a = K_1 / 2 tau^2 P_1 + O(tau^3); at chi = 0, K_1 = 3/2.
+        let b = JanusBalance::new(0.0).unwrap();
+        for &tau in &[1e-3, 1e-8, 1e-20] {
+            let c = concentration(b, 0.4, tau);
+            let dipole = 0.75 * tau * tau * 0.4f64.cos();
+            assert!(
+                (c.value - dipole).abs() <= c.error + 2.0 * tau * tau * tau,
+                "tau={tau}: {c:?} vs {dipole:e}"
+            );
         }
     }
 
