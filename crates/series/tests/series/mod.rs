@@ -3,4 +3,5 @@
 mod concentration;
 mod inputs;
 mod truncation;
+mod tolerance;
 mod velocity;
