@@ -92,6 +92,9 @@ fn check_point(p: FieldPoint) -> Result<FieldPoint, SeriesError> {
     if r_p < 1.0 {
         return Err(SeriesError::PointInsideParticle { value: r_p });
     }
+    if !(0.0..=std::f64::consts::PI).contains(&theta_s) {
+        return Err(SeriesError::PolarAngleOutOfRange { value: theta_s });
+    }
     Ok(FieldPoint {
         r_p,
         theta_s,
@@ -119,8 +122,28 @@ fn singular_series_exterior(r: f64, r_p: f64, x: f64, terms: usize) -> f64 {
     sum
 }
 
-/// (C - C_inf) / C0 at a point of the fluid or the surface (Eq. A9).
+/// (C - C_inf) / C0 at a point of the fluid or the surface (Eq. A9); a value or bound that is not
+/// finite for finite parameters is [`SeriesError::Overflow`].
 pub fn concentration(
+    balance: JanusBalance,
+    placement: Placement,
+    point: FieldPoint,
+    truncation: Truncation,
+) -> Result<Certified, SeriesError> {
+    let c = concentration_sum(balance, placement, point, truncation)?;
+    if c.value.is_finite() && c.err_bound.is_finite() {
+        Ok(c)
+    } else {
+        Err(SeriesError::Overflow {
+            quantity: "the concentration",
+            parameter: "alpha",
+            value: placement.alpha,
+        })
+    }
+}
+
+/// [`concentration`] before its overflow check.
+fn concentration_sum(
     balance: JanusBalance,
     placement: Placement,
     point: FieldPoint,

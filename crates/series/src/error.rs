@@ -51,6 +51,24 @@ pub enum SeriesError {
         /// The value given.
         value: f64,
     },
+    /// A surface point's polar angle theta_s (from d-hat) must lie in [0, pi]; the azimuth phi_s
+    /// carries the rest (theta_s = -1 at phi_s is theta_s = 1 at phi_s + pi).
+    #[error("polar angle theta_s must lie in [0, pi], got {value}")]
+    PolarAngleOutOfRange {
+        /// The value given.
+        value: f64,
+    },
+    /// The result overflows: the parameters are finite but too large for the velocity (or its
+    /// error bound) to be represented.
+    #[error("{quantity} is not finite: it overflows for `{parameter}` = {value}")]
+    Overflow {
+        /// What overflowed.
+        quantity: &'static str,
+        /// The parameter of largest magnitude (the one to reduce).
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// A fixed number of terms must be at least 1 and at most the cap.
     #[error("number of terms must lie in 1..={max}, got {value}")]
     BadTermCount {

@@ -410,8 +410,39 @@ impl JanusParticle {
     }
 
     /// U_R, U_phi and Omega_z of Eq. 7 for a singularity of strength alpha (the paper's alpha-tilde) at
-    /// distance R, with the particle at orientation Theta.
+    /// distance R, with the particle at orientation Theta. Finite parameters whose velocity or bound
+    /// would not be finite (|alpha| or |beta| near the largest float) give [`SeriesError::Overflow`].
     pub fn velocity(
+        &self,
+        alpha: f64,
+        r: f64,
+        theta: f64,
+        options: &SeriesOptions,
+    ) -> Result<SeriesVelocity, SeriesError> {
+        let v = self.sum_velocity(alpha, r, theta, options)?;
+        if v.velocity.is_finite() && v.err_bound.is_finite() && v.scale.is_finite() {
+            Ok(v)
+        } else {
+            let (parameter, value) = [
+                ("alpha", alpha),
+                ("beta", self.params.beta()),
+                ("u0", self.params.u0()),
+            ]
+            .into_iter()
+            .fold(
+                ("alpha", alpha),
+                |m, p| if p.1.abs() > m.1.abs() { p } else { m },
+            );
+            Err(SeriesError::Overflow {
+                quantity: "the velocity",
+                parameter,
+                value,
+            })
+        }
+    }
+
+    /// [`Self::velocity`] before its overflow check.
+    fn sum_velocity(
         &self,
         alpha: f64,
         r: f64,

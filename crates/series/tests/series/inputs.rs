@@ -101,3 +101,64 @@ fn field_points_inside_the_particle_or_at_the_singularity_are_rejected() {
         Err(SeriesError::PointAtSingularity { .. })
     ));
 }
+
+/// Finite but huge parameters overflow the velocity: an error naming the parameter, never NaN or
+/// infinity with `converged: true`.
+#[test]
+fn huge_parameters_overflow_as_an_error() {
+    let o = SeriesOptions::default();
+    let p = JanusParticle::new(0.0, 0.0, 1.0).unwrap();
+    match p.velocity(1e308, 2.0, 0.7, &o) {
+        Err(SeriesError::Overflow {
+            parameter: "alpha", ..
+        }) => {}
+        other => panic!("expected an overflow naming alpha, got {other:?}"),
+    }
+    let p = JanusParticle::new(0.0, 1e308, 1.0).unwrap();
+    match p.velocity(10.0, 2.0, 0.7, &o) {
+        Err(SeriesError::Overflow {
+            parameter: "beta", ..
+        }) => {}
+        other => panic!("expected an overflow naming beta, got {other:?}"),
+    }
+    // Large but representable: fine.
+    let v = JanusParticle::new(0.0, 1e6, 1.0)
+        .unwrap()
+        .velocity(1e6, 2.0, 0.7, &o)
+        .unwrap();
+    assert!(v.velocity.is_finite() && v.converged);
+}
+
+/// A polar angle outside [0, pi] is refused: the same surface point has theta_s in [0, pi] and the
+/// azimuth moved by pi, and accepting both silently gave two different values.
+#[test]
+fn polar_angle_outside_zero_pi_is_refused() {
+    let b = JanusBalance::new(0.3).unwrap();
+    let pl = Placement {
+        alpha: 10.0,
+        r: 2.5,
+        theta: 0.7,
+    };
+    let at = |theta_s: f64, phi_s: f64| {
+        concentration(
+            b,
+            pl,
+            FieldPoint {
+                r_p: 1.0,
+                theta_s,
+                phi_s,
+            },
+            Truncation::default(),
+        )
+    };
+    assert!(matches!(
+        at(-1.0, 0.5),
+        Err(SeriesError::PolarAngleOutOfRange { .. })
+    ));
+    assert!(matches!(
+        at(4.0, 0.5),
+        Err(SeriesError::PolarAngleOutOfRange { .. })
+    ));
+    assert!(at(1.0, 0.5 + std::f64::consts::PI).is_ok());
+    assert!(at(0.0, 0.0).is_ok() && at(std::f64::consts::PI, 0.0).is_ok());
+}
