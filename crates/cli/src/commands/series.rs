@@ -10,8 +10,8 @@
 
 use crate::args::BatchFiles;
 use crate::output::OutputFile;
-use crate::table::{num, read_rows, report, Row};
-use anyhow::{bail, Result};
+use crate::table::{num, parse_rows, read_rows, report, Row};
+use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_series::concentration::{concentration, FieldPoint, Placement};
 use janus_series::{Formula, JanusBalance, JanusParticle, SeriesOptions, Truncation};
@@ -258,15 +258,25 @@ fn velocity_batch(
 ) -> Result<ExitCode> {
     let out = OutputFile::check(out, force)?;
     opts.truncation.validate()?;
-    let (rows, mut errors) = read_rows(cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
+    let input = std::fs::read_to_string(cases)
+        .with_context(|| format!("cannot read {}", cases.display()))?;
+    let (text, errors) =
+        velocity_batch_text(&input, opts).with_context(|| format!("in {}", cases.display()))?;
+    out.write(text.as_bytes())?;
+    report(text.lines().count() - 1, &errors)
+}
+
+/// The batch contract of `series velocity` from text to text: the input CSV (header
+/// `chi,beta,alpha,u0,r,theta`) to the output CSV and the per-line errors, rows in parallel.
+pub fn velocity_batch_text(input: &str, opts: &SeriesOptions) -> Result<(String, Vec<String>)> {
+    let (rows, mut errors) = parse_rows(input, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
     let results = par_rows(&rows, |cache: &mut ParticleCache, v| {
         velocity_row(cache, v, opts)
     });
     let header = String::from("chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms\n");
     let (text, row_errors) = collect_rows(header, &rows, results);
     errors.extend(row_errors);
-    out.write(text.as_bytes())?;
-    report(text.lines().count() - 1, &errors)
+    Ok((text, errors))
 }
 
 /// One batch row of `series velocity`: the CSV line, or why the row failed.

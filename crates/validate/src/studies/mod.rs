@@ -9,6 +9,7 @@ pub mod mesh;
 pub mod mesh_table;
 pub mod refine_scan;
 pub mod sections;
+pub mod series_batch;
 pub mod series_tables;
 pub mod speed;
 pub mod truncation;
