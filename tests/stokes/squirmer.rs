@@ -1,5 +1,5 @@
-//! `janus_exact::Squirmer` reproduces the scene's free-particle squirmer (`janus_scene::squirmer`) when
-//! given the series slip: the same modes and flow, so the scene can use the exact crate's.
+//! The scene's free-particle squirmer (`janus_scene::squirmer::series_squirmer`) is
+//! `janus_exact::Squirmer` of the series slip built here by hand: the same modes, speed and flow.
 
 use janus_bem::quadrature::gauss_legendre;
 use janus_exact::Squirmer;
@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 #[test]
 fn exact_squirmer_from_the_series_slip_equals_the_scenes() {
     let (chi, beta, u0, nmax, nq) = (0.3, -2.0, 1.5, 60, 400);
-    let scene = janus_scene::squirmer::Squirmer::from_series(chi, beta, u0, nmax, nq).unwrap();
+    let scene = janus_scene::squirmer::series_squirmer(chi, beta, u0, nmax, nq).unwrap();
     let balance = JanusBalance::new(chi).unwrap();
     let placement = Placement {
         alpha: 0.0,

@@ -28,7 +28,7 @@
 
 use crate::error::SceneError;
 use crate::scene::{FlowFrame, GridSpec, PointsSpec, Scene};
-use crate::squirmer::Squirmer;
+use crate::squirmer::series_squirmer;
 use crate::surface::{inside_mesh, surface_field, traction_at_nodes, SurfaceField};
 use janus_bem::stokes::{FlowField, FlowOptions, RigidVelocity, StokesOptions};
 use janus_bem::Order;
@@ -524,7 +524,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             .collect();
         if scene.singularity.is_none() && !grid_u.is_empty() {
             let t = Instant::now();
-            let sq = Squirmer::from_series(p.chi, p.beta, p.u0, 500, 1500)?;
+            let sq = series_squirmer(p.chi, p.beta, p.u0, 500, 1500)?;
             let exact: Vec<Vector3<f64>> = grid_u
                 .par_iter()
                 .map(|&(k, _)| sq.velocity(&frame.to_mesh(&pts[k])))

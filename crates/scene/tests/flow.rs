@@ -5,7 +5,7 @@ use janus_bem::stokes::{FlowField, FlowOptions, StokesOptions};
 use janus_core::JanusParams;
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, JanusFlow, MeshSpec, Singularity, SlipGradient};
-use janus_scene::squirmer::Squirmer;
+use janus_scene::squirmer::series_squirmer;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -48,7 +48,7 @@ const MEASURED: [(&str, f64, [f64; 6]); 5] = [
 #[test]
 fn rim_layers_resolve_the_near_field() {
     let (chi, beta) = (0.0, -2.0);
-    let sq = Squirmer::from_series(chi, beta, 1.0, 500, 1500).unwrap();
+    let sq = series_squirmer(chi, beta, 1.0, 500, 1500).unwrap();
     let mut spec = MeshSpec::new(2);
     spec.grading = 30.0;
     spec.rim_layers = true;
@@ -105,7 +105,7 @@ fn rim_layers_resolve_the_near_field() {
 #[test]
 fn free_space_flow_matches_the_exact_squirmer_field() {
     let (chi, beta) = (0.0, -2.0);
-    let sq = Squirmer::from_series(chi, beta, 1.0, 500, 1500).unwrap();
+    let sq = series_squirmer(chi, beta, 1.0, 500, 1500).unwrap();
     let b = &sq.modes;
     // U = 2 B1 / 3 along d against the series. free-space velocity (1 + beta) / 2 = -1/2 here.
     assert!((2.0 / 3.0 * b[1] + 0.5).abs() < 1e-6, "B1 = {}", b[1]);

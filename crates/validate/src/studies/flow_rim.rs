@@ -14,7 +14,7 @@ use janus_bem::stokes::{FlowField, FlowOptions, SlipData, StokesOptions, Tractio
 use janus_core::{JanusParams, MarkdownTable};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, JanusFlow, MeshSpec, Singularity, SlipGradient};
-use janus_scene::squirmer::Squirmer;
+use janus_scene::squirmer::series_squirmer;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, Truncation};
 use nalgebra::{DMatrix, Vector3};
@@ -244,7 +244,7 @@ fn exact_flow(route: &StokesRoute, beta: f64, chi: f64) -> Result<TractionSoluti
 pub fn run(o: &FlowRimOptions) -> Result<FlowRimReport, FlowRimError> {
     let chi = 0.0;
     let t0 = Instant::now();
-    let sq = Squirmer::from_series(chi, o.beta, 1.0, 500, 1500)?;
+    let sq = series_squirmer(chi, o.beta, 1.0, 500, 1500)?;
     let mut spec = MeshSpec::new(o.laplace_level);
     spec.grading = o.grading;
     if let Some(rate) = o.rim_layers {
@@ -303,7 +303,7 @@ pub fn run(o: &FlowRimOptions) -> Result<FlowRimReport, FlowRimError> {
     let field = FlowField::new(p, &full, &fopts);
     let mut modes = Vec::new();
     if o.modes_check {
-        let sq2 = Squirmer::from_series(chi, o.beta, 1.0, 2000, 4000)?;
+        let sq2 = series_squirmer(chi, o.beta, 1.0, 2000, 4000)?;
         for theta in [0.5 * PI + 0.03, 0.5 * PI - 0.03] {
             for &r in &RADII {
                 let x = Vector3::new(theta.sin(), 0.0, theta.cos()) * r;
