@@ -4,7 +4,7 @@
 
 use crate::axis::{bounds, range_for, tick_label};
 use crate::color::ColorMap;
-use crate::error::{draw_err, PlotError};
+use crate::error::PlotError;
 use crate::figure::{Figure, Layer, Marker};
 use crate::font::FAMILY;
 use plotters::coord::Shift;
@@ -40,8 +40,7 @@ pub(crate) fn draw_figure(
         .margin(12)
         .x_label_area_size(42)
         .y_label_area_size(62)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .map_err(draw_err)?;
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
     if fig.equal_aspect && !fig.x.log && !fig.y.log {
         let (pw, ph) = chart.plotting_area().dim_in_pixel();
         let (sx, sy) = ((xr.1 - xr.0) / pw as f64, (yr.1 - yr.0) / ph as f64);
@@ -59,8 +58,7 @@ pub(crate) fn draw_figure(
             .margin(12)
             .x_label_area_size(42)
             .y_label_area_size(62)
-            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-            .map_err(draw_err)?;
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
     }
     let (xlog, ylog) = (fig.x.log, fig.y.log);
     let xf = move |v: &f64| tick_label(xlog, *v);
@@ -75,8 +73,7 @@ pub(crate) fn draw_figure(
         .axis_desc_style((FAMILY, 15))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(215, 215, 215))
-        .draw()
-        .map_err(draw_err)?;
+        .draw()?;
 
     let t = |x: f64, y: f64| -> Option<(f64, f64)> { Some((fig.x.tf(x)?, fig.y.tf(y)?)) };
     let mut has_legend = false;
@@ -117,7 +114,7 @@ pub(crate) fn draw_figure(
                         }
                     }
                 }
-                chart.draw_series(cells).map_err(draw_err)?;
+                chart.draw_series(cells)?;
             }
             Layer::Line {
                 points,
@@ -135,9 +132,7 @@ pub(crate) fn draw_figure(
                 }
                 let mut first = true;
                 for seg in segs.into_iter().filter(|s| s.len() > 1) {
-                    let ann = chart
-                        .draw_series(std::iter::once(PathElement::new(seg, style)))
-                        .map_err(draw_err)?;
+                    let ann = chart.draw_series(std::iter::once(PathElement::new(seg, style)))?;
                     if first {
                         if let Some(l) = label {
                             let c = color.color();
@@ -176,8 +171,7 @@ pub(crate) fn draw_figure(
                         chart.draw_series(pts.into_iter().map(|p| {
                             EmptyElement::at(p) + PathElement::new(marker_outline(m, s), st)
                         }))
-                    }
-                    .map_err(draw_err)?;
+                    }?;
                 if let Some(l) = label {
                     let ann = ann.label(l.as_str());
                     let outline = move |x: i32, y: i32| -> Vec<(i32, i32)> {
@@ -225,15 +219,11 @@ pub(crate) fn draw_figure(
                             (q1.1 as f64 - hl * ey - s * 0.45 * hl * ex).round() as i32,
                         )
                     };
-                    canvas
-                        .draw(&PathElement::new(vec![q0, q1], style))
-                        .map_err(draw_err)?;
-                    canvas
-                        .draw(&Polygon::new(
-                            vec![q1, wing(1.0), wing(-1.0)],
-                            color.color().filled(),
-                        ))
-                        .map_err(draw_err)?;
+                    canvas.draw(&PathElement::new(vec![q0, q1], style))?;
+                    canvas.draw(&Polygon::new(
+                        vec![q1, wing(1.0), wing(-1.0)],
+                        color.color().filled(),
+                    ))?;
                 }
             }
             Layer::Text {
@@ -246,9 +236,7 @@ pub(crate) fn draw_figure(
                 if let Some(p) = t(*x, *y) {
                     let rgb = color.color();
                     let st = TextStyle::from((FAMILY, *size as f64)).color(&rgb);
-                    chart
-                        .draw_series(std::iter::once(Text::new(text.clone(), p, st)))
-                        .map_err(draw_err)?;
+                    chart.draw_series(std::iter::once(Text::new(text.clone(), p, st)))?;
                 }
             }
         }
@@ -260,8 +248,7 @@ pub(crate) fn draw_figure(
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
             .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(draw_err)?;
+            .draw()?;
     }
     if let (Some(bar), Some(((lo, hi), cmap, label))) = (bar, colorbar) {
         draw_colorbar(&bar, lo, hi, cmap, &label)?;
@@ -299,8 +286,7 @@ fn draw_colorbar(
         .margin_bottom(54)
         .margin_right(4)
         .y_label_area_size(62)
-        .build_cartesian_2d(0.0..1.0, lo..hi)
-        .map_err(draw_err)?;
+        .build_cartesian_2d(0.0..1.0, lo..hi)?;
     chart
         .configure_mesh()
         .disable_x_mesh()
@@ -310,17 +296,14 @@ fn draw_colorbar(
         .label_style((FAMILY, 12))
         .axis_desc_style((FAMILY, 13))
         .y_label_formatter(&|v| tick_label(false, *v))
-        .draw()
-        .map_err(draw_err)?;
+        .draw()?;
     let n = 100;
-    chart
-        .draw_series((0..n).map(|k| {
-            let a = lo + (hi - lo) * k as f64 / n as f64;
-            let b = lo + (hi - lo) * (k + 1) as f64 / n as f64;
-            let c = cmap.map((k as f64 + 0.5) / n as f64).color();
-            Rectangle::new([(0.0, a), (1.0, b)], c.filled())
-        }))
-        .map_err(draw_err)?;
+    chart.draw_series((0..n).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / n as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / n as f64;
+        let c = cmap.map((k as f64 + 0.5) / n as f64).color();
+        Rectangle::new([(0.0, a), (1.0, b)], c.filled())
+    }))?;
     Ok(())
 }
 

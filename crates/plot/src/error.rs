@@ -1,9 +1,14 @@
 //! Typed errors of the plotting crate.
 
+use plotters::backend::{BitMapBackend, DrawingBackend};
+use plotters::drawing::DrawingAreaErrorKind;
 use thiserror::Error;
 
+/// The error of a drawing operation on plotters' bitmap backend.
+pub type DrawError = DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>;
+
 /// What can go wrong when plotting.
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
 pub enum PlotError {
     /// The embedded font could not be parsed or registered.
     #[error("the embedded font could not be registered")]
@@ -38,21 +43,17 @@ pub enum PlotError {
     },
     /// The plotters backend failed.
     #[error("drawing failed: {0}")]
-    Draw(String),
+    Draw(#[from] DrawError),
     /// PNG encoding failed.
     #[error("PNG encoding failed: {0}")]
-    Encode(String),
+    Encode(#[from] png::EncodingError),
     /// Writing the file failed.
-    #[error("cannot write {path}: {message}")]
+    #[error("cannot write {}: {source}", path.display())]
     Io {
         /// The path.
-        path: String,
+        path: std::path::PathBuf,
         /// The OS error.
-        message: String,
+        #[source]
+        source: std::io::Error,
     },
-}
-
-/// A plotters backend error as [`PlotError::Draw`].
-pub(crate) fn draw_err<E: std::fmt::Debug>(e: E) -> PlotError {
-    PlotError::Draw(format!("{e:?}"))
 }

@@ -2,7 +2,7 @@
 //! backend, encoded with the pure-Rust `png` crate; [`write_png`] also writes the file.
 
 use crate::draw::draw_figure;
-use crate::error::{draw_err, PlotError};
+use crate::error::PlotError;
 use crate::figure::Figure;
 use crate::font::register_font;
 use plotters::prelude::*;
@@ -32,12 +32,12 @@ pub fn render_panels_png(
     let mut buf = vec![255u8; (w as usize) * (h as usize) * 3];
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_err)?;
+        root.fill(&WHITE)?;
         let panels = root.split_evenly((rows, cols));
         for (fig, area) in figs.iter().zip(panels.iter()) {
             draw_figure(fig, area)?;
         }
-        root.present().map_err(draw_err)?;
+        root.present()?;
     }
     encode_png(&buf, w, h)
 }
@@ -45,9 +45,9 @@ pub fn render_panels_png(
 /// Render a figure and write it to `path` (plain write, overwrites).
 pub fn write_png(fig: &Figure, path: &Path, width: u32, height: u32) -> Result<(), PlotError> {
     let bytes = render_png(fig, width, height)?;
-    std::fs::write(path, bytes).map_err(|e| PlotError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
+    std::fs::write(path, bytes).map_err(|source| PlotError::Io {
+        path: path.to_path_buf(),
+        source,
     })
 }
 
@@ -58,12 +58,8 @@ fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError> {
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
         enc.set_compression(png::Compression::Best);
-        let mut writer = enc
-            .write_header()
-            .map_err(|e| PlotError::Encode(e.to_string()))?;
-        writer
-            .write_image_data(rgb)
-            .map_err(|e| PlotError::Encode(e.to_string()))?;
+        let mut writer = enc.write_header()?;
+        writer.write_image_data(rgb)?;
     }
     Ok(out)
 }
