@@ -13,12 +13,13 @@
 //! on the emitting cap and beta on the absorbing cap.
 
 use crate::activity_field;
-use crate::error::{finite, SeriesError};
+use crate::error::SeriesError;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::singular_field;
 use crate::truncation::{Certified, Truncation};
 use crate::velocity::check_position;
+use janus_core::error::finite;
 use janus_core::frame::{dot, lin, OrientationFrame, Vec3};
 use serde::Serialize;
 

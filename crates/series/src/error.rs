@@ -1,24 +1,14 @@
 //! Typed errors of the series crate. Every variant carries the offending value.
 
+use janus_core::ParamError;
 use thiserror::Error;
 
 /// What can go wrong when evaluating the analytic solution.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SeriesError {
-    /// A parameter is NaN or infinite.
-    #[error("parameter `{name}` must be finite, got {value}")]
-    NonFinite {
-        /// Name of the parameter, as in the CLI.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// The Janus balance must lie strictly inside (-1, 1).
-    #[error("Janus balance chi must lie in (-1, 1), got {value}")]
-    JanusBalanceOutOfRange {
-        /// The value given.
-        value: f64,
-    },
+    /// A parameter is NaN or infinite, or the Janus balance lies outside (-1, 1).
+    #[error(transparent)]
+    Param(#[from] ParamError),
     /// The singularity must lie outside the particle: R / a > 1.
     #[error("the singularity must lie outside the particle (R > 1), got R = {value}")]
     SingularityNotOutside {
@@ -59,24 +49,4 @@ pub enum SeriesError {
         /// The largest number of terms allowed.
         max: usize,
     },
-}
-
-impl From<janus_core::ParamError> for SeriesError {
-    fn from(e: janus_core::ParamError) -> Self {
-        match e {
-            janus_core::ParamError::NonFinite { name, value } => Self::NonFinite { name, value },
-            janus_core::ParamError::JanusBalanceOutOfRange { value } => {
-                Self::JanusBalanceOutOfRange { value }
-            }
-        }
-    }
-}
-
-/// Check that `value` is finite.
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, SeriesError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(SeriesError::NonFinite { name, value })
-    }
 }

@@ -20,7 +20,7 @@
 //! sphere's Neumann Green's function (`activity_field.rs`).
 
 use crate::activity_field;
-use crate::error::{finite, SeriesError};
+use crate::error::SeriesError;
 use crate::legendre::LegendreIter;
 use crate::quadrature::{tanh_sinh, Quad};
 use crate::truncation::Certified;
@@ -34,11 +34,9 @@ pub struct JanusBalance {
 impl JanusBalance {
     /// Validate chi: finite and strictly inside (-1, 1).
     pub fn new(chi: f64) -> Result<Self, SeriesError> {
-        let chi = finite("chi", chi)?;
-        if chi <= -1.0 || chi >= 1.0 {
-            return Err(SeriesError::JanusBalanceOutOfRange { value: chi });
-        }
-        Ok(Self { chi })
+        Ok(Self {
+            chi: janus_core::error::janus_balance(chi)?,
+        })
     }
 
     /// The balance of validated particle parameters.

@@ -49,11 +49,12 @@
 //! committed: [`ErrorLimit::Rounding`], reported with `converged = false` when the tolerance is below
 //! that floor). At the default 1e-12 the floor is a few 1e-16 of mag, so the tolerance is always met.
 
-use crate::error::{finite, SeriesError};
+use crate::error::SeriesError;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
 use crate::printed;
 use crate::truncation::{linear_geometric_tail_from, Certified, Truncation, MAX_TERMS};
+use janus_core::error::finite;
 use janus_core::frame::sin_cos_exact;
 use janus_core::{JanusParams, PlanarVelocity};
 use serde::Serialize;

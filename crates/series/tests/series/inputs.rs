@@ -1,5 +1,6 @@
 //! Bad input gives a typed error naming the value, never a panic or a NaN.
 
+use janus_core::ParamError;
 use janus_series::concentration::{concentration, FieldPoint, Placement};
 use janus_series::{JanusBalance, JanusParticle, SeriesError, SeriesOptions, Truncation};
 
@@ -8,12 +9,15 @@ fn janus_balance_outside_the_open_interval_is_rejected() {
     for chi in [-1.0, 1.0, 1.5, -7.0] {
         assert_eq!(
             JanusParticle::new(chi, 0.0, 1.0).unwrap_err(),
-            SeriesError::JanusBalanceOutOfRange { value: chi }
+            SeriesError::Param(ParamError::JanusBalanceOutOfRange { value: chi })
         );
     }
     assert!(matches!(
         JanusBalance::new(f64::NAN),
-        Err(SeriesError::NonFinite { name: "chi", .. })
+        Err(SeriesError::Param(ParamError::NonFinite {
+            name: "chi",
+            ..
+        }))
     ));
 }
 
@@ -22,25 +26,34 @@ fn non_finite_parameters_are_named() {
     let inf = f64::INFINITY;
     assert!(matches!(
         JanusParticle::new(0.0, inf, 1.0),
-        Err(SeriesError::NonFinite { name: "beta", .. })
+        Err(SeriesError::Param(ParamError::NonFinite {
+            name: "beta",
+            ..
+        }))
     ));
     assert!(matches!(
         JanusParticle::new(0.0, 1.0, f64::NAN),
-        Err(SeriesError::NonFinite { name: "u0", .. })
+        Err(SeriesError::Param(ParamError::NonFinite { name: "u0", .. }))
     ));
     let p = JanusParticle::new(0.0, 2.0, 1.0).unwrap();
     let o = SeriesOptions::default();
     assert!(matches!(
         p.velocity(inf, 2.0, 0.1, &o),
-        Err(SeriesError::NonFinite { name: "alpha", .. })
+        Err(SeriesError::Param(ParamError::NonFinite {
+            name: "alpha",
+            ..
+        }))
     ));
     assert!(matches!(
         p.velocity(1.0, f64::NAN, 0.1, &o),
-        Err(SeriesError::NonFinite { name: "r", .. })
+        Err(SeriesError::Param(ParamError::NonFinite { name: "r", .. }))
     ));
     assert!(matches!(
         p.velocity(1.0, 2.0, -inf, &o),
-        Err(SeriesError::NonFinite { name: "theta", .. })
+        Err(SeriesError::Param(ParamError::NonFinite {
+            name: "theta",
+            ..
+        }))
     ));
 }
 
