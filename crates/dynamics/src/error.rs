@@ -89,6 +89,32 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, DynamicsErro
     }
 }
 
+/// Check a radial range in the fluid, `1 < lo < hi` (ends already checked finite): else
+/// [`DynamicsError::OutOfRange`] naming `r_min` with `requirement`, or [`DynamicsError::EmptyRange`]
+/// naming `range`.
+pub(crate) fn radial_range(
+    lo: f64,
+    hi: f64,
+    range: &'static str,
+    requirement: &'static str,
+) -> Result<(), DynamicsError> {
+    if lo <= 1.0 {
+        return Err(DynamicsError::OutOfRange {
+            name: "r_min",
+            value: lo,
+            requirement,
+        });
+    }
+    if lo >= hi {
+        return Err(DynamicsError::EmptyRange {
+            name: range,
+            lo,
+            hi,
+        });
+    }
+    Ok(())
+}
+
 /// Check that `value` is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, DynamicsError> {
     let v = finite(name, value)?;

@@ -23,7 +23,7 @@
 //! 2 x 2 matrix follow from its trace and determinant; [`classify`] names the type with a tolerance
 //! proportional to |J| (see there).
 
-use crate::error::{finite, DynamicsError};
+use crate::error::{finite, radial_range, DynamicsError};
 use crate::field::VelocityField;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -148,20 +148,12 @@ impl SearchOptions {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         let lo = finite("r_min", self.r_min)?;
         let hi = finite("r_max", self.r_max)?;
-        if lo <= 1.0 {
-            return Err(DynamicsError::OutOfRange {
-                name: "r_min",
-                value: lo,
-                requirement: "must exceed 1 (the particle radius)",
-            });
-        }
-        if lo >= hi {
-            return Err(DynamicsError::EmptyRange {
-                name: "r_min..r_max",
-                lo,
-                hi,
-            });
-        }
+        radial_range(
+            lo,
+            hi,
+            "r_min..r_max",
+            "must exceed 1 (the particle radius)",
+        )?;
         for (name, v, min) in [
             ("n_radial", self.n_radial, 3),
             ("orbit_n_r", self.orbit_n_r, 3),

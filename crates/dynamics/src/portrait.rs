@@ -2,7 +2,7 @@
 //! Theta = gamma - phi; tops of Figs. 4-6) on a regular grid, and [`phase_portrait`]: that field with
 //! the fixed points near it and a few trajectories across it (what `janus dynamics portrait` draws).
 
-use crate::error::{finite, DynamicsError};
+use crate::error::{finite, radial_range, DynamicsError};
 use crate::field::VelocityField;
 use crate::fixed_points::{find_fixed_points, FixedPoint, SearchOptions};
 use crate::integrate::{integrate, State, Trajectory, TrajectoryOptions};
@@ -63,20 +63,7 @@ pub fn direction_field(
         finite("theta_min", grid.theta_range.0)?,
         finite("theta_max", grid.theta_range.1)?,
     );
-    if r0 <= 1.0 {
-        return Err(DynamicsError::OutOfRange {
-            name: "r_min",
-            value: r0,
-            requirement: "must exceed 1",
-        });
-    }
-    if r0 >= r1 {
-        return Err(DynamicsError::EmptyRange {
-            name: "r",
-            lo: r0,
-            hi: r1,
-        });
-    }
+    radial_range(r0, r1, "r", "must exceed 1")?;
     if t0 >= t1 {
         return Err(DynamicsError::EmptyRange {
             name: "theta",

@@ -24,6 +24,18 @@ pub fn ring_edge_length(level: u32) -> f64 {
     1.2 / f64::from(1u32 << level.min(30))
 }
 
+/// `level` in `0..=MAX_RING_LEVEL`, else [`MeshError::InvalidOption`] naming it.
+pub(crate) fn check_ring_level(level: u32) -> Result<(), MeshError> {
+    if level > MAX_RING_LEVEL {
+        return Err(MeshError::InvalidOption {
+            name: "level",
+            value: f64::from(level),
+            reason: "level must be in 0..=8",
+        });
+    }
+    Ok(())
+}
+
 /// Options for [`janus_sphere`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JanusOptions {
@@ -87,13 +99,7 @@ impl JanusOptions {
                 reason: "Janus balance must be in (-1, 1)",
             });
         }
-        if self.level > MAX_RING_LEVEL {
-            return Err(MeshError::InvalidOption {
-                name: "level",
-                value: f64::from(self.level),
-                reason: "level must be in 0..=8",
-            });
-        }
+        check_ring_level(self.level)?;
         if !(self.grading >= 1.0 && self.grading <= 1e6) {
             return Err(MeshError::InvalidOption {
                 name: "grading",

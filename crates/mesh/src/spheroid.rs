@@ -5,7 +5,7 @@
 //! `rings.rs`). Normals point outward; lengths in particle radii. The shipped `meshes/spheroid_a1_c2_l3.stl`
 //! has `a = 1`, `c = 2` (aspect ratio 2).
 
-use crate::janus::{ring_edge_length, MAX_RING_LEVEL};
+use crate::janus::{check_ring_level, ring_edge_length};
 use crate::rings::{ring_mesh, Meridian};
 use crate::{MeshError, TriMesh};
 
@@ -43,13 +43,7 @@ pub fn spheroid(opts: &SpheroidOptions) -> Result<TriMesh, MeshError> {
             });
         }
     }
-    if opts.level > MAX_RING_LEVEL {
-        return Err(MeshError::InvalidOption {
-            name: "level",
-            value: f64::from(opts.level),
-            reason: "level must be in 0..=8",
-        });
-    }
+    check_ring_level(opts.level)?;
     let point = |t: f64| (a * t.sin(), c * t.cos());
     let speed = |t: f64| (a * t.cos()).hypot(c * t.sin());
     let m = Meridian {

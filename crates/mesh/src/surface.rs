@@ -24,6 +24,33 @@ pub enum Cap {
 /// Vertices, triangles and cap tags of a [`TriMesh`].
 pub(crate) type Parts = (Vec<Point3<f64>>, Vec<[usize; 3]>, Option<Vec<Cap>>);
 
+/// Every node index of every `N`-node triangle is below `nodes`, else [`MeshError::IndexOutOfRange`]
+/// naming the first offending triangle and index.
+fn check_indices<const N: usize>(triangles: &[[usize; N]], nodes: usize) -> Result<(), MeshError> {
+    for (t, tri) in triangles.iter().enumerate() {
+        if let Some(&index) = tri.iter().find(|&&i| i >= nodes) {
+            return Err(MeshError::IndexOutOfRange {
+                triangle: t,
+                index,
+                vertices: nodes,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// One cap tag per triangle, else [`MeshError::CapCountMismatch`].
+fn check_cap_count(caps: &[Cap], triangles: usize) -> Result<(), MeshError> {
+    if caps.len() == triangles {
+        Ok(())
+    } else {
+        Err(MeshError::CapCountMismatch {
+            tags: caps.len(),
+            triangles,
+        })
+    }
+}
+
 /// A surface of flat 3-node triangles.
 ///
 /// Invariants (checked by [`TriMesh::new`]): every vertex index is in range, and cap tags, when present,
@@ -39,16 +66,7 @@ pub struct TriMesh {
 impl TriMesh {
     /// A mesh from vertices and triangles (vertex indices, counter-clockwise seen from outside).
     pub fn new(vertices: Vec<Point3<f64>>, triangles: Vec<[usize; 3]>) -> Result<Self, MeshError> {
-        let n = vertices.len();
-        for (t, tri) in triangles.iter().enumerate() {
-            if let Some(&index) = tri.iter().find(|&&i| i >= n) {
-                return Err(MeshError::IndexOutOfRange {
-                    triangle: t,
-                    index,
-                    vertices: n,
-                });
-            }
-        }
+        check_indices(&triangles, vertices.len())?;
         Ok(TriMesh {
             vertices,
             triangles,
@@ -58,12 +76,7 @@ impl TriMesh {
 
     /// The same mesh with one cap tag per triangle.
     pub fn with_caps(mut self, caps: Vec<Cap>) -> Result<Self, MeshError> {
-        if caps.len() != self.triangles.len() {
-            return Err(MeshError::CapCountMismatch {
-                tags: caps.len(),
-                triangles: self.triangles.len(),
-            });
-        }
+        check_cap_count(&caps, self.triangles.len())?;
         self.caps = Some(caps);
         Ok(self)
     }
@@ -148,16 +161,7 @@ pub struct QuadMesh {
 impl QuadMesh {
     /// A quadratic mesh from nodes and 6-node triangles.
     pub fn new(nodes: Vec<Point3<f64>>, triangles: Vec<[usize; 6]>) -> Result<Self, MeshError> {
-        let n = nodes.len();
-        for (t, tri) in triangles.iter().enumerate() {
-            if let Some(&index) = tri.iter().find(|&&i| i >= n) {
-                return Err(MeshError::IndexOutOfRange {
-                    triangle: t,
-                    index,
-                    vertices: n,
-                });
-            }
-        }
+        check_indices(&triangles, nodes.len())?;
         Ok(QuadMesh {
             nodes,
             triangles,
@@ -167,12 +171,7 @@ impl QuadMesh {
 
     /// The same mesh with one cap tag per triangle.
     pub fn with_caps(mut self, caps: Vec<Cap>) -> Result<Self, MeshError> {
-        if caps.len() != self.triangles.len() {
-            return Err(MeshError::CapCountMismatch {
-                tags: caps.len(),
-                triangles: self.triangles.len(),
-            });
-        }
+        check_cap_count(&caps, self.triangles.len())?;
         self.caps = Some(caps);
         Ok(self)
     }

@@ -35,12 +35,15 @@ pub(crate) fn draw_figure(
 
     let (dx, dy) = bounds(fig);
     let (mut xr, mut yr) = (range_for(&fig.x, dx, "x")?, range_for(&fig.y, dy, "y")?);
-    let mut chart = ChartBuilder::on(&main)
-        .caption(&fig.title, (FAMILY, 18))
-        .margin(12)
-        .x_label_area_size(42)
-        .y_label_area_size(62)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
+    let build = |xr: (f64, f64), yr: (f64, f64)| {
+        ChartBuilder::on(&main)
+            .caption(&fig.title, (FAMILY, 18))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(62)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+    };
+    let mut chart = build(xr, yr)?;
     if fig.equal_aspect && !fig.x.log && !fig.y.log {
         let (pw, ph) = chart.plotting_area().dim_in_pixel();
         let (sx, sy) = ((xr.1 - xr.0) / pw as f64, (yr.1 - yr.0) / ph as f64);
@@ -53,12 +56,7 @@ pub(crate) fn draw_figure(
             let half = 0.5 * sy * pw as f64;
             xr = (c - half, c + half);
         }
-        chart = ChartBuilder::on(&main)
-            .caption(&fig.title, (FAMILY, 18))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(62)
-            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
+        chart = build(xr, yr)?;
     }
     let (xlog, ylog) = (fig.x.log, fig.y.log);
     let xf = move |v: &f64| tick_label(xlog, *v);

@@ -24,6 +24,18 @@ pub enum Marker {
     Star,
 }
 
+impl Marker {
+    /// Every shape, in the order [`scatter_plot`] assigns them to series.
+    pub const ALL: [Marker; 6] = [
+        Marker::Circle,
+        Marker::Square,
+        Marker::Triangle,
+        Marker::Diamond,
+        Marker::Cross,
+        Marker::Star,
+    ];
+}
+
 /// One arrow, from `(x, y)` to `(x + dx, y + dy)` in data units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Arrow {
@@ -160,19 +172,11 @@ pub fn line_plot(title: &str, x: Axis, y: Axis, series: &[(String, Vec<(f64, f64
 
 /// A scatter plot: one marker shape and colour per `(label, points)`.
 pub fn scatter_plot(title: &str, x: Axis, y: Axis, series: &[(String, Vec<(f64, f64)>)]) -> Figure {
-    const SHAPES: [Marker; 6] = [
-        Marker::Circle,
-        Marker::Square,
-        Marker::Triangle,
-        Marker::Diamond,
-        Marker::Cross,
-        Marker::Star,
-    ];
     let mut f = Figure::new(title, x, y);
     for (i, (label, pts)) in series.iter().enumerate() {
         f.push(Layer::Markers {
             points: pts.clone(),
-            marker: SHAPES[i % SHAPES.len()],
+            marker: Marker::ALL[i % Marker::ALL.len()],
             color: palette(i),
             size: 5,
             filled: true,

@@ -95,14 +95,7 @@ mod tests {
             range: None,
             label: "v".into(),
         });
-        for m in [
-            Marker::Circle,
-            Marker::Square,
-            Marker::Triangle,
-            Marker::Diamond,
-            Marker::Cross,
-            Marker::Star,
-        ] {
+        for m in Marker::ALL {
             f.push(Layer::Markers {
                 points: vec![(5.0, 0.5)],
                 marker: m,

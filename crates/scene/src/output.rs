@@ -5,7 +5,7 @@
 use crate::compute::{GridField, PointStatus, PointsField, SceneResult};
 use crate::scene::FlowStyle;
 use crate::surface::SurfaceField;
-use janus_core::PlanarVelocity;
+use janus_core::{MarkdownTable, PlanarVelocity};
 use janus_mesh::Cap;
 use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
 use std::fmt::Write;
@@ -47,11 +47,7 @@ pub fn grid_csv(g: &GridField) -> String {
 /// where computed. Masked points carry 0 in `C` and `u`: threshold on `inside == 0` in ParaView.
 pub fn grid_vtk(g: &GridField, title: &str) -> String {
     let (dx, dy) = g.spec.spacing();
-    let mut s = String::new();
-    let _ = writeln!(s, "# vtk DataFile Version 3.0");
-    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
-    let _ = writeln!(s, "{}", if t.is_empty() { "janus field" } else { &t });
-    let _ = writeln!(s, "ASCII\nDATASET STRUCTURED_POINTS");
+    let mut s = vtk_header(title, "janus field", "STRUCTURED_POINTS");
     let _ = writeln!(s, "DIMENSIONS {} {} 1", g.spec.nx, g.spec.ny);
     let _ = writeln!(s, "ORIGIN {} {} 0", g.spec.x[0], g.spec.y[0]);
     let _ = writeln!(s, "SPACING {dx} {dy} 1");
@@ -70,24 +66,53 @@ fn point_data(s: &mut String, status: &[PointStatus], c: Option<&[f64]>, u: Opti
     for st in status {
         let _ = writeln!(s, "{st}");
     }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
     if let Some(c) = c {
-        let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
-        for v in c {
-            let _ = writeln!(s, "{:.10e}", fin(*v));
-        }
+        vtk_scalars(s, "C", c);
     }
     if let Some(u) = u {
-        let _ = writeln!(s, "VECTORS u double");
-        for v in u {
-            let _ = writeln!(
-                s,
-                "{:.10e} {:.10e} {:.10e}",
-                fin(v[0]),
-                fin(v[1]),
-                fin(v[2])
-            );
-        }
+        vtk_vectors(s, "u", u);
+    }
+}
+
+/// The legacy-VTK file header: version line, the title (newlines dropped, at most 200 characters;
+/// `fallback` when empty), `ASCII` and the `DATASET` line.
+fn vtk_header(title: &str, fallback: &str, dataset: &str) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# vtk DataFile Version 3.0");
+    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
+    let _ = writeln!(s, "{}", if t.is_empty() { fallback } else { &t });
+    let _ = writeln!(s, "ASCII\nDATASET {dataset}");
+    s
+}
+
+/// A value as VTK point data: masked (non-finite) values written as 0.
+fn finite_or_zero(v: f64) -> f64 {
+    if v.is_finite() {
+        v
+    } else {
+        0.0
+    }
+}
+
+/// A legacy-VTK `SCALARS {name} double 1` block (masked values written as 0).
+fn vtk_scalars(s: &mut String, name: &str, values: &[f64]) {
+    let _ = writeln!(s, "SCALARS {name} double 1\nLOOKUP_TABLE default");
+    for v in values {
+        let _ = writeln!(s, "{:.10e}", finite_or_zero(*v));
+    }
+}
+
+/// A legacy-VTK `VECTORS {name} double` block (masked components written as 0).
+fn vtk_vectors(s: &mut String, name: &str, values: &[[f64; 3]]) {
+    let _ = writeln!(s, "VECTORS {name} double");
+    for v in values {
+        let _ = writeln!(
+            s,
+            "{:.10e} {:.10e} {:.10e}",
+            finite_or_zero(v[0]),
+            finite_or_zero(v[1]),
+            finite_or_zero(v[2])
+        );
     }
 }
 
@@ -121,11 +146,8 @@ pub fn points_csv(f: &PointsField) -> String {
 /// status), `C` and the vector `u` where computed; masked points carry 0, as in [`grid_vtk`].
 pub fn points_vtk(f: &PointsField, title: &str) -> String {
     let n = f.spec.points.len();
-    let mut s = String::new();
-    let _ = writeln!(s, "# vtk DataFile Version 3.0");
-    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
-    let _ = writeln!(s, "{}", if t.is_empty() { "janus points" } else { &t });
-    let _ = writeln!(s, "ASCII\nDATASET POLYDATA\nPOINTS {n} double");
+    let mut s = vtk_header(title, "janus points", "POLYDATA");
+    let _ = writeln!(s, "POINTS {n} double");
     for p in &f.spec.points {
         let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
     }
@@ -173,11 +195,8 @@ pub fn surface_csv(f: &SurfaceField) -> String {
 pub fn surface_vtk(f: &SurfaceField, title: &str) -> String {
     let n = f.nodes.len();
     let nt = f.triangles.len();
-    let mut s = String::new();
-    let _ = writeln!(s, "# vtk DataFile Version 3.0");
-    let t: String = title.chars().filter(|c| *c != '\n').take(200).collect();
-    let _ = writeln!(s, "{}", if t.is_empty() { "janus surface" } else { &t });
-    let _ = writeln!(s, "ASCII\nDATASET POLYDATA\nPOINTS {n} double");
+    let mut s = vtk_header(title, "janus surface", "POLYDATA");
+    let _ = writeln!(s, "POINTS {n} double");
     for p in &f.nodes {
         let _ = writeln!(s, "{:.12e} {:.12e} {:.12e}", p[0], p[1], p[2]);
     }
@@ -193,36 +212,26 @@ pub fn surface_vtk(f: &SurfaceField, title: &str) -> String {
     for c in &f.node_caps {
         let _ = writeln!(s, "{}", c.code());
     }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    let _ = writeln!(s, "SCALARS C double 1\nLOOKUP_TABLE default");
-    for v in &f.c {
-        let _ = writeln!(s, "{:.10e}", fin(*v));
-    }
-    let mut vectors = vec![("grad_s_C", &f.grad), ("slip", &f.slip)];
+    vtk_scalars(&mut s, "C", &f.c);
+    vtk_vectors(&mut s, "grad_s_C", &f.grad);
+    vtk_vectors(&mut s, "slip", &f.slip);
     if let Some(t) = &f.traction {
-        vectors.push(("traction", t));
-    }
-    for (name, vs) in vectors {
-        let _ = writeln!(s, "VECTORS {name} double");
-        for v in vs {
-            let _ = writeln!(
-                s,
-                "{:.10e} {:.10e} {:.10e}",
-                fin(v[0]),
-                fin(v[1]),
-                fin(v[2])
-            );
-        }
+        vtk_vectors(&mut s, "traction", t);
     }
     s
 }
 
-fn rigid_row(name: &str, v: &PlanarVelocity, r: Option<f64>) -> String {
+/// One route's row of the velocity table: `U_R, U_phi, Omega_z` and `dTheta/dt` at `R` (`-` in free
+/// space).
+fn rigid_row(table: &mut MarkdownTable, name: &str, v: &PlanarVelocity, r: Option<f64>) {
     let rate = r.map_or(String::from("-"), |r| format!("{:.6e}", v.theta_rate(r)));
-    format!(
-        "| {name} | {:.6e} | {:.6e} | {:.6e} | {rate} |\n",
-        v.u_r, v.u_phi, v.omega_z
-    )
+    table.row([
+        name.to_string(),
+        format!("{:.6e}", v.u_r),
+        format!("{:.6e}", v.u_phi),
+        format!("{:.6e}", v.omega_z),
+        rate,
+    ]);
 }
 
 /// A markdown summary: the scene, velocities by each route, the series check, the timings.
@@ -275,41 +284,42 @@ pub fn summary(res: &SceneResult) -> String {
         }
     }
     let r = sc.singularity.map(|s| s.r);
-    let _ = writeln!(
-        s,
-        "| route | U_R | U_phi | Omega_z | dTheta/dt |\n|---|---|---|---|---|"
-    );
+    let mut routes = MarkdownTable::new(["route", "U_R", "U_phi", "Omega_z", "dTheta/dt"]);
     let v = &res.velocities;
     let sphere = if p.mesh.is_some() {
         "; the unit sphere of the same chi, a reference only"
     } else {
         ""
     };
-    s += &rigid_row(
+    rigid_row(
+        &mut routes,
         &format!("series (err bound {:.1e}{sphere})", v.series_err_bound),
         &v.series,
         r,
     );
     if let Some(b) = &v.bem_eq3 {
-        s += &rigid_row("Laplace BEM + Eq. 3", b, r);
+        rigid_row(&mut routes, "Laplace BEM + Eq. 3", b, r);
     }
     if let Some(b) = &v.stokes_by_parts {
-        s += &rigid_row("Stokes BEM, by-parts route", b, r);
+        rigid_row(&mut routes, "Stokes BEM, by-parts route", b, r);
     }
     if let Some(b) = &v.stokes_full_uncorrected {
-        s += &rigid_row(
+        rigid_row(
+            &mut routes,
             "Stokes BEM, full route on the rim-discontinuous slip (uncorrected)",
             b,
             r,
         );
     }
     if let Some(b) = &v.stokes_full {
-        s += &rigid_row(
+        rigid_row(
+            &mut routes,
             "Stokes BEM, full route after the rigid-mode correction (carried by the flow)",
             b,
             r,
         );
     }
+    s += &routes.to_string();
     if let Some(d) = &res.deviation {
         let _ = writeln!(
             s,
@@ -366,24 +376,22 @@ pub fn summary(res: &SceneResult) -> String {
         );
     }
     let t = &res.times;
-    let _ = writeln!(
-        s,
-        "\nDOF: Laplace {}, Stokes {}\n\n| stage | s |\n|---|---|\n| Laplace set-up | {:.3} |\n\
-         | Laplace solve | {:.3} |\n| Stokes set-up | {:.3} |\n| Stokes full solve | {:.3} |\n\
-         | concentration on grid and points (BEM) | {:.3} |\n| flow on grid and points (BEM) | {:.3} |\n\
-         | series checks on grid (Eq. A9, squirmer) | {:.3} |\n| **solves** | {:.3} |\n| **field evaluation** | {:.3} |",
-        res.dofs.0,
-        res.dofs.1,
-        t.laplace_setup_s,
-        t.laplace_solve_s,
-        t.stokes_setup_s,
-        t.stokes_solve_s,
-        t.concentration_s,
-        t.flow_s,
-        t.series_s,
-        t.solve_total(),
-        t.field_total()
-    );
+    let _ = writeln!(s, "\nDOF: Laplace {}, Stokes {}\n", res.dofs.0, res.dofs.1);
+    let mut stages = MarkdownTable::new(["stage", "s"]);
+    for (stage, seconds) in [
+        ("Laplace set-up", t.laplace_setup_s),
+        ("Laplace solve", t.laplace_solve_s),
+        ("Stokes set-up", t.stokes_setup_s),
+        ("Stokes full solve", t.stokes_solve_s),
+        ("concentration on grid and points (BEM)", t.concentration_s),
+        ("flow on grid and points (BEM)", t.flow_s),
+        ("series checks on grid (Eq. A9, squirmer)", t.series_s),
+        ("**solves**", t.solve_total()),
+        ("**field evaluation**", t.field_total()),
+    ] {
+        stages.row([stage.to_string(), format!("{seconds:.3}")]);
+    }
+    s += &stages.to_string();
     s
 }
 

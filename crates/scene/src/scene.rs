@@ -64,26 +64,19 @@ pub enum FlowFrame {
     CoMoving,
 }
 
+// The file as written; a key of type `Option` may be left out (serde reads a missing `Option` as `None`).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawParticle {
     chi: Spanned<f64>,
     beta: Spanned<f64>,
-    #[serde(default)]
     u0: Option<Spanned<f64>>,
-    #[serde(default)]
     theta: Option<Spanned<f64>>,
-    #[serde(default)]
     theta_over_pi: Option<Spanned<f64>>,
-    #[serde(default)]
     mesh_level: Option<Spanned<i64>>,
-    #[serde(default)]
     stokes_level: Option<Spanned<i64>>,
-    #[serde(default)]
     grading: Option<Spanned<f64>>,
-    #[serde(default)]
     rim_layers: Option<Spanned<bool>>,
-    #[serde(default)]
     mesh: Option<Spanned<String>>,
 }
 
@@ -101,15 +94,10 @@ struct RawGrid {
     y: Spanned<[f64; 2]>,
     nx: Spanned<i64>,
     ny: Spanned<i64>,
-    #[serde(default)]
     concentration: Option<bool>,
-    #[serde(default)]
     flow: Option<bool>,
-    #[serde(default)]
     frame: Option<FlowFrame>,
-    #[serde(default)]
     series_check: Option<bool>,
-    #[serde(default)]
     flow_style: Option<FlowStyle>,
 }
 
@@ -117,38 +105,27 @@ struct RawGrid {
 #[serde(deny_unknown_fields)]
 struct RawPoints {
     file: Spanned<String>,
-    #[serde(default)]
     concentration: Option<bool>,
-    #[serde(default)]
     flow: Option<bool>,
-    #[serde(default)]
     frame: Option<FlowFrame>,
-    #[serde(default)]
     series_check: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawOutputs {
-    #[serde(default)]
     velocities: Option<bool>,
-    #[serde(default)]
     grid: Option<RawGrid>,
-    #[serde(default)]
     points: Option<RawPoints>,
-    #[serde(default)]
     free_space_panel: Option<bool>,
-    #[serde(default)]
     surface: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawScene {
-    #[serde(default)]
     title: Option<String>,
     particle: RawParticle,
-    #[serde(default)]
     singularity: Option<RawSingularity>,
     outputs: RawOutputs,
 }

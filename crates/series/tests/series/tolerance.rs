@@ -2,8 +2,8 @@
 //! terms Eq. 7 adds), not to a result that may vanish by cancellation; and B(chi) is the fast Chebyshev
 //! fit, checked against its slow reference `JanusBalance::b_integral`.
 
+use super::velocity::reference;
 use janus_series::janus_balance::JanusBalance;
-use janus_series::reference::{self, ReferenceOptions};
 use janus_series::{ErrorLimit, JanusParticle, SeriesOptions, Truncation};
 
 fn tol(t: f64) -> SeriesOptions {
@@ -49,15 +49,7 @@ fn cancelling_cases_converge_and_agree_with_the_reference_quadrature() {
         assert_eq!(v.limit, ErrorLimit::Tolerance);
         assert!(v.terms <= 40, "chi={chi} beta={beta}: {} terms", v.terms);
         assert!(v.err_bound <= 1e-12 * v.scale);
-        let q = reference::velocity(
-            p.balance(),
-            beta,
-            alpha,
-            r,
-            theta,
-            &ReferenceOptions::default(),
-        )
-        .unwrap();
+        let q = reference(&p, alpha, r, theta);
         let series = v.velocity.components();
         for (s, qv) in series.iter().zip([q.u[0], q.u[1], q.omega[2]]) {
             assert!(

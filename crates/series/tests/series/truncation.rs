@@ -33,12 +33,7 @@ fn error_bounds_are_honest_at_every_distance() {
                     "R={r} tol={t}: {a} vs {b}"
                 );
             }
-            let scale = v
-                .velocity
-                .u_r
-                .abs()
-                .max(v.velocity.u_phi.abs())
-                .max(v.velocity.omega_z.abs());
+            let scale = v.velocity.max_abs();
             assert!(
                 v.err_bound <= 1.01 * t * scale.max(1.0) * 10.0,
                 "R={r} tol={t}: {}",

@@ -1,8 +1,22 @@
 //! Eq. 7 velocities: exact special cases and the reference quadrature of Eq. 3.
 
-use janus_series::reference::{velocity as reference, ReferenceOptions};
+use janus_series::reference::{velocity, ReferenceOptions, ReferenceVelocity};
 use janus_series::{Formula, JanusParticle, SeriesOptions};
 use std::f64::consts::PI;
+
+/// The reference quadrature of Eq. 3 ([`ReferenceOptions::default`]) for the particle `p` at
+/// `(alpha, R, Theta)`.
+pub(super) fn reference(p: &JanusParticle, alpha: f64, r: f64, theta: f64) -> ReferenceVelocity {
+    velocity(
+        p.balance(),
+        p.beta(),
+        alpha,
+        r,
+        theta,
+        &ReferenceOptions::default(),
+    )
+    .unwrap()
+}
 
 const OPTS: SeriesOptions = SeriesOptions {
     truncation: janus_series::Truncation::Tolerance(1e-12),
@@ -25,21 +39,8 @@ fn corrected_forms_match_reference_quadrature() {
     for (chi, beta, alpha, r, theta) in cases {
         let p = JanusParticle::new(chi, beta, 1.0).unwrap();
         let v = p.velocity(alpha, r, theta, &OPTS).unwrap();
-        let q = reference(
-            p.balance(),
-            beta,
-            alpha,
-            r,
-            theta,
-            &ReferenceOptions::default(),
-        )
-        .unwrap();
-        let scale = v
-            .velocity
-            .u_r
-            .abs()
-            .max(v.velocity.u_phi.abs())
-            .max(v.velocity.omega_z.abs());
+        let q = reference(&p, alpha, r, theta);
+        let scale = v.velocity.max_abs();
         let tol = 1e-11 * scale + 10.0 * q.err_estimate;
         let ctx = format!("chi={chi} beta={beta} alpha={alpha} R={r} Theta={theta}");
         assert!(
@@ -83,15 +84,7 @@ fn printed_forms_fail_exactly_where_the_errata_say() {
         let (beta, alpha, r, theta) = (-2.0, 10.0, 2.5, 0.7);
         let p = JanusParticle::new(chi, beta, 1.0).unwrap();
         let v = p.velocity(alpha, r, theta, &printed).unwrap();
-        let q = reference(
-            p.balance(),
-            beta,
-            alpha,
-            r,
-            theta,
-            &ReferenceOptions::default(),
-        )
-        .unwrap();
+        let q = reference(&p, alpha, r, theta);
         assert!(
             (v.velocity.u_r - q.u[0]).abs() < 1e-10,
             "printed M must be right (chi={chi})"

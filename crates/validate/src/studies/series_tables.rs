@@ -39,12 +39,7 @@ pub fn run(reps: usize) -> Result<Vec<Section>, SeriesError> {
     ]);
     for r in [1.05, 1.2, 2.0, 8.0] {
         let ex = particle.velocity(10.0, r, theta, &opts(Truncation::Tolerance(1e-14)))?;
-        let scale = ex
-            .velocity
-            .u_r
-            .abs()
-            .max(ex.velocity.u_phi.abs())
-            .max(ex.velocity.omega_z.abs());
+        let scale = ex.velocity.max_abs();
         for (label, tr) in [
             ("tol 1e-3", Truncation::Tolerance(1e-3)),
             ("tol 1e-6", Truncation::Tolerance(1e-6)),
