@@ -7,6 +7,10 @@
 //! theta_s the polar angle from d-hat and phi_s the azimuth about d-hat measured from the half-plane that
 //! contains R-hat: e1 = sin(Theta) R-hat - cos(Theta) phi-hat (so R-hat . e1 = sin(Theta) >= 0) and
 //! e2 = d-hat x e1 = -e_z. At Theta = 0 or pi that half-plane is degenerate and e1 = -+phi-hat.
+//!
+//! Tested by: `crates/core/src/frame.rs` (`frame_is_the_documented_one`: d-hat, e1, e2 and n-hat, e_theta
+//! as stated here); the series' use of it by `crates/series/tests/series/concentration.rs`
+//! (`surface_gradient_is_the_derivative_of_the_surface_concentration`).
 
 /// A 3-vector in the global frame (R-hat, phi-hat, z-hat).
 pub type Vec3 = [f64; 3];
@@ -80,5 +84,41 @@ impl OrientationFrame {
         let (sp, cp) = phi_s.sin_cos();
         let perp = lin(self.e1, cp, self.e2, sp);
         (lin(self.d, ct, perp, st), lin(perp, ct, self.d, -st))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: Vec3, b: Vec3) -> bool {
+        (0..3).all(|i| (a[i] - b[i]).abs() < 1e-15)
+    }
+
+    /// The contract of the module doc: d-hat = cos(Theta) R-hat + sin(Theta) phi-hat,
+    /// e1 = sin(Theta) R-hat - cos(Theta) phi-hat with R-hat . e1 = sin(Theta), e2 = d-hat x e1 = -e_z, and
+    /// n-hat = cos(theta_s) d-hat + sin(theta_s) (cos(phi_s) e1 + sin(phi_s) e2) with e_theta = dn/dtheta_s.
+    #[test]
+    fn frame_is_the_documented_one() {
+        for theta in [0.0, 0.4, 1.3, std::f64::consts::PI, -2.0] {
+            let f = OrientationFrame::new(theta);
+            let (s, c) = theta.sin_cos();
+            assert!(close(f.d, [c, s, 0.0]));
+            assert!(close(f.e1, [s, -c, 0.0]));
+            assert!((f.e1[0] - s).abs() < 1e-15);
+            assert!(close(f.e2, cross(f.d, f.e1)));
+            assert!(close(f.e2, [0.0, 0.0, -1.0]));
+            for (ts, ps) in [(0.0, 0.3), (0.7, 2.0), (2.5, -1.0)] {
+                let (n, et) = f.normal_and_e_theta(ts, ps);
+                let perp = lin(f.e1, ps.cos(), f.e2, ps.sin());
+                assert!(close(n, lin(f.d, ts.cos(), perp, ts.sin())));
+                let h = 1e-6;
+                let (np, _) = f.normal_and_e_theta(ts + h, ps);
+                let (nm, _) = f.normal_and_e_theta(ts - h, ps);
+                for i in 0..3 {
+                    assert!(((np[i] - nm[i]) / (2.0 * h) - et[i]).abs() < 1e-9);
+                }
+            }
+        }
     }
 }

@@ -14,6 +14,11 @@
 //! - angles in radians; R-hat points from the singularity to the particle centre,
 //!   d-hat = cos(Theta) R-hat + sin(Theta) phi-hat, Omega_z is about z-hat = R-hat x phi-hat;
 //! - the surface normal points out of the particle into the fluid.
+//!
+//! Tested by: `crates/core/src/frame.rs` (`frame_is_the_documented_one`: the frames),
+//! `crates/series/tests/series/velocity.rs` (`reversing_u0_reverses_everything`: the sign of U0;
+//! `far_field_is_free_swimming`: U along d-hat), `crates/series/tests/series/inputs.rs`
+//! (`janus_balance_outside_the_open_interval_is_rejected`: chi in (-1, 1)).
 
 pub mod error;
 pub mod frame;

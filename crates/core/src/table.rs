@@ -2,6 +2,8 @@
 //!
 //! Output shape: a header row, a `|---|` separator row, then one row per call of
 //! [`MarkdownTable::row`], each line `| a | b | c |` and ending in a newline.
+//!
+//! Tested by: `crates/core/src/table.rs` (`renders_header_separator_and_padded_rows`).
 
 use std::fmt;
 

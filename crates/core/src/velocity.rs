@@ -4,6 +4,9 @@
 //! U_phi = U . phi-hat, the rotation only Omega_z = Omega . z-hat with z-hat = R-hat x phi-hat. The
 //! orientation Theta (the angle from R-hat to d-hat) then turns at dTheta/dt = Omega_z - U_phi / R
 //! (paper, text after Eq. 1), because R-hat itself turns at U_phi / R.
+//!
+//! Tested by: `crates/core/src/velocity.rs` (`theta_rate_components_and_scaling_are_the_documented_ones`);
+//! dTheta/dt along trajectories by `crates/dynamics/tests/lib.rs` (`straight_line_free_particle`).
 
 use serde::Serialize;
 
@@ -53,5 +56,22 @@ impl PlanarVelocity {
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
         self.u_r.is_finite() && self.u_phi.is_finite() && self.omega_z.is_finite()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::PlanarVelocity;
+
+    /// dTheta/dt = Omega_z - U_phi / R, the components in the order (U_R, U_phi, Omega_z), and a change
+    /// of U0 scales all three.
+    #[test]
+    fn theta_rate_components_and_scaling_are_the_documented_ones() {
+        let v = PlanarVelocity::new(0.5, -0.75, 0.25);
+        assert_eq!(v.theta_rate(3.0), 0.25 + 0.75 / 3.0);
+        assert_eq!(v.components(), [0.5, -0.75, 0.25]);
+        assert_eq!(v.scaled(-2.0).components(), [-1.0, 1.5, -0.5]);
+        assert_eq!(v.max_abs(), 0.75);
+        assert_eq!(v.max_abs_diff(&PlanarVelocity::default()), 0.75);
     }
 }

@@ -12,6 +12,8 @@
 //!
 //! [`confirm_fixed_point`] evaluates the BEM at a fixed point found with the series on two meshes and
 //! says whether its velocities vanish within the BEM's own error estimate.
+//!
+//! Tested by: `crates/dynamics/tests/lib.rs` (`bem_field_matches_series_and_confirms_a_fixed_point`).
 
 use crate::error::{finite, DynamicsError};
 use crate::field::VelocityField;

@@ -14,6 +14,9 @@
 //!
 //! Units: lengths in a (the particle radius, a = 1), velocities in U0 (which may be negative), rates
 //! in U0 / a. The mirror symmetry Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
+//!
+//! Tested by: `crates/dynamics/tests/lib.rs` (`mirror_symmetry`: Theta -> -Theta;
+//! `time_reversal_under_u0_sign`: the sign of U0).
 
 use crate::error::{finite, DynamicsError};
 use janus_core::PlanarVelocity;

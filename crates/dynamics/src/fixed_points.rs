@@ -22,6 +22,10 @@
 //! h_R = 5e-3 (R - 1) and h_Theta = 5e-3 balance the two terms at ~1e-10 relative. Eigenvalues of the
 //! 2 x 2 matrix follow from its trace and determinant; [`classify`] names the type with a tolerance
 //! proportional to |J| (see there).
+//!
+//! Tested by: `crates/dynamics/src/fixed_points.rs` (`classification_of_known_matrices`;
+//! `brent_finds_cubic_root`), `crates/dynamics/tests/lib.rs` (`stationary_fixed_point_found`;
+//! `jacobian_matches_finite_differences_at_two_steps`: the Richardson Jacobian; `fig4b_fixed_points`).
 
 use crate::error::{finite, radial_range, DynamicsError};
 use crate::field::VelocityField;

@@ -21,6 +21,9 @@
 //! also |U_phi| is), or the time / step budget. Contact and escape are located on the last step by
 //! safeguarded regula falsi (Illinois) on the step length: each trial re-takes the step from its start
 //! with the shorter length, so the located point is as accurate as the method itself.
+//!
+//! Tested by: `crates/dynamics/tests/lib.rs` (`straight_line_free_particle`; `radial_motion_closed_form`:
+//! Eq. 1; `observed_orders_euler_1_dp45_5`; `contact_event_located`; `escape_event_located`).
 
 use crate::error::{finite, positive, DynamicsError};
 use crate::field::VelocityField;

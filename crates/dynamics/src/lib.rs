@@ -22,6 +22,9 @@
 //! - [`figures`]: the plots of all of the above (on `janus-plot`); [`tables`]: fixed points as text.
 //!
 //! Library code returns `Result<_, DynamicsError>` and never prints.
+//!
+//! Tested by: `crates/dynamics/tests/lib.rs` (`radial_motion_closed_form`: Eq. 1;
+//! `straight_line_free_particle`: the frame and Theta = gamma - phi).
 
 pub mod bem_field;
 pub mod claims;

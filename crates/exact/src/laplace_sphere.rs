@@ -10,6 +10,12 @@
 //!
 //! Source: the separation of Laplace's equation in spherical coordinates (Jackson, Classical
 //! Electrodynamics, Sec. 3.1-3.3; the single-layer spectrum from the addition theorem, Sec. 3.6).
+//!
+//! Tested by: `crates/exact/src/laplace_sphere.rs` (`neumann_harmonic_has_its_normal_derivative`),
+//! `crates/bem/tests/bem/exact.rs`
+//! (`double_layer_of_one_is_minus_one_half_and_single_layer_eigenvalues_are_one_over_2l_plus_1`: the
+//! single-layer spectrum; `neumann_data_p_l_gives_minus_p_l_over_l_plus_1`;
+//! `uniform_flux_sphere_has_c_equal_one_over_r`).
 
 use crate::legendre::legendre_p;
 

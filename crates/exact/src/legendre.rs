@@ -3,6 +3,8 @@
 //! `P_0 = 1`, `P_1 = x`, `(n + 1) P_(n+1) = (2n + 1) x P_n - n P_(n-1)`, and, for `x = cos(theta)`,
 //! `sin(theta) P_n'(x) = n (P_(n-1) - x P_n) / sin(theta)` (from `(1 - x^2) P_n' = n (P_(n-1) - x P_n)`).
 //! Abramowitz and Stegun 8.5.3 and 8.5.4 (DLMF 14.10.3, 14.10.5).
+//!
+//! Tested by: `crates/exact/src/legendre.rs` (`recurrence_matches_closed_forms_and_derivative_identity`).
 
 /// `P_l(x)`.
 pub fn legendre_p(l: usize, x: f64) -> f64 {

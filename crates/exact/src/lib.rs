@@ -21,6 +21,10 @@
 //!   Blake 1971), its modes from a given slip, and the two-mode Blake field.
 //! - [`prolate_spheroid`]: the translational resistance of a prolate spheroid (Oberbeck 1876; Chwang and
 //!   Wu 1975).
+//!
+//! Tested by: `crates/exact/src/squirmer.rs` (`general_field_is_blakes_for_two_modes_and_meets_the_slip`:
+//! e_theta and the lab frame), `crates/exact/src/rigid_sphere.rs`
+//! (`flows_meet_the_rigid_motion_on_the_surface_and_decay`: outward normal, traction sign).
 
 pub mod laplace_sphere;
 pub mod legendre;

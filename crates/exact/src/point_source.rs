@@ -14,6 +14,10 @@
 //! series' coordinates (singularity at distance `R` from the centre, `x = R-hat . n`) this is
 //! `C_sin + C_d` of the paper's SI Eqs. A5, A8; it is derived here from the image geometry, not from the
 //! series, so the two can check each other.
+//!
+//! Tested by: `crates/exact/src/point_source.rs` (`image_is_impermeable_and_decays_to_the_source`: dC/dn =
+//! 0 on the sphere), `tests/bem/particle.rs` (`point_source_matches_the_closed_form_neumann_image`: against
+//! the Laplace BEM).
 
 use nalgebra::Vector3;
 

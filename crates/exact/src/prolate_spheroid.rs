@@ -9,6 +9,10 @@
 //!
 //! Both tend to 1 as `e -> 0` (the sphere). Source: Oberbeck (1876); Chwang and Wu (1975), J. Fluid
 //! Mech. 67, 787, Eqs. 49-50.
+//!
+//! Tested by: `crates/exact/src/prolate_spheroid.rs` (`nearly_spherical_spheroid_has_the_sphere_drag`: e ->
+//! 0), `crates/bem/tests/stokes/rigid.rs` (`prolate_spheroid_resistance_along_and_across`: against the
+//! Stokes BEM).
 
 /// `(C_axial, C_transverse)` for the semi-axes `a` (equatorial) and `c` (polar), `c > a > 0`.
 pub fn drag_factors(a: f64, c: f64) -> (f64, f64) {

@@ -17,6 +17,9 @@
 //!
 //! Source: Stokes (1851); Happel and Brenner, Low Reynolds Number Hydrodynamics (1965), Secs. 4.9 and
 //! 5.2; Kim and Karrila, Microhydrodynamics (1991), Ch. 2 and 5.
+//!
+//! Tested by: `crates/exact/src/rigid_sphere.rs` (`flows_meet_the_rigid_motion_on_the_surface_and_decay`;
+//! `resistance_about_a_shifted_point`).
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::f64::consts::PI;

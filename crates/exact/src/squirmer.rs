@@ -14,6 +14,11 @@
 //!
 //! Source: Lamb, Hydrodynamics (1932), Art. 335-337; Lighthill (1952), Comm. Pure Appl. Math. 5, 109;
 //! Blake (1971), J. Fluid Mech. 46, 199, Eqs. 2.15-2.17 (the form above, with `A_n = 0`).
+//!
+//! Tested by: `crates/exact/src/squirmer.rs` (`general_field_is_blakes_for_two_modes_and_meets_the_slip`:
+//! the mode sum against Blake's closed form; `modes_of_a_slip_are_recovered_by_both_quadratures`: B_n by
+//! both rules), `crates/bem/tests/stokes/rigid.rs` (`squirmer_on_the_exact_sphere_velocity_and_field`:
+//! against the Stokes BEM).
 
 use crate::legendre::{legendre_p_and_sin_dp, sin2_dlegendre};
 use nalgebra::Vector3;

@@ -4,6 +4,9 @@
 //! Conventions: the normal of triangle `[a, b, c]` is `(b - a) x (c - a)` normalized; for a valid mesh it
 //! points out of the body. The enclosed volume is the signed `sum (a . (b x c)) / 6`, positive for outward
 //! normals. Lengths in particle radii.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`geometry_queries_are_consistent`;
+//! `generated_meshes_are_closed_genus_zero_and_outward`: outward normals, positive volume).
 
 use crate::TriMesh;
 use nalgebra::{Point3, Vector3};

@@ -21,6 +21,10 @@
 //! refinement followed by flips and smoothing that improve the worst angle) is the classical one of
 //! Bank, Sherman and Weiser (1983) and of Freitag and Ollivier-Gooch's optimisation-based smoothing
 //! (1997); the code is our own.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs`
+//! (`min_angle_above_20_degrees_on_janus_spheres_with_and_without_grading`: the minimum angle never drops;
+//! `refinement_is_deterministic_local_and_rejects_bad_options`).
 
 use crate::quality::triangle_angles_deg;
 use crate::shape::RIM_TOLERANCE;

@@ -12,6 +12,10 @@
 //! same level), and optional grading: the edge length on the rim is `H / grading`, growing by
 //! `grading_rate` per unit arc length away from it. On a small rim the rim edge length is further capped
 //! at `2 pi sqrt(1 - chi^2) / 6`, so a small cap is at least a six-triangle fan.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`: rim z = -chi, caps;
+//! `janus_spheres_and_caps_converge_at_the_mesh_order`: cap areas 2 pi (1 +- chi);
+//! `grading_refines_the_rim_and_keeps_quality`).
 
 use crate::rings::{ring_mesh, Meridian, Rim};
 use crate::{Cap, MeshError, TriMesh};

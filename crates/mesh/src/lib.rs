@@ -13,6 +13,10 @@
 //! Main entry points: [`sphere()`], [`janus_sphere`], [`spheroid()`], [`refine_near_point`],
 //! [`QuadMesh::from_flat`], [`read_stl`], [`write_stl`], [`write_msh`], [`read_msh`], [`validate()`],
 //! [`fix_orientation`].
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`generated_meshes_are_closed_genus_zero_and_outward`:
+//! orientation; `rim_is_exact_and_no_triangle_straddles_it`: the rim and caps;
+//! `generation_is_deterministic`; `garbage_never_panics`).
 
 pub mod error;
 pub mod geometry;

@@ -10,6 +10,9 @@
 //! `$Elements`; other sections are skipped. Only type-9 elements are kept (points and lines are
 //! skipped); caps are restored from the physical names `emitting` / `absorbing`. Node order follows the
 //! file's node tags; every problem is a [`MeshError::Parse`] with its line.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`msh_round_trip_is_exact_and_keeps_caps`;
+//! `bad_msh_is_an_error_not_a_panic`).
 
 use crate::{Cap, MeshError, QuadMesh};
 use nalgebra::Point3;

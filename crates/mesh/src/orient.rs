@@ -6,6 +6,8 @@
 //! else changes: vertices, vertex order within agreeing triangles, triangle order and cap tags are kept.
 //! Non-manifold edges and non-orientable surfaces are errors; open patches are made consistent but their
 //! outward direction is undefined and left as found.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`one_flipped_triangle`; `all_flipped_is_inward`).
 
 use crate::topology::{edge_uses, propagate_orientation};
 use crate::{MeshError, TriMesh};

@@ -6,6 +6,10 @@
 //! `|x_xi x x_eta| dxi deta` and `x_xi x x_eta` points outward for outward-oriented corners.
 //! Area uses the degree-5 rule (the integrand is not polynomial; the rule's error is `O(h^6)`, far below
 //! the geometric error); volume `1/3 int x . n dA` is a polynomial of degree 4, integrated exactly.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs`
+//! (`flat_and_quadratic_subdivided_spheres_converge_at_orders_2_and_4`: area and volume by the
+//! isoparametric map; `quadratic_rim_nodes_stay_on_the_rim_and_caps_on_their_side`).
 
 use crate::quadrature::triangle_degree5;
 use crate::{MeshError, QuadMesh, Shape, TriMesh};

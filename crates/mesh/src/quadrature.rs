@@ -2,6 +2,8 @@
 //!
 //! The 7-point rule of degree 5 (Radon 1948; as tabulated by Dunavant 1985, rule 5). Weights here sum to
 //! 1/2, the reference area.
+//!
+//! Tested by: `crates/mesh/src/quadrature.rs` (`degree_five_is_exact_for_all_monomials_up_to_five`).
 
 /// One quadrature point: `(xi, eta, weight)`.
 pub type QuadPoint = (f64, f64, f64);

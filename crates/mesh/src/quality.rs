@@ -2,6 +2,8 @@
 //!
 //! The aspect ratio of a triangle is `R / (2 r)` (circumradius over twice the inradius): 1 for an
 //! equilateral triangle, growing without bound as it degenerates. Angles in degrees.
+//!
+//! Tested by: `crates/mesh/src/quality.rs` (`equilateral_triangle_has_unit_aspect_and_sixty_degrees`).
 
 use crate::TriMesh;
 use nalgebra::Point3;

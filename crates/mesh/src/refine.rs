@@ -16,6 +16,10 @@
 //! angle-improving edge flips and constrained smoothing (see `improve.rs`), which never lower the
 //! minimum angle, never move a rim vertex off the rim nor any vertex off the shape, and keep cap tags.
 //! Orientation (outward) and cap tags are inherited. Deterministic.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`local_refinement_keeps_a_valid_conforming_mesh`;
+//! `min_angle_above_20_degrees_on_janus_spheres_with_and_without_grading`;
+//! `refinement_is_deterministic_local_and_rejects_bad_options`).
 
 use crate::{Cap, MeshError, Shape, TriMesh};
 use nalgebra::Point3;

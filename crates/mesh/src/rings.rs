@@ -14,6 +14,9 @@
 //! two rings, so no triangle crosses the rim. Triangles are counter-clockwise seen from outside.
 //! Everything is a fixed sequence of floating-point operations: the same input gives the same mesh bit
 //! for bit.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`;
+//! `anisotropic_rim_layers_are_thin_bands_along_the_rim`; `generation_is_deterministic`).
 
 use crate::Cap;
 use nalgebra::Point3;

@@ -12,6 +12,10 @@
 //!   midpoint by `O(h cot(theta))` relative to the edge, which distorts the P2 elements near the poles
 //!   (measured before this rule: C errors 3x larger within 20 degrees of a pole, docs/bem-laplace.md).
 //! - [`Shape::Spheroid`]: the chord midpoint scaled radially onto `(x^2 + y^2)/a^2 + z^2/c^2 = 1`.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`quadratic_rim_nodes_stay_on_the_rim_and_caps_on_their_side`: rim
+//! midpoints; `min_angle_above_20_degrees_on_plain_spheres_and_spheroids`: nodes on the sphere and the
+//! spheroid).
 
 use nalgebra::{Point3, Vector3};
 

@@ -6,6 +6,9 @@
 //! `8 * 4^L` triangles, `4 * 4^L + 2` vertices; its equator `z = 0` is a ring of edges at every level.
 //! Triangles are counter-clockwise seen from outside (outward normals). Radius 1, centre at the origin.
 //! Deterministic: the same options give the same mesh bit for bit.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`subdivision_counts_and_quality`: the triangle and vertex counts;
+//! `flat_and_quadratic_subdivided_spheres_converge_at_orders_2_and_4`).
 
 use crate::{MeshError, TriMesh};
 use nalgebra::Point3;

@@ -4,6 +4,8 @@
 //! meridian arc length, with the target edge length `1.2 / 2^level` of the other ring generators (see
 //! `rings.rs`). Normals point outward; lengths in particle radii. The shipped `meshes/spheroid_a1_c2_l3.stl`
 //! has `a = 1`, `c = 2` (aspect ratio 2).
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`spheroid_area_converges_at_order_2`).
 
 use crate::janus::{check_ring_level, ring_edge_length};
 use crate::rings::{ring_mesh, Meridian};

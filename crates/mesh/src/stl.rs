@@ -9,6 +9,10 @@
 //! outside = outward normal). Vertices closer than `weld_tolerance * diag` (bounding-box diagonal) are
 //! merged, the first one kept, in file order. STL stores `f32`: coordinates round to about `6e-8`
 //! relative, so rim vertices read back from STL satisfy `z = -chi` to `f32` precision only.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`binary_file_with_a_solid_header_is_read_as_binary`;
+//! `welding_merges_within_tolerance_only`; `nan_and_inf_coordinates`;
+//! `stl_write_read_round_trip_binary_and_ascii`).
 
 use crate::geometry::bbox_diagonal;
 use crate::{MeshError, TriMesh};

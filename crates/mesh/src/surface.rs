@@ -8,6 +8,9 @@
 //!
 //! 6-node triangles use Gmsh's node order (element type 9): corners `0, 1, 2`, then the mid-edge nodes of
 //! edges `0-1`, `1-2`, `2-0`.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`generated_meshes_are_closed_genus_zero_and_outward`: outward
+//! normals; `rim_is_exact_and_no_triangle_straddles_it`: cap tags).
 
 use crate::MeshError;
 use nalgebra::Point3;

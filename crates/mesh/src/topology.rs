@@ -4,6 +4,9 @@
 //! An edge `[i, j]` (`i < j`) is *used* by a triangle that has `i` and `j` as consecutive corners; the use is
 //! *forward* when the triangle traverses `i -> j`. On a consistently oriented manifold each interior edge
 //! has one forward and one backward use.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`open_surface`; `non_manifold_edge`; `one_flipped_triangle`;
+//! `two_components`).
 
 use std::collections::BTreeMap;
 

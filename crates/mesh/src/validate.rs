@@ -8,6 +8,9 @@
 //! the majority of their component are reported as flipped; a contradiction means non-orientable),
 //! number of connected components, and, for a closed consistently oriented surface, inward normals
 //! (negative signed volume). Normals must point OUT of the body.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`every_problem_is_collected`; `degenerate_triangle`;
+//! `duplicated_triangle`; `all_flipped_is_inward`: inward normals).
 
 use crate::geometry::bbox_diagonal;
 use crate::topology::{components, edge_uses, propagate_orientation};

@@ -3,6 +3,9 @@
 //!
 //! A log axis is drawn by plotting log10 of the data on a linear axis with labels `10^v`; non-positive
 //! values on a log axis are dropped ([`Axis::tf`] returns `None`).
+//!
+//! Tested by: `crates/plot/src/axis.rs` (`tick_labels_never_round_to_zero_or_show_round_off`),
+//! `crates/plot/src/render.rs` (`bad_inputs_are_errors`: ranges).
 
 use crate::error::PlotError;
 use crate::figure::{Figure, Layer};

@@ -1,5 +1,7 @@
 //! Colours: [`Rgb`], the categorical [`palette`] (Tableau 10) and the sequential and diverging
 //! [`ColorMap`]s (piecewise-linear between sRGB stops).
+//!
+//! Tested by: `crates/plot/src/color.rs` (`colormap_ends`).
 
 use plotters::style::RGBColor;
 

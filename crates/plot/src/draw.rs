@@ -1,6 +1,9 @@
 //! Drawing one figure on a drawing area: axes and mesh, every layer in order, the legend and the
 //! heat map's colour bar. Heat-map values are row-major, `ny` rows of `nx` cells, row `j` between
 //! `y_edges[j]` and `y_edges[j + 1]`; NaN cells are left blank.
+//!
+//! Tested by: `crates/plot/src/render.rs` (`renders_png_with_all_layers`: every layer, the heat map
+//! row-major; `bad_inputs_are_errors`: a heat map of the wrong shape).
 
 use crate::axis::{bounds, range_for, tick_label};
 use crate::color::ColorMap;

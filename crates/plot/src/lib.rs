@@ -28,6 +28,8 @@
 //! Source layout (private modules, everything public is re-exported here): `figure` (the model),
 //! `axis` (axes, ranges, ticks), `color` (colours and colour maps), `render` (PNG output), `draw`
 //! (one figure on a drawing area), `font` (the embedded font), `error`.
+//!
+//! Tested by: `crates/plot/src/render.rs` (`renders_png_with_all_layers`; `bad_inputs_are_errors`).
 
 mod axis;
 mod color;

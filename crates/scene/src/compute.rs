@@ -25,6 +25,12 @@
 //!
 //! Surface fields ([`crate::surface`]) come from the Laplace solution's nodal values; the traction is
 //! added only when the flow was solved anyway.
+//!
+//! Tested by: `crates/scene/tests/scene.rs`
+//! (`flow_scene_masks_inside_and_carries_the_particle_velocity_far_away`: the mask and the lab frame;
+//! `concentration_field_near_the_surface_matches_the_series`: Eq. A9), `crates/scene/tests/points.rs`
+//! (`points_match_the_grid_and_the_series`: grid and points in one frame), `crates/scene/tests/flow.rs`
+//! (`free_space_flow_matches_the_exact_squirmer_field`).
 
 use crate::error::SceneError;
 use crate::scene::{FlowFrame, GridSpec, PointsSpec, Scene};

@@ -12,6 +12,9 @@
 //! Conventions: those of the workspace (radius 1, velocities in U0, concentration in C0, vectors in the
 //! global frame `(R-hat, phi-hat, z-hat)`); grid coordinates `x` along R-hat and `y` along phi-hat from
 //! the particle centre, so the singularity sits at `(-R, 0)`.
+//!
+//! Tested by: `crates/scene/tests/points.rs` (`points_match_the_grid_and_the_series`: grid coordinates x
+//! along R-hat, y along phi-hat).
 
 pub mod compute;
 pub mod error;

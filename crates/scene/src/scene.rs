@@ -35,6 +35,9 @@
 //! concentration = true
 //! flow = false
 //! ```
+//!
+//! Tested by: `crates/scene/tests/scene.rs` (`parses_the_example`; `unknown_keys_name_the_key_and_line`;
+//! `out_of_range_values_name_the_key_and_line`).
 
 use crate::error::SceneError;
 use serde::Deserialize;

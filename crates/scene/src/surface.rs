@@ -1,6 +1,10 @@
 //! The particle's surface fields (`outputs.surface`): per node of the Laplace mesh the concentration,
 //! the recovered `grad_s C`, the slip and, when the flow was computed, the traction of the Stokes full
 //! solution; and the inside test of a mesh-file particle.
+//!
+//! Tested by: `crates/scene/src/surface.rs` (`traction_interpolation_between_levels`),
+//! `crates/scene/tests/surface.rs` (`surface_fields_match_the_series`;
+//! `surface_traction_comes_with_the_flow`).
 
 use crate::error::SceneError;
 use janus_bem::element::shape;

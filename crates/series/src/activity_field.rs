@@ -22,6 +22,11 @@
 //! The surface gradient is a rim line integral: rotating n is rotating the cap the other way, so
 //!   dI/dtheta = -sin(theta_rim) int_0^{2 pi} G_1(n . n'(phi')) cos(phi') d phi',
 //! with n' running over the rim. It diverges logarithmically as n approaches the rim.
+//!
+//! Tested by: `crates/series/src/activity_field.rs` (`green_function_matches_a6_series_off_the_surface`:
+//! the closed-form G_tau against the A6 series; `surface_values_agree_with_slowly_converging_series`: C_a
+//! on the surface; `gradient_matches_finite_difference_of_concentration`: the rim-integral gradient;
+//! `far_field_is_the_dipole`).
 
 use crate::janus_balance::JanusBalance;
 use crate::quadrature::{tanh_sinh_split, Quad};

@@ -29,6 +29,10 @@
 //! 1e-15 (1 + chi) for 1 + chi > 5e-3 and 3e-14 (1 + chi) closer to -1, where the differences change
 //! sign between neighbouring chi (the reference's noise: the fit is smooth). The bound reported,
 //! [`FIT_ERR`] (1 + chi) + [`FIT_FLOOR`] plus rounding, covers that with a margin. The tests compare the stored table with a fresh fit.
+//!
+//! Tested by: `crates/series/src/b_chebyshev.rs` (`stored_table_is_the_fit`;
+//! `mirror_identity_and_half_coverage`: B(-chi) and B(0) = 1/2), `crates/series/tests/series/tolerance.rs`
+//! (`fast_b_matches_the_integral_representation`: the fit against `b_integral`).
 
 use crate::janus_balance::JanusBalance;
 use crate::truncation::Certified;

@@ -11,6 +11,11 @@
 //! from the half-plane containing R-hat (`geometry.rs`). Gradients and slips are vectors in the global
 //! frame (R-hat, phi-hat, z-hat). The slip is u_s = -2 (b / b_e) grad_s C in units of U0, b / b_e = 1
 //! on the emitting cap and beta on the absorbing cap.
+//!
+//! Tested by: `crates/series/tests/series/concentration.rs` (`series_and_closed_forms_agree_in_the_fluid`:
+//! Eq. A9; `neumann_condition_holds_on_the_surface`: Eq. 6;
+//! `surface_gradient_is_the_derivative_of_the_surface_concentration`: grad_s C and its frame;
+//! `slip_scales_with_the_cap_mobility`: u_s = -2 (b / b_e) grad_s C).
 
 use crate::activity_field;
 use crate::error::SeriesError;

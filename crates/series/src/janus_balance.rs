@@ -18,6 +18,11 @@
 //! Chebyshev fit to it, `b_chebyshev.rs`) B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
 //! B = int_{-1}^{x0} (1 - u^2) C_a'(u) du), with the isolated-particle surface concentration C_a from the
 //! sphere's Neumann Green's function (`activity_field.rs`).
+//!
+//! Tested by: `crates/series/src/janus_balance.rs`
+//! (`k_n_matches_printed_difference_where_that_is_accurate`: K_n; `z_n_matches_its_defining_integral`: Z_n;
+//! `k_n_stays_accurate_near_full_coverage`), `crates/series/tests/series/velocity.rs`
+//! (`b_integral_is_the_limit_of_b9`: B as the B9 limit).
 
 use crate::activity_field;
 use crate::error::SeriesError;

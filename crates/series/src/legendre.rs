@@ -8,6 +8,10 @@
 //! (P_n'(1) = n(n+1)/2, P_n'(-1) = (-1)^(n+1) n(n+1)/2 in exact arithmetic, reproduced to rounding), and
 //! both recurrences are forward-stable for |x| <= 1: |P_n| <= 1 and |P_n'| <= n(n+1)/2, so nothing
 //! overflows for n up to 10^4 and beyond.
+//!
+//! Tested by: `crates/series/src/legendre.rs` (`closed_forms_low_degree`;
+//! `exact_at_endpoints_to_high_degree`: P_n'(+-1)), `crates/series/tests/series/truncation.rs`
+//! (`legendre_orthogonality`; `legendre_derivative_against_finite_differences`).
 
 /// Degrees whose Bonnet factor n/(n+1) is tabulated at compile time (saves a division per step).
 const BONNET_TABLE: usize = 128;

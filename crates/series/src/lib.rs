@@ -21,6 +21,11 @@
 //! - [`concentration`]: surface and exterior concentration, surface gradient and slip (Eqs. A9, 4, B6).
 //! - [`reference`](mod@reference): the slow, obvious route: Eq. 3 by direct 2-D quadrature of the slip over the
 //!   sphere, split at the rim. Every closed form is tested against it.
+//!
+//! Tested by: `crates/series/tests/series/velocity.rs` (`corrected_forms_match_reference_quadrature`: Eq. 7
+//! against Eq. 3 by quadrature; `reversing_u0_reverses_everything`: the sign of U0;
+//! `far_field_is_free_swimming`: U = Gamma d-hat far away), `crates/series/tests/series/inputs.rs`
+//! (`janus_balance_outside_the_open_interval_is_rejected`: chi in (-1, 1)).
 
 pub mod activity_field;
 pub mod b_chebyshev;

@@ -12,6 +12,9 @@
 //! B9 (B(chi)) as printed is `JanusBalance::b_series`. Term n = 1 is the leading rho^2 term.
 //! Coefficient bounds (with (1 - chi)|K_k| <= 2, |sin P_k'| <= k, |P_k'| <= k(k+1)/2): 4 in M, 2 in
 //! sin(Theta) N, 1 + n in N, 2 in sin(Theta) omega, n in omega.
+//!
+//! Tested by: `crates/series/tests/series/velocity.rs` (`printed_forms_fail_exactly_where_the_errata_say`:
+//! B15a, B15b, B23 as printed).
 
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;

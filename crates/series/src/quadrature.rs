@@ -7,6 +7,9 @@
 //!   geometrically in the number of points even for integrands with algebraic or logarithmic
 //!   singularities at the endpoints, which is exactly what the Janus rim produces; interior kinks must be
 //!   made endpoints by splitting the interval.
+//!
+//! Tested by: `crates/series/src/quadrature.rs` (`gauss_legendre_integrates_polynomials_exactly`;
+//! `tanh_sinh_handles_endpoint_singularities`).
 
 use std::f64::consts::FRAC_PI_2;
 

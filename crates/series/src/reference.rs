@@ -14,6 +14,11 @@
 //! terms are below 1e-17 of the leading one; its closed-form sum below R/a = 1.1) and grad_s C_a the rim integral of the sphere's Neumann Green's
 //! function (the A6 series does not converge usefully at the rim). All six components are returned, so
 //! the ones that must vanish by symmetry (U_z, Omega_R, Omega_phi) are checked too.
+//!
+//! Tested by: `crates/series/tests/series/velocity.rs` (`corrected_forms_match_reference_quadrature`: Eq. 3
+//! against the closed forms, and the components that vanish by symmetry),
+//! `crates/series/tests/series/tolerance.rs`
+//! (`cancelling_cases_converge_and_agree_with_the_reference_quadrature`).
 
 use crate::activity_field;
 use crate::error::SeriesError;

@@ -15,6 +15,9 @@
 //!
 //! and the surface gradient is dC_s/dx (R-hat - x n). Both logarithms are evaluated in the form that
 //! does not cancel: (t + x + rho)/(1 + x) = (1 - x)/(rho - t - x).
+//!
+//! Tested by: `crates/series/src/singular_field.rs` (`closed_form_equals_series`: A8 against its closed
+//! form; `exterior_form_reduces_to_surface_form_and_to_the_point_source_far_away`).
 
 use crate::legendre::LegendreIter;
 

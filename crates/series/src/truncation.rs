@@ -9,6 +9,9 @@
 //! Janus balance B, partial sums ~N^-2 from the limit, and the isolated-particle surface concentration
 //! C_a and its gradient, whose terms decay like n^-2 and n^-1) are not summed
 //! in tolerance mode: they are replaced by integral representations (see `activity_field.rs`).
+//!
+//! Tested by: `crates/series/src/truncation.rs` (`tail_formula_matches_direct_sum`: the tail bound),
+//! `crates/series/tests/series/truncation.rs` (`error_bounds_are_honest_at_every_distance`).
 
 use crate::error::SeriesError;
 use serde::Serialize;

@@ -48,6 +48,13 @@
 //! [`ErrorLimit::Tolerance`]) or with tail <= floor (further terms are below the rounding already
 //! committed: [`ErrorLimit::Rounding`], reported with `converged = false` when the tolerance is below
 //! that floor). At the default 1e-12 the floor is a few 1e-16 of mag, so the tolerance is always met.
+//!
+//! Tested by: `crates/series/tests/series/velocity.rs` (`corrected_forms_match_reference_quadrature`: Eq.
+//! 7a-c against the reference quadrature of Eq. 3; `equal_mobilities_give_the_closed_form`: beta = 1;
+//! `gamma_is_one_plus_chi_at_equal_mobility`: Gamma; `half_coated_particle_stops_at_beta_minus_one`),
+//! `crates/series/tests/series/truncation.rs` (`error_bounds_are_honest_at_every_distance`: the truncation
+//! bounds), `crates/series/tests/series/tolerance.rs` (`default_tolerance_converges_over_the_box`: the stop
+//! rule; `unreachable_tolerance_is_reported_as_rounding_limited`: ErrorLimit::Rounding).
 
 use crate::error::SeriesError;
 use crate::janus_balance::JanusBalance;

@@ -19,6 +19,9 @@
 //! Scenes sharing a balance chi and lying away from contact (R/a >= [`NEAR_CONTACT`]) share their three
 //! meshes and factorizations (only the singularity moves). Near contact the slip peaks over a width
 //! ~ R - 1 around the point nearest the singularity, and each scene gets meshes refined toward that point.
+//!
+//! Tested by: `crates/validate/src/bem_check.rs` (`judge_reads_order_and_agreement`: the observed order,
+//! the Richardson estimate and the verdict).
 
 use crate::cases::Case;
 use crate::error::ValidateError;

@@ -2,6 +2,9 @@
 //!
 //! Lines starting with `#` are comments. Angles are radians and may be written with pi: `pi`, `pi/2`,
 //! `0.3pi`, `2pi/3`.
+//!
+//! Tested by: `crates/validate/src/cases.rs` (`angles_with_pi`;
+//! `malformed_lines_are_reported_with_their_number`; `default_matrix_parses_and_covers_the_axes`).
 
 use crate::error::ValidateError;
 use serde::Serialize;

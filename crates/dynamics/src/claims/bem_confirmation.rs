@@ -6,6 +6,8 @@
 //!
 //! The two meshes are assembled and factored once (they depend on chi only, 0 here); every case is a
 //! new right-hand side.
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`bem_confirmation_of_fig5c`).
 
 use super::cases::PaperCase;
 use crate::bem_field::{confirm_fixed_point, vanishing_rates, BemField, Confirmation, RATE_NAMES};

@@ -4,6 +4,9 @@
 //! Fixed points are searched with [`SearchOptions::default`] (R in [1.001, 200]); the portraits cover
 //! R in [1.05, 12] and Theta in (-pi, pi) on a 36 x 48 grid. Each claim function takes the fixed points
 //! of its case, so its verdict can be checked on points built by hand.
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`case_verdicts_on_hand_built_points`;
+//! `paper_cases_are_zeros_of_the_converged_series`).
 
 use super::{max_residual, Claim, ReportFigure, Verdict};
 use crate::error::DynamicsError;

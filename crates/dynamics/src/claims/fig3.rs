@@ -1,6 +1,8 @@
 //! Claims read off the (alpha, beta) state diagram (paper Fig. 3, chi = 0, U0 = 1): which fixed points
 //! exist in each orientation class (a: Theta = 0, b: Theta = pi, c: 0 < Theta < pi) and of which
 //! stability ([`crate::diagram`]).
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`fig3_verdicts_on_hand_built_cells`).
 
 use super::{Claim, Verdict};
 use crate::diagram::{DiagramCell, StabilityFlags};

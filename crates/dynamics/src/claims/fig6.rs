@@ -7,6 +7,8 @@
 //! Theta-eigenvalue lambda_Theta = dF_Theta/dTheta of the Theta = 0 stationary point as beta varies:
 //! the orbit is born where lambda_Theta crosses zero (a pitchfork), which is why the dynamics there
 //! is slow along the nullcline.
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`fig6_nullcline_and_pitchfork`).
 
 use super::{max_residual, Claim, Verdict};
 use crate::error::DynamicsError;

@@ -14,6 +14,9 @@
 //! Fixed points follow [`crate::fixed_points`] (F = (dR/dt, dTheta/dt) = (U_R, Omega_z - U_phi / R),
 //! paper Eq. 1), velocities the series of Eq. 7 with the default options (tolerance 1e-12). Angles are
 //! reported as Theta / pi, lengths in the particle radius a, velocities in U0.
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`claims_table_prints_the_verdict_words`;
+//! `paper_cases_are_zeros_of_the_converged_series`: F = 0 at the fixed points).
 
 pub mod bem_confirmation;
 pub mod cases;

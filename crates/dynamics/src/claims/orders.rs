@@ -2,6 +2,8 @@
 //! phi0 = 0 to t = 2. The error is max(|dR|, |dphi|, |dgamma|) at t = 2 against adaptive
 //! Dormand-Prince at rtol 1e-13 (atol 1e-14, h_max 0.05); halving dt, the observed order is
 //! log2(e(dt) / e(dt / 2)): 1 for explicit Euler (Methods Eq. D1), 5 for fixed-step Dormand-Prince.
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`integrator_orders_are_one_and_five`).
 
 use crate::error::DynamicsError;
 use crate::field::SeriesField;

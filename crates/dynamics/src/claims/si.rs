@@ -6,6 +6,8 @@
 //!   |beta| > 5, sources otherwise; [`orbit_trend`]).
 //!
 //! Each branch keeps the outermost point found (the last of the search, which sorts by R).
+//!
+//! Tested by: `crates/dynamics/tests/claims/mod.rs` (`si_orbits_tend_to_a_right_angle`).
 
 use super::{Claim, Verdict};
 use crate::error::DynamicsError;

@@ -18,6 +18,9 @@
 //! Observed orders are in the mesh size `h ~ DOF^(-1/2)` between consecutive levels
 //! ([`observed_order`]). Time per row: mesh + assembly + LU + solve + gradient recovery + the
 //! reciprocal-theorem velocities (+ the series reference evaluation at the L2 samples, a small part).
+//!
+//! Tested by: `crates/validate/src/studies/mesh.rs` (`order_in_h_from_dof`: orders in h ~ DOF^(-1/2);
+//! `variants_build_the_intended_specs`).
 
 use janus_bem::Order;
 use janus_core::MarkdownTable;

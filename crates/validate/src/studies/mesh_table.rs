@@ -7,6 +7,9 @@
 //! against `2 pi (1 + chi)`); element quality (min angle, max aspect ratio `R / (2r)`) of each, of graded
 //! Janus spheres and of one local refinement per round at a rim point; the prolate spheroid a = 1, c = 2
 //! against its exact area.
+//!
+//! Tested by: `crates/cli/tests/commands/study.rs`
+//! (`table_studies_write_their_markdown_and_never_overwrite`: a smoke run).
 
 use janus_core::MarkdownTable;
 use janus_mesh::{

@@ -7,6 +7,9 @@
 //! to the largest component), the reported bound on the same scale, and the mean time per call over
 //! `reps` calls on one core (`B[chi]` is computed once per particle and excluded). The truncation
 //! table of the same document comes from `janus study truncation`.
+//!
+//! Tested by: `crates/cli/tests/commands/study.rs`
+//! (`table_studies_write_their_markdown_and_never_overwrite`: a smoke run).
 
 use janus_core::MarkdownTable;
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};

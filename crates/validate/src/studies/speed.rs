@@ -18,6 +18,8 @@
 //!   cost of each step of a trajectory or sweep).
 //!
 //! Times are the median of repeated runs for anything under 0.1 s.
+//!
+//! Tested by: `crates/validate/src/studies/speed.rs` (`cheapest_point_meeting_a_target`).
 
 use crate::bem_check::near_spec;
 use crate::cases::Case;
