@@ -22,8 +22,12 @@
 //! h_R = 5e-3 (R - 1) and h_Theta = 5e-3 balance the two terms at ~1e-10 relative. Eigenvalues of the
 //! 2 x 2 matrix follow from its trace and determinant; [`classify`] names the type with a tolerance
 //! proportional to |J| (see there).
+//!
+//! Tested by: `crates/dynamics/src/fixed_points.rs` (`classification_of_known_matrices`;
+//! `brent_finds_cubic_root`), `crates/dynamics/tests/lib.rs` (`stationary_fixed_point_found`;
+//! `jacobian_matches_finite_differences_at_two_steps`: the Richardson Jacobian; `fig4b_fixed_points`).
 
-use crate::error::{finite, DynamicsError};
+use crate::error::{finite, radial_range, DynamicsError};
 use crate::field::VelocityField;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -148,20 +152,12 @@ impl SearchOptions {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         let lo = finite("r_min", self.r_min)?;
         let hi = finite("r_max", self.r_max)?;
-        if lo <= 1.0 {
-            return Err(DynamicsError::OutOfRange {
-                name: "r_min",
-                value: lo,
-                requirement: "must exceed 1 (the particle radius)",
-            });
-        }
-        if lo >= hi {
-            return Err(DynamicsError::EmptyRange {
-                name: "r_min..r_max",
-                lo,
-                hi,
-            });
-        }
+        radial_range(
+            lo,
+            hi,
+            "r_min..r_max",
+            "must exceed 1 (the particle radius)",
+        )?;
         for (name, v, min) in [
             ("n_radial", self.n_radial, 3),
             ("orbit_n_r", self.orbit_n_r, 3),

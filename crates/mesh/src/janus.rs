@@ -12,6 +12,10 @@
 //! same level), and optional grading: the edge length on the rim is `H / grading`, growing by
 //! `grading_rate` per unit arc length away from it. On a small rim the rim edge length is further capped
 //! at `2 pi sqrt(1 - chi^2) / 6`, so a small cap is at least a six-triangle fan.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`: rim z = -chi, caps;
+//! `janus_spheres_and_caps_converge_at_the_mesh_order`: cap areas 2 pi (1 +- chi);
+//! `grading_refines_the_rim_and_keeps_quality`).
 
 use crate::rings::{ring_mesh, Meridian, Rim};
 use crate::{Cap, MeshError, TriMesh};
@@ -22,6 +26,18 @@ pub const MAX_RING_LEVEL: u32 = 8;
 /// Target edge length of the ring generators at `level`: `1.2 / 2^level`.
 pub fn ring_edge_length(level: u32) -> f64 {
     1.2 / f64::from(1u32 << level.min(30))
+}
+
+/// `level` in `0..=MAX_RING_LEVEL`, else [`MeshError::InvalidOption`] naming it.
+pub(crate) fn check_ring_level(level: u32) -> Result<(), MeshError> {
+    if level > MAX_RING_LEVEL {
+        return Err(MeshError::InvalidOption {
+            name: "level",
+            value: f64::from(level),
+            reason: "level must be in 0..=8",
+        });
+    }
+    Ok(())
 }
 
 /// Options for [`janus_sphere`].
@@ -87,13 +103,7 @@ impl JanusOptions {
                 reason: "Janus balance must be in (-1, 1)",
             });
         }
-        if self.level > MAX_RING_LEVEL {
-            return Err(MeshError::InvalidOption {
-                name: "level",
-                value: f64::from(self.level),
-                reason: "level must be in 0..=8",
-            });
-        }
+        check_ring_level(self.level)?;
         if !(self.grading >= 1.0 && self.grading <= 1e6) {
             return Err(MeshError::InvalidOption {
                 name: "grading",

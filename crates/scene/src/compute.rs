@@ -25,10 +25,16 @@
 //!
 //! Surface fields ([`crate::surface`]) come from the Laplace solution's nodal values; the traction is
 //! added only when the flow was solved anyway.
+//!
+//! Tested by: `crates/scene/tests/scene.rs`
+//! (`flow_scene_masks_inside_and_carries_the_particle_velocity_far_away`: the mask and the lab frame;
+//! `concentration_field_near_the_surface_matches_the_series`: Eq. A9), `crates/scene/tests/points.rs`
+//! (`points_match_the_grid_and_the_series`: grid and points in one frame), `crates/scene/tests/flow.rs`
+//! (`free_space_flow_matches_the_exact_squirmer_field`).
 
 use crate::error::SceneError;
 use crate::scene::{FlowFrame, GridSpec, PointsSpec, Scene};
-use crate::squirmer::Squirmer;
+use crate::squirmer::series_squirmer;
 use crate::surface::{inside_mesh, surface_field, traction_at_nodes, SurfaceField};
 use janus_bem::stokes::{FlowField, FlowOptions, RigidVelocity, StokesOptions};
 use janus_bem::Order;
@@ -524,7 +530,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             .collect();
         if scene.singularity.is_none() && !grid_u.is_empty() {
             let t = Instant::now();
-            let sq = Squirmer::from_series(p.chi, p.beta, p.u0, 500, 1500)?;
+            let sq = series_squirmer(p.chi, p.beta, p.u0, 500, 1500)?;
             let exact: Vec<Vector3<f64>> = grid_u
                 .par_iter()
                 .map(|&(k, _)| sq.velocity(&frame.to_mesh(&pts[k])))

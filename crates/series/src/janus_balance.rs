@@ -18,9 +18,14 @@
 //! Chebyshev fit to it, `b_chebyshev.rs`) B = (1 - chi^2) C_a(x0) + 2 int_{-1}^{x0} u C_a(u) du (integration by parts of
 //! B = int_{-1}^{x0} (1 - u^2) C_a'(u) du), with the isolated-particle surface concentration C_a from the
 //! sphere's Neumann Green's function (`activity_field.rs`).
+//!
+//! Tested by: `crates/series/src/janus_balance.rs`
+//! (`k_n_matches_printed_difference_where_that_is_accurate`: K_n; `z_n_matches_its_defining_integral`: Z_n;
+//! `k_n_stays_accurate_near_full_coverage`), `crates/series/tests/series/velocity.rs`
+//! (`b_integral_is_the_limit_of_b9`: B as the B9 limit).
 
 use crate::activity_field;
-use crate::error::{finite, SeriesError};
+use crate::error::SeriesError;
 use crate::legendre::LegendreIter;
 use crate::quadrature::{tanh_sinh, Quad};
 use crate::truncation::Certified;
@@ -34,11 +39,9 @@ pub struct JanusBalance {
 impl JanusBalance {
     /// Validate chi: finite and strictly inside (-1, 1).
     pub fn new(chi: f64) -> Result<Self, SeriesError> {
-        let chi = finite("chi", chi)?;
-        if chi <= -1.0 || chi >= 1.0 {
-            return Err(SeriesError::JanusBalanceOutOfRange { value: chi });
-        }
-        Ok(Self { chi })
+        Ok(Self {
+            chi: janus_core::error::janus_balance(chi)?,
+        })
     }
 
     /// The balance of validated particle parameters.

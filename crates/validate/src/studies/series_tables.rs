@@ -7,6 +7,9 @@
 //! to the largest component), the reported bound on the same scale, and the mean time per call over
 //! `reps` calls on one core (`B[chi]` is computed once per particle and excluded). The truncation
 //! table of the same document comes from `janus study truncation`.
+//!
+//! Tested by: `crates/cli/tests/commands/study.rs`
+//! (`table_studies_write_their_markdown_and_never_overwrite`: a smoke run).
 
 use janus_core::MarkdownTable;
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};
@@ -39,12 +42,7 @@ pub fn run(reps: usize) -> Result<Vec<Section>, SeriesError> {
     ]);
     for r in [1.05, 1.2, 2.0, 8.0] {
         let ex = particle.velocity(10.0, r, theta, &opts(Truncation::Tolerance(1e-14)))?;
-        let scale = ex
-            .velocity
-            .u_r
-            .abs()
-            .max(ex.velocity.u_phi.abs())
-            .max(ex.velocity.omega_z.abs());
+        let scale = ex.velocity.max_abs();
         for (label, tr) in [
             ("tol 1e-3", Truncation::Tolerance(1e-3)),
             ("tol 1e-6", Truncation::Tolerance(1e-6)),
