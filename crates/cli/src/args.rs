@@ -50,3 +50,23 @@ impl OutputFolder {
         OutputDir::create(&self.out, self.force)
     }
 }
+
+/// The help text of each particle and singularity parameter, defined once for every command that takes
+/// it (`series velocity`, `dynamics ...`): the flag has the same name, this help, and
+/// `allow_negative_numbers` (so `--beta -2` parses) everywhere. Defaults differ by command and are
+/// stated by clap beside the help.
+pub mod help {
+    /// `--chi`.
+    pub const CHI: &str = "Janus balance chi in (-1, 1)";
+    /// `--beta`.
+    pub const BETA: &str = "Mobility ratio beta = b_a / b_e";
+    /// `--alpha`.
+    pub const ALPHA: &str =
+        "Singularity strength alpha (the paper's alpha-tilde; > 0 source, < 0 sink, 0 free space)";
+    /// `--u0`.
+    pub const U0: &str = "Characteristic velocity U0 (may be negative)";
+    /// `--r`.
+    pub const R: &str = "Distance R / a from the singularity to the particle centre (> 1)";
+    /// `--theta`.
+    pub const THETA: &str = "Orientation Theta (radians) from R-hat to d-hat";
+}

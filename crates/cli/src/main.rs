@@ -96,3 +96,66 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    /// Every subcommand, depth first, with its path.
+    fn walk(cmd: &clap::Command, path: String, out: &mut Vec<(String, clap::Command)>) {
+        for sub in cmd.get_subcommands() {
+            let p = format!("{path} {}", sub.get_name());
+            out.push((p.clone(), sub.clone()));
+            walk(sub, p, out);
+        }
+    }
+
+    #[test]
+    fn a_physical_parameter_has_one_help_and_one_parser_everywhere() {
+        use args::help;
+        let mut cmds = Vec::new();
+        walk(&Cli::command(), "janus".into(), &mut cmds);
+        let shared = [
+            ("chi", help::CHI),
+            ("beta", help::BETA),
+            ("alpha", help::ALPHA),
+            ("u0", help::U0),
+            ("r", help::R),
+            ("theta", help::THETA),
+        ];
+        let mut seen = 0;
+        for (path, cmd) in &cmds {
+            // `study flow-rim --beta` (commands/study.rs, another owner this round) still has its own help.
+            if path.starts_with("janus study") {
+                continue;
+            }
+            for arg in cmd.get_arguments() {
+                let Some(&(_, want)) = shared.iter().find(|(id, _)| arg.get_id() == *id) else {
+                    continue;
+                };
+                // The state diagram's --alpha and --beta are ranges (two values), not one parameter.
+                if path.ends_with("dynamics diagram")
+                    && matches!(arg.get_id().as_str(), "alpha" | "beta")
+                {
+                    assert!(
+                        arg.is_allow_negative_numbers_set(),
+                        "{path} --{}",
+                        arg.get_id()
+                    );
+                    continue;
+                }
+                let got = arg.get_help().map(ToString::to_string);
+                assert_eq!(got.as_deref(), Some(want), "{path} --{}", arg.get_id());
+                assert!(
+                    arg.is_allow_negative_numbers_set(),
+                    "{path} --{}",
+                    arg.get_id()
+                );
+                seen += 1;
+            }
+        }
+        // series velocity (6), dynamics trajectory|fixed-points|portrait (4 each), diagram (chi, u0).
+        assert!(seen >= 6 + 3 * 4 + 2, "{seen}");
+    }
+}

@@ -24,7 +24,8 @@
 //!   coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
-use crate::output::write_atomic;
+use crate::args::BatchFiles;
+use crate::output::OutputFile;
 use crate::table::{num, read_rows, report};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
@@ -37,7 +38,6 @@ use janus_particle::{
     SlipGradient,
 };
 use std::collections::HashMap;
-use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -58,12 +58,9 @@ pub enum BemCommand {
 /// Arguments of the batch commands.
 #[derive(Debug, Args)]
 pub struct BatchArgs {
-    /// Input CSV (header as for the series command).
-    #[arg(long)]
-    pub cases: PathBuf,
-    /// Output CSV (written atomically; never overwritten without --force).
-    #[arg(long)]
-    pub out: PathBuf,
+    /// Header as for the series command; the output adds dof, time_s, err_est.
+    #[command(flatten)]
+    pub files: BatchFiles,
     /// Mesh level (ring-generator level; DOF about 2000 at level 3, 8000 at level 4).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=5))]
     pub level: u32,
@@ -75,9 +72,6 @@ pub struct BatchArgs {
     /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM (resistance or full).
     #[arg(long, value_enum, default_value_t = Route::Eq3)]
     pub route: Route,
-    /// Overwrite an existing output file.
-    #[arg(long)]
-    pub force: bool,
 }
 
 /// How the velocities are obtained from the Laplace solution.
@@ -138,17 +132,12 @@ impl MeshCache {
     }
 }
 
-fn check_output(args: &BatchArgs) -> Result<()> {
+/// The checked output file, after the arguments are checked; before any work.
+fn check_output(args: &BatchArgs) -> Result<OutputFile> {
     if !(args.grading.is_finite() && (1.0..=8.0).contains(&args.grading)) {
         bail!("--grading must lie in [1, 8], got {}", args.grading);
     }
-    if args.out.exists() && !args.force {
-        bail!(
-            "output file {} exists; pass --force to overwrite it",
-            args.out.display()
-        );
-    }
-    Ok(())
+    args.files.output()
 }
 
 fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
@@ -158,8 +147,8 @@ fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
 }
 
 fn concentration(args: &BatchArgs) -> Result<ExitCode> {
-    check_output(args)?;
-    let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
+    let out = check_output(args)?;
+    let header = std::fs::read_to_string(&args.files.cases).unwrap_or_default();
     let has_rp = header
         .lines()
         .find(|l| !l.trim().is_empty())
@@ -168,7 +157,7 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
     if has_rp {
         cols.push("r_p");
     }
-    let (rows, mut errors) = read_rows(&args.cases, &cols)?;
+    let (rows, mut errors) = read_rows(&args.files.cases, &cols)?;
     let mut text = format!("{},c,err_bound,dof,time_s,err_est\n", cols.join(","));
     let mut cache = MeshCache::default();
     let levels: Vec<u32> = if args.level > 1 {
@@ -235,7 +224,7 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
@@ -269,8 +258,11 @@ fn full_route_velocity(
 }
 
 fn velocity(args: &BatchArgs) -> Result<ExitCode> {
-    check_output(args)?;
-    let (rows, mut errors) = read_rows(&args.cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
+    let out = check_output(args)?;
+    let (rows, mut errors) = read_rows(
+        &args.files.cases,
+        &["chi", "beta", "alpha", "u0", "r", "theta"],
+    )?;
     let mut text = String::from(
         "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
     );
@@ -359,7 +351,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
@@ -377,12 +369,14 @@ mod tests {
         let out = dir.path().join("out.csv");
         std::fs::write(&cases, input).unwrap();
         let args = BatchArgs {
-            cases,
-            out: out.clone(),
+            files: BatchFiles {
+                cases,
+                out: out.clone(),
+                force: false,
+            },
             level,
             grading: 2.0,
             route,
-            force: false,
         };
         let code = match kind {
             "velocity" => velocity(&args).unwrap(),

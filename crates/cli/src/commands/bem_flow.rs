@@ -17,9 +17,11 @@
 //! All output paths are checked before anything is computed; existing files are kept unless `--force`.
 //! The run and the writing are `janus field`'s ([`super::field::run_and_write`]).
 
-use anyhow::{bail, Context, Result};
+use super::field::{run_and_write, SceneFile, SceneOutputs, SceneWrite};
+use crate::args::OutputFolder;
+use anyhow::{bail, Result};
 use clap::Args;
-use janus_scene::{PointsSpec, Scene};
+use janus_scene::PointsSpec;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -33,12 +35,8 @@ pub struct FlowArgs {
     /// z-hat, from the particle centre); replaces the scene's [outputs.points] file.
     #[arg(long, value_name = "IN.csv")]
     pub points: Option<PathBuf>,
-    /// Output folder (created if missing).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Overwrite existing output files.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub out: OutputFolder,
     /// Panel size of the PNG in pixels (grid scenes).
     #[arg(long, default_value_t = 900)]
     pub panel: u32,
@@ -47,7 +45,9 @@ pub struct FlowArgs {
 /// Run `janus bem flow`.
 pub fn run(args: &FlowArgs) -> Result<ExitCode> {
     let path = &args.scene;
-    let mut scene = Scene::from_file(path).with_context(|| format!("in {}", path.display()))?;
+    let SceneFile {
+        stem, mut scene, ..
+    } = SceneFile::read(path)?;
     if let Some(pts) = &args.points {
         let mut spec = PointsSpec::from_file(pts)?;
         if let Some(old) = &scene.points {
@@ -70,13 +70,13 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
             path.display()
         );
     }
-    let write = super::field::SceneWrite {
-        out: &args.out,
-        force: args.force,
+    let dir = args.out.create()?;
+    let files = SceneOutputs::check(&dir, &scene, &stem)?;
+    let write = SceneWrite {
         panel: args.panel,
         free_space_panel: false,
     };
-    super::field::run_and_write(&scene, &super::field::scene_stem(path), &write)?;
+    run_and_write(&scene, &files, &write)?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -108,8 +108,10 @@ concentration = false
         FlowArgs {
             scene: dir.join("s.toml"),
             points,
-            out: dir.join("out"),
-            force,
+            out: OutputFolder {
+                out: dir.join("out"),
+                force,
+            },
             panel: 200,
         }
     }

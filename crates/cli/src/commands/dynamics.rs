@@ -3,7 +3,7 @@
 //!
 //! Every output file is checked before computing and written atomically ([`crate::output`]).
 
-use crate::args::OutputFolder;
+use crate::args::{help, OutputFolder};
 use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
@@ -48,17 +48,13 @@ pub enum MethodArg {
 /// Particle and singularity parameters.
 #[derive(Debug, Args)]
 pub struct ParticleArgs {
-    /// Janus balance chi in (-1, 1).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, help = help::CHI)]
     chi: f64,
-    /// Mobility ratio beta = b_a / b_e.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::BETA)]
     beta: f64,
-    /// Singularity strength alpha (the paper's alpha-tilde; > 0 source, < 0 sink).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::ALPHA)]
     alpha: f64,
-    /// Characteristic velocity U0 (sign allowed).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, help = help::U0)]
     u0: f64,
     /// Velocity source.
     #[arg(long, value_enum, default_value_t = VelocityArg::Series)]
@@ -166,16 +162,14 @@ pub struct PortraitArgs {
 /// `diagram` arguments.
 #[derive(Debug, Args)]
 pub struct DiagramArgs {
-    /// Janus balance chi.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, help = help::CHI)]
     chi: f64,
-    /// Characteristic velocity U0.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, help = help::U0)]
     u0: f64,
-    /// alpha range.
+    /// alpha range (two values: the diagram's first axis; alpha as for the other commands).
     #[arg(long, num_args = 2, default_values_t = [-20.0, 20.0], allow_negative_numbers = true)]
     alpha: Vec<f64>,
-    /// beta range.
+    /// beta range (two values: the diagram's second axis).
     #[arg(long, num_args = 2, default_values_t = [-20.0, 20.0], allow_negative_numbers = true)]
     beta: Vec<f64>,
     /// Grid points per axis.

@@ -9,60 +9,124 @@
 //! it is computed; existing files are kept unless `--force`. `janus bem flow` shares this code
 //! ([`run_and_write`]).
 
-use crate::output::write_atomic;
+use crate::args::OutputFolder;
+use crate::output::{OutputDir, OutputFile};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use janus_scene::output::{
     figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
 };
 use janus_scene::{run as run_scene, Scene, SceneResult};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Arguments of `janus field`.
 #[derive(Debug, Args)]
 pub struct FieldArgs {
-    /// The scene file(s) (TOML; see docs/fields.md), each written as its own set of outputs.
+    /// The scene file(s) (TOML; see docs/fields.md), each written as its own set of outputs; their file
+    /// stems must differ.
     #[arg(required = true, num_args = 1..)]
     pub scenes: Vec<PathBuf>,
     /// Also write NAME.png with the main panel of every scene side by side (e.g. Fig. 2's three betas).
     #[arg(long, value_name = "NAME")]
     pub combined: Option<String>,
-    /// Output folder (created if missing).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Overwrite existing output files.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub out: OutputFolder,
     /// Panel size of the PNG in pixels.
     #[arg(long, default_value_t = 900)]
     pub panel: u32,
 }
 
-/// Run the scenes and write their outputs.
+/// Run the scenes and write their outputs: every scene is parsed and every output path checked before
+/// the first scene is computed.
 pub fn run(args: FieldArgs) -> Result<ExitCode> {
-    let mut mains = Vec::new();
-    for scene in &args.scenes {
-        mains.push(run_one(&args, scene)?);
+    let mut scenes = Vec::with_capacity(args.scenes.len());
+    for path in &args.scenes {
+        scenes.push(SceneFile::read(path)?);
     }
-    if let Some(name) = &args.combined {
-        let panels: Vec<&SceneResult> = mains.iter().filter(|r| r.grid.is_some()).collect();
-        if !panels.is_empty() {
-            let png = figures_png(&panels, args.panel)?;
-            let path = args.out.join(format!("{name}.png"));
-            write_atomic(&path, &png, args.force)?;
-            outln!("wrote {}", path.display());
+    let mut by_stem: HashMap<&str, &Path> = HashMap::new();
+    for s in &scenes {
+        if let Some(first) = by_stem.insert(&s.stem, &s.path) {
+            bail!(
+                "scenes {} and {} have the same file stem `{}`: their outputs would overwrite each \
+                 other (rename one)",
+                first.display(),
+                s.path.display(),
+                s.stem
+            );
         }
+    }
+    let dir = args.out.create()?;
+    let write = SceneWrite {
+        panel: args.panel,
+        free_space_panel: true,
+    };
+    let mut planned = Vec::with_capacity(scenes.len());
+    for s in &scenes {
+        planned.push(SceneOutputs::check(&dir, &s.scene, &s.stem)?);
+    }
+    let combined = match &args.combined {
+        Some(name) if scenes.iter().any(|s| s.scene.grid.is_some()) => {
+            let file = format!("{name}.png");
+            if let Some(s) = scenes
+                .iter()
+                .find(|s| s.scene.grid.is_some() && file == s.png_name())
+            {
+                bail!(
+                    "--combined {name} would overwrite the figure of scene {}",
+                    s.path.display()
+                );
+            }
+            Some(dir.file(&file)?)
+        }
+        _ => None,
+    };
+    let mut mains = Vec::with_capacity(scenes.len());
+    for (s, files) in scenes.iter().zip(&planned) {
+        mains.push(run_and_write(&s.scene, files, &write)?);
+    }
+    if let Some(file) = combined {
+        let panels: Vec<&SceneResult> = mains.iter().filter(|r| r.grid.is_some()).collect();
+        let png = figures_png(&panels, args.panel)?;
+        file.write(&png)?;
+        outln!("wrote {}", file.path().display());
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// Where and how a scene's outputs are written ([`run_and_write`]).
-pub(crate) struct SceneWrite<'a> {
-    /// Output folder (created if missing).
-    pub out: &'a Path,
-    /// Overwrite existing files.
-    pub force: bool,
+/// A parsed scene file and the stem its outputs are named after.
+pub(crate) struct SceneFile {
+    /// The file.
+    pub path: PathBuf,
+    /// Its stem (`scene` if it has none).
+    pub stem: String,
+    /// The parsed scene.
+    pub scene: Scene,
+}
+
+impl SceneFile {
+    /// Read and parse `path`; errors name the file.
+    pub fn read(path: &Path) -> Result<Self> {
+        let scene = Scene::from_file(path).with_context(|| format!("in {}", path.display()))?;
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+        Ok(Self {
+            path: path.to_path_buf(),
+            stem,
+            scene,
+        })
+    }
+
+    fn png_name(&self) -> String {
+        format!("{}.png", self.stem)
+    }
+}
+
+/// How a scene's outputs are drawn ([`run_and_write`]).
+pub(crate) struct SceneWrite {
     /// PNG panel size in pixels.
     pub panel: u32,
     /// Honour the scene's `outputs.free_space_panel` (`janus field`); `janus bem flow` draws the scene
@@ -70,31 +134,54 @@ pub(crate) struct SceneWrite<'a> {
     pub free_space_panel: bool,
 }
 
-/// Run `scene` and write its outputs into `w.out`, named after `stem`: `STEM.csv/.vtk/.png` (grid; the
-/// PNG beside the free-space counterpart if asked), `STEM.points.csv/.vtk`, `STEM.surface.csv/.vtk` and
-/// `STEM.md`. Every output path is checked before anything is computed; existing files are kept unless
-/// `w.force`. Prints the summary.
-pub(crate) fn run_and_write(scene: &Scene, stem: &str, w: &SceneWrite<'_>) -> Result<SceneResult> {
-    let path = |ext: &str| w.out.join(format!("{stem}.{ext}"));
-    let mut files = vec![path("md")];
-    if scene.grid.is_some() {
-        files.extend([path("csv"), path("vtk"), path("png")]);
+/// The checked output files of one scene, named after its stem: `STEM.csv/.vtk/.png` (grid),
+/// `STEM.points.csv/.vtk`, `STEM.surface.csv/.vtk` and `STEM.md`.
+pub(crate) struct SceneOutputs {
+    md: OutputFile,
+    /// The grid's CSV and VTK, and its PNG.
+    grid: Option<([OutputFile; 2], OutputFile)>,
+    points: Option<[OutputFile; 2]>,
+    surface: Option<[OutputFile; 2]>,
+}
+
+impl SceneOutputs {
+    /// Check every output path of `scene` in `dir`, before anything is computed.
+    pub fn check(dir: &OutputDir, scene: &Scene, stem: &str) -> Result<Self> {
+        let file = |ext: &str| dir.file(&format!("{stem}.{ext}"));
+        let pair = |kind: &str| -> Result<[OutputFile; 2]> {
+            Ok([file(&format!("{kind}.csv"))?, file(&format!("{kind}.vtk"))?])
+        };
+        Ok(Self {
+            md: file("md")?,
+            grid: match scene.grid {
+                Some(_) => Some(([file("csv")?, file("vtk")?], file("png")?)),
+                None => None,
+            },
+            points: scene.points.as_ref().map(|_| pair("points")).transpose()?,
+            surface: scene.surface.then(|| pair("surface")).transpose()?,
+        })
     }
-    if scene.points.is_some() {
-        files.extend([path("points.csv"), path("points.vtk")]);
+
+    /// The folder and stem of the files, for the closing message.
+    fn pattern(&self) -> String {
+        let p = self.md.path();
+        p.with_extension("*").display().to_string()
     }
-    if scene.surface {
-        files.extend([path("surface.csv"), path("surface.vtk")]);
-    }
-    if !w.force {
-        if let Some(f) = files.iter().find(|f| f.exists()) {
-            bail!(
-                "output file {} exists; pass --force to overwrite it",
-                f.display()
-            );
-        }
-    }
-    std::fs::create_dir_all(w.out).with_context(|| format!("cannot create {}", w.out.display()))?;
+}
+
+/// A CSV and a VTK file, written in that order.
+fn write_pair(files: &[OutputFile; 2], csv: &str, vtk: &str) -> Result<()> {
+    files[0].write(csv.as_bytes())?;
+    files[1].write(vtk.as_bytes())
+}
+
+/// Run `scene` and write its outputs into the checked `files` (the PNG beside the free-space
+/// counterpart if asked). Prints the summary.
+pub(crate) fn run_and_write(
+    scene: &Scene,
+    files: &SceneOutputs,
+    w: &SceneWrite,
+) -> Result<SceneResult> {
     let res = run_scene(scene)?;
     let mut md = summary(&res);
     let free = if w.free_space_panel
@@ -109,56 +196,24 @@ pub(crate) fn run_and_write(scene: &Scene, stem: &str, w: &SceneWrite<'_>) -> Re
     } else {
         None
     };
-    if let Some(g) = &res.grid {
-        write_atomic(&path("csv"), grid_csv(g).as_bytes(), w.force)?;
-        write_atomic(&path("vtk"), grid_vtk(g, &scene.title).as_bytes(), w.force)?;
+    if let (Some(g), Some((pair, png_file))) = (&res.grid, &files.grid) {
+        write_pair(pair, &grid_csv(g), &grid_vtk(g, &scene.title))?;
         let mut panels = vec![&res];
         if let Some(f) = &free {
             panels.push(f);
         }
-        let png = figures_png(&panels, w.panel)?;
-        write_atomic(&path("png"), &png, w.force)?;
+        png_file.write(&figures_png(&panels, w.panel)?)?;
     }
-    if let Some(sf) = &res.surface {
-        write_atomic(&path("surface.csv"), surface_csv(sf).as_bytes(), w.force)?;
-        write_atomic(
-            &path("surface.vtk"),
-            surface_vtk(sf, &scene.title).as_bytes(),
-            w.force,
-        )?;
+    if let (Some(sf), Some(pair)) = (&res.surface, &files.surface) {
+        write_pair(pair, &surface_csv(sf), &surface_vtk(sf, &scene.title))?;
     }
-    if let Some(p) = &res.points {
-        write_atomic(&path("points.csv"), points_csv(p).as_bytes(), w.force)?;
-        write_atomic(
-            &path("points.vtk"),
-            points_vtk(p, &scene.title).as_bytes(),
-            w.force,
-        )?;
+    if let (Some(p), Some(pair)) = (&res.points, &files.points) {
+        write_pair(pair, &points_csv(p), &points_vtk(p, &scene.title))?;
     }
-    write_atomic(&path("md"), md.as_bytes(), w.force)?;
+    files.md.write(md.as_bytes())?;
     out!("{md}");
-    outln!("\nwrote {}/{stem}.*", w.out.display());
+    outln!("\nwrote {}", files.pattern());
     Ok(res)
-}
-
-/// The file stem of a scene path (`scene` if it has none).
-pub(crate) fn scene_stem(path: &Path) -> String {
-    path.file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "scene".into())
-}
-
-/// Run one scene, write its outputs and return its result.
-fn run_one(args: &FieldArgs, scene_path: &Path) -> Result<SceneResult> {
-    let scene =
-        Scene::from_file(scene_path).with_context(|| format!("in {}", scene_path.display()))?;
-    let write = SceneWrite {
-        out: &args.out,
-        force: args.force,
-        panel: args.panel,
-        free_space_panel: true,
-    };
-    run_and_write(&scene, &scene_stem(scene_path), &write)
 }
 
 #[cfg(test)]
@@ -187,8 +242,10 @@ ny = 9
         FieldArgs {
             scenes: vec![scene.to_path_buf()],
             combined: None,
-            out: dir.join("out"),
-            force,
+            out: OutputFolder {
+                out: dir.join("out"),
+                force,
+            },
             panel: 300,
         }
     }
@@ -208,7 +265,9 @@ ny = 9
         let again = run(args(dir.path(), &scene, false)).unwrap_err();
         assert!(again.to_string().contains("--force"), "{again}");
         let mut both = args(dir.path(), &scene, true);
-        both.scenes.push(scene.clone());
+        let second = dir.path().join("s2.toml");
+        std::fs::write(&second, SCENE).unwrap();
+        both.scenes.push(second);
         both.combined = Some("both".into());
         run(both).unwrap();
         assert!(dir.path().join("out/both.png").exists());
@@ -226,5 +285,54 @@ ny = 9
         .unwrap();
         let e = format!("{:#}", run(args(dir.path(), &scene, true)).unwrap_err());
         assert!(e.contains("colour") && e.contains("line 6"), "{e}");
+    }
+
+    #[test]
+    fn refuses_two_scenes_with_one_stem_before_writing() {
+        let dir = tempfile::tempdir().unwrap();
+        for sub in ["a", "b"] {
+            std::fs::create_dir(dir.path().join(sub)).unwrap();
+            std::fs::write(dir.path().join(sub).join("s.toml"), SCENE).unwrap();
+        }
+        let mut a = args(dir.path(), &dir.path().join("a/s.toml"), false);
+        a.scenes.push(dir.path().join("b/s.toml"));
+        let e = run(a).unwrap_err().to_string();
+        assert!(e.contains("same file stem `s`"), "{e}");
+        assert!(!dir.path().join("out").exists());
+    }
+
+    #[test]
+    fn parses_every_scene_before_writing_anything() {
+        let dir = tempfile::tempdir().unwrap();
+        let good = dir.path().join("good.toml");
+        let bad = dir.path().join("malformed.toml");
+        std::fs::write(&good, SCENE).unwrap();
+        std::fs::write(&bad, "[particle\nchi = ").unwrap();
+        let mut a = args(dir.path(), &good, false);
+        a.scenes.push(bad);
+        let e = format!("{:#}", run(a).unwrap_err());
+        assert!(e.contains("malformed.toml"), "{e}");
+        assert!(!dir.path().join("out").exists());
+    }
+
+    #[test]
+    fn checks_every_output_of_every_scene_before_computing() {
+        let dir = tempfile::tempdir().unwrap();
+        let (one, two) = (dir.path().join("one.toml"), dir.path().join("two.toml"));
+        std::fs::write(&one, SCENE).unwrap();
+        std::fs::write(&two, SCENE).unwrap();
+        std::fs::create_dir(dir.path().join("out")).unwrap();
+        std::fs::write(dir.path().join("out/two.vtk"), "keep").unwrap();
+        let mut a = args(dir.path(), &one, false);
+        a.scenes.push(two);
+        let e = run(a).unwrap_err().to_string();
+        assert!(e.contains("two.vtk") && e.contains("--force"), "{e}");
+        // The first scene was not computed: nothing of it was written.
+        assert!(!dir.path().join("out/one.md").exists());
+        // --combined may not name a scene's own figure.
+        let mut c = args(dir.path(), &one, true);
+        c.combined = Some("one".into());
+        let e = run(c).unwrap_err().to_string();
+        assert!(e.contains("--combined one"), "{e}");
     }
 }

@@ -6,8 +6,8 @@
 //! on stderr, or all of them in the `errors` array with `--json`; also when `--fix-orientation` repaired
 //! it, since the status describes the input), 2 on usage errors and unreadable files.
 
-use crate::output::write_atomic;
-use anyhow::{bail, Context, Result};
+use crate::output::OutputFile;
+use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_mesh::{
     fix_orientation, janus_sphere, msh_string, read_msh, read_stl, refine_near_point, sphere,
@@ -54,6 +54,21 @@ pub struct OutputArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+}
+
+impl OutputArgs {
+    /// The checked output file, its format flags checked with it, before any mesh is generated.
+    fn check(&self) -> Result<OutputFile> {
+        if is_msh(&self.out) {
+            if !self.quadratic {
+                bail!("a .msh output holds 6-node triangles: pass --quadratic");
+            }
+            if self.ascii {
+                bail!("--ascii applies to STL output (msh is always ASCII)");
+            }
+        }
+        OutputFile::check(&self.out, self.force)
+    }
 }
 
 /// Local refinement around a surface point, shared by the generators.
@@ -177,6 +192,7 @@ pub fn run(cmd: MeshCommand) -> Result<ExitCode> {
 }
 
 fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
+    let file = a.output.check()?;
     let (mesh, shape) = match a.janus_chi {
         Some(chi) => {
             if a.kind.is_some() {
@@ -208,10 +224,11 @@ fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
         }
     };
     let mesh = a.refine.apply(mesh, &shape)?;
-    write_mesh(&mesh, &shape, &a.output)
+    write_mesh(&mesh, &shape, &a.output, &file)
 }
 
 fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
+    let file = a.output.check()?;
     let mesh = spheroid(&SpheroidOptions {
         equatorial: a.equatorial,
         polar: a.polar,
@@ -222,7 +239,7 @@ fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
         polar: a.polar,
     };
     let mesh = a.refine.apply(mesh, &shape)?;
-    write_mesh(&mesh, &shape, &a.output)
+    write_mesh(&mesh, &shape, &a.output, &file)
 }
 
 fn is_msh(path: &Path) -> bool {
@@ -230,24 +247,20 @@ fn is_msh(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("msh"))
 }
 
-fn write_mesh(mesh: &TriMesh, shape: &Shape, out: &OutputArgs) -> Result<ExitCode> {
-    let format = if out.ascii {
-        StlFormat::Ascii
-    } else {
-        StlFormat::Binary
-    };
+fn write_mesh(
+    mesh: &TriMesh,
+    shape: &Shape,
+    out: &OutputArgs,
+    file: &OutputFile,
+) -> Result<ExitCode> {
     let bytes = if is_msh(&out.out) {
-        if !out.quadratic {
-            bail!("a .msh output holds 6-node triangles: pass --quadratic");
-        }
-        if out.ascii {
-            bail!("--ascii applies to STL output (msh is always ASCII)");
-        }
         msh_string(&QuadMesh::from_flat(mesh, shape)?).into_bytes()
+    } else if out.ascii {
+        stl_bytes(mesh, StlFormat::Ascii)?
     } else {
-        stl_bytes(mesh, format)?
+        stl_bytes(mesh, StlFormat::Binary)?
     };
-    write_atomic(&out.out, &bytes, out.force)?;
+    file.write(&bytes)?;
     let q = mesh.quality();
     outln!(
         "wrote {}: {} vertices, {} triangles, min angle {:.2} deg, max aspect ratio {:.3}",
@@ -291,6 +304,11 @@ fn finite(x: f64) -> Option<f64> {
 }
 
 fn run_info(a: &InfoArgs) -> Result<ExitCode> {
+    let fixed_out = match (&a.out, a.fix_orientation) {
+        (Some(out), true) => Some(OutputFile::check(out, a.force)?),
+        (None, true) => bail!("--fix-orientation needs --out"),
+        _ => None,
+    };
     let vopts = ValidateOptions {
         expect_single_component: !a.allow_components,
         ..Default::default()
@@ -342,18 +360,17 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
         info.outward = report.outward;
         info.components = report.components;
         info.errors = report.errors.iter().map(ToString::to_string).collect();
-        if a.fix_orientation {
-            let out = a.out.as_deref().context("--fix-orientation needs --out")?;
+        if let Some(out) = &fixed_out {
             let fix = fix_orientation(mesh)?;
             let format = if a.ascii {
                 StlFormat::Ascii
             } else {
                 StlFormat::Binary
             };
-            write_atomic(out, &stl_bytes(&fix.mesh, format)?, a.force)?;
+            out.write(&stl_bytes(&fix.mesh, format)?)?;
             let after = validate(&fix.mesh, &vopts);
             info.fixed = Some(FixedJson {
-                out: out.display().to_string(),
+                out: out.path().display().to_string(),
                 flipped: fix.flipped.len(),
                 errors: after.errors.iter().map(ToString::to_string).collect(),
             });

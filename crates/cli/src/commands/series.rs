@@ -8,7 +8,7 @@
 //! Malformed or invalid rows are reported with their line number; the other rows are still computed;
 //! the exit status is 1 if any row failed.
 
-use crate::args::BatchFiles;
+use crate::args::{help, BatchFiles};
 use crate::output::OutputFile;
 use crate::table::{num, read_rows, report, Row};
 use anyhow::{bail, Result};
@@ -63,23 +63,17 @@ impl TruncationArgs {
 #[derive(Debug, Args)]
 #[group(id = "single", multiple = true, conflicts_with = "cases")]
 pub struct SingleCase {
-    /// Janus balance chi in (-1, 1).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::CHI)]
     pub chi: Option<f64>,
-    /// Mobility ratio beta = b_a / b_e.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::BETA)]
     pub beta: Option<f64>,
-    /// Singularity strength (the paper's alpha-tilde); 0 for free space.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::ALPHA)]
     pub alpha: Option<f64>,
-    /// Characteristic velocity U0 (may be negative).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::U0)]
     pub u0: Option<f64>,
-    /// Distance R / a from the singularity to the particle centre (> 1).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, help = help::R)]
     pub r: Option<f64>,
-    /// Orientation Theta (radians) from R-hat to d-hat.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = help::THETA)]
     pub theta: Option<f64>,
     /// Print JSON (keys u_r, u_phi, omega_z, err_bound, terms).
     #[arg(long)]

@@ -1,7 +1,7 @@
 //! `janus validate`: the main job. Runs the case matrix (the embedded default, or `--cases FILE`),
 //! prints the comparison table, optionally writes CSV and JSON, and exits 1 on any disagreement.
 
-use crate::output::write_atomic;
+use crate::output::{OutputDir, OutputFile};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -35,8 +35,21 @@ pub struct ValidateArgs {
     pub force: bool,
 }
 
+/// `DIR/results.csv` and `DIR/results.json`, the folder created and both paths checked before any
+/// work.
+fn output_files(dir: &std::path::Path, force: bool) -> Result<[OutputFile; 2]> {
+    let dir = OutputDir::create(dir, force)?;
+    let [csv, json] = ["results.csv", "results.json"].map(|n| dir.file(n));
+    Ok([csv?, json?])
+}
+
 /// Run the validation.
 pub fn run(args: ValidateArgs) -> Result<ExitCode> {
+    let outputs = args
+        .out
+        .as_deref()
+        .map(|dir| output_files(dir, args.force))
+        .transpose()?;
     let cases = match &args.cases {
         Some(path) => {
             let text = std::fs::read_to_string(path)
@@ -96,13 +109,8 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
         "wall time {elapsed:.1} s (series and reference {series_s:.1} s, BEM {:.1} s)",
         elapsed - series_s
     );
-    if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        write_atomic(
-            &dir.join("results.csv"),
-            report::csv(&ok).as_bytes(),
-            args.force,
-        )?;
+    if let Some([csv, json_file]) = &outputs {
+        csv.write(report::csv(&ok).as_bytes())?;
         let json = serde_json::json!({
             "version": env!("CARGO_PKG_VERSION"),
             "matrix": args.cases.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| {
@@ -117,11 +125,7 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             "wall_time_s": elapsed,
             "results": ok,
         });
-        write_atomic(
-            &dir.join("results.json"),
-            serde_json::to_string_pretty(&json)?.as_bytes(),
-            args.force,
-        )?;
+        json_file.write(serde_json::to_string_pretty(&json)?.as_bytes())?;
     }
     let disagree = ok
         .iter()

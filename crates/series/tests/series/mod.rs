@@ -2,6 +2,6 @@
 
 mod concentration;
 mod inputs;
-mod truncation;
 mod tolerance;
+mod truncation;
 mod velocity;
