@@ -24,6 +24,7 @@
 //! `int_cap n x grad_s C dS = oint_rim C t dl` (`nu` the cap's outward conormal, `t` its boundary tangent
 //! with the cap on the left seen from outside). The rim is a ring of mesh edges.
 
+pub mod batch;
 pub mod error;
 pub mod flow;
 pub mod frame;

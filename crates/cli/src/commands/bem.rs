@@ -1,6 +1,9 @@
 //! `janus bem concentration|velocity`: the Laplace BEM (janus-particle) on a CSV of cases;
 //! `janus bem flow`: a scene's flow and concentration on its grid and at points ([`super::bem_flow`]).
 //!
+//! This module parses the arguments, reads the cases and writes the CSV; the meshes, their cache, the
+//! near-contact policy, the timing and the error estimate are `janus_particle::batch::BemBatch`'s.
+//!
 //! Columns are those of the series commands (`janus series concentration|velocity`) plus `dof` (of the
 //! mesh used), `time_s` (wall-clock seconds of the row: the solve and evaluation, plus the mesh,
 //! assembly and factorization when the row is the first to need that mesh) and `err_est` (a Richardson
@@ -27,20 +30,13 @@
 use crate::args::BatchFiles;
 use crate::output::OutputFile;
 use crate::table::{num, read_rows, report};
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
-use janus_bem::stokes::StokesOptions;
-use janus_core::JanusParams;
-use janus_particle::frame::Frame;
-use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{
-    richardson_error, JanusBem, JanusFlow, MeshSpec, NearContact, ParticleError, Singularity,
-    SlipGradient,
+use janus_particle::batch::{
+    BatchOptions, BatchRow, BemBatch, ConcentrationCase, VelocityCase, VelocityRoute,
 };
-use std::collections::HashMap;
+use janus_particle::Singularity;
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::time::Instant;
 
 /// BEM subcommands.
 #[derive(Debug, Subcommand)]
@@ -90,6 +86,16 @@ pub enum Route {
     Full,
 }
 
+impl Route {
+    fn velocity_route(self) -> VelocityRoute {
+        match self {
+            Route::Eq3 => VelocityRoute::Eq3,
+            Route::Resistance => VelocityRoute::Resistance,
+            Route::Full => VelocityRoute::Full,
+        }
+    }
+}
+
 /// Run a BEM subcommand.
 pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     match cmd {
@@ -99,55 +105,27 @@ pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     }
 }
 
-/// Richardson order assumed for `err_est` (the observed orders are 3 or more, docs/bem-laplace.md).
-const RICHARDSON_ORDER: f64 = 3.0;
-
-/// A mesh with its build time, or its build's error (shared by the rows that need it).
-type BuiltMesh = Result<(JanusBem, f64), Arc<ParticleError>>;
-
-/// Meshes built on demand, keyed by a bit pattern; a failed build is remembered.
-#[derive(Default)]
-struct MeshCache {
-    meshes: HashMap<Vec<u64>, BuiltMesh>,
+/// The batch of the arguments and the checked output file, before any work.
+fn start(args: &BatchArgs) -> Result<(BemBatch, OutputFile)> {
+    let batch = BemBatch::new(BatchOptions {
+        level: args.level,
+        grading: args.grading,
+        route: args.route.velocity_route(),
+    })?;
+    Ok((batch, args.files.output()?))
 }
 
-impl MeshCache {
-    /// Ensure the mesh `key` exists; returns the build time if it was built now.
-    fn ensure(&mut self, key: Vec<u64>, chi: f64, spec: &MeshSpec) -> f64 {
-        if self.meshes.contains_key(&key) {
-            return 0.0;
-        }
-        let t0 = Instant::now();
-        let built = JanusBem::new(chi, spec).map_err(Arc::new);
-        let t = t0.elapsed().as_secs_f64();
-        self.meshes.insert(key, built.map(|b| (b, t)));
-        t
-    }
-    fn get(&self, key: &[u64]) -> Result<&JanusBem> {
-        match self.meshes.get(key) {
-            Some(Ok((b, _))) => Ok(b),
-            Some(Err(e)) => Err(Arc::clone(e).into()),
-            None => bail!("mesh not built"),
-        }
-    }
-}
-
-/// The checked output file, after the arguments are checked; before any work.
-fn check_output(args: &BatchArgs) -> Result<OutputFile> {
-    if !(args.grading.is_finite() && (1.0..=8.0).contains(&args.grading)) {
-        bail!("--grading must lie in [1, 8], got {}", args.grading);
-    }
-    args.files.output()
-}
-
-fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
-    let mut spec = MeshSpec::new(level);
-    spec.grading = grading;
-    spec
+/// The `dof,time_s,err_est` cells of a row.
+fn row_cells<T>(row: &BatchRow<T>) -> [String; 3] {
+    [
+        row.dof.to_string(),
+        num(row.time_s),
+        row.err_est.map(num).unwrap_or_default(),
+    ]
 }
 
 fn concentration(args: &BatchArgs) -> Result<ExitCode> {
-    let out = check_output(args)?;
+    let (mut batch, out) = start(args)?;
     let header = std::fs::read_to_string(&args.files.cases).unwrap_or_default();
     let has_rp = header
         .lines()
@@ -159,106 +137,36 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
     }
     let (rows, mut errors) = read_rows(&args.files.cases, &cols)?;
     let mut text = format!("{},c,err_bound,dof,time_s,err_est\n", cols.join(","));
-    let mut cache = MeshCache::default();
-    let levels: Vec<u32> = if args.level > 1 {
-        vec![args.level, args.level - 1]
-    } else {
-        vec![args.level]
-    };
     for row in &rows {
         let v = &row.values;
-        let t0 = Instant::now();
-        let chi = v[0];
-        let sing = Singularity {
-            alpha: v[1],
-            r: v[2],
-            theta: v[3],
+        let case = ConcentrationCase {
+            chi: v[0],
+            singularity: Singularity {
+                alpha: v[1],
+                r: v[2],
+                theta: v[3],
+            },
+            theta_s: v[4],
+            phi_s: v[5],
+            r_p: if has_rp { v[6] } else { 1.0 },
         };
-        let (ts, ps) = (v[4], v[5]);
-        let rp = if has_rp { v[6] } else { 1.0 };
-        let mut values = Vec::new();
-        let mut dof = 0;
-        let mut failure = None;
-        for &level in &levels {
-            let key = vec![chi.to_bits(), u64::from(level)];
-            cache.ensure(key.clone(), chi, &concentration_spec(level, args.grading));
-            let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing)?;
-                let c = if rp == 1.0 {
-                    sol.surface_concentration(ts, ps)?
-                } else {
-                    sol.exterior_concentration(&[(rp, ts, ps)])?[0]
-                };
-                Ok((c, bem.dofs()))
-            });
-            match result {
-                Ok((c, n)) => {
-                    if values.is_empty() {
-                        dof = n;
-                    }
-                    values.push(c);
-                }
-                Err(e) => {
-                    failure = Some(e);
-                    break;
-                }
+        match batch.concentration(&case) {
+            Ok(r) => {
+                let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
+                cells.extend([num(r.value), String::new()]);
+                cells.extend(row_cells(&r));
+                text.push_str(&cells.join(","));
+                text.push('\n');
             }
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
-        if let Some(e) = failure {
-            errors.push(format!("line {}: {e}", row.line));
-            continue;
-        }
-        let time_s = t0.elapsed().as_secs_f64();
-        let est = match values[..] {
-            [f, c] => num(richardson_error(f, c, RICHARDSON_ORDER)),
-            _ => String::new(),
-        };
-        let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
-        cells.extend([
-            num(values[0]),
-            String::new(),
-            dof.to_string(),
-            num(time_s),
-            est,
-        ]);
-        text.push_str(&cells.join(","));
-        text.push('\n');
     }
     out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
-/// Mesh for a velocity row: rim-graded per chi, or (near contact) also refined toward the
-/// singularity ([`NearContact::Batch`]); exact sphere geometry. The flag says whether it was refined.
-fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, bool) {
-    let mut spec = MeshSpec::for_distance(level, r, theta, NearContact::Batch);
-    spec.grading = grading;
-    let local = spec.refine.is_some();
-    (spec, local)
-}
-
-/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh, without the
-/// rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
-fn full_route_velocity(
-    route: &StokesRoute,
-    sol: &janus_particle::JanusSolution<'_>,
-    params: JanusParams,
-) -> Result<janus_core::PlanarVelocity> {
-    let full = JanusFlow::new(route, sol, params, SlipGradient::Recovered)?.solve_uncorrected()?;
-    let frame = Frame::new(sol.singularity().theta);
-    let (u, w) = (
-        frame.to_global(&full.velocity.u),
-        frame.to_global(&full.velocity.omega),
-    );
-    Ok(janus_core::PlanarVelocity {
-        u_r: u.x,
-        u_phi: u.y,
-        omega_z: w.z,
-    })
-}
-
 fn velocity(args: &BatchArgs) -> Result<ExitCode> {
-    let out = check_output(args)?;
+    let (mut batch, out) = start(args)?;
     let (rows, mut errors) = read_rows(
         &args.files.cases,
         &["chi", "beta", "alpha", "u0", "r", "theta"],
@@ -266,90 +174,30 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
     let mut text = String::from(
         "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
     );
-    let mut cache = MeshCache::default();
-    let mut routes: HashMap<Vec<u64>, Result<StokesRoute, Arc<ParticleError>>> = HashMap::new();
     for row in &rows {
         let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
             continue;
         };
-        let t0 = Instant::now();
-        let sing = Singularity { alpha, r, theta };
-        let mut values = Vec::new();
-        let mut dof = 0;
-        let mut failure = None;
-        let levels: Vec<u32> = if args.level > 1 {
-            vec![args.level, args.level - 1]
-        } else {
-            vec![args.level]
+        let case = VelocityCase {
+            chi,
+            beta,
+            u0,
+            singularity: Singularity { alpha, r, theta },
         };
-        for &level in &levels {
-            let (spec, local) = velocity_spec(level, args.grading, r, theta);
-            let mut key = vec![chi.to_bits(), u64::from(level)];
-            if local {
-                key.extend([r.to_bits(), theta.to_bits()]);
+        match batch.velocity(&case) {
+            Ok(res) => {
+                let mut cells: Vec<String> = [chi, beta, alpha, u0, r, theta]
+                    .iter()
+                    .chain(res.value.components().iter())
+                    .map(|&x| num(x))
+                    .collect();
+                cells.extend([String::new(), String::new()]);
+                cells.extend(row_cells(&res));
+                text.push_str(&cells.join(","));
+                text.push('\n');
             }
-            cache.ensure(key.clone(), chi, &spec);
-            let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing)?;
-                let v = match args.route {
-                    Route::Eq3 => sol.velocity(beta, u0)?,
-                    Route::Resistance | Route::Full => {
-                        let route = routes.entry(key.clone()).or_insert_with(|| {
-                            let mesh = StokesMesh::Janus {
-                                level: level.saturating_sub(1).max(1),
-                                exact_sphere: true,
-                            };
-                            StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
-                                .map_err(Arc::new)
-                        });
-                        let route = route.as_ref().map_err(Arc::clone)?;
-                        if args.route == Route::Full {
-                            full_route_velocity(route, &sol, JanusParams::new(chi, beta, u0)?)?
-                        } else {
-                            route.velocity(&sol, beta, u0)?
-                        }
-                    }
-                };
-                Ok((v, bem.dofs()))
-            });
-            match result {
-                Ok((v, n)) => {
-                    if values.is_empty() {
-                        dof = n;
-                    }
-                    values.push([v.u_r, v.u_phi, v.omega_z]);
-                }
-                Err(e) => {
-                    failure = Some(e);
-                    break;
-                }
-            }
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
-        if let Some(e) = failure {
-            errors.push(format!("line {}: {e}", row.line));
-            continue;
-        }
-        let time_s = t0.elapsed().as_secs_f64();
-        let est = match values[..] {
-            [f, c] => num((0..3)
-                .map(|k| richardson_error(f[k], c[k], RICHARDSON_ORDER))
-                .fold(0.0, f64::max)),
-            _ => String::new(),
-        };
-        let mut cells: Vec<String> = [chi, beta, alpha, u0, r, theta]
-            .iter()
-            .chain(values[0].iter())
-            .map(|&x| num(x))
-            .collect();
-        cells.extend([
-            String::new(),
-            String::new(),
-            dof.to_string(),
-            num(time_s),
-            est,
-        ]);
-        text.push_str(&cells.join(","));
-        text.push('\n');
     }
     out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
@@ -481,16 +329,5 @@ mod tests {
                 "r_p {rp}: {c} vs {want}"
             );
         }
-    }
-
-    #[test]
-    fn near_contact_rows_get_a_refined_mesh() {
-        let (spec, local) = velocity_spec(3, 2.0, 1.05, 0.3);
-        assert!(local && spec.exact_sphere && spec.grading == 2.0);
-        let r = spec.refine.unwrap();
-        assert_eq!((spec.level, r.levels), (2, 4));
-        assert!((r.radius - 0.2).abs() < 1e-12);
-        let (spec, local) = velocity_spec(3, 2.0, 2.0, 0.3);
-        assert!(!local && spec.refine.is_none() && spec.level == 3 && spec.grading == 2.0);
     }
 }

@@ -1,0 +1,496 @@
+//! Batches of BEM cases on shared meshes: the engine of `janus bem concentration|velocity`.
+//!
+//! Each case is one Janus particle (balance `chi`) and one point singularity `(alpha, R, Theta)`
+//! ([`Singularity`]). A concentration case asks for `(C - C_inf) / C0` at one point (surface point
+//! `(theta_s, phi_s)`, or the exterior point at radius `r_p > 1`) of the exterior Neumann problem of
+//! paper Eqs. 5-6 (SI A1-A4); a velocity case for `(U_R, U_phi, Omega_z)` by the chosen
+//! [`VelocityRoute`]: the sphere's reciprocal-theorem formulas (Eq. 3) on the Laplace slip, the Stokes
+//! resistance route ([`StokesRoute`]) or the full traction solve ([`JanusFlow`]). Units and frames are
+//! those of the crate: lengths in `a`, `C` in `C0`, velocities in `U0`, `Omega` in `U0 / a`, vectors in the
+//! global frame `(R-hat, phi-hat, z-hat)`.
+//!
+//! Meshes (curved P2, exact sphere geometry, rim grading [`BatchOptions::grading`]) are built, assembled
+//! and factored once and kept for every later case that needs them, keyed by the bits of `chi` and the
+//! level; a mesh whose build failed is remembered and its error shared by those cases
+//! ([`BatchError::Shared`]). Concentration cases use the plain mesh of the level. Velocity cases with
+//! `R >= 1.5` use the same plain mesh; a near-contact case (`R < 1.5`) gets the mesh one level coarser
+//! refined toward the surface point nearest the singularity ([`NearContact::Batch`]), cached per
+//! `(chi, R, Theta)`. The Stokes routes factor their problem once per Laplace mesh, on a Janus mesh one
+//! ring level coarser (at least 1) with exact sphere geometry.
+//!
+//! Every row is solved at `level` and (for `level > 1`) at `level - 1`; `err_est` is the Richardson
+//! estimate `|fine - coarse| / (2^p - 1)` with `p = 3` ([`RICHARDSON_ORDER`]; for the velocity the largest
+//! over the three components). `time_s` is the wall-clock time of the row: the solves and evaluations,
+//! plus the meshes, assemblies and factorizations the row was the first to need.
+//!
+//! Memory: a factored Laplace operator of `N` unknowns holds [`LAPLACE_DENSE_MATRICES`] dense `N x N`
+//! matrices of `f64`, a Stokes problem of `N` nodes [`STOKES_DENSE_MATRICES`] of `3N x 3N`;
+//! [`BemBatch::row_memory_estimate`] sums them over the meshes one row holds, from the unknowns counted
+//! on the flat meshes (cheap: no quadrature, no assembly), so that a caller can refuse before allocating.
+
+use crate::error::ParticleError;
+use crate::frame::Frame;
+use crate::stokes_route::{StokesMesh, StokesRoute};
+use crate::{
+    richardson_error, JanusBem, JanusFlow, JanusSolution, MeshSpec, NearContact, Singularity,
+    SlipGradient,
+};
+use janus_bem::stokes::StokesOptions;
+use janus_core::{JanusParams, ParamError, PlanarVelocity};
+use janus_mesh::{janus_sphere, refine_near_point, JanusOptions, RefineOptions, Shape, TriMesh};
+use nalgebra::Point3;
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::Instant;
+use thiserror::Error;
+
+/// Richardson order assumed for `err_est` (the observed orders are 3 or more, docs/bem-laplace.md).
+pub const RICHARDSON_ORDER: f64 = 3.0;
+
+/// Dense `N x N` matrices of `f64` held by one factored Laplace operator of `N` unknowns: the system
+/// matrix `(1 + K1) I - K`, the single layer `V` and the LU factor.
+pub const LAPLACE_DENSE_MATRICES: u64 = 3;
+
+/// Dense `3N x 3N` matrices of `f64` held by one factored Stokes problem on a mesh of `N` nodes: the
+/// single and double layers and the LU factor.
+pub const STOKES_DENSE_MATRICES: u64 = 3;
+
+/// How a velocity case is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocityRoute {
+    /// The sphere's reciprocal-theorem formulas (paper Eq. 3) on the Laplace slip.
+    Eq3,
+    /// The Stokes BEM resistance route: six rigid-body problems once per mesh, the reciprocal theorem
+    /// per case ([`StokesRoute::velocity`]).
+    Resistance,
+    /// The Stokes BEM full route: the traction solve with the recovered, rim-discontinuous slip, without
+    /// the rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
+    Full,
+}
+
+/// The options of a batch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BatchOptions {
+    /// Ring-generator level of the fine mesh (at least 1).
+    pub level: u32,
+    /// Rim grading of the ring mesh, in `[1, 8]` (1: uniform).
+    pub grading: f64,
+    /// How velocity cases are solved.
+    pub route: VelocityRoute,
+}
+
+impl Default for BatchOptions {
+    /// Level 3, grading 2, Eq. 3: `janus bem`'s defaults.
+    fn default() -> Self {
+        Self {
+            level: 3,
+            grading: 2.0,
+            route: VelocityRoute::Eq3,
+        }
+    }
+}
+
+/// A concentration case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConcentrationCase {
+    /// Janus balance.
+    pub chi: f64,
+    /// The singularity.
+    pub singularity: Singularity,
+    /// Polar angle of the point from `d-hat`.
+    pub theta_s: f64,
+    /// Azimuth of the point.
+    pub phi_s: f64,
+    /// Radius of the point: exactly 1 on the surface (the recovered local fits), else exterior.
+    pub r_p: f64,
+}
+
+/// A velocity case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityCase {
+    /// Janus balance.
+    pub chi: f64,
+    /// Mobility ratio `b_a / b_e`.
+    pub beta: f64,
+    /// Characteristic velocity `U0`.
+    pub u0: f64,
+    /// The singularity.
+    pub singularity: Singularity,
+}
+
+/// The result of one case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BatchRow<T> {
+    /// The value on the fine mesh.
+    pub value: T,
+    /// Unknowns of the fine mesh.
+    pub dof: usize,
+    /// Wall-clock seconds of the case, including the meshes it was the first to need.
+    pub time_s: f64,
+    /// Richardson error estimate against the mesh one level coarser; `None` at level 1.
+    pub err_est: Option<f64>,
+}
+
+/// What can go wrong in a batch.
+#[derive(Debug, Error)]
+pub enum BatchError {
+    /// The level is 0.
+    #[error("invalid mesh level {level}: must be at least 1")]
+    Level {
+        /// The level given.
+        level: u32,
+    },
+    /// The rim grading is not a number in `[1, 8]`.
+    #[error("invalid rim grading {grading}: must lie in [1, 8]")]
+    Grading {
+        /// The grading given.
+        grading: f64,
+    },
+    /// Building or solving on a mesh failed for this case.
+    #[error(transparent)]
+    Particle(#[from] ParticleError),
+    /// A mesh or Stokes problem this case needs failed to build (for an earlier case too: the error is
+    /// shared by every case that needs it).
+    #[error(transparent)]
+    Shared(Arc<ParticleError>),
+    /// The particle parameters of a full-route case break the contract.
+    #[error(transparent)]
+    Params(#[from] ParamError),
+}
+
+/// The key of a cached mesh: `chi` and level, and `(R, Theta)` for a near-contact mesh (bit patterns).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct MeshKey {
+    chi: u64,
+    level: u32,
+    near: Option<(u64, u64)>,
+}
+
+/// A batch: the options and the meshes (and Stokes problems) built so far.
+#[derive(Debug)]
+pub struct BemBatch {
+    options: BatchOptions,
+    meshes: HashMap<MeshKey, Result<JanusBem, Arc<ParticleError>>>,
+    routes: HashMap<MeshKey, Result<StokesRoute, Arc<ParticleError>>>,
+}
+
+/// The levels of a case: the fine one, and the coarse one for the Richardson estimate.
+fn levels(level: u32) -> Vec<u32> {
+    if level > 1 {
+        vec![level, level - 1]
+    } else {
+        vec![level]
+    }
+}
+
+/// The Janus mesh level of the Stokes problem for a Laplace mesh of `level`.
+fn stokes_level(level: u32) -> u32 {
+    level.saturating_sub(1).max(1)
+}
+
+/// Mesh for a velocity case: rim-graded per chi, or (near contact) also refined toward the
+/// singularity ([`NearContact::Batch`]); exact sphere geometry. The flag says whether it was refined.
+pub fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, bool) {
+    let mut spec = MeshSpec::for_distance(level, r, theta, NearContact::Batch);
+    spec.grading = grading;
+    let local = spec.refine.is_some();
+    (spec, local)
+}
+
+/// Mesh for a concentration case: the plain rim-graded mesh of `level`.
+pub fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
+    let mut spec = MeshSpec::new(level);
+    spec.grading = grading;
+    spec
+}
+
+/// The cached mesh `key`, built now if it is new.
+fn mesh<'a>(
+    meshes: &'a mut HashMap<MeshKey, Result<JanusBem, Arc<ParticleError>>>,
+    key: MeshKey,
+    chi: f64,
+    spec: &MeshSpec,
+) -> Result<&'a JanusBem, BatchError> {
+    meshes
+        .entry(key)
+        .or_insert_with(|| JanusBem::new(chi, spec).map_err(Arc::new))
+        .as_ref()
+        .map_err(|e| BatchError::Shared(Arc::clone(e)))
+}
+
+/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh, without the
+/// rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
+fn full_route_velocity(
+    route: &StokesRoute,
+    sol: &JanusSolution<'_>,
+    params: JanusParams,
+) -> Result<PlanarVelocity, ParticleError> {
+    let full = JanusFlow::new(route, sol, params, SlipGradient::Recovered)?.solve_uncorrected()?;
+    let frame = Frame::new(sol.singularity().theta);
+    let (u, w) = (
+        frame.to_global(&full.velocity.u),
+        frame.to_global(&full.velocity.omega),
+    );
+    Ok(PlanarVelocity {
+        u_r: u.x,
+        u_phi: u.y,
+        omega_z: w.z,
+    })
+}
+
+impl BemBatch {
+    /// A batch with no mesh built yet; the options are checked.
+    pub fn new(options: BatchOptions) -> Result<Self, BatchError> {
+        if options.level < 1 {
+            return Err(BatchError::Level {
+                level: options.level,
+            });
+        }
+        if !(options.grading.is_finite() && (1.0..=8.0).contains(&options.grading)) {
+            return Err(BatchError::Grading {
+                grading: options.grading,
+            });
+        }
+        Ok(Self {
+            options,
+            meshes: HashMap::new(),
+            routes: HashMap::new(),
+        })
+    }
+
+    /// The options.
+    pub fn options(&self) -> BatchOptions {
+        self.options
+    }
+
+    /// The concentration of one case.
+    pub fn concentration(&mut self, case: &ConcentrationCase) -> Result<BatchRow<f64>, BatchError> {
+        let t0 = Instant::now();
+        let mut values = Vec::with_capacity(2);
+        let mut dof = 0;
+        for level in levels(self.options.level) {
+            let key = MeshKey {
+                chi: case.chi.to_bits(),
+                level,
+                near: None,
+            };
+            let spec = concentration_spec(level, self.options.grading);
+            let bem = mesh(&mut self.meshes, key, case.chi, &spec)?;
+            let sol = bem.solve(case.singularity)?;
+            let c = if case.r_p == 1.0 {
+                sol.surface_concentration(case.theta_s, case.phi_s)?
+            } else {
+                sol.exterior_concentration(&[(case.r_p, case.theta_s, case.phi_s)])?[0]
+            };
+            if values.is_empty() {
+                dof = bem.dofs();
+            }
+            values.push(c);
+        }
+        let err_est = match values[..] {
+            [f, c] => Some(richardson_error(f, c, RICHARDSON_ORDER)),
+            _ => None,
+        };
+        Ok(BatchRow {
+            value: values[0],
+            dof,
+            time_s: t0.elapsed().as_secs_f64(),
+            err_est,
+        })
+    }
+
+    /// The velocity of one case.
+    pub fn velocity(
+        &mut self,
+        case: &VelocityCase,
+    ) -> Result<BatchRow<PlanarVelocity>, BatchError> {
+        let t0 = Instant::now();
+        let mut values: Vec<PlanarVelocity> = Vec::with_capacity(2);
+        let mut dof = 0;
+        let Singularity { r, theta, .. } = case.singularity;
+        for level in levels(self.options.level) {
+            let (spec, local) = velocity_spec(level, self.options.grading, r, theta);
+            let key = MeshKey {
+                chi: case.chi.to_bits(),
+                level,
+                near: local.then(|| (r.to_bits(), theta.to_bits())),
+            };
+            let bem = mesh(&mut self.meshes, key, case.chi, &spec)?;
+            let sol = bem.solve(case.singularity)?;
+            let v = match self.options.route {
+                VelocityRoute::Eq3 => sol.velocity(case.beta, case.u0)?,
+                VelocityRoute::Resistance | VelocityRoute::Full => {
+                    let route = self
+                        .routes
+                        .entry(key)
+                        .or_insert_with(|| {
+                            let mesh = StokesMesh::Janus {
+                                level: stokes_level(level),
+                                exact_sphere: true,
+                            };
+                            StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
+                                .map_err(Arc::new)
+                        })
+                        .as_ref()
+                        .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
+                    if self.options.route == VelocityRoute::Full {
+                        let params = JanusParams::new(case.chi, case.beta, case.u0)?;
+                        full_route_velocity(route, &sol, params)?
+                    } else {
+                        route.velocity(&sol, case.beta, case.u0)?
+                    }
+                }
+            };
+            if values.is_empty() {
+                dof = bem.dofs();
+            }
+            values.push(v);
+        }
+        let err_est = match values[..] {
+            [f, c] => Some(
+                f.components()
+                    .iter()
+                    .zip(c.components())
+                    .map(|(&f, c)| richardson_error(f, c, RICHARDSON_ORDER))
+                    .fold(0.0, f64::max),
+            ),
+            _ => None,
+        };
+        Ok(BatchRow {
+            value: values[0],
+            dof,
+            time_s: t0.elapsed().as_secs_f64(),
+            err_est,
+        })
+    }
+
+    /// Estimated bytes of the dense matrices one case of balance `chi` holds away from contact: the
+    /// factored Laplace operators of its levels, and (Stokes routes) their Stokes problems. Counted on
+    /// the flat meshes; refused levels or balances are the mesh generator's errors.
+    pub fn row_memory_estimate(&self, chi: f64) -> Result<u64, ParticleError> {
+        let mut bytes = 0u64;
+        for level in levels(self.options.level) {
+            let spec = concentration_spec(level, self.options.grading);
+            bytes = bytes.saturating_add(laplace_bytes(p2_dofs(chi, &spec)?));
+            if self.options.route != VelocityRoute::Eq3 {
+                let nodes = p2_dofs(chi, &MeshSpec::new(stokes_level(level)))?;
+                bytes = bytes.saturating_add(stokes_bytes(nodes));
+            }
+        }
+        Ok(bytes)
+    }
+}
+
+/// The flat Janus-conforming mesh of `spec` (its grading, rate, rim layers and refinement), as
+/// [`JanusBem::new`] meshes the built-in sphere before the curved elements are made.
+fn flat_janus_mesh(chi: f64, spec: &MeshSpec) -> Result<TriMesh, ParticleError> {
+    let mut opts = JanusOptions::new(chi, spec.level).with_grading(spec.grading);
+    opts.grading_rate = spec.grading_rate;
+    opts.anisotropic = spec.rim_layers;
+    let mut flat = janus_sphere(&opts)?;
+    if let Some(r) = spec.refine {
+        flat = refine_near_point(
+            &flat,
+            &Shape::JanusSphere { chi },
+            &RefineOptions {
+                center: Point3::from(r.center),
+                radius: r.radius,
+                levels: r.levels,
+            },
+        )?;
+    }
+    Ok(flat)
+}
+
+/// Unknowns of the curved P2 space on the Janus-conforming mesh of `spec`: its vertices plus its edge
+/// midpoints, `V + 3T / 2` on a closed triangulation of `V` vertices and `T` triangles.
+pub fn p2_dofs(chi: f64, spec: &MeshSpec) -> Result<usize, ParticleError> {
+    let flat = flat_janus_mesh(chi, spec)?;
+    Ok(flat.num_vertices() + 3 * flat.num_triangles() / 2)
+}
+
+/// Bytes of the dense matrices of a factored Laplace operator of `dofs` unknowns.
+pub fn laplace_bytes(dofs: usize) -> u64 {
+    let n = dofs as u64;
+    LAPLACE_DENSE_MATRICES
+        .saturating_mul(8)
+        .saturating_mul(n.saturating_mul(n))
+}
+
+/// Bytes of the dense matrices of a factored Stokes problem on a mesh of `nodes` nodes.
+pub fn stokes_bytes(nodes: usize) -> u64 {
+    let n = 3 * nodes as u64;
+    STOKES_DENSE_MATRICES
+        .saturating_mul(8)
+        .saturating_mul(n.saturating_mul(n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_contact_rows_get_a_refined_mesh() {
+        let (spec, local) = velocity_spec(3, 2.0, 1.05, 0.3);
+        assert!(local && spec.exact_sphere && spec.grading == 2.0);
+        let r = spec.refine.unwrap();
+        assert_eq!((spec.level, r.levels), (2, 4));
+        assert!((r.radius - 0.2).abs() < 1e-12);
+        let (spec, local) = velocity_spec(3, 2.0, 2.0, 0.3);
+        assert!(!local && spec.refine.is_none() && spec.level == 3 && spec.grading == 2.0);
+    }
+
+    #[test]
+    fn the_dof_count_of_the_flat_mesh_is_the_assembled_one() {
+        for (chi, spec) in [
+            (0.0, concentration_spec(1, 2.0)),
+            (0.3, concentration_spec(2, 1.0)),
+            (0.2, velocity_spec(2, 2.0, 1.2, 0.4).0),
+        ] {
+            let bem = JanusBem::new(chi, &spec).unwrap();
+            assert_eq!(p2_dofs(chi, &spec).unwrap(), bem.dofs(), "{spec:?}");
+        }
+    }
+
+    #[test]
+    fn options_and_failing_rows_are_typed_errors() {
+        let bad = |grading, level| {
+            BemBatch::new(BatchOptions {
+                level,
+                grading,
+                route: VelocityRoute::Eq3,
+            })
+            .unwrap_err()
+        };
+        assert!(matches!(bad(f64::NAN, 1), BatchError::Grading { .. }));
+        assert!(matches!(bad(9.0, 1), BatchError::Grading { grading } if grading == 9.0));
+        assert!(matches!(bad(2.0, 0), BatchError::Level { level: 0 }));
+        let mut batch = BemBatch::new(BatchOptions {
+            level: 1,
+            ..BatchOptions::default()
+        })
+        .unwrap();
+        let case = |chi, r| VelocityCase {
+            chi,
+            beta: 0.0,
+            u0: 1.0,
+            singularity: Singularity {
+                alpha: 1.0,
+                r,
+                theta: 0.0,
+            },
+        };
+        let inside = batch.velocity(&case(0.0, 0.9)).unwrap_err();
+        assert!(matches!(
+            inside,
+            BatchError::Particle(ParticleError::SingularityInside { r }) if r == 0.9
+        ));
+        // A failed mesh is remembered and shared by every case that needs it.
+        for _ in 0..2 {
+            let e = batch.velocity(&case(1.5, 2.0)).unwrap_err();
+            assert!(matches!(e, BatchError::Shared(_)), "{e}");
+        }
+        let row = batch.velocity(&case(0.0, 2.0)).unwrap();
+        assert_eq!((row.dof, row.err_est), (218, None));
+    }
+}
