@@ -131,6 +131,23 @@ pub struct BatchRow<T> {
     pub err_est: Option<f64>,
 }
 
+impl<T: Copy> BatchRow<T> {
+    /// The row of the values (and unknowns) on the fine and (if any) the coarse mesh, timed from `t0`;
+    /// `err_est` is `estimate(fine, coarse)`.
+    fn from_levels(values: &[(T, usize)], t0: Instant, estimate: impl Fn(T, T) -> f64) -> Self {
+        let (value, dof) = values[0];
+        Self {
+            value,
+            dof,
+            time_s: t0.elapsed().as_secs_f64(),
+            err_est: match values {
+                [(f, _), (c, _)] => Some(estimate(*f, *c)),
+                _ => None,
+            },
+        }
+    }
+}
+
 /// What can go wrong in a batch.
 #[derive(Debug, Error)]
 pub enum BatchError {
@@ -267,7 +284,6 @@ impl BemBatch {
     pub fn concentration(&mut self, case: &ConcentrationCase) -> Result<BatchRow<f64>, BatchError> {
         let t0 = Instant::now();
         let mut values = Vec::with_capacity(2);
-        let mut dof = 0;
         for level in levels(self.options.level) {
             let key = MeshKey {
                 chi: case.chi.to_bits(),
@@ -282,21 +298,11 @@ impl BemBatch {
             } else {
                 sol.exterior_concentration(&[(case.r_p, case.theta_s, case.phi_s)])?[0]
             };
-            if values.is_empty() {
-                dof = bem.dofs();
-            }
-            values.push(c);
+            values.push((c, bem.dofs()));
         }
-        let err_est = match values[..] {
-            [f, c] => Some(richardson_error(f, c, RICHARDSON_ORDER)),
-            _ => None,
-        };
-        Ok(BatchRow {
-            value: values[0],
-            dof,
-            time_s: t0.elapsed().as_secs_f64(),
-            err_est,
-        })
+        Ok(BatchRow::from_levels(&values, t0, |f, c| {
+            richardson_error(f, c, RICHARDSON_ORDER)
+        }))
     }
 
     /// The velocity of one case.
@@ -305,8 +311,7 @@ impl BemBatch {
         case: &VelocityCase,
     ) -> Result<BatchRow<PlanarVelocity>, BatchError> {
         let t0 = Instant::now();
-        let mut values: Vec<PlanarVelocity> = Vec::with_capacity(2);
-        let mut dof = 0;
+        let mut values = Vec::with_capacity(2);
         let Singularity { r, theta, .. } = case.singularity;
         for level in levels(self.options.level) {
             let (spec, local) = velocity_spec(level, self.options.grading, r, theta);
@@ -341,27 +346,15 @@ impl BemBatch {
                     }
                 }
             };
-            if values.is_empty() {
-                dof = bem.dofs();
-            }
-            values.push(v);
+            values.push((v, bem.dofs()));
         }
-        let err_est = match values[..] {
-            [f, c] => Some(
-                f.components()
-                    .iter()
-                    .zip(c.components())
-                    .map(|(&f, c)| richardson_error(f, c, RICHARDSON_ORDER))
-                    .fold(0.0, f64::max),
-            ),
-            _ => None,
-        };
-        Ok(BatchRow {
-            value: values[0],
-            dof,
-            time_s: t0.elapsed().as_secs_f64(),
-            err_est,
-        })
+        Ok(BatchRow::from_levels(&values, t0, |f, c| {
+            f.components()
+                .iter()
+                .zip(c.components())
+                .map(|(&f, c)| richardson_error(f, c, RICHARDSON_ORDER))
+                .fold(0.0, f64::max)
+        }))
     }
 
     /// Estimated bytes of the dense matrices one case of balance `chi` holds away from contact: the

@@ -3,6 +3,22 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
 
+/// The scene-file text of the tests' particle (chi 0.2, beta -2) and source (alpha 5 at R 3): `$before`
+/// (e.g. a title line), the `[particle]` table with the `$particle` lines after chi and beta (u0, Theta,
+/// levels), the `[singularity]` table, a blank line, then `$outputs` (the output tables).
+macro_rules! janus_scene_toml {
+    ($before:literal, [$($particle:literal),* $(,)?], $outputs:literal) => {
+        concat!(
+            "\n",
+            $before,
+            "[particle]\nchi = 0.2\nbeta = -2.0\n",
+            $($particle, "\n",)*
+            "\n[singularity]\nalpha = 5.0\nr = 3.0\n\n",
+            $outputs
+        )
+    };
+}
+
 mod flow;
 mod points;
 mod scene;

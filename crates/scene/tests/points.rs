@@ -12,19 +12,10 @@ use janus_series::{FieldPoint, JanusBalance, Truncation};
 use nalgebra::Vector3;
 use std::path::Path;
 
-const SCENE: &str = r#"
-[particle]
-chi = 0.2
-beta = -2.0
-theta_over_pi = 0.3
-mesh_level = 2
-stokes_level = 1
-
-[singularity]
-alpha = 5.0
-r = 3.0
-
-[outputs.grid]
+const SCENE: &str = janus_scene_toml!(
+    "",
+    ["theta_over_pi = 0.3", "mesh_level = 2", "stokes_level = 1"],
+    r#"[outputs.grid]
 x = [-3.0, 3.0]
 y = [-2.0, 2.0]
 nx = 7
@@ -37,7 +28,8 @@ frame = "co-moving"
 file = "POINTS"
 flow = true
 frame = "co-moving"
-"#;
+"#
+);
 
 /// Points file: grid points (z = 0), off-plane points, one inside, one at the singularity.
 const POINTS: &str = "# test points\nid,x,y,z\n\

@@ -9,21 +9,15 @@ use janus_series::{FieldPoint, JanusBalance, Truncation};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-const BASE: &str = r#"
-title = "t"
-[particle]
-chi = 0.2
-beta = -2.0
-u0 = 1.0
-theta_over_pi = 0.3
-mesh_level = 1
-stokes_level = 1
-
-[singularity]
-alpha = 5.0
-r = 3.0
-
-[outputs]
+const BASE: &str = janus_scene_toml!(
+    "title = \"t\"\n",
+    [
+        "u0 = 1.0",
+        "theta_over_pi = 0.3",
+        "mesh_level = 1",
+        "stokes_level = 1"
+    ],
+    r#"[outputs]
 velocities = true
 [outputs.grid]
 x = [-2.0, 2.0]
@@ -32,7 +26,8 @@ nx = 9
 ny = 7
 concentration = true
 flow = false
-"#;
+"#
+);
 
 #[test]
 fn parses_the_example() {

@@ -10,21 +10,13 @@ use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, Truncation};
 use nalgebra::Vector3;
 
-const SCENE: &str = r#"
-[particle]
-chi = 0.2
-beta = -2.0
-u0 = -1.5
-theta_over_pi = 0.3
-mesh_level = 2
-
-[singularity]
-alpha = 5.0
-r = 3.0
-
-[outputs]
+const SCENE: &str = janus_scene_toml!(
+    "",
+    ["u0 = -1.5", "theta_over_pi = 0.3", "mesh_level = 2"],
+    r#"[outputs]
 surface = true
-"#;
+"#
+);
 
 #[test]
 fn surface_fields_match_the_series() {

@@ -115,13 +115,24 @@ fn start(args: &BatchArgs) -> Result<(BemBatch, OutputFile)> {
     Ok((batch, args.files.output()?))
 }
 
-/// The `dof,time_s,err_est` cells of a row.
-fn row_cells<T>(row: &BatchRow<T>) -> [String; 3] {
-    [
+/// Append the CSV line of a row: the input cells, the values, `blanks` empty cells (the series' columns
+/// the BEM does not fill), then `dof,time_s,err_est`.
+fn push_line<T>(
+    text: &mut String,
+    inputs: &[f64],
+    values: &[f64],
+    blanks: usize,
+    row: &BatchRow<T>,
+) {
+    let mut cells: Vec<String> = inputs.iter().chain(values).map(|&x| num(x)).collect();
+    cells.extend(std::iter::repeat_n(String::new(), blanks));
+    cells.extend([
         row.dof.to_string(),
         num(row.time_s),
         row.err_est.map(num).unwrap_or_default(),
-    ]
+    ]);
+    text.push_str(&cells.join(","));
+    text.push('\n');
 }
 
 fn concentration(args: &BatchArgs) -> Result<ExitCode> {
@@ -151,13 +162,7 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
             r_p: if has_rp { v[6] } else { 1.0 },
         };
         match batch.concentration(&case) {
-            Ok(r) => {
-                let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
-                cells.extend([num(r.value), String::new()]);
-                cells.extend(row_cells(&r));
-                text.push_str(&cells.join(","));
-                text.push('\n');
-            }
+            Ok(r) => push_line(&mut text, v, &[r.value], 1, &r),
             Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
     }
@@ -185,17 +190,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
             singularity: Singularity { alpha, r, theta },
         };
         match batch.velocity(&case) {
-            Ok(res) => {
-                let mut cells: Vec<String> = [chi, beta, alpha, u0, r, theta]
-                    .iter()
-                    .chain(res.value.components().iter())
-                    .map(|&x| num(x))
-                    .collect();
-                cells.extend([String::new(), String::new()]);
-                cells.extend(row_cells(&res));
-                text.push_str(&cells.join(","));
-                text.push('\n');
-            }
+            Ok(res) => push_line(&mut text, &row.values, &res.value.components(), 2, &res),
             Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
     }
@@ -206,6 +201,19 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The series velocity of particle `[chi, beta, u0]` for the singularity `(alpha, r, theta)`.
+    fn series_velocity(
+        p: [f64; 3],
+        alpha: f64,
+        r: f64,
+        theta: f64,
+    ) -> janus_series::SeriesVelocity {
+        janus_series::JanusParticle::new(p[0], p[1], p[2])
+            .unwrap()
+            .velocity(alpha, r, theta, &janus_series::SeriesOptions::default())
+            .unwrap()
+    }
 
     fn run_batch(kind: &str, input: &str, level: u32) -> (ExitCode, String) {
         run_batch_route(kind, input, level, Route::Eq3)
@@ -248,10 +256,7 @@ mod tests {
         );
         assert_eq!(lines.len(), 2, "{text}");
         let cells: Vec<&str> = lines[1].split(',').collect();
-        let v = janus_series::JanusParticle::new(0.0, 0.0, 1.0)
-            .unwrap()
-            .velocity(1.0, 2.0, 0.9, &janus_series::SeriesOptions::default())
-            .unwrap();
+        let v = series_velocity([0.0, 0.0, 1.0], 1.0, 2.0, 0.9);
         let u_r: f64 = cells[6].parse().unwrap();
         let est: f64 = cells[13].parse().unwrap();
         assert!(
@@ -279,10 +284,7 @@ mod tests {
                 .take(9)
                 .map(|c| c.parse().unwrap())
                 .collect();
-            let v = janus_series::JanusParticle::new(0.0, -2.0, 1.0)
-                .unwrap()
-                .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
-                .unwrap();
+            let v = series_velocity([0.0, -2.0, 1.0], 10.0, 2.5, 0.9);
             let scale = v
                 .velocity
                 .u_r

@@ -82,27 +82,18 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::field::test_scene;
     use super::*;
+    use std::sync::LazyLock;
 
-    const SCENE: &str = r#"
-title = "bem flow test"
-[particle]
-chi = 0.0
-beta = 1.0
-mesh_level = 1
-stokes_level = 1
-[singularity]
-alpha = 2.0
-r = 3.0
-[outputs]
-velocities = true
-[outputs.grid]
-x = [-2.0, 2.0]
-y = [-2.0, 2.0]
-nx = 5
-ny = 5
-concentration = false
-"#;
+    static SCENE: LazyLock<String> = LazyLock::new(|| {
+        test_scene(
+            "bem flow test",
+            "stokes_level = 1\n",
+            5,
+            "concentration = false\n",
+        )
+    });
 
     fn args(dir: &std::path::Path, points: Option<PathBuf>, force: bool) -> FlowArgs {
         FlowArgs {
@@ -119,7 +110,7 @@ concentration = false
     #[test]
     fn writes_grid_and_points_and_refuses_to_overwrite() {
         let dir = tempfile::tempdir().unwrap();
-        std::fs::write(dir.path().join("s.toml"), SCENE).unwrap();
+        std::fs::write(dir.path().join("s.toml"), &*SCENE).unwrap();
         let pts = dir.path().join("p.csv");
         std::fs::write(&pts, "x,y,z\n2,0,0\n0,0,0.5\n1,1,1\n").unwrap();
         run(&args(dir.path(), Some(pts.clone()), false)).unwrap();

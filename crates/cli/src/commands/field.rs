@@ -216,27 +216,24 @@ pub(crate) fn run_and_write(
     Ok(res)
 }
 
+/// The scene-file text of the CLI tests: a level-1 particle (chi 0, beta 1) with the `particle` lines
+/// after its mesh level, a source (alpha 2 at R 3), the velocities, and a grid of `n x n` points over
+/// `[-2, 2]^2` with the `grid` lines after its size.
+#[cfg(test)]
+pub(crate) fn test_scene(title: &str, particle: &str, n: usize, grid: &str) -> String {
+    format!(
+        "\ntitle = \"{title}\"\n[particle]\nchi = 0.0\nbeta = 1.0\nmesh_level = 1\n{particle}\
+         [singularity]\nalpha = 2.0\nr = 3.0\n[outputs]\nvelocities = true\n[outputs.grid]\n\
+         x = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = {n}\nny = {n}\n{grid}"
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::LazyLock;
 
-    const SCENE: &str = r#"
-title = "cli test"
-[particle]
-chi = 0.0
-beta = 1.0
-mesh_level = 1
-[singularity]
-alpha = 2.0
-r = 3.0
-[outputs]
-velocities = true
-[outputs.grid]
-x = [-2.0, 2.0]
-y = [-2.0, 2.0]
-nx = 9
-ny = 9
-"#;
+    static SCENE: LazyLock<String> = LazyLock::new(|| test_scene("cli test", "", 9, ""));
 
     fn args(dir: &std::path::Path, scene: &std::path::Path, force: bool) -> FieldArgs {
         FieldArgs {
@@ -254,7 +251,7 @@ ny = 9
     fn writes_the_outputs_and_refuses_to_overwrite() {
         let dir = tempfile::tempdir().unwrap();
         let scene = dir.path().join("s.toml");
-        std::fs::write(&scene, SCENE).unwrap();
+        std::fs::write(&scene, &*SCENE).unwrap();
         run(args(dir.path(), &scene, false)).unwrap();
         for ext in ["csv", "vtk", "png", "md"] {
             assert!(
@@ -266,7 +263,7 @@ ny = 9
         assert!(again.to_string().contains("--force"), "{again}");
         let mut both = args(dir.path(), &scene, true);
         let second = dir.path().join("s2.toml");
-        std::fs::write(&second, SCENE).unwrap();
+        std::fs::write(&second, &*SCENE).unwrap();
         both.scenes.push(second);
         both.combined = Some("both".into());
         run(both).unwrap();
@@ -292,7 +289,7 @@ ny = 9
         let dir = tempfile::tempdir().unwrap();
         for sub in ["a", "b"] {
             std::fs::create_dir(dir.path().join(sub)).unwrap();
-            std::fs::write(dir.path().join(sub).join("s.toml"), SCENE).unwrap();
+            std::fs::write(dir.path().join(sub).join("s.toml"), &*SCENE).unwrap();
         }
         let mut a = args(dir.path(), &dir.path().join("a/s.toml"), false);
         a.scenes.push(dir.path().join("b/s.toml"));
@@ -306,7 +303,7 @@ ny = 9
         let dir = tempfile::tempdir().unwrap();
         let good = dir.path().join("good.toml");
         let bad = dir.path().join("malformed.toml");
-        std::fs::write(&good, SCENE).unwrap();
+        std::fs::write(&good, &*SCENE).unwrap();
         std::fs::write(&bad, "[particle\nchi = ").unwrap();
         let mut a = args(dir.path(), &good, false);
         a.scenes.push(bad);
@@ -319,8 +316,8 @@ ny = 9
     fn checks_every_output_of_every_scene_before_computing() {
         let dir = tempfile::tempdir().unwrap();
         let (one, two) = (dir.path().join("one.toml"), dir.path().join("two.toml"));
-        std::fs::write(&one, SCENE).unwrap();
-        std::fs::write(&two, SCENE).unwrap();
+        std::fs::write(&one, &*SCENE).unwrap();
+        std::fs::write(&two, &*SCENE).unwrap();
         std::fs::create_dir(dir.path().join("out")).unwrap();
         std::fs::write(dir.path().join("out/two.vtk"), "keep").unwrap();
         let mut a = args(dir.path(), &one, false);
