@@ -8,7 +8,7 @@
 //! Both check their outputs before any work is done ([`crate::output`]).
 
 use crate::output::{OutputDir, OutputFile};
-use anyhow::Result;
+use anyhow::{bail, Result};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -49,6 +49,86 @@ impl OutputFolder {
     pub fn create(&self) -> Result<OutputDir> {
         OutputDir::create(&self.out, self.force)
     }
+}
+
+/// The memory limit of a command that allocates by its arguments (dense BEM matrices, image buffers):
+/// the estimate is checked against it before anything is allocated.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct MemoryLimit {
+    /// Refuse to start when the estimated memory exceeds this many GB (10^9 bytes).
+    #[arg(long = "max-memory", value_name = "GB", default_value_t = DEFAULT_MAX_MEMORY_GB)]
+    pub max_memory_gb: f64,
+}
+
+/// Default of `--max-memory`, in GB.
+pub const DEFAULT_MAX_MEMORY_GB: f64 = 8.0;
+
+impl Default for MemoryLimit {
+    fn default() -> Self {
+        Self {
+            max_memory_gb: DEFAULT_MAX_MEMORY_GB,
+        }
+    }
+}
+
+impl MemoryLimit {
+    /// The limit in bytes (a limit that is not a positive number is refused).
+    pub fn bytes(&self) -> Result<u64> {
+        let gb = self.max_memory_gb;
+        if !(gb.is_finite() && gb > 0.0) {
+            bail!("--max-memory must be a positive number of GB, got {gb}");
+        }
+        Ok((gb * 1e9) as u64)
+    }
+
+    /// Refuse `estimate` bytes of `what` above the limit.
+    pub fn check(&self, what: &str, estimate: u64) -> Result<()> {
+        let limit = self.bytes()?;
+        if estimate > limit {
+            bail!(
+                "{what} needs an estimated {} GB, above the limit of {} GB; pass --max-memory GB to \
+                 raise it",
+                gb(estimate),
+                gb(limit)
+            );
+        }
+        Ok(())
+    }
+}
+
+/// The time limit of a command whose work grows with its grid arguments: an estimate (from a
+/// per-item cost) is checked against it before anything is computed.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct TimeLimit {
+    /// Refuse to start when the estimated run time exceeds this many seconds.
+    #[arg(long = "max-seconds", value_name = "S", default_value_t = DEFAULT_MAX_SECONDS)]
+    pub max_seconds: f64,
+}
+
+/// Default of `--max-seconds`.
+pub const DEFAULT_MAX_SECONDS: f64 = 3600.0;
+
+impl TimeLimit {
+    /// Refuse `items` items of `what` at `seconds_per_item` each above the limit.
+    pub fn check(&self, what: &str, items: f64, seconds_per_item: f64) -> Result<()> {
+        let limit = self.max_seconds;
+        if !(limit.is_finite() && limit > 0.0) {
+            bail!("--max-seconds must be a positive number, got {limit}");
+        }
+        let estimate = items * seconds_per_item;
+        if estimate.is_nan() || estimate > limit {
+            bail!(
+                "{what}: {items:.3e} items at about {seconds_per_item:.1e} s each need an estimated \
+                 {estimate:.3e} s, above the limit of {limit} s; pass --max-seconds S to raise it"
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Bytes as GB with three significant digits.
+pub fn gb(bytes: u64) -> String {
+    format!("{:.3}", bytes as f64 / 1e9)
 }
 
 /// The help text of each particle and singularity parameter, defined once for every command that takes

@@ -27,7 +27,7 @@
 //!   coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
-use crate::args::BatchFiles;
+use crate::args::{BatchFiles, MemoryLimit};
 use crate::output::OutputFile;
 use crate::table::{num, read_rows, report};
 use anyhow::Result;
@@ -65,6 +65,8 @@ pub struct BatchArgs {
     /// the velocity error of a Janus particle about 4x for 1.3x the DOF (docs/bem-stokes.md).
     #[arg(long, default_value_t = 2.0)]
     pub grading: f64,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
     /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM (resistance or full).
     #[arg(long, value_enum, default_value_t = Route::Eq3)]
     pub route: Route,
@@ -112,6 +114,16 @@ fn start(args: &BatchArgs) -> Result<(BemBatch, OutputFile)> {
         grading: args.grading,
         route: args.route.velocity_route(),
     })?;
+    let estimate = batch.row_memory_estimate(0.0)?;
+    args.memory.check(
+        &format!(
+            "--level {} (the dense BEM matrices of levels {} and {} of one row)",
+            args.level,
+            args.level,
+            args.level.saturating_sub(1).max(1)
+        ),
+        estimate,
+    )?;
     Ok((batch, args.files.output()?))
 }
 
@@ -232,6 +244,7 @@ mod tests {
             },
             level,
             grading: 2.0,
+            memory: MemoryLimit::default(),
             route,
         };
         let code = match kind {
@@ -331,5 +344,37 @@ mod tests {
                 "r_p {rp}: {c} vs {want}"
             );
         }
+    }
+
+    #[test]
+    fn a_level_beyond_the_memory_limit_is_refused_before_any_work() {
+        let dir = tempfile::tempdir().unwrap();
+        let cases = dir.path().join("in.csv");
+        std::fs::write(&cases, "chi,beta,alpha,u0,r,theta\n0,0,1,1,2,0.9\n").unwrap();
+        let out = dir.path().join("out.csv");
+        let mut args = BatchArgs {
+            files: BatchFiles {
+                cases,
+                out: out.clone(),
+                force: false,
+            },
+            level: 5,
+            grading: 2.0,
+            memory: MemoryLimit::default(),
+            route: Route::Eq3,
+        };
+        let t0 = std::time::Instant::now();
+        for run in [velocity, concentration] {
+            let e = run(&args).unwrap_err().to_string();
+            assert!(e.contains("--max-memory") && e.contains("8.000 GB"), "{e}");
+        }
+        assert!(t0.elapsed().as_secs_f64() < 30.0);
+        assert!(!out.exists());
+        // The limit is the user's: a level-1 run under a tiny limit is refused too, and passes above it.
+        args.level = 1;
+        args.memory.max_memory_gb = 1e-4;
+        assert!(velocity(&args).is_err());
+        args.memory.max_memory_gb = 1.0;
+        assert_eq!(velocity(&args).unwrap(), ExitCode::SUCCESS);
     }
 }

@@ -17,8 +17,8 @@
 //! All output paths are checked before anything is computed; existing files are kept unless `--force`.
 //! The run and the writing are `janus field`'s ([`super::field::run_and_write`]).
 
-use super::field::{run_and_write, SceneFile, SceneOutputs, SceneWrite};
-use crate::args::OutputFolder;
+use super::field::{check_panel, run_and_write, SceneFile, SceneOutputs, SceneWrite};
+use crate::args::{MemoryLimit, OutputFolder};
 use anyhow::{bail, Result};
 use clap::Args;
 use janus_scene::PointsSpec;
@@ -37,9 +37,11 @@ pub struct FlowArgs {
     pub points: Option<PathBuf>,
     #[command(flatten)]
     pub out: OutputFolder,
-    /// Panel size of the PNG in pixels (grid scenes).
+    /// Panel size of the PNG in pixels (grid scenes; at least 100).
     #[arg(long, default_value_t = 900)]
     pub panel: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
 }
 
 /// Run `janus bem flow`.
@@ -69,6 +71,9 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
             "{}: nothing to evaluate: give --points IN.csv, or an [outputs.grid] or [outputs.points] in the scene",
             path.display()
         );
+    }
+    if scene.grid.is_some() {
+        check_panel(args.panel, 1, &args.memory)?;
     }
     let dir = args.out.create()?;
     let files = SceneOutputs::check(&dir, &scene, &stem)?;
@@ -104,6 +109,7 @@ mod tests {
                 force,
             },
             panel: 200,
+            memory: MemoryLimit::default(),
         }
     }
 

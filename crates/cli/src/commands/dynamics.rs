@@ -3,7 +3,7 @@
 //!
 //! Every output file is checked before computing and written atomically ([`crate::output`]).
 
-use crate::args::{help, OutputFolder};
+use crate::args::{help, OutputFolder, TimeLimit};
 use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
@@ -156,6 +156,8 @@ pub struct PortraitArgs {
     #[arg(long, default_value_t = 48)]
     n_theta: usize,
     #[command(flatten)]
+    time: TimeLimit,
+    #[command(flatten)]
     out: OutputFolder,
 }
 
@@ -182,6 +184,8 @@ pub struct DiagramArgs {
     #[arg(long, default_value_t = 100.0)]
     r_max: f64,
     #[command(flatten)]
+    time: TimeLimit,
+    #[command(flatten)]
     out: OutputFolder,
 }
 
@@ -198,6 +202,18 @@ pub struct ReportArgs {
     #[arg(long)]
     no_bem: bool,
 }
+
+/// Seconds per velocity evaluation of a portrait point, by source (measured: the series about 1e-5 s
+/// on one core; the BEM one solve on a factored level-3 mesh, about 1e-3 s), with margin.
+fn seconds_per_point(source: VelocityArg) -> f64 {
+    match source {
+        VelocityArg::Series => 1e-4,
+        VelocityArg::Bem => 5e-3,
+    }
+}
+
+/// Seconds per state-diagram cell (a fixed-point search with the series; measured about 0.03 s).
+const SECONDS_PER_DIAGRAM_CELL: f64 = 0.03;
 
 /// The output folder created and the named files in it checked, before any computing.
 fn files<const N: usize>(out: &OutputFolder, names: [&str; N]) -> Result<[OutputFile; N]> {
@@ -311,6 +327,11 @@ fn fixed_points_cmd(a: FixedPointArgs) -> Result<ExitCode> {
 }
 
 fn portrait(a: PortraitArgs) -> Result<ExitCode> {
+    a.time.check(
+        &format!("portrait grid {} x {}", a.n_r, a.n_theta),
+        a.n_r as f64 * a.n_theta as f64,
+        seconds_per_point(a.p.velocity),
+    )?;
     let field = a.p.field()?;
     let grid = PortraitGrid {
         r_range: (a.r_min, a.r_max),
@@ -331,6 +352,11 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
     if a.n < 2 {
         bail!("--n must be at least 2, got {}", a.n);
     }
+    a.time.check(
+        &format!("state diagram {} x {}", a.n, a.n),
+        a.n as f64 * a.n as f64,
+        SECONDS_PER_DIAGRAM_CELL,
+    )?;
     let opts = DiagramOptions::uniform(
         a.chi,
         a.u0,

@@ -9,7 +9,7 @@
 //! it is computed; existing files are kept unless `--force`. `janus bem flow` shares this code
 //! ([`run_and_write`]).
 
-use crate::args::OutputFolder;
+use crate::args::{MemoryLimit, OutputFolder};
 use crate::output::{OutputDir, OutputFile};
 use anyhow::{bail, Context, Result};
 use clap::Args;
@@ -33,9 +33,11 @@ pub struct FieldArgs {
     pub combined: Option<String>,
     #[command(flatten)]
     pub out: OutputFolder,
-    /// Panel size of the PNG in pixels.
+    /// Panel size of the PNG in pixels (at least 100).
     #[arg(long, default_value_t = 900)]
     pub panel: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
 }
 
 /// Run the scenes and write their outputs: every scene is parsed and every output path checked before
@@ -57,6 +59,17 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
             );
         }
     }
+    let figure_panels = scenes
+        .iter()
+        .filter(|s| s.scene.grid.is_some())
+        .map(|s| 1 + usize::from(s.scene.free_space_panel && s.scene.singularity.is_some()))
+        .max()
+        .unwrap_or(0);
+    let combined_panels = match args.combined {
+        Some(_) => scenes.iter().filter(|s| s.scene.grid.is_some()).count(),
+        None => 0,
+    };
+    check_panel(args.panel, figure_panels.max(combined_panels), &args.memory)?;
     let dir = args.out.create()?;
     let write = SceneWrite {
         panel: args.panel,
@@ -93,6 +106,23 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
         outln!("wrote {}", file.path().display());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Bytes per pixel of a figure while it is drawn and encoded: the RGB buffer and the PNG encoder's
+/// copy of it.
+const FIGURE_BYTES_PER_PIXEL: u64 = 6;
+
+/// Refuse a panel size the plotter refuses (below 100 pixels), or whose largest figure of `panels`
+/// panels exceeds the memory limit, before anything is computed.
+pub(crate) fn check_panel(panel: u32, panels: usize, memory: &MemoryLimit) -> Result<()> {
+    if panel < 100 {
+        bail!("--panel must be at least 100 pixels, got {panel}");
+    }
+    let pixels = u64::from(panel) * u64::from(panel) * panels as u64;
+    memory.check(
+        &format!("--panel {panel} ({panels} panel(s) of {panel} x {panel} pixels)"),
+        pixels.saturating_mul(FIGURE_BYTES_PER_PIXEL),
+    )
 }
 
 /// A parsed scene file and the stem its outputs are named after.
@@ -244,6 +274,7 @@ mod tests {
                 force,
             },
             panel: 300,
+            memory: MemoryLimit::default(),
         }
     }
 
@@ -331,5 +362,19 @@ mod tests {
         c.combined = Some("one".into());
         let e = run(c).unwrap_err().to_string();
         assert!(e.contains("--combined one"), "{e}");
+    }
+
+    #[test]
+    fn a_panel_beyond_the_memory_limit_is_refused_before_computing() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("s.toml");
+        std::fs::write(&scene, &*SCENE).unwrap();
+        for (panel, what) in [(100_000, "--max-memory"), (50, "at least 100")] {
+            let mut a = args(dir.path(), &scene, false);
+            a.panel = panel;
+            let e = run(a).unwrap_err().to_string();
+            assert!(e.contains(what), "{e}");
+            assert!(!dir.path().join("out").exists());
+        }
     }
 }

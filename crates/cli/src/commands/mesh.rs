@@ -3,8 +3,9 @@
 //! Conventions (those of `janus-mesh`): radius 1, Janus axis `+z`, rim `z = -chi`, normals point out of
 //! the body. Output files are written atomically and never over an existing file without `--force`.
 //! `info` exits 0 for a valid closed outward mesh, 1 when the file has problems (one line per problem
-//! on stderr, or all of them in the `errors` array with `--json`; also when `--fix-orientation` repaired
-//! it, since the status describes the input), 2 on usage errors and unreadable files.
+//! on stderr, or all of them in the `errors` array with `--json`), 2 on usage errors (a negative or NaN
+//! `--weld-tolerance`) and unreadable files. With `--fix-orientation` the status is that of the written
+//! file: 0 when the repaired mesh is valid, though the input's problems are still listed.
 
 use crate::output::OutputFile;
 use anyhow::{bail, Result};
@@ -174,7 +175,7 @@ pub struct InfoArgs {
     /// Overwrite an existing --out file.
     #[arg(long)]
     pub force: bool,
-    /// Relative weld tolerance (times the bounding-box diagonal).
+    /// Relative weld tolerance (times the bounding-box diagonal; finite, >= 0).
     #[arg(long, default_value_t = 1e-6)]
     pub weld_tolerance: f64,
     /// Accept more than one connected component.
@@ -304,6 +305,12 @@ fn finite(x: f64) -> Option<f64> {
 }
 
 fn run_info(a: &InfoArgs) -> Result<ExitCode> {
+    if !(a.weld_tolerance.is_finite() && a.weld_tolerance >= 0.0) {
+        bail!(
+            "--weld-tolerance must be a finite number >= 0, got {}",
+            a.weld_tolerance
+        );
+    }
     let fixed_out = match (&a.out, a.fix_orientation) {
         (Some(out), true) => Some(OutputFile::check(out, a.force)?),
         (None, true) => bail!("--fix-orientation needs --out"),
@@ -381,8 +388,13 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
     } else {
         print_text(&info);
     }
-    // The exit status describes the input file; the repaired file's status is in `fixed`.
-    Ok(if info.errors.is_empty() {
+    // With --fix-orientation the status describes the written file (the input's problems are still
+    // reported); otherwise the input file.
+    let clean = match &info.fixed {
+        Some(fixed) => fixed.errors.is_empty(),
+        None => info.errors.is_empty(),
+    };
+    Ok(if clean {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
@@ -506,12 +518,29 @@ mod tests {
         let mut a = info(bad);
         a.fix_orientation = true;
         a.out = Some(fixed.clone());
-        // The status describes the input; the repaired file is valid.
-        assert_eq!(run_info(&a).unwrap(), ExitCode::from(1));
+        // The repaired file is valid, so the status is success (the input's errors are still listed).
+        assert_eq!(run_info(&a).unwrap(), ExitCode::SUCCESS);
         assert_eq!(run_info(&info(fixed)).unwrap(), ExitCode::SUCCESS);
         // An unreadable file is an error (exit 2 from main) in text mode.
         let mut missing = info(dir.path().join("missing.stl"));
         missing.json = false;
         assert!(run_info(&missing).is_err());
+    }
+
+    #[test]
+    fn weld_tolerance_must_be_finite_and_not_negative() {
+        let mesh = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../meshes/janus_chi0_l3.stl"
+        );
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            let mut a = info(PathBuf::from(mesh));
+            a.weld_tolerance = bad;
+            let e = run_info(&a).unwrap_err().to_string();
+            assert!(e.contains("--weld-tolerance"), "{bad}: {e}");
+        }
+        let mut a = info(PathBuf::from(mesh));
+        a.weld_tolerance = 0.0;
+        assert_eq!(run_info(&a).unwrap(), ExitCode::SUCCESS);
     }
 }

@@ -1,10 +1,13 @@
 //! `janus validate`: the main job. Runs the case matrix (the embedded default, or `--cases FILE`),
 //! prints the comparison table, optionally writes CSV and JSON, and exits 1 on any disagreement.
 
+use crate::args::MemoryLimit;
 use crate::output::{OutputDir, OutputFile};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use janus_particle::batch::{laplace_bytes, p2_dofs};
+use janus_particle::MeshSpec;
 use janus_validate::{
     default_cases, full_cases, parse_cases, report, run_bem, run_cases, BemPlan, Verdict,
 };
@@ -27,6 +30,8 @@ pub struct ValidateArgs {
     /// Coarsest BEM mesh level of the three (each further level halves the edge).
     #[arg(long, default_value_t = 1)]
     pub bem_level: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
     /// Write results.csv and results.json into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -43,8 +48,29 @@ fn output_files(dir: &std::path::Path, force: bool) -> Result<[OutputFile; 2]> {
     Ok([csv?, json?])
 }
 
+/// Refuse a BEM ladder whose three factored meshes (held at once per balance) exceed the memory
+/// limit: the unknowns are counted on the flat mesh of the coarsest level and multiplied by 4 per
+/// further level (each halves the edge).
+fn check_bem_memory(level: u32, memory: &MemoryLimit) -> Result<()> {
+    let coarse = p2_dofs(0.0, &MeshSpec::new(level))?;
+    let estimate = (0..3)
+        .map(|k| laplace_bytes(coarse.saturating_mul(1 << (2 * k))))
+        .fold(0u64, u64::saturating_add);
+    memory.check(
+        &format!(
+            "--bem-level {level} (the dense BEM matrices of levels {level}, {}, {})",
+            level + 1,
+            level + 2
+        ),
+        estimate,
+    )
+}
+
 /// Run the validation.
 pub fn run(args: ValidateArgs) -> Result<ExitCode> {
+    if !args.no_bem {
+        check_bem_memory(args.bem_level, &args.memory)?;
+    }
     let outputs = args
         .out
         .as_deref()
@@ -136,4 +162,18 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
     } else {
         ExitCode::from(1)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bem_ladder_beyond_the_memory_limit_is_refused() {
+        let t0 = std::time::Instant::now();
+        let e = check_bem_memory(6, &MemoryLimit::default()).unwrap_err();
+        assert!(e.to_string().contains("--max-memory"), "{e}");
+        assert!(t0.elapsed().as_secs_f64() < 30.0);
+        check_bem_memory(1, &MemoryLimit::default()).unwrap();
+    }
 }

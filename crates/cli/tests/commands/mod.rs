@@ -1,4 +1,5 @@
 //! Subcommands run end to end.
 
+mod limits;
 mod pipe;
 mod study;
