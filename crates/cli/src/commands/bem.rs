@@ -1,6 +1,9 @@
 //! `janus bem concentration|velocity`: the Laplace BEM (janus-particle) on a CSV of cases;
 //! `janus bem flow`: a scene's flow and concentration on its grid and at points ([`super::bem_flow`]).
 //!
+//! This module parses the arguments, reads the cases and writes the CSV; the meshes, their cache, the
+//! near-contact policy, the timing and the error estimate are `janus_particle::batch::BemBatch`'s.
+//!
 //! Columns are those of the series commands (`janus series concentration|velocity`) plus `dof` (of the
 //! mesh used), `time_s` (wall-clock seconds of the row: the solve and evaluation, plus the mesh,
 //! assembly and factorization when the row is the first to need that mesh) and `err_est` (a Richardson
@@ -24,23 +27,16 @@
 //!   coarser refined toward the surface point
 //!   nearest the singularity (cached per `(chi, r, theta)`).
 
-use crate::output::write_atomic;
+use crate::args::{BatchFiles, MemoryLimit};
+use crate::output::OutputFile;
 use crate::table::{num, read_rows, report};
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
-use janus_bem::stokes::StokesOptions;
-use janus_core::JanusParams;
-use janus_particle::frame::Frame;
-use janus_particle::stokes_route::{StokesMesh, StokesRoute};
-use janus_particle::{
-    richardson_error, JanusBem, JanusFlow, MeshSpec, NearContact, ParticleError, Singularity,
-    SlipGradient,
+use janus_particle::batch::{
+    BatchOptions, BatchRow, BemBatch, ConcentrationCase, VelocityCase, VelocityRoute,
 };
-use std::collections::HashMap;
-use std::path::PathBuf;
+use janus_particle::Singularity;
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::time::Instant;
 
 /// BEM subcommands.
 #[derive(Debug, Subcommand)]
@@ -58,12 +54,9 @@ pub enum BemCommand {
 /// Arguments of the batch commands.
 #[derive(Debug, Args)]
 pub struct BatchArgs {
-    /// Input CSV (header as for the series command).
-    #[arg(long)]
-    pub cases: PathBuf,
-    /// Output CSV (written atomically; never overwritten without --force).
-    #[arg(long)]
-    pub out: PathBuf,
+    /// Header as for the series command; the output adds dof, time_s, err_est.
+    #[command(flatten)]
+    pub files: BatchFiles,
     /// Mesh level (ring-generator level; DOF about 2000 at level 3, 8000 at level 4).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=5))]
     pub level: u32,
@@ -72,12 +65,11 @@ pub struct BatchArgs {
     /// the velocity error of a Janus particle about 4x for 1.3x the DOF (docs/bem-stokes.md).
     #[arg(long, default_value_t = 2.0)]
     pub grading: f64,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
     /// Velocity route: the sphere's Eq. 3 on the Laplace slip, or the Stokes BEM (resistance or full).
     #[arg(long, value_enum, default_value_t = Route::Eq3)]
     pub route: Route,
-    /// Overwrite an existing output file.
-    #[arg(long)]
-    pub force: bool,
 }
 
 /// How the velocities are obtained from the Laplace solution.
@@ -96,6 +88,16 @@ pub enum Route {
     Full,
 }
 
+impl Route {
+    fn velocity_route(self) -> VelocityRoute {
+        match self {
+            Route::Eq3 => VelocityRoute::Eq3,
+            Route::Resistance => VelocityRoute::Resistance,
+            Route::Full => VelocityRoute::Full,
+        }
+    }
+}
+
 /// Run a BEM subcommand.
 pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     match cmd {
@@ -105,61 +107,49 @@ pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     }
 }
 
-/// Richardson order assumed for `err_est` (the observed orders are 3 or more, docs/bem-laplace.md).
-const RICHARDSON_ORDER: f64 = 3.0;
-
-/// A mesh with its build time, or its build's error (shared by the rows that need it).
-type BuiltMesh = Result<(JanusBem, f64), Arc<ParticleError>>;
-
-/// Meshes built on demand, keyed by a bit pattern; a failed build is remembered.
-#[derive(Default)]
-struct MeshCache {
-    meshes: HashMap<Vec<u64>, BuiltMesh>,
+/// The batch of the arguments and the checked output file, before any work.
+fn start(args: &BatchArgs) -> Result<(BemBatch, OutputFile)> {
+    let batch = BemBatch::new(BatchOptions {
+        level: args.level,
+        grading: args.grading,
+        route: args.route.velocity_route(),
+    })?;
+    let estimate = batch.row_memory_estimate(0.0)?;
+    args.memory.check(
+        &format!(
+            "--level {} (the dense BEM matrices of levels {} and {} of one row)",
+            args.level,
+            args.level,
+            args.level.saturating_sub(1).max(1)
+        ),
+        estimate,
+    )?;
+    Ok((batch, args.files.output()?))
 }
 
-impl MeshCache {
-    /// Ensure the mesh `key` exists; returns the build time if it was built now.
-    fn ensure(&mut self, key: Vec<u64>, chi: f64, spec: &MeshSpec) -> f64 {
-        if self.meshes.contains_key(&key) {
-            return 0.0;
-        }
-        let t0 = Instant::now();
-        let built = JanusBem::new(chi, spec).map_err(Arc::new);
-        let t = t0.elapsed().as_secs_f64();
-        self.meshes.insert(key, built.map(|b| (b, t)));
-        t
-    }
-    fn get(&self, key: &[u64]) -> Result<&JanusBem> {
-        match self.meshes.get(key) {
-            Some(Ok((b, _))) => Ok(b),
-            Some(Err(e)) => Err(Arc::clone(e).into()),
-            None => bail!("mesh not built"),
-        }
-    }
-}
-
-fn check_output(args: &BatchArgs) -> Result<()> {
-    if !(args.grading.is_finite() && (1.0..=8.0).contains(&args.grading)) {
-        bail!("--grading must lie in [1, 8], got {}", args.grading);
-    }
-    if args.out.exists() && !args.force {
-        bail!(
-            "output file {} exists; pass --force to overwrite it",
-            args.out.display()
-        );
-    }
-    Ok(())
-}
-
-fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
-    let mut spec = MeshSpec::new(level);
-    spec.grading = grading;
-    spec
+/// Append the CSV line of a row: the input cells, the values, `blanks` empty cells (the series' columns
+/// the BEM does not fill), then `dof,time_s,err_est`.
+fn push_line<T>(
+    text: &mut String,
+    inputs: &[f64],
+    values: &[f64],
+    blanks: usize,
+    row: &BatchRow<T>,
+) {
+    let mut cells: Vec<String> = inputs.iter().chain(values).map(|&x| num(x)).collect();
+    cells.extend(std::iter::repeat_n(String::new(), blanks));
+    cells.extend([
+        row.dof.to_string(),
+        num(row.time_s),
+        row.err_est.map(num).unwrap_or_default(),
+    ]);
+    text.push_str(&cells.join(","));
+    text.push('\n');
 }
 
 fn concentration(args: &BatchArgs) -> Result<ExitCode> {
-    check_output(args)?;
-    let header = std::fs::read_to_string(&args.cases).unwrap_or_default();
+    let (mut batch, out) = start(args)?;
+    let header = std::fs::read_to_string(&args.files.cases).unwrap_or_default();
     let has_rp = header
         .lines()
         .find(|l| !l.trim().is_empty())
@@ -168,204 +158,74 @@ fn concentration(args: &BatchArgs) -> Result<ExitCode> {
     if has_rp {
         cols.push("r_p");
     }
-    let (rows, mut errors) = read_rows(&args.cases, &cols)?;
+    let (rows, mut errors) = read_rows(&args.files.cases, &cols)?;
     let mut text = format!("{},c,err_bound,dof,time_s,err_est\n", cols.join(","));
-    let mut cache = MeshCache::default();
-    let levels: Vec<u32> = if args.level > 1 {
-        vec![args.level, args.level - 1]
-    } else {
-        vec![args.level]
-    };
     for row in &rows {
         let v = &row.values;
-        let t0 = Instant::now();
-        let chi = v[0];
-        let sing = Singularity {
-            alpha: v[1],
-            r: v[2],
-            theta: v[3],
+        let case = ConcentrationCase {
+            chi: v[0],
+            singularity: Singularity {
+                alpha: v[1],
+                r: v[2],
+                theta: v[3],
+            },
+            theta_s: v[4],
+            phi_s: v[5],
+            r_p: if has_rp { v[6] } else { 1.0 },
         };
-        let (ts, ps) = (v[4], v[5]);
-        let rp = if has_rp { v[6] } else { 1.0 };
-        let mut values = Vec::new();
-        let mut dof = 0;
-        let mut failure = None;
-        for &level in &levels {
-            let key = vec![chi.to_bits(), u64::from(level)];
-            cache.ensure(key.clone(), chi, &concentration_spec(level, args.grading));
-            let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing)?;
-                let c = if rp == 1.0 {
-                    sol.surface_concentration(ts, ps)?
-                } else {
-                    sol.exterior_concentration(&[(rp, ts, ps)])?[0]
-                };
-                Ok((c, bem.dofs()))
-            });
-            match result {
-                Ok((c, n)) => {
-                    if values.is_empty() {
-                        dof = n;
-                    }
-                    values.push(c);
-                }
-                Err(e) => {
-                    failure = Some(e);
-                    break;
-                }
-            }
+        match batch.concentration(&case) {
+            Ok(r) => push_line(&mut text, v, &[r.value], 1, &r),
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
-        if let Some(e) = failure {
-            errors.push(format!("line {}: {e}", row.line));
-            continue;
-        }
-        let time_s = t0.elapsed().as_secs_f64();
-        let est = match values[..] {
-            [f, c] => num(richardson_error(f, c, RICHARDSON_ORDER)),
-            _ => String::new(),
-        };
-        let mut cells: Vec<String> = v.iter().map(|&x| num(x)).collect();
-        cells.extend([
-            num(values[0]),
-            String::new(),
-            dof.to_string(),
-            num(time_s),
-            est,
-        ]);
-        text.push_str(&cells.join(","));
-        text.push('\n');
     }
-    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
-/// Mesh for a velocity row: rim-graded per chi, or (near contact) also refined toward the
-/// singularity ([`NearContact::Batch`]); exact sphere geometry. The flag says whether it was refined.
-fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec, bool) {
-    let mut spec = MeshSpec::for_distance(level, r, theta, NearContact::Batch);
-    spec.grading = grading;
-    let local = spec.refine.is_some();
-    (spec, local)
-}
-
-/// `U`, `Omega` (global frame, units of `u0`) from the full route on `route`'s mesh, without the
-/// rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
-fn full_route_velocity(
-    route: &StokesRoute,
-    sol: &janus_particle::JanusSolution<'_>,
-    params: JanusParams,
-) -> Result<janus_core::PlanarVelocity> {
-    let full = JanusFlow::new(route, sol, params, SlipGradient::Recovered)?.solve_uncorrected()?;
-    let frame = Frame::new(sol.singularity().theta);
-    let (u, w) = (
-        frame.to_global(&full.velocity.u),
-        frame.to_global(&full.velocity.omega),
-    );
-    Ok(janus_core::PlanarVelocity {
-        u_r: u.x,
-        u_phi: u.y,
-        omega_z: w.z,
-    })
-}
-
 fn velocity(args: &BatchArgs) -> Result<ExitCode> {
-    check_output(args)?;
-    let (rows, mut errors) = read_rows(&args.cases, &["chi", "beta", "alpha", "u0", "r", "theta"])?;
+    let (mut batch, out) = start(args)?;
+    let (rows, mut errors) = read_rows(
+        &args.files.cases,
+        &["chi", "beta", "alpha", "u0", "r", "theta"],
+    )?;
     let mut text = String::from(
         "chi,beta,alpha,u0,r,theta,u_r,u_phi,omega_z,err_bound,terms,dof,time_s,err_est\n",
     );
-    let mut cache = MeshCache::default();
-    let mut routes: HashMap<Vec<u64>, Result<StokesRoute, Arc<ParticleError>>> = HashMap::new();
     for row in &rows {
         let [chi, beta, alpha, u0, r, theta] = row.values[..] else {
             continue;
         };
-        let t0 = Instant::now();
-        let sing = Singularity { alpha, r, theta };
-        let mut values = Vec::new();
-        let mut dof = 0;
-        let mut failure = None;
-        let levels: Vec<u32> = if args.level > 1 {
-            vec![args.level, args.level - 1]
-        } else {
-            vec![args.level]
+        let case = VelocityCase {
+            chi,
+            beta,
+            u0,
+            singularity: Singularity { alpha, r, theta },
         };
-        for &level in &levels {
-            let (spec, local) = velocity_spec(level, args.grading, r, theta);
-            let mut key = vec![chi.to_bits(), u64::from(level)];
-            if local {
-                key.extend([r.to_bits(), theta.to_bits()]);
-            }
-            cache.ensure(key.clone(), chi, &spec);
-            let result = cache.get(&key).and_then(|bem| {
-                let sol = bem.solve(sing)?;
-                let v = match args.route {
-                    Route::Eq3 => sol.velocity(beta, u0)?,
-                    Route::Resistance | Route::Full => {
-                        let route = routes.entry(key.clone()).or_insert_with(|| {
-                            let mesh = StokesMesh::Janus {
-                                level: level.saturating_sub(1).max(1),
-                                exact_sphere: true,
-                            };
-                            StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
-                                .map_err(Arc::new)
-                        });
-                        let route = route.as_ref().map_err(Arc::clone)?;
-                        if args.route == Route::Full {
-                            full_route_velocity(route, &sol, JanusParams::new(chi, beta, u0)?)?
-                        } else {
-                            route.velocity(&sol, beta, u0)?
-                        }
-                    }
-                };
-                Ok((v, bem.dofs()))
-            });
-            match result {
-                Ok((v, n)) => {
-                    if values.is_empty() {
-                        dof = n;
-                    }
-                    values.push([v.u_r, v.u_phi, v.omega_z]);
-                }
-                Err(e) => {
-                    failure = Some(e);
-                    break;
-                }
-            }
+        match batch.velocity(&case) {
+            Ok(res) => push_line(&mut text, &row.values, &res.value.components(), 2, &res),
+            Err(e) => errors.push(format!("line {}: {e}", row.line)),
         }
-        if let Some(e) = failure {
-            errors.push(format!("line {}: {e}", row.line));
-            continue;
-        }
-        let time_s = t0.elapsed().as_secs_f64();
-        let est = match values[..] {
-            [f, c] => num((0..3)
-                .map(|k| richardson_error(f[k], c[k], RICHARDSON_ORDER))
-                .fold(0.0, f64::max)),
-            _ => String::new(),
-        };
-        let mut cells: Vec<String> = [chi, beta, alpha, u0, r, theta]
-            .iter()
-            .chain(values[0].iter())
-            .map(|&x| num(x))
-            .collect();
-        cells.extend([
-            String::new(),
-            String::new(),
-            dof.to_string(),
-            num(time_s),
-            est,
-        ]);
-        text.push_str(&cells.join(","));
-        text.push('\n');
     }
-    write_atomic(&args.out, text.as_bytes(), args.force)?;
+    out.write(text.as_bytes())?;
     report(text.lines().count() - 1, &errors)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The series velocity of particle `[chi, beta, u0]` for the singularity `(alpha, r, theta)`.
+    fn series_velocity(
+        p: [f64; 3],
+        alpha: f64,
+        r: f64,
+        theta: f64,
+    ) -> janus_series::SeriesVelocity {
+        janus_series::JanusParticle::new(p[0], p[1], p[2])
+            .unwrap()
+            .velocity(alpha, r, theta, &janus_series::SeriesOptions::default())
+            .unwrap()
+    }
 
     fn run_batch(kind: &str, input: &str, level: u32) -> (ExitCode, String) {
         run_batch_route(kind, input, level, Route::Eq3)
@@ -377,12 +237,15 @@ mod tests {
         let out = dir.path().join("out.csv");
         std::fs::write(&cases, input).unwrap();
         let args = BatchArgs {
-            cases,
-            out: out.clone(),
+            files: BatchFiles {
+                cases,
+                out: out.clone(),
+                force: false,
+            },
             level,
             grading: 2.0,
+            memory: MemoryLimit::default(),
             route,
-            force: false,
         };
         let code = match kind {
             "velocity" => velocity(&args).unwrap(),
@@ -406,10 +269,7 @@ mod tests {
         );
         assert_eq!(lines.len(), 2, "{text}");
         let cells: Vec<&str> = lines[1].split(',').collect();
-        let v = janus_series::JanusParticle::new(0.0, 0.0, 1.0)
-            .unwrap()
-            .velocity(1.0, 2.0, 0.9, &janus_series::SeriesOptions::default())
-            .unwrap();
+        let v = series_velocity([0.0, 0.0, 1.0], 1.0, 2.0, 0.9);
         let u_r: f64 = cells[6].parse().unwrap();
         let est: f64 = cells[13].parse().unwrap();
         assert!(
@@ -437,10 +297,7 @@ mod tests {
                 .take(9)
                 .map(|c| c.parse().unwrap())
                 .collect();
-            let v = janus_series::JanusParticle::new(0.0, -2.0, 1.0)
-                .unwrap()
-                .velocity(10.0, 2.5, 0.9, &janus_series::SeriesOptions::default())
-                .unwrap();
+            let v = series_velocity([0.0, -2.0, 1.0], 10.0, 2.5, 0.9);
             let scale = v
                 .velocity
                 .u_r
@@ -490,13 +347,34 @@ mod tests {
     }
 
     #[test]
-    fn near_contact_rows_get_a_refined_mesh() {
-        let (spec, local) = velocity_spec(3, 2.0, 1.05, 0.3);
-        assert!(local && spec.exact_sphere && spec.grading == 2.0);
-        let r = spec.refine.unwrap();
-        assert_eq!((spec.level, r.levels), (2, 4));
-        assert!((r.radius - 0.2).abs() < 1e-12);
-        let (spec, local) = velocity_spec(3, 2.0, 2.0, 0.3);
-        assert!(!local && spec.refine.is_none() && spec.level == 3 && spec.grading == 2.0);
+    fn a_level_beyond_the_memory_limit_is_refused_before_any_work() {
+        let dir = tempfile::tempdir().unwrap();
+        let cases = dir.path().join("in.csv");
+        std::fs::write(&cases, "chi,beta,alpha,u0,r,theta\n0,0,1,1,2,0.9\n").unwrap();
+        let out = dir.path().join("out.csv");
+        let mut args = BatchArgs {
+            files: BatchFiles {
+                cases,
+                out: out.clone(),
+                force: false,
+            },
+            level: 5,
+            grading: 2.0,
+            memory: MemoryLimit::default(),
+            route: Route::Eq3,
+        };
+        let t0 = std::time::Instant::now();
+        for run in [velocity, concentration] {
+            let e = run(&args).unwrap_err().to_string();
+            assert!(e.contains("--max-memory") && e.contains("8.000 GB"), "{e}");
+        }
+        assert!(t0.elapsed().as_secs_f64() < 30.0);
+        assert!(!out.exists());
+        // The limit is the user's: a level-1 run under a tiny limit is refused too, and passes above it.
+        args.level = 1;
+        args.memory.max_memory_gb = 1e-4;
+        assert!(velocity(&args).is_err());
+        args.memory.max_memory_gb = 1.0;
+        assert_eq!(velocity(&args).unwrap(), ExitCode::SUCCESS);
     }
 }

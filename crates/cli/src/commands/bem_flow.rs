@@ -17,9 +17,11 @@
 //! All output paths are checked before anything is computed; existing files are kept unless `--force`.
 //! The run and the writing are `janus field`'s ([`super::field::run_and_write`]).
 
-use anyhow::{bail, Context, Result};
+use super::field::{check_panel, run_and_write, SceneFile, SceneOutputs, SceneWrite};
+use crate::args::{MemoryLimit, OutputFolder};
+use anyhow::{bail, Result};
 use clap::Args;
-use janus_scene::{PointsSpec, Scene};
+use janus_scene::PointsSpec;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -33,21 +35,21 @@ pub struct FlowArgs {
     /// z-hat, from the particle centre); replaces the scene's [outputs.points] file.
     #[arg(long, value_name = "IN.csv")]
     pub points: Option<PathBuf>,
-    /// Output folder (created if missing).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Overwrite existing output files.
-    #[arg(long)]
-    pub force: bool,
-    /// Panel size of the PNG in pixels (grid scenes).
+    #[command(flatten)]
+    pub out: OutputFolder,
+    /// Panel size of the PNG in pixels (grid scenes; at least 100).
     #[arg(long, default_value_t = 900)]
     pub panel: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
 }
 
 /// Run `janus bem flow`.
 pub fn run(args: &FlowArgs) -> Result<ExitCode> {
     let path = &args.scene;
-    let mut scene = Scene::from_file(path).with_context(|| format!("in {}", path.display()))?;
+    let SceneFile {
+        stem, mut scene, ..
+    } = SceneFile::read(path)?;
     if let Some(pts) = &args.points {
         let mut spec = PointsSpec::from_file(pts)?;
         if let Some(old) = &scene.points {
@@ -70,54 +72,51 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
             path.display()
         );
     }
-    let write = super::field::SceneWrite {
-        out: &args.out,
-        force: args.force,
+    if scene.grid.is_some() {
+        check_panel(args.panel, 1, &args.memory)?;
+    }
+    let dir = args.out.create()?;
+    let files = SceneOutputs::check(&dir, &scene, &stem)?;
+    let write = SceneWrite {
         panel: args.panel,
         free_space_panel: false,
     };
-    super::field::run_and_write(&scene, &super::field::scene_stem(path), &write)?;
+    run_and_write(&scene, &files, &write)?;
     Ok(ExitCode::SUCCESS)
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::field::test_scene;
     use super::*;
+    use std::sync::LazyLock;
 
-    const SCENE: &str = r#"
-title = "bem flow test"
-[particle]
-chi = 0.0
-beta = 1.0
-mesh_level = 1
-stokes_level = 1
-[singularity]
-alpha = 2.0
-r = 3.0
-[outputs]
-velocities = true
-[outputs.grid]
-x = [-2.0, 2.0]
-y = [-2.0, 2.0]
-nx = 5
-ny = 5
-concentration = false
-"#;
+    static SCENE: LazyLock<String> = LazyLock::new(|| {
+        test_scene(
+            "bem flow test",
+            "stokes_level = 1\n",
+            5,
+            "concentration = false\n",
+        )
+    });
 
     fn args(dir: &std::path::Path, points: Option<PathBuf>, force: bool) -> FlowArgs {
         FlowArgs {
             scene: dir.join("s.toml"),
             points,
-            out: dir.join("out"),
-            force,
+            out: OutputFolder {
+                out: dir.join("out"),
+                force,
+            },
             panel: 200,
+            memory: MemoryLimit::default(),
         }
     }
 
     #[test]
     fn writes_grid_and_points_and_refuses_to_overwrite() {
         let dir = tempfile::tempdir().unwrap();
-        std::fs::write(dir.path().join("s.toml"), SCENE).unwrap();
+        std::fs::write(dir.path().join("s.toml"), &*SCENE).unwrap();
         let pts = dir.path().join("p.csv");
         std::fs::write(&pts, "x,y,z\n2,0,0\n0,0,0.5\n1,1,1\n").unwrap();
         run(&args(dir.path(), Some(pts.clone()), false)).unwrap();

@@ -3,11 +3,12 @@
 //! Conventions (those of `janus-mesh`): radius 1, Janus axis `+z`, rim `z = -chi`, normals point out of
 //! the body. Output files are written atomically and never over an existing file without `--force`.
 //! `info` exits 0 for a valid closed outward mesh, 1 when the file has problems (one line per problem
-//! on stderr, or all of them in the `errors` array with `--json`; also when `--fix-orientation` repaired
-//! it, since the status describes the input), 2 on usage errors and unreadable files.
+//! on stderr, or all of them in the `errors` array with `--json`), 2 on usage errors (a negative or NaN
+//! `--weld-tolerance`) and unreadable files. With `--fix-orientation` the status is that of the written
+//! file: 0 when the repaired mesh is valid, though the input's problems are still listed.
 
-use crate::output::write_atomic;
-use anyhow::{bail, Context, Result};
+use crate::output::OutputFile;
+use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_mesh::{
     fix_orientation, janus_sphere, msh_string, read_msh, read_stl, refine_near_point, sphere,
@@ -54,6 +55,21 @@ pub struct OutputArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+}
+
+impl OutputArgs {
+    /// The checked output file, its format flags checked with it, before any mesh is generated.
+    fn check(&self) -> Result<OutputFile> {
+        if is_msh(&self.out) {
+            if !self.quadratic {
+                bail!("a .msh output holds 6-node triangles: pass --quadratic");
+            }
+            if self.ascii {
+                bail!("--ascii applies to STL output (msh is always ASCII)");
+            }
+        }
+        OutputFile::check(&self.out, self.force)
+    }
 }
 
 /// Local refinement around a surface point, shared by the generators.
@@ -159,7 +175,7 @@ pub struct InfoArgs {
     /// Overwrite an existing --out file.
     #[arg(long)]
     pub force: bool,
-    /// Relative weld tolerance (times the bounding-box diagonal).
+    /// Relative weld tolerance (times the bounding-box diagonal; finite, >= 0).
     #[arg(long, default_value_t = 1e-6)]
     pub weld_tolerance: f64,
     /// Accept more than one connected component.
@@ -177,6 +193,7 @@ pub fn run(cmd: MeshCommand) -> Result<ExitCode> {
 }
 
 fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
+    let file = a.output.check()?;
     let (mesh, shape) = match a.janus_chi {
         Some(chi) => {
             if a.kind.is_some() {
@@ -208,10 +225,11 @@ fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
         }
     };
     let mesh = a.refine.apply(mesh, &shape)?;
-    write_mesh(&mesh, &shape, &a.output)
+    write_mesh(&mesh, &shape, &a.output, &file)
 }
 
 fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
+    let file = a.output.check()?;
     let mesh = spheroid(&SpheroidOptions {
         equatorial: a.equatorial,
         polar: a.polar,
@@ -222,7 +240,7 @@ fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
         polar: a.polar,
     };
     let mesh = a.refine.apply(mesh, &shape)?;
-    write_mesh(&mesh, &shape, &a.output)
+    write_mesh(&mesh, &shape, &a.output, &file)
 }
 
 fn is_msh(path: &Path) -> bool {
@@ -230,24 +248,20 @@ fn is_msh(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("msh"))
 }
 
-fn write_mesh(mesh: &TriMesh, shape: &Shape, out: &OutputArgs) -> Result<ExitCode> {
-    let format = if out.ascii {
-        StlFormat::Ascii
-    } else {
-        StlFormat::Binary
-    };
+fn write_mesh(
+    mesh: &TriMesh,
+    shape: &Shape,
+    out: &OutputArgs,
+    file: &OutputFile,
+) -> Result<ExitCode> {
     let bytes = if is_msh(&out.out) {
-        if !out.quadratic {
-            bail!("a .msh output holds 6-node triangles: pass --quadratic");
-        }
-        if out.ascii {
-            bail!("--ascii applies to STL output (msh is always ASCII)");
-        }
         msh_string(&QuadMesh::from_flat(mesh, shape)?).into_bytes()
+    } else if out.ascii {
+        stl_bytes(mesh, StlFormat::Ascii)?
     } else {
-        stl_bytes(mesh, format)?
+        stl_bytes(mesh, StlFormat::Binary)?
     };
-    write_atomic(&out.out, &bytes, out.force)?;
+    file.write(&bytes)?;
     let q = mesh.quality();
     outln!(
         "wrote {}: {} vertices, {} triangles, min angle {:.2} deg, max aspect ratio {:.3}",
@@ -291,6 +305,17 @@ fn finite(x: f64) -> Option<f64> {
 }
 
 fn run_info(a: &InfoArgs) -> Result<ExitCode> {
+    if !(a.weld_tolerance.is_finite() && a.weld_tolerance >= 0.0) {
+        bail!(
+            "--weld-tolerance must be a finite number >= 0, got {}",
+            a.weld_tolerance
+        );
+    }
+    let fixed_out = match (&a.out, a.fix_orientation) {
+        (Some(out), true) => Some(OutputFile::check(out, a.force)?),
+        (None, true) => bail!("--fix-orientation needs --out"),
+        _ => None,
+    };
     let vopts = ValidateOptions {
         expect_single_component: !a.allow_components,
         ..Default::default()
@@ -342,18 +367,17 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
         info.outward = report.outward;
         info.components = report.components;
         info.errors = report.errors.iter().map(ToString::to_string).collect();
-        if a.fix_orientation {
-            let out = a.out.as_deref().context("--fix-orientation needs --out")?;
+        if let Some(out) = &fixed_out {
             let fix = fix_orientation(mesh)?;
             let format = if a.ascii {
                 StlFormat::Ascii
             } else {
                 StlFormat::Binary
             };
-            write_atomic(out, &stl_bytes(&fix.mesh, format)?, a.force)?;
+            out.write(&stl_bytes(&fix.mesh, format)?)?;
             let after = validate(&fix.mesh, &vopts);
             info.fixed = Some(FixedJson {
-                out: out.display().to_string(),
+                out: out.path().display().to_string(),
                 flipped: fix.flipped.len(),
                 errors: after.errors.iter().map(ToString::to_string).collect(),
             });
@@ -364,8 +388,13 @@ fn run_info(a: &InfoArgs) -> Result<ExitCode> {
     } else {
         print_text(&info);
     }
-    // The exit status describes the input file; the repaired file's status is in `fixed`.
-    Ok(if info.errors.is_empty() {
+    // With --fix-orientation the status describes the written file (the input's problems are still
+    // reported); otherwise the input file.
+    let clean = match &info.fixed {
+        Some(fixed) => fixed.errors.is_empty(),
+        None => info.errors.is_empty(),
+    };
+    Ok(if clean {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
@@ -489,12 +518,29 @@ mod tests {
         let mut a = info(bad);
         a.fix_orientation = true;
         a.out = Some(fixed.clone());
-        // The status describes the input; the repaired file is valid.
-        assert_eq!(run_info(&a).unwrap(), ExitCode::from(1));
+        // The repaired file is valid, so the status is success (the input's errors are still listed).
+        assert_eq!(run_info(&a).unwrap(), ExitCode::SUCCESS);
         assert_eq!(run_info(&info(fixed)).unwrap(), ExitCode::SUCCESS);
         // An unreadable file is an error (exit 2 from main) in text mode.
         let mut missing = info(dir.path().join("missing.stl"));
         missing.json = false;
         assert!(run_info(&missing).is_err());
+    }
+
+    #[test]
+    fn weld_tolerance_must_be_finite_and_not_negative() {
+        let mesh = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../meshes/janus_chi0_l3.stl"
+        );
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            let mut a = info(PathBuf::from(mesh));
+            a.weld_tolerance = bad;
+            let e = run_info(&a).unwrap_err().to_string();
+            assert!(e.contains("--weld-tolerance"), "{bad}: {e}");
+        }
+        let mut a = info(PathBuf::from(mesh));
+        a.weld_tolerance = 0.0;
+        assert_eq!(run_info(&a).unwrap(), ExitCode::SUCCESS);
     }
 }
