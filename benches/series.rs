@@ -34,18 +34,5 @@ fn velocity(c: &mut Criterion) {
     group.finish();
 }
 
-fn janus_balance(c: &mut Criterion) {
-    let mut group = c.benchmark_group("series_b_chi");
-    group.sample_size(20);
-    for chi in [0.0, 0.8] {
-        group.bench_with_input(
-            BenchmarkId::from_parameter(format!("chi{chi}")),
-            &chi,
-            |b, &chi| b.iter(|| JanusParticle::new(black_box(chi), -2.0, 1.0)),
-        );
-    }
-    group.finish();
-}
-
-criterion_group!(benches, velocity, janus_balance);
+criterion_group!(benches, velocity);
 criterion_main!(benches);
