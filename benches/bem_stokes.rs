@@ -10,6 +10,7 @@ use janus_bem::integrate::QuadratureOptions;
 use janus_bem::stokes::operators::assemble_stokes;
 use janus_bem::stokes::{SlipData, StokesOptions, StokesProblem, SurfacePoint};
 use janus_bem::{BoundarySpace, DenseLu};
+use janus_exact::Squirmer;
 use janus_mesh::{sphere, QuadMesh, Shape, SphereKind, SphereOptions};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{JanusBem, MeshSpec, Singularity};
@@ -31,14 +32,10 @@ fn space(level: u32) -> BoundarySpace {
     BoundarySpace::quadratic_on_sphere(&q, Point3::origin(), 1.0, &quad).expect("space")
 }
 
-fn slip(s: &SurfacePoint) -> Vector3<f64> {
-    let xn = s.x.normalize();
-    let (ct, phi) = (xn.z, xn.y.atan2(xn.x));
-    let st = (1.0 - ct * ct).max(0.0).sqrt();
-    Vector3::new(ct * phi.cos(), ct * phi.sin(), -st) * (st + 0.7 * st * ct)
-}
-
 fn stokes(c: &mut Criterion) {
+    // The two-mode squirmer slip B1 = 1, B2 = 0.7 (janus_exact).
+    let squirmer = Squirmer::two_mode(1.0, 0.7);
+    let slip = |s: &SurfacePoint| squirmer.slip(&s.x);
     let mut group = c.benchmark_group("bem_stokes");
     group.sample_size(10);
     for level in [1u32, 2] {

@@ -1,15 +1,17 @@
 //! `janus study NAME --out DIR`: every study behind a table or figure of `docs/`, each writing into DIR.
 //! `truncation|hard-cases|speed|mesh` (docs/validation.md) write CSV, a markdown summary and (where
 //! they have one) a PNG plot; `flow-rim` (docs/fields.md) CSV and markdown;
-//! `mesh-table|refine-scan|series-tables|errata` (docs/mesh.md, docs/series.md, docs/errata.md) one
-//! markdown file each.
+//! `mesh-table|refine-scan|series-tables|errata` (docs/mesh.md, docs/series.md, docs/errata.md),
+//! `laplace-convergence` (docs/bem-laplace.md), `stokes-convergence|janus-stokes-target`
+//! (docs/bem-stokes.md) one markdown file each.
 
 use crate::output::write_atomic;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use janus_validate::report;
 use janus_validate::studies::{
-    errata, hard_cases, mesh, mesh_table, refine_scan, sections, series_tables, speed, truncation,
+    errata, hard_cases, janus_stokes_target, laplace_convergence, mesh, mesh_table, refine_scan,
+    sections, series_tables, speed, stokes_convergence, truncation,
 };
 use janus_validate::Verdict;
 use std::path::{Path, PathBuf};
@@ -43,6 +45,57 @@ pub enum StudyCommand {
     /// The errata evidence: M, N, omega corrected, printed and from the reference quadrature
     /// (docs/errata.md).
     Errata(StudyArgs),
+    /// Convergence and timing of the Laplace BEM: surface C and grad_s C against the exact Neumann image
+    /// and the series, Eq. 3 velocities (docs/bem-laplace.md).
+    LaplaceConvergence(QuickArgs),
+    /// Convergence and timing of the Stokes BEM: rigid sphere, squirmer, spheroid, a BEMLIB-like
+    /// scheme, the Janus particle's resistance route and case matrix (docs/bem-stokes.md).
+    StokesConvergence(StokesConvergenceArgs),
+    /// The Janus target: chi = 0, R/a = 2, 64 configurations by the Stokes resistance route against the
+    /// series, with set-up and per-configuration times (docs/bem-stokes.md).
+    JanusStokesTarget(JanusStokesTargetArgs),
+}
+
+/// Arguments of a study with a smoke-run switch.
+#[derive(Debug, Args)]
+pub struct QuickArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// The coarsest mesh of every table only (a smoke run; the documented tables use the default).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// `stokes-convergence` arguments.
+#[derive(Debug, Args)]
+pub struct StokesConvergenceArgs {
+    #[command(flatten)]
+    pub out: QuickArgs,
+    /// Add the finest sphere, squirmer and spheroid meshes (several minutes more).
+    #[arg(long)]
+    pub full: bool,
+    /// Only the Janus tables (case matrix and the chi = 0 table).
+    #[arg(long)]
+    pub janus: bool,
+}
+
+/// `janus-stokes-target` arguments (defaults: the documented row).
+#[derive(Debug, Args)]
+pub struct JanusStokesTargetArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Ring level of the Laplace mesh.
+    #[arg(long, default_value_t = 3)]
+    pub laplace_level: u32,
+    /// Rim grading of the Laplace mesh.
+    #[arg(long, default_value_t = 2.0)]
+    pub grading: f64,
+    /// Ring level of the Stokes Janus mesh (exact sphere).
+    #[arg(long, default_value_t = 2)]
+    pub stokes_level: u32,
+    /// Geometry of the Laplace mesh: the exact sphere or the P2 interpolant.
+    #[arg(long, default_value = "exact", value_parser = ["exact", "interp"])]
+    pub geometry: String,
 }
 
 /// `mesh-table` arguments.
@@ -267,6 +320,38 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             let (tables, check) = errata::run()?;
             let md = format!("{}{check}", sections::markdown(&tables));
             write_markdown(&a, "errata.md", &md)
+        }
+        StudyCommand::LaplaceConvergence(QuickArgs { out: a, quick }) => {
+            prepare(&a.out)?;
+            let md = sections::markdown(&laplace_convergence::run(quick)?);
+            write_markdown(&a, "laplace_convergence.md", &md)
+        }
+        StudyCommand::StokesConvergence(StokesConvergenceArgs {
+            out: QuickArgs { out: a, quick },
+            full,
+            janus,
+        }) => {
+            prepare(&a.out)?;
+            let (title, tables) =
+                stokes_convergence::run(&stokes_convergence::StokesConvergenceOptions {
+                    full,
+                    janus_only: janus,
+                    quick,
+                })?;
+            let md = format!("{title}\n{}", sections::markdown(&tables));
+            write_markdown(&a, "stokes_convergence.md", &md)
+        }
+        StudyCommand::JanusStokesTarget(t) => {
+            prepare(&t.out.out)?;
+            let (table, summary) =
+                janus_stokes_target::run(&janus_stokes_target::JanusTargetOptions {
+                    laplace_level: t.laplace_level,
+                    grading: t.grading,
+                    stokes_level: t.stokes_level,
+                    exact_sphere: t.geometry == "exact",
+                })?;
+            let md = format!("{}\n{summary}\n", sections::markdown(&[table]));
+            write_markdown(&t.out, "janus_stokes_target.md", &md)
         }
         StudyCommand::HardCases(a) => {
             prepare(&a.out)?;

@@ -45,3 +45,48 @@ fn table_studies_write_their_markdown_and_never_overwrite() {
         assert!(run(&["--force"]).status.success());
     }
 }
+
+#[test]
+fn bem_convergence_studies_write_their_markdown_on_the_coarsest_meshes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    for (args, file, line, text) in [
+        (
+            vec!["study", "laplace-convergence", "--quick"],
+            "laplace_convergence.md",
+            1,
+            "### Point source alpha = 1 at R/a = 2 (Theta = 0.3 pi) outside an impermeable sphere: curved P2, exact sphere geometry",
+        ),
+        (
+            vec!["study", "stokes-convergence", "--quick"],
+            "stokes_convergence.md",
+            2,
+            "### Rigid sphere (a = 1, mu = 1), P2 interpolant: drag 6 pi, traction -3/2 U, torque 8 pi",
+        ),
+        (
+            vec![
+                "study",
+                "janus-stokes-target",
+                "--laplace-level",
+                "1",
+                "--stokes-level",
+                "1",
+            ],
+            "janus_stokes_target.md",
+            3,
+            "| beta | alpha | Theta/pi | u_r | u_phi | omega_z | err Stokes route | err Eq. 3 (same C) | per config s |",
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", out]);
+        let o = janus(&a);
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let md = std::fs::read_to_string(dir.path().join(file)).unwrap();
+        assert_eq!(md.lines().nth(line), Some(text), "{md}");
+        assert!(md.contains("|---|"), "{md}");
+    }
+}
