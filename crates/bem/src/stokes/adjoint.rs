@@ -18,18 +18,75 @@ use crate::error::BemError;
 use crate::space::BoundarySpace;
 
 /// The scalar mass matrix `M_ij = int phi_i phi_j dS` in compressed rows.
+///
+/// Built on a space's own nodes ([`MassMatrix::new`]) or on unknowns of the caller's numbering
+/// ([`MassMatrix::with_unknowns`]: e.g. the nodes of one part of the surface, whose system then shares
+/// nothing with the rest).
 #[derive(Debug, Clone)]
 pub struct MassMatrix {
     rows: Vec<Vec<(usize, f64)>>,
 }
 
 impl MassMatrix {
-    /// Assemble on `space` with the surface rule `rule`.
+    /// Assemble on `space` with the surface rule `rule` (unknown `j` is the space's node `j`).
     pub fn new(space: &BoundarySpace, rule: &[QuadPoint]) -> Self {
-        let n = space.n_dofs();
-        let nb = space.order().nodes();
+        let map: Vec<Option<[usize; 6]>> = space.elements().iter().copied().map(Some).collect();
+        Self::assemble(space.n_dofs(), space.order().nodes(), &map, rule)
+    }
+
+    /// Assemble on `n_unknowns` unknowns with the surface rule `rule`: local node `a < nodes` of
+    /// element `e` is unknown `element_unknowns[e][a]`; `None` leaves element `e` out of the system.
+    ///
+    /// Errors ([`BemError::InvalidOption`]) when `nodes` exceeds 6, an unknown is out of range, a rule
+    /// point lies on an element outside the map, or an unknown belongs to no element of the map (its
+    /// row would be empty).
+    pub fn with_unknowns(
+        n_unknowns: usize,
+        nodes: usize,
+        element_unknowns: &[Option<[usize; 6]>],
+        rule: &[QuadPoint],
+    ) -> Result<Self, BemError> {
+        let invalid = |name, value: usize, reason| BemError::InvalidOption {
+            name,
+            value: value as f64,
+            reason,
+        };
+        if nodes > 6 {
+            return Err(invalid("nodes", nodes, "at most 6 nodes per element"));
+        }
+        let mut used = vec![false; n_unknowns];
+        for dofs in element_unknowns.iter().flatten() {
+            for &j in dofs.iter().take(nodes) {
+                *used
+                    .get_mut(j)
+                    .ok_or(invalid("unknown", j, "out of range of the unknowns"))? = true;
+            }
+        }
+        if let Some(j) = used.iter().position(|u| !u) {
+            return Err(invalid("unknown", j, "belongs to no element of the map"));
+        }
+        if let Some(q) = rule
+            .iter()
+            .find(|q| !matches!(element_unknowns.get(q.point.element), Some(Some(_))))
+        {
+            return Err(invalid(
+                "rule element",
+                q.point.element,
+                "a rule point lies on an element outside the map",
+            ));
+        }
+        Ok(Self::assemble(n_unknowns, nodes, element_unknowns, rule))
+    }
+
+    /// The assembly behind both constructors (the map and the rule already checked).
+    fn assemble(
+        n: usize,
+        nb: usize,
+        element_unknowns: &[Option<[usize; 6]>],
+        rule: &[QuadPoint],
+    ) -> Self {
         let mut rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
-        let mut local = vec![[[0.0; 6]; 6]; space.elements().len()];
+        let mut local = vec![[[0.0; 6]; 6]; element_unknowns.len()];
         for q in rule {
             let m = &mut local[q.point.element];
             for a in 0..nb {
@@ -38,8 +95,8 @@ impl MassMatrix {
                 }
             }
         }
-        for (e, m) in local.iter().enumerate() {
-            let dofs = &space.elements()[e];
+        for (m, dofs) in local.iter().zip(element_unknowns) {
+            let Some(dofs) = dofs else { continue };
             for a in 0..nb {
                 for b in 0..nb {
                     rows[dofs[a]].push((dofs[b], m[a][b]));
@@ -60,7 +117,18 @@ impl MassMatrix {
         Self { rows }
     }
 
-    fn apply(&self, x: &[f64]) -> Vec<f64> {
+    /// The number of unknowns.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Whether the matrix has no unknowns.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// `M x` (`x` of length [`Self::len`]).
+    pub fn apply(&self, x: &[f64]) -> Vec<f64> {
         self.rows
             .iter()
             .map(|r| r.iter().map(|&(j, v)| v * x[j]).sum())

@@ -496,3 +496,102 @@ fn per_element_slip_with_a_jump_matches_lamb() {
         "worst relative field error {worst:e}"
     );
 }
+
+/// The mass matrix on unknowns of one's own numbering ([`adjoint::MassMatrix::with_unknowns`]) against
+/// the space's own ([`adjoint::MassMatrix::new`]): the same operator under a renumbering of the whole
+/// space, and on one cap (elements with centre `z > 0.3`) the same projection as the space's matrix on
+/// the cap's points with unit points on the off-cap nodes (which keep those rows diagonal and zero).
+#[test]
+fn mass_matrix_on_own_unknowns_equals_the_space_path() {
+    use super::adjoint::MassMatrix;
+    use super::surface::QuadPoint;
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let s = p.space();
+    let (n, nb) = (s.n_dofs(), s.order().nodes());
+    let rule = p.surface_rule();
+    let full = MassMatrix::new(s, rule);
+    // A reversed numbering of all nodes.
+    let map: Vec<Option<[usize; 6]>> = s
+        .elements()
+        .iter()
+        .map(|d| Some(d.map(|j| n - 1 - j)))
+        .collect();
+    let rev = MassMatrix::with_unknowns(n, nb, &map, rule).unwrap();
+    let x: Vec<f64> = (0..n).map(|j| (0.37 * j as f64).sin()).collect();
+    let xr: Vec<f64> = (0..n).map(|j| x[n - 1 - j]).collect();
+    let (y, yr) = (full.apply(&x), rev.apply(&xr));
+    let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for j in 0..n {
+        assert!((y[j] - yr[n - 1 - j]).abs() < 1e-13 * ymax, "row {j}");
+    }
+    // One cap.
+    let cap: Vec<bool> = s.prepared().iter().map(|el| el.centre.z > 0.3).collect();
+    let cap_rule: Vec<QuadPoint> = rule
+        .iter()
+        .filter(|q| cap[q.point.element])
+        .copied()
+        .collect();
+    let mut unknown = vec![None; n];
+    let mut m = 0;
+    for (e, d) in s.elements().iter().enumerate() {
+        if cap[e] {
+            for &j in d.iter().take(nb) {
+                if unknown[j].is_none() {
+                    unknown[j] = Some(m);
+                    m += 1;
+                }
+            }
+        }
+    }
+    let map: Vec<Option<[usize; 6]>> = s
+        .elements()
+        .iter()
+        .enumerate()
+        .map(|(e, d)| cap[e].then(|| d.map(|j| unknown[j].unwrap_or(0))))
+        .collect();
+    let own = MassMatrix::with_unknowns(m, nb, &map, &cap_rule).unwrap();
+    let mut padded = cap_rule.clone();
+    for q in rule {
+        let e = q.point.element;
+        if !cap[e] {
+            for (a, &j) in s.elements()[e].iter().enumerate().take(nb) {
+                if unknown[j].is_none() {
+                    let mut shape = [0.0; 6];
+                    shape[a] = 1.0;
+                    padded.push(QuadPoint {
+                        point: q.point,
+                        w: 1.0,
+                        shape,
+                    });
+                }
+            }
+        }
+    }
+    let padded = MassMatrix::new(s, &padded);
+    // Right-hand side int phi_j f dS of a smooth f on the cap.
+    let (mut b, mut b_own) = (vec![0.0; n], vec![0.0; m]);
+    for q in &cap_rule {
+        let f = q.point.x.x + 2.0 * q.point.x.y * q.point.x.z;
+        for (a, &j) in s.elements()[q.point.element].iter().enumerate().take(nb) {
+            b[j] += q.w * q.shape[a] * f;
+            if let Some(k) = unknown[j] {
+                b_own[k] += q.w * q.shape[a] * f;
+            }
+        }
+    }
+    let (x, x_own) = (
+        padded.solve(&b, 1e-14).unwrap(),
+        own.solve(&b_own, 1e-14).unwrap(),
+    );
+    let xmax = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for j in 0..n {
+        match unknown[j] {
+            Some(k) => assert!((x[j] - x_own[k]).abs() < 1e-13 * xmax, "node {j}"),
+            None => assert_eq!(x[j], 0.0),
+        }
+    }
+    // The map is checked.
+    assert!(MassMatrix::with_unknowns(m - 1, nb, &map, &cap_rule).is_err());
+    assert!(MassMatrix::with_unknowns(m, nb, &map, rule).is_err());
+    assert!(MassMatrix::with_unknowns(m + 1, nb, &map, &cap_rule).is_err());
+}

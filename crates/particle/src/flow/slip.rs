@@ -5,10 +5,10 @@
 //! `M_K s_K = int_K phi_j u_s dS` over the P2 functions `phi_j` of the nodes of `K`'s elements, on the
 //! Stokes surface rule, with `u_s` the slip seen from `K` ([`crate::JanusSolution::slip_on_cap`]). A rim
 //! node belongs to both caps and gets one value from each, so the slip keeps its jump at the rim and
-//! each cap's moments. The two caps share no unknown: each system is the space's mass matrix on its
-//! cap's quadrature points alone ([`MassMatrix`]; the rows of nodes off the cap are made diagonal, with
-//! a zero right-hand side, so they stay zero),
-//! solved by preconditioned conjugate gradients to `1e-13` relative residual per component.
+//! each cap's moments. The two caps share no unknown: each system is the mass matrix of the cap's
+//! nodes alone (numbered in the space's order) on the cap's quadrature points
+//! ([`MassMatrix::with_unknowns`]), solved by preconditioned conjugate gradients to `1e-13` relative
+//! residual per component.
 
 use super::ElementSlip;
 use crate::error::ParticleError;
@@ -34,42 +34,6 @@ pub fn emitting_elements(problem: &StokesProblem, chi: f64) -> Vec<bool> {
         .collect()
 }
 
-/// Unit points on the nodes off the cap (one per element of the other cap and local node not on this
-/// cap): they make those rows of the cap's mass matrix diagonal and positive, so the Jacobi-preconditioned
-/// solver sees a symmetric positive definite matrix. Their right-hand side is zero and they are
-/// decoupled from the cap's nodes, so the iterates there stay exactly zero and the cap's own iteration is
-/// that of its system alone.
-fn off_cap_identity(
-    problem: &StokesProblem,
-    emitting: &[bool],
-    cap: bool,
-    on_cap: &[bool],
-) -> Vec<QuadPoint> {
-    let space = problem.space();
-    let nb = space.order().nodes();
-    let mut seen = vec![false; space.elements().len()];
-    let mut out = Vec::new();
-    for q in problem.surface_rule() {
-        let e = q.point.element;
-        if emitting[e] == cap || seen[e] {
-            continue;
-        }
-        seen[e] = true;
-        for (a, &j) in space.elements()[e].iter().enumerate().take(nb) {
-            if !on_cap[j] {
-                let mut shape = [0.0; 6];
-                shape[a] = 1.0;
-                out.push(QuadPoint {
-                    point: q.point,
-                    w: 1.0,
-                    shape,
-                });
-            }
-        }
-    }
-    out
-}
-
 /// The per-cap L2 projection of the slip (module doc) at each Stokes element's own nodes.
 pub fn cap_projected(
     problem: &StokesProblem,
@@ -92,30 +56,49 @@ pub fn cap_projected(
         .collect::<Result<_, ParticleError>>()?;
     let mut out = vec![[Vector3::zeros(); 6]; space.elements().len()];
     for cap in [true, false] {
-        let (mut cap_rule, cap_vals): (Vec<QuadPoint>, Vec<Vector3<f64>>) = rule
+        let (cap_rule, cap_vals): (Vec<QuadPoint>, Vec<Vector3<f64>>) = rule
             .iter()
             .zip(&vals)
             .filter(|(q, _)| emitting[q.point.element] == cap)
             .map(|(q, v)| (*q, *v))
             .unzip();
-        let mut rhs = vec![vec![0.0; n]; 3];
+        // The cap's nodes, numbered in the space's order.
         let mut on_cap = vec![false; n];
-        for (q, v) in cap_rule.iter().zip(&cap_vals) {
-            let dofs = &space.elements()[q.point.element];
-            for a in 0..nb {
-                on_cap[dofs[a]] = true;
-                for (c, r) in rhs.iter_mut().enumerate() {
-                    r[dofs[a]] += q.w * q.shape[a] * v[c];
+        for (e, dofs) in space.elements().iter().enumerate() {
+            if emitting[e] == cap {
+                for &j in dofs.iter().take(nb) {
+                    on_cap[j] = true;
                 }
             }
         }
-        cap_rule.extend(off_cap_identity(problem, &emitting, cap, &on_cap));
-        let mass = MassMatrix::new(space, &cap_rule);
+        let mut unknown = vec![usize::MAX; n];
+        let nodes: Vec<usize> = (0..n).filter(|&j| on_cap[j]).collect();
+        for (k, &j) in nodes.iter().enumerate() {
+            unknown[j] = k;
+        }
+        let map: Vec<Option<[usize; 6]>> = space
+            .elements()
+            .iter()
+            .enumerate()
+            .map(|(e, dofs)| {
+                (emitting[e] == cap).then(|| dofs.map(|j| unknown.get(j).copied().unwrap_or(0)))
+            })
+            .collect();
+        let mut rhs = vec![vec![0.0; nodes.len()]; 3];
+        for (q, v) in cap_rule.iter().zip(&cap_vals) {
+            let dofs = &space.elements()[q.point.element];
+            for a in 0..nb {
+                for (c, r) in rhs.iter_mut().enumerate() {
+                    r[unknown[dofs[a]]] += q.w * q.shape[a] * v[c];
+                }
+            }
+        }
+        let mass = MassMatrix::with_unknowns(nodes.len(), nb, &map, &cap_rule)?;
         let mut nodal = vec![Vector3::zeros(); n];
         for (c, r) in rhs.iter().enumerate() {
             let x = mass.solve(r, PROJECTION_TOLERANCE)?;
-            for (o, v) in nodal.iter_mut().zip(&x) {
-                o[c] = *v;
+            for (&j, v) in nodes.iter().zip(&x) {
+                nodal[j][c] = *v;
             }
         }
         for (e, o) in out.iter_mut().enumerate() {
