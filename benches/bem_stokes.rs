@@ -10,6 +10,7 @@ use janus_bem::integrate::QuadratureOptions;
 use janus_bem::stokes::operators::assemble_stokes;
 use janus_bem::stokes::{SlipData, StokesOptions, StokesProblem, SurfacePoint};
 use janus_bem::{BoundarySpace, DenseLu};
+use janus_core::JanusParams;
 use janus_exact::Squirmer;
 use janus_mesh::{sphere, QuadMesh, Shape, SphereKind, SphereOptions};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
@@ -66,6 +67,7 @@ fn stokes(c: &mut Criterion) {
     // The Janus particle: Laplace level 3, Stokes on a coarse exact-sphere Janus mesh; per
     // configuration = Laplace solve + by-parts reciprocal integral.
     let bem = JanusBem::new(0.0, &MeshSpec::new(3)).expect("laplace");
+    let params = JanusParams::new(0.0, -2.0, 1.0).expect("params");
     for level in [1u32, 2] {
         let route = StokesRoute::with_mesh(
             &bem,
@@ -85,11 +87,7 @@ fn stokes(c: &mut Criterion) {
             })
             .expect("solve");
         group.bench_function(BenchmarkId::new("janus_reciprocal_per_config", &id), |b| {
-            b.iter(|| {
-                route
-                    .velocity(black_box(&sol), -2.0, 1.0)
-                    .expect("velocity")
-            })
+            b.iter(|| route.velocity(black_box(&sol), &params).expect("velocity"))
         });
         group.bench_function(
             BenchmarkId::new("janus_laplace_solve_plus_velocity", &id),
@@ -102,7 +100,7 @@ fn stokes(c: &mut Criterion) {
                             theta: black_box(0.9),
                         })
                         .expect("solve");
-                    route.velocity(&sol, -2.0, 1.0).expect("velocity")
+                    route.velocity(&sol, &params).expect("velocity")
                 })
             },
         );

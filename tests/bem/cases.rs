@@ -30,8 +30,15 @@ fn case_matrix_matches_the_series() {
                     // drift and the self-propulsion nearly cancel is not judged by its remainder.
                     let mut pairs = Vec::new();
                     for beta in [-2.0, 0.0, 5.0] {
-                        let v = sol.velocity(beta, 1.0).unwrap();
-                        let (sv, _) = velocity_error(chi, beta, alpha, r, theta, &v).unwrap();
+                        let v = sol
+                            .velocity(&janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+                            .unwrap();
+                        let (sv, _) = velocity_error(
+                            &janus_core::JanusParams::new(chi, beta, 1.0).unwrap(),
+                            Singularity { alpha, r, theta },
+                            &v,
+                        )
+                        .unwrap();
                         pairs.push((beta, [v.u_r, v.u_phi, v.omega_z], sv.velocity.components()));
                     }
                     let scale = pairs
@@ -90,8 +97,19 @@ fn chi_zero_velocities_at_r2_and_near_contact() {
                 theta,
             })
             .unwrap();
-        let v = sol.velocity(0.0, 1.0).unwrap();
-        let (_, e) = velocity_error(0.0, 0.0, 1.0, r, theta, &v).unwrap();
+        let v = sol
+            .velocity(&janus_core::JanusParams::new(0.0, 0.0, 1.0).unwrap())
+            .unwrap();
+        let (_, e) = velocity_error(
+            &janus_core::JanusParams::new(0.0, 0.0, 1.0).unwrap(),
+            Singularity {
+                alpha: 1.0,
+                r,
+                theta,
+            },
+            &v,
+        )
+        .unwrap();
         assert!(e < tol, "R {r}: velocity error {e:e} ({} DOF)", bem.dofs());
     }
 }
@@ -105,9 +123,19 @@ fn non_conforming_mesh_is_much_less_accurate() {
     let sing = Singularity { alpha, r, theta };
     let err = |spec: MeshSpec| {
         let bem = JanusBem::new(chi, &spec).unwrap();
-        let v = bem.solve(sing).unwrap().velocity(beta, 1.0).unwrap();
+        let v = bem
+            .solve(sing)
+            .unwrap()
+            .velocity(&janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+            .unwrap();
         assert!(v.u_r.is_finite() && v.u_phi.is_finite() && v.omega_z.is_finite());
-        velocity_error(chi, beta, alpha, r, theta, &v).unwrap().1
+        velocity_error(
+            &janus_core::JanusParams::new(chi, beta, 1.0).unwrap(),
+            sing,
+            &v,
+        )
+        .unwrap()
+        .1
     };
     let conforming = err(MeshSpec::new(2));
     let zigzag = err(MeshSpec::new(2).non_conforming());

@@ -120,8 +120,13 @@ fn bad_scene_parameters_are_typed_errors() {
     }
     let sol = bem.solve(ok).unwrap();
     assert!(matches!(
-        sol.velocity(f64::NAN, 1.0),
-        Err(ParticleError::InvalidParameter { name: "beta", .. })
+        janus_core::JanusParams::new(0.3, f64::NAN, 1.0)
+            .map_err(ParticleError::from)
+            .and_then(|p| sol.velocity(&p)),
+        Err(ParticleError::Params(janus_core::ParamError::NonFinite {
+            name: "beta",
+            ..
+        }))
     ));
     assert!(sol.exterior_concentration(&[(0.5, 0.0, 0.0)]).is_err());
 }

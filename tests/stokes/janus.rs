@@ -43,16 +43,27 @@ fn janus_velocities_through_the_stokes_solver_match_the_series() {
         let want = s.velocity.components();
         let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
         for (name, route, tol) in [("same", &same, 1e-3), ("coarse exact", &coarse, 1e-3)] {
-            let v = route.velocity(&sol, beta, 1.0).unwrap();
+            let v = route
+                .velocity(&sol, &janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+                .unwrap();
             let e = max_rel([v.u_r, v.u_phi, v.omega_z], want);
             assert!(e < tol, "{name} beta {beta} alpha {alpha}: {e:e}");
         }
         // u0 scales every velocity.
-        let v1 = same.velocity(&sol, beta, 1.0).unwrap();
-        let v2 = same.velocity(&sol, beta, -2.0).unwrap();
+        let v1 = same
+            .velocity(&sol, &janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+            .unwrap();
+        let v2 = same
+            .velocity(
+                &sol,
+                &janus_core::JanusParams::new(chi, beta, -2.0).unwrap(),
+            )
+            .unwrap();
         assert!((v2.u_r + 2.0 * v1.u_r).abs() < 1e-12 * v1.u_r.abs().max(1.0));
         // The Stokes route and Eq. 3 see the same concentration: they agree closely.
-        let e3 = sol.velocity(beta, 1.0).unwrap();
+        let e3 = sol
+            .velocity(&janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+            .unwrap();
         let d = max_rel(
             [v1.u_r, v1.u_phi, v1.omega_z],
             [e3.u_r, e3.u_phi, e3.omega_z],
@@ -67,14 +78,26 @@ fn janus_velocities_through_the_stokes_solver_match_the_series() {
         })
         .unwrap();
     assert!(matches!(
-        same.velocity(&sol, f64::NAN, 1.0),
-        Err(ParticleError::InvalidParameter { name: "beta", .. })
+        janus_core::JanusParams::new(chi, f64::NAN, 1.0)
+            .map_err(ParticleError::from)
+            .and_then(|p| same.velocity(&sol, &p)),
+        Err(ParticleError::Params(janus_core::ParamError::NonFinite {
+            name: "beta",
+            ..
+        }))
     ));
     assert!(matches!(
-        same.velocity(&sol, 0.0, f64::INFINITY),
-        Err(ParticleError::InvalidParameter { name: "u0", .. })
+        janus_core::JanusParams::new(chi, 0.0, f64::INFINITY)
+            .map_err(ParticleError::from)
+            .and_then(|p| same.velocity(&sol, &p)),
+        Err(ParticleError::Params(janus_core::ParamError::NonFinite {
+            name: "u0",
+            ..
+        }))
     ));
-    assert!(coarse.velocity_sampled(&sol, 0.0, 1.0).is_err());
+    assert!(coarse
+        .velocity_sampled(&sol, &janus_core::JanusParams::new(chi, 0.0, 1.0).unwrap())
+        .is_err());
 }
 
 /// Other balances of the case matrix (chi = 0.3, -0.5): the rim is off the equator, the caps unequal.
@@ -89,12 +112,16 @@ fn janus_velocities_for_unequal_caps() {
                 .velocity(alpha, r, theta, &SeriesOptions::default())
                 .unwrap();
             let sol = bem.solve(Singularity { alpha, r, theta }).unwrap();
-            let v = route.velocity(&sol, beta, 1.0).unwrap();
+            let v = route
+                .velocity(&sol, &janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+                .unwrap();
             let want = s.velocity.components();
             let e = max_rel([v.u_r, v.u_phi, v.omega_z], want);
             assert!(e < 5e-3, "chi {chi} beta {beta} alpha {alpha} R {r}: {e:e}");
             // Against Eq. 3 on the same concentration: the error the Stokes side adds.
-            let q = sol.velocity(beta, 1.0).unwrap();
+            let q = sol
+                .velocity(&janus_core::JanusParams::new(chi, beta, 1.0).unwrap())
+                .unwrap();
             let d = (v.u_r - q.u_r)
                 .abs()
                 .max((v.u_phi - q.u_phi).abs())

@@ -81,7 +81,10 @@ impl VelocityField for BemField {
             r,
             theta,
         })?;
-        let v = sol.velocity(self.beta, self.u0)?;
+        let v = sol.velocity(
+            &janus_core::JanusParams::new(self.bem.chi(), self.beta, self.u0)
+                .map_err(janus_particle::ParticleError::from)?,
+        )?;
         if !v.is_finite() {
             return Err(DynamicsError::NonFiniteVelocity { r, theta });
         }

@@ -8,6 +8,9 @@ pub enum ParticleError {
     /// A BEM error (mesh validation, solver non-convergence, ...).
     #[error(transparent)]
     Bem(#[from] janus_bem::BemError),
+    /// The particle parameters break the contract (`janus_core::JanusParams::new`).
+    #[error(transparent)]
+    Params(#[from] janus_core::ParamError),
     /// A series (reference) error.
     #[error(transparent)]
     Series(#[from] janus_series::SeriesError),
@@ -62,6 +65,24 @@ pub enum ParticleError {
         params: f64,
         /// The meshes' chi.
         mesh: f64,
+    },
+    /// Eq. 3's reciprocal-theorem formulas asked of a general body: they hold for the unit sphere only.
+    #[error("the reciprocal-theorem formulas of Eq. 3 hold for the unit sphere only, not for this general mesh of {elements} elements; use the Stokes resistance route")]
+    Eq3NeedsSphere {
+        /// Elements of the (general) Laplace mesh.
+        elements: usize,
+    },
+    /// A Janus sphere mesh of its own was asked for the Stokes problem of a general body.
+    #[error("a Janus sphere mesh (level {level}) for the Stokes problem needs the built-in sphere; use StokesMesh::Same for a general mesh")]
+    StokesMeshNeedsSphere {
+        /// The requested ring level.
+        level: u32,
+    },
+    /// The sampled slip was asked of a Stokes route on a mesh other than the Laplace mesh.
+    #[error("the sampled slip needs the Stokes problem on the Laplace mesh (StokesMesh::Same), this route's mesh has {stokes_elements} elements")]
+    SampledSlipNeedsSameMesh {
+        /// Elements of the route's Stokes mesh.
+        stokes_elements: usize,
     },
     /// The Gram matrix of the ten degree-2 tangent fields on the Stokes surface rule is singular (the
     /// flow's moment correction, [`crate::flow::moments`]).

@@ -8,6 +8,7 @@ use janus_bem::field::{
 };
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::{BoundarySpace, ExteriorNeumann, NeumannData, Order, SolverKind};
+use janus_core::JanusParams;
 use janus_mesh::{
     janus_sphere, refine_near_point, sphere, validate, Cap, JanusOptions, QuadMesh, RefineOptions,
     Shape, SphereKind, SphereOptions, TriMesh, ValidateOptions,
@@ -237,6 +238,19 @@ pub(crate) fn c_sin(x: &Vector3<f64>, xs: &Vector3<f64>) -> (f64, Vector3<f64>) 
     (1.0 / r, -d / (r * r * r))
 }
 
+/// `chi` if it lies in (-1, 1) (the Janus balance of both constructors of [`JanusBem`]).
+fn janus_balance(chi: f64) -> Result<f64, ParticleError> {
+    if chi > -1.0 && chi < 1.0 {
+        Ok(chi)
+    } else {
+        Err(ParticleError::InvalidParameter {
+            name: "chi",
+            value: chi,
+            reason: "must lie in (-1, 1)",
+        })
+    }
+}
+
 /// Cap labels by element centroid: emitting where the centroid has `z > -chi` (particle frame,
 /// `d-hat = +z`), absorbing otherwise.
 pub fn caps_by_centroid(mesh: &TriMesh, chi: f64) -> Vec<Cap> {
@@ -280,13 +294,7 @@ fn absorbing_edges(space: &BoundarySpace) -> HashSet<(usize, usize)> {
 impl JanusBem {
     /// Mesh the particle with balance `chi`, assemble and (for LU) factor.
     pub fn new(chi: f64, spec: &MeshSpec) -> Result<Self, ParticleError> {
-        if !(chi > -1.0 && chi < 1.0) {
-            return Err(ParticleError::InvalidParameter {
-                name: "chi",
-                value: chi,
-                reason: "must lie in (-1, 1)",
-            });
-        }
+        let chi = janus_balance(chi)?;
         let (mut flat, shape) = if spec.conforming {
             let mut opts = JanusOptions::new(chi, spec.level).with_grading(spec.grading);
             opts.grading_rate = spec.grading_rate;
@@ -380,13 +388,7 @@ impl JanusBem {
     /// `spec.recovery` are used. Eq. 3 (sphere only) is refused for such a particle
     /// ([`JanusSolution::velocity`]); use [`crate::stokes_route::StokesRoute`].
     pub fn from_mesh(chi: f64, mesh: &TriMesh, spec: &MeshSpec) -> Result<Self, ParticleError> {
-        if !(chi > -1.0 && chi < 1.0) {
-            return Err(ParticleError::InvalidParameter {
-                name: "chi",
-                value: chi,
-                reason: "must lie in (-1, 1)",
-            });
-        }
+        let chi = janus_balance(chi)?;
         validate(mesh, &ValidateOptions::default()).into_result()?;
         let caps = mesh.caps().ok_or(ParticleError::NoCapLabels)?;
         for cap in [Cap::Emitting, Cap::Absorbing] {
@@ -569,6 +571,23 @@ impl JanusSolution<'_> {
         self.sing
     }
 
+    /// The balance chi of the mesh the solution lives on.
+    pub fn chi(&self) -> f64 {
+        self.bem.chi
+    }
+
+    /// The balance chi of `params` is the mesh's, else [`ParticleError::ChiMismatch`].
+    pub(crate) fn check_chi(&self, params: &JanusParams) -> Result<(), ParticleError> {
+        if params.chi() == self.bem.chi {
+            Ok(())
+        } else {
+            Err(ParticleError::ChiMismatch {
+                params: params.chi(),
+                mesh: self.bem.chi,
+            })
+        }
+    }
+
     fn alpha_c_sin(&self, x: &Vector3<f64>) -> (f64, Vector3<f64>) {
         let (c, g) = c_sin(x, &self.xs);
         (self.sing.alpha * c, g * self.sing.alpha)
@@ -647,13 +666,20 @@ impl JanusSolution<'_> {
         Ok(self.frame.to_global(&self.at_element(e, p[0], p[1])?.grad))
     }
 
-    /// Slip `u_s / U0 = -2 (b/b_e) grad_s C` at `(theta_s, phi_s)` (global frame).
-    pub fn slip(&self, theta_s: f64, phi_s: f64, beta: f64) -> Result<Vector3<f64>, ParticleError> {
+    /// Slip `u_s / U0 = -2 (b/b_e) grad_s C` at `(theta_s, phi_s)` (global frame) of the particle
+    /// `params` (its mobility ratio; in units of its `U0`).
+    pub fn slip(
+        &self,
+        theta_s: f64,
+        phi_s: f64,
+        params: &JanusParams,
+    ) -> Result<Vector3<f64>, ParticleError> {
+        self.check_chi(params)?;
         let g = self.surface_gradient(theta_s, phi_s)?;
         let b = if theta_s.cos() > -self.bem.chi {
             1.0
         } else {
-            beta
+            params.beta()
         };
         Ok(g * (-2.0 * b))
     }
@@ -661,15 +687,17 @@ impl JanusSolution<'_> {
     /// Slip `u_s / U0 = -2 (b/b_e) grad_s C` at `(theta_s, phi_s)` (global frame) seen from one cap: the
     /// polar angle is clamped `1e-7` inside the chosen cap, so the gradient and the mobility are that
     /// cap's even at (or across) the rim. `gradient` picks the recovered gradient (as [`Self::slip`]) or
-    /// the P2 interpolant's own element-wise gradient ([`SlipGradient`]).
+    /// the P2 interpolant's own element-wise gradient ([`SlipGradient`]). `params`: its mobility ratio
+    /// (in units of its `U0`).
     pub fn slip_on_cap(
         &self,
         theta_s: f64,
         phi_s: f64,
-        beta: f64,
+        params: &JanusParams,
         emitting: bool,
         gradient: SlipGradient,
     ) -> Result<Vector3<f64>, ParticleError> {
+        self.check_chi(params)?;
         let rim = (-self.bem.chi).acos();
         let t = if emitting {
             theta_s.min(rim - 1e-7)
@@ -683,7 +711,7 @@ impl JanusSolution<'_> {
             SlipGradient::Recovered => at.grad,
             SlipGradient::Interpolant => at.grad_raw,
         };
-        let b = if emitting { 1.0 } else { beta };
+        let b = if emitting { 1.0 } else { params.beta() };
         Ok(self.frame.to_global(&g) * (-2.0 * b))
     }
 
@@ -751,16 +779,11 @@ impl JanusSolution<'_> {
             .collect())
     }
 
-    /// The surface fields at every node of the Laplace mesh (mesh frame; [`NodalField`]) for mobility
-    /// ratio `beta`.
-    pub fn nodal_fields(&self, beta: f64) -> Result<Vec<NodalField>, ParticleError> {
-        if !beta.is_finite() {
-            return Err(ParticleError::InvalidParameter {
-                name: "beta",
-                value: beta,
-                reason: "must be finite",
-            });
-        }
+    /// The surface fields at every node of the Laplace mesh (mesh frame; [`NodalField`]) of the particle
+    /// `params` (its mobility ratio; the slip in units of its `U0`).
+    pub fn nodal_fields(&self, params: &JanusParams) -> Result<Vec<NodalField>, ParticleError> {
+        self.check_chi(params)?;
+        let beta = params.beta();
         let s = self.bem.op.space();
         let order = s.order();
         let mut out = Vec::with_capacity(s.n_dofs());

@@ -5,9 +5,9 @@
 //! reference is evaluated at the radial projection of each sample onto the unit sphere.
 
 use crate::error::ParticleError;
-use crate::problem::JanusSolution;
+use crate::problem::{JanusSolution, Singularity};
 use janus_core::frame::OrientationFrame;
-use janus_core::PlanarVelocity;
+use janus_core::{JanusParams, PlanarVelocity};
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use nalgebra::Vector3;
@@ -88,18 +88,20 @@ impl JanusSolution<'_> {
     }
 }
 
-/// The series velocity of the same scene, and the BEM velocity's error relative to the largest series
-/// component: `max_i |v_bem_i - v_series_i| / max_i |v_series_i|`.
+/// The series velocity of the same scene (the particle `params`, the singularity `sing`), and the BEM
+/// velocity's error relative to the largest series component:
+/// `max_i |v_bem_i - v_series_i| / max_i |v_series_i|`.
 pub fn velocity_error(
-    chi: f64,
-    beta: f64,
-    alpha: f64,
-    r: f64,
-    theta: f64,
+    params: &JanusParams,
+    sing: Singularity,
     bem: &PlanarVelocity,
 ) -> Result<(janus_series::SeriesVelocity, f64), ParticleError> {
-    let v =
-        JanusParticle::new(chi, beta, 1.0)?.velocity(alpha, r, theta, &SeriesOptions::default())?;
+    let v = JanusParticle::new(params.chi(), params.beta(), params.u0())?.velocity(
+        sing.alpha,
+        sing.r,
+        sing.theta,
+        &SeriesOptions::default(),
+    )?;
     let scale = v.velocity.max_abs();
     let d = bem.max_abs_diff(&v.velocity);
     Ok((v, if scale > 0.0 { d / scale } else { d }))

@@ -25,12 +25,12 @@
 use crate::error::ParticleError;
 use crate::frame::Frame;
 use crate::problem::{JanusBem, JanusSolution};
-use janus_bem::element::shape;
+use janus_bem::element::{shape, MappedPoint};
 use janus_bem::field::locate_radial;
 use janus_bem::quadrature::{collapsed_gauss, gauss_legendre, triangle_degree5};
 use janus_bem::stokes::{RigidVelocity, SlipSample, StokesOptions, StokesProblem};
 use janus_bem::BoundarySpace;
-use janus_core::PlanarVelocity;
+use janus_core::{JanusParams, PlanarVelocity};
 use janus_mesh::{janus_sphere, Cap, JanusOptions, QuadMesh, Shape};
 use nalgebra::{Point3, Vector3, Vector6};
 use rayon::prelude::*;
@@ -54,6 +54,20 @@ struct ByPartsPoint {
     /// Laplace element containing the point's radial projection, and its shape functions there.
     c_element: usize,
     c_shape: [f64; 6],
+}
+
+impl ByPartsPoint {
+    /// The point `m` of Stokes element `e` with `C` from the same element (the Laplace mesh is the Stokes
+    /// mesh; [`by_parts_rule`] relocates the points otherwise).
+    fn on_own_element(e: usize, m: &MappedPoint, weight: [f64; 6]) -> Self {
+        Self {
+            element: e,
+            x: m.x,
+            weight,
+            c_element: e,
+            c_shape: m.shape.n,
+        }
+    }
 }
 
 /// Which mesh the Stokes problem lives on.
@@ -148,13 +162,7 @@ fn by_parts_rule(
                     / (2.0 * h);
                 weight[k] = -w * (a_xi.dot(&d_xi) + a_eta.dot(&d_eta));
             }
-            out.push(ByPartsPoint {
-                element: e,
-                x: m.x,
-                weight,
-                c_element: e,
-                c_shape: m.shape.n,
-            });
+            out.push(ByPartsPoint::on_own_element(e, &m, weight));
         }
         for (ia, ib) in [(0, 1), (1, 2), (2, 0)] {
             let (pa, pb): ([f64; 2], [f64; 2]) = (corners[ia], corners[ib]);
@@ -169,13 +177,7 @@ fn by_parts_rule(
                 for (k, f) in modes.iter().enumerate() {
                     weight[k] = w * traction_at(space, f, e, &m.shape.n).dot(&nu);
                 }
-                out.push(ByPartsPoint {
-                    element: e,
-                    x: m.x,
-                    weight,
-                    c_element: e,
-                    c_shape: m.shape.n,
-                });
+                out.push(ByPartsPoint::on_own_element(e, &m, weight));
             }
         }
     }
@@ -210,12 +212,8 @@ impl StokesRoute {
         let lap = bem.operator().space();
         let space = match mesh {
             StokesMesh::Same => lap.clone(),
-            StokesMesh::Janus { .. } if !bem.is_sphere() => {
-                return Err(ParticleError::InvalidParameter {
-                    name: "stokes mesh",
-                    value: 0.0,
-                    reason: "a Janus sphere mesh for the Stokes problem needs the built-in sphere; use StokesMesh::Same for a general mesh",
-                })
+            StokesMesh::Janus { level, .. } if !bem.is_sphere() => {
+                return Err(ParticleError::StokesMeshNeedsSphere { level })
             }
             StokesMesh::Janus {
                 level,
@@ -267,24 +265,18 @@ impl StokesRoute {
         &self.problem
     }
 
-    /// The slip of `sol` for mobility ratio `beta` at the 7-point rule of every element, mesh frame.
+    /// The slip of `sol` for the particle `params` (its mobility ratio; units of its `U0`) at the
+    /// 7-point rule of every element, mesh frame.
     pub fn slip_samples(
         &self,
         sol: &JanusSolution<'_>,
-        beta: f64,
+        params: &JanusParams,
     ) -> Result<Vec<SlipSample>, ParticleError> {
-        if !beta.is_finite() {
-            return Err(ParticleError::InvalidParameter {
-                name: "beta",
-                value: beta,
-                reason: "must be finite",
-            });
-        }
+        self.check_chi(params)?;
+        let beta = params.beta();
         if !self.same {
-            return Err(ParticleError::InvalidParameter {
-                name: "stokes mesh",
-                value: 0.0,
-                reason: "the sampled slip needs the Stokes problem on the Laplace mesh",
+            return Err(ParticleError::SampledSlipNeedsSameMesh {
+                stokes_elements: self.problem.space().elements().len(),
             });
         }
         let rule = triangle_degree5();
@@ -314,19 +306,15 @@ impl StokesRoute {
             .collect())
     }
 
-    /// `U` and `Omega` (mesh frame, units `U0` and `U0/a`) by the by-parts rule (module doc).
+    /// `U` and `Omega` (mesh frame, units `U0` and `U0/a`) of the particle `params` (its mobility ratio)
+    /// by the by-parts rule (module doc).
     pub fn rigid_velocity(
         &self,
         sol: &JanusSolution<'_>,
-        beta: f64,
+        params: &JanusParams,
     ) -> Result<RigidVelocity, ParticleError> {
-        if !beta.is_finite() {
-            return Err(ParticleError::InvalidParameter {
-                name: "beta",
-                value: beta,
-                reason: "must be finite",
-            });
-        }
+        self.check_chi(params)?;
+        let beta = params.beta();
         let space = self.problem.space();
         if sol.u.len() != self.laplace_dofs {
             return Err(ParticleError::InvalidParameter {
@@ -366,58 +354,62 @@ impl StokesRoute {
     pub fn rigid_velocity_sampled(
         &self,
         sol: &JanusSolution<'_>,
-        beta: f64,
+        params: &JanusParams,
     ) -> Result<RigidVelocity, ParticleError> {
-        let samples = self.slip_samples(sol, beta)?;
+        let samples = self.slip_samples(sol, params)?;
         Ok(self.problem.velocity_from_samples(&samples)?)
     }
 
-    /// The velocities in the series' global frame, scaled by `u0` (by-parts rule).
+    /// The velocities of the particle `params` in the series' global frame, scaled by its `u0`
+    /// (by-parts rule).
     pub fn velocity(
         &self,
         sol: &JanusSolution<'_>,
-        beta: f64,
-        u0: f64,
+        params: &JanusParams,
     ) -> Result<PlanarVelocity, ParticleError> {
-        let v = self.rigid_velocity(sol, beta)?;
-        Self::to_global(sol, &v, u0)
+        Ok(planar(sol, &self.rigid_velocity(sol, params)?, params))
     }
 
     /// [`StokesRoute::velocity`] with the sampled slip (diagnostic).
     pub fn velocity_sampled(
         &self,
         sol: &JanusSolution<'_>,
-        beta: f64,
-        u0: f64,
+        params: &JanusParams,
     ) -> Result<PlanarVelocity, ParticleError> {
-        let v = self.rigid_velocity_sampled(sol, beta)?;
-        Self::to_global(sol, &v, u0)
+        Ok(planar(
+            sol,
+            &self.rigid_velocity_sampled(sol, params)?,
+            params,
+        ))
     }
 
-    fn to_global(
-        sol: &JanusSolution<'_>,
-        v: &RigidVelocity,
-        u0: f64,
-    ) -> Result<PlanarVelocity, ParticleError> {
-        if !u0.is_finite() {
-            return Err(ParticleError::InvalidParameter {
-                name: "u0",
-                value: u0,
-                reason: "must be finite",
-            });
+    /// The balance chi of `params` is this route's, else [`ParticleError::ChiMismatch`].
+    fn check_chi(&self, params: &JanusParams) -> Result<(), ParticleError> {
+        if params.chi() == self.chi {
+            Ok(())
+        } else {
+            Err(ParticleError::ChiMismatch {
+                params: params.chi(),
+                mesh: self.chi,
+            })
         }
-        let frame = Frame::new(sol.singularity().theta);
-        let u = frame.to_global(&v.u) * u0;
-        let w = frame.to_global(&v.omega) * u0;
-        Ok(PlanarVelocity {
-            u_r: u.x,
-            u_phi: u.y,
-            omega_z: w.z,
-        })
     }
 
     /// The balance chi of the mesh.
     pub fn chi(&self) -> f64 {
         self.chi
+    }
+}
+
+/// A mesh-frame rigid velocity `v` (units of `U0`) as the planar velocity of the series' global frame,
+/// times `params.u0()`.
+fn planar(sol: &JanusSolution<'_>, v: &RigidVelocity, params: &JanusParams) -> PlanarVelocity {
+    let frame = Frame::new(sol.singularity().theta);
+    let u = frame.to_global(&v.u) * params.u0();
+    let w = frame.to_global(&v.omega) * params.u0();
+    PlanarVelocity {
+        u_r: u.x,
+        u_phi: u.y,
+        omega_z: w.z,
     }
 }

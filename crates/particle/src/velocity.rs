@@ -23,7 +23,7 @@ use crate::problem::{c_sin, JanusSolution};
 use janus_bem::integrate::{element_moments, TargetLocation};
 use janus_bem::kernel::{Kernel, Source, Target};
 use janus_bem::quadrature::gauss_legendre;
-use janus_core::PlanarVelocity;
+use janus_core::{JanusParams, PlanarVelocity};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -107,25 +107,17 @@ fn rim_sin(
 }
 
 impl JanusSolution<'_> {
-    /// The reciprocal-theorem velocity for mobility ratio `beta`, scaled by `u0`.
-    pub fn velocity(&self, beta: f64, u0: f64) -> Result<PlanarVelocity, ParticleError> {
-        for (name, value) in [("beta", beta), ("u0", u0)] {
-            if !value.is_finite() {
-                return Err(ParticleError::InvalidParameter {
-                    name,
-                    value,
-                    reason: "must be finite",
-                });
-            }
-        }
+    /// The reciprocal-theorem velocity of the particle `params` (mobility ratio `beta`, scaled by `u0`;
+    /// its chi must be the mesh's).
+    pub fn velocity(&self, params: &JanusParams) -> Result<PlanarVelocity, ParticleError> {
+        self.check_chi(params)?;
+        let (beta, u0) = (params.beta(), params.u0());
+        let space = self.bem.operator().space();
         if !self.bem.is_sphere() {
-            return Err(ParticleError::InvalidParameter {
-                name: "Eq. 3",
-                value: 0.0,
-                reason: "the reciprocal-theorem formulas of Eq. 3 hold for the unit sphere only; use the Stokes resistance route for a general mesh",
+            return Err(ParticleError::Eq3NeedsSphere {
+                elements: space.elements().len(),
             });
         }
-        let space = self.bem.operator().space();
         let alpha = self.sing.alpha;
         let nb = space.order().nodes();
         // S_E, S_A.

@@ -289,7 +289,7 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
     let mut dofs = (bem.dofs(), 0);
     if scene.velocities {
         if p.mesh.is_none() {
-            velocities.bem_eq3 = Some(sol.velocity(p.beta, p.u0)?);
+            velocities.bem_eq3 = Some(sol.velocity(&JanusParams::new(p.chi, p.beta, p.u0)?)?);
         } else {
             // A general body: the Stokes resistance route on the particle's own mesh (Eq. 3 is
             // sphere-only).
@@ -298,7 +298,8 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
             let route = StokesRoute::with_mesh(&bem, StokesMesh::Same, &opts)?;
             times.stokes_setup_s = t.elapsed().as_secs_f64();
             dofs.1 = route.problem().space().n_dofs();
-            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?);
+            velocities.stokes_by_parts =
+                Some(route.velocity(&sol, &JanusParams::new(p.chi, p.beta, p.u0)?)?);
         }
     }
     let mut surface = if scene.surface {
@@ -458,7 +459,8 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         let problem = route.problem();
         dofs.1 = problem.space().n_dofs();
         if scene.velocities {
-            velocities.stokes_by_parts = Some(route.velocity(&sol, p.beta, p.u0)?);
+            velocities.stokes_by_parts =
+                Some(route.velocity(&sol, &JanusParams::new(p.chi, p.beta, p.u0)?)?);
         }
         let t = Instant::now();
         // On rim layers (the Laplace mesh carries the flow) the P2 interpolant's gradient beats the

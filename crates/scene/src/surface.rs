@@ -47,7 +47,7 @@ pub fn surface_field(
     beta: f64,
     u0: f64,
 ) -> Result<SurfaceField, SceneError> {
-    let nodal = sol.nodal_fields(beta)?;
+    let nodal = sol.nodal_fields(&janus_core::JanusParams::new(sol.chi(), beta, u0)?)?;
     let mut triangles = Vec::new();
     let mut triangle_caps = Vec::new();
     for (e, d) in space.elements().iter().enumerate() {

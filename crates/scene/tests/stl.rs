@@ -165,6 +165,8 @@ fn from_mesh_needs_caps_and_refuses_eq3() {
             theta: 0.0,
         })
         .unwrap();
-    let e = sol.velocity(1.0, 1.0).unwrap_err();
+    let e = sol
+        .velocity(&janus_core::JanusParams::new(0.1, 1.0, 1.0).unwrap())
+        .unwrap_err();
     assert!(e.to_string().contains("Eq. 3"), "{e}");
 }

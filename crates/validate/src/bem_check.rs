@@ -79,7 +79,10 @@ fn velocity_on(bem: &JanusBem, case: &Case) -> Result<[f64; 3], ValidateError> {
         r: case.r,
         theta: case.theta,
     })?;
-    let v = sol.velocity(case.beta, case.u0)?;
+    let v = sol.velocity(
+        &janus_core::JanusParams::new(case.chi, case.beta, case.u0)
+            .map_err(janus_particle::ParticleError::from)?,
+    )?;
     Ok([v.u_r, v.u_phi, v.omega_z])
 }
 

@@ -300,7 +300,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
             let result = cache.get(&key).and_then(|bem| {
                 let sol = bem.solve(sing)?;
                 let v = match args.route {
-                    Route::Eq3 => sol.velocity(beta, u0)?,
+                    Route::Eq3 => sol.velocity(&JanusParams::new(chi, beta, u0)?)?,
                     Route::Resistance | Route::Full => {
                         let route = routes.entry(key.clone()).or_insert_with(|| {
                             let mesh = StokesMesh::Janus {
@@ -314,7 +314,7 @@ fn velocity(args: &BatchArgs) -> Result<ExitCode> {
                         if args.route == Route::Full {
                             full_route_velocity(route, &sol, JanusParams::new(chi, beta, u0)?)?
                         } else {
-                            route.velocity(&sol, beta, u0)?
+                            route.velocity(&sol, &JanusParams::new(chi, beta, u0)?)?
                         }
                     }
                 };

@@ -24,13 +24,13 @@ pub fn target(
 ) -> Result<RigidVelocity, ParticleError> {
     if sol.bem.is_sphere() {
         // In the plane of motion: U_z = Omega_x = Omega_y = 0 by the mirror symmetry z -> -z.
-        let v = sol.velocity(params.beta(), params.u0())?;
+        let v = sol.velocity(&params)?;
         Ok(RigidVelocity {
             u: sol.frame.to_mesh(&Vector3::new(v.u_r, v.u_phi, 0.0)),
             omega: sol.frame.to_mesh(&Vector3::new(0.0, 0.0, v.omega_z)),
         })
     } else {
-        let by_parts = route.rigid_velocity(sol, params.beta())?;
+        let by_parts = route.rigid_velocity(sol, &params)?;
         Ok(RigidVelocity {
             u: by_parts.u * params.u0(),
             omega: by_parts.omega * params.u0(),

@@ -50,7 +50,7 @@ pub fn cap_projected(
         .par_iter()
         .map(|q| {
             let (ts, ps) = angles(&q.point.x);
-            let s = sol.slip_on_cap(ts, ps, params.beta(), emitting[q.point.element], gradient)?;
+            let s = sol.slip_on_cap(ts, ps, &params, emitting[q.point.element], gradient)?;
             Ok(sol.frame.to_mesh(&s) * params.u0())
         })
         .collect::<Result<_, ParticleError>>()?;

@@ -13,7 +13,7 @@
 
 use super::sections::Section;
 use janus_bem::stokes::StokesOptions;
-use janus_core::MarkdownTable;
+use janus_core::{JanusParams, MarkdownTable};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::{velocity_error, JanusBem, MeshSpec, ParticleError, Singularity};
 use std::f64::consts::PI;
@@ -94,13 +94,15 @@ pub fn run(o: &JanusTargetOptions) -> Result<(Section, String), ParticleError> {
                     continue;
                 }
                 let t2 = Instant::now();
-                let sol = bem.solve(Singularity { alpha, r, theta })?;
-                let v = route.velocity(&sol, beta, 1.0)?;
+                let params = JanusParams::new(chi, beta, 1.0)?;
+                let sing = Singularity { alpha, r, theta };
+                let sol = bem.solve(sing)?;
+                let v = route.velocity(&sol, &params)?;
                 let tc = t2.elapsed().as_secs_f64();
                 per_config.push(tc);
-                let e3 = sol.velocity(beta, 1.0)?;
-                let (series, e) = velocity_error(chi, beta, alpha, r, theta, &v)?;
-                let (_, e_eq3) = velocity_error(chi, beta, alpha, r, theta, &e3)?;
+                let e3 = sol.velocity(&params)?;
+                let (series, e) = velocity_error(&params, sing, &v)?;
+                let (_, e_eq3) = velocity_error(&params, sing, &e3)?;
                 worst = worst.max(e);
                 worst_eq3 = worst_eq3.max(e_eq3);
                 t.row([

@@ -16,7 +16,7 @@
 use super::mesh::observed_order;
 use super::sections::Section;
 use janus_bem::Order;
-use janus_core::MarkdownTable;
+use janus_core::{JanusParams, MarkdownTable};
 use janus_particle::{velocity_error, JanusBem, MeshSpec, ParticleError, Singularity};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -108,14 +108,15 @@ fn velocity_table(
         "order",
         "total s",
     ]);
+    let params = JanusParams::new(chi, beta, 1.0)?;
     let mut prev = None;
     let mut series = None;
     for (name, spec) in specs {
         let t0 = Instant::now();
         let bem = JanusBem::new(chi, spec)?;
-        let b = bem.solve(sing)?.velocity(beta, 1.0)?;
+        let b = bem.solve(sing)?.velocity(&params)?;
         let total = t0.elapsed().as_secs_f64();
-        let (v, err) = velocity_error(chi, beta, 1.0, r, theta, &b)?;
+        let (v, err) = velocity_error(&params, sing, &b)?;
         series = Some(v);
         let n = bem.dofs();
         t.row([

@@ -152,8 +152,8 @@ fn row(chi: f64, variant: Variant, level: u32) -> Result<MeshRow, ParticleError>
     let bem = JanusBem::new(chi, &variant.spec(level))?;
     let sol = bem.solve(sing)?;
     let e = sol.surface_errors(true)?;
-    let v = sol.velocity(BETA, 1.0)?;
-    let (_, velocity) = velocity_error(chi, BETA, ALPHA, R, THETA, &v)?;
+    let v = sol.velocity(&janus_core::JanusParams::new(chi, BETA, 1.0)?)?;
+    let (_, velocity) = velocity_error(&janus_core::JanusParams::new(chi, BETA, 1.0)?, sing, &v)?;
     Ok(MeshRow {
         chi,
         variant,

@@ -161,7 +161,9 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
             let t = Instant::now();
             let bem = JanusBem::new(CHI, &spec)?;
             let solve = || -> Result<[f64; 3], SpeedError> {
-                let v = bem.solve(sing).and_then(|s| s.velocity(BETA, 1.0))?;
+                let v = bem
+                    .solve(sing)
+                    .and_then(|s| s.velocity(&janus_core::JanusParams::new(CHI, BETA, 1.0)?))?;
                 Ok([v.u_r, v.u_phi, v.omega_z])
             };
             let v = solve()?;

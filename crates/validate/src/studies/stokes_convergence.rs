@@ -20,7 +20,7 @@ use janus_bem::stokes::{
     FlowField, FlowOptions, SlipData, StokesOptions, StokesProblem, SurfacePoint,
 };
 use janus_bem::{BemError, BoundarySpace, GmresOptions};
-use janus_core::{MarkdownTable, PlanarVelocity};
+use janus_core::{JanusParams, MarkdownTable, PlanarVelocity};
 use janus_exact::prolate_spheroid::drag_factors;
 use janus_exact::Squirmer;
 use janus_mesh::{
@@ -49,6 +49,9 @@ pub enum StokesConvergenceError {
     /// The series reference.
     #[error(transparent)]
     Series(#[from] SeriesError),
+    /// Particle parameters out of range.
+    #[error(transparent)]
+    Params(#[from] janus_core::ParamError),
     /// The Stokes problem has no traction for a rigid mode.
     #[error("the Stokes problem has no traction for rigid mode {mode}")]
     MissingMode {
@@ -354,12 +357,13 @@ fn janus_table(levels: &[(u32, StokesMesh)]) -> Res<Section> {
                 &SeriesOptions::default(),
             )?;
             let t2 = Instant::now();
+            let params = JanusParams::new(chi, beta, 1.0)?;
             let sol = bem.solve(Singularity { alpha, r, theta })?;
-            let v = route.velocity(&sol, beta, 1.0)?;
+            let v = route.velocity(&sol, &params)?;
             let tc = t2.elapsed().as_secs_f64();
-            let e3 = sol.velocity(beta, 1.0)?;
+            let e3 = sol.velocity(&params)?;
             let vs = if mesh == StokesMesh::Same {
-                Some(route.velocity_sampled(&sol, beta, 1.0)?)
+                Some(route.velocity_sampled(&sol, &params)?)
             } else {
                 None
             };
@@ -571,16 +575,17 @@ fn case_matrix(laplace_level: u32, mesh: StokesMesh) -> Res<Section> {
             let (mut es, mut e3, mut ed, mut tsum, mut count) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0);
             let (mut abs_s, mut abs_d) = (0.0f64, 0.0f64);
             for beta in [-2.0, 0.0, 5.0] {
+                let params = JanusParams::new(chi, beta, 1.0)?;
                 let p = JanusParticle::new(chi, beta, 1.0)?;
                 for alpha in [-10.0, 10.0] {
                     for theta in [0.0, 0.3 * PI, 0.5 * PI, PI] {
                         let s = p.velocity(alpha, r, theta, &SeriesOptions::default())?;
                         let t1 = Instant::now();
                         let sol = bem.solve(Singularity { alpha, r, theta })?;
-                        let v = route.velocity(&sol, beta, 1.0)?;
+                        let v = route.velocity(&sol, &params)?;
                         tsum += t1.elapsed().as_secs_f64();
                         count += 1;
-                        let q = sol.velocity(beta, 1.0)?;
+                        let q = sol.velocity(&params)?;
                         let scale = s.velocity.max_abs();
                         let (vs, vq) = (v.max_abs_diff(&s.velocity), v.max_abs_diff(&q));
                         es = es.max(vs / scale);
