@@ -234,25 +234,43 @@ pub fn element_moments<K: Kernel>(
     location: TargetLocation,
     opts: &QuadratureOptions,
 ) -> [K::Value; 6] {
-    let nb = elem.geom.order.nodes();
-    let mut out = [K::Value::zero(); 6];
     match location {
-        TargetLocation::On(p) => {
-            let rule = singular_rule(p, opts.singular_points);
-            accumulate(
-                kernel,
-                target,
-                &map_rule(&elem.geom, &FULL, &rule),
-                nb,
-                &mut out,
-            );
+        TargetLocation::On(p) => rule_moments(
+            kernel,
+            target,
+            elem,
+            &singular_rule(p, opts.singular_points),
+        ),
+        TargetLocation::Off => {
+            let nb = elem.geom.order.nodes();
+            let mut out = [K::Value::zero(); 6];
+            match elem.off_rule(&target.x, opts) {
+                OffRule::Far => accumulate(kernel, target, &elem.far, nb, &mut out),
+                OffRule::Mid => accumulate(kernel, target, &elem.mid, nb, &mut out),
+                OffRule::Adaptive => {
+                    adaptive(kernel, target, &elem.geom, &FULL, 0, opts, nb, &mut out)
+                }
+            }
+            out
         }
-        TargetLocation::Off => match elem.off_rule(&target.x, opts) {
-            OffRule::Far => accumulate(kernel, target, &elem.far, nb, &mut out),
-            OffRule::Mid => accumulate(kernel, target, &elem.mid, nb, &mut out),
-            OffRule::Adaptive => adaptive(kernel, target, &elem.geom, &FULL, 0, opts, nb, &mut out),
-        },
     }
+}
+
+/// The moments `m_a` of a rule on the reference triangle, mapped onto the whole element.
+fn rule_moments<K: Kernel>(
+    kernel: &K,
+    target: &Target,
+    elem: &PreparedElement,
+    rule: &[RefPoint],
+) -> [K::Value; 6] {
+    let mut out = [K::Value::zero(); 6];
+    accumulate(
+        kernel,
+        target,
+        &map_rule(&elem.geom, &FULL, rule),
+        elem.geom.order.nodes(),
+        &mut out,
+    );
     out
 }
 
@@ -306,17 +324,7 @@ pub fn element_moments_reference<K: Kernel>(
     elem: &PreparedElement,
     p: [f64; 2],
 ) -> [K::Value; 6] {
-    let nb = elem.geom.order.nodes();
-    let mut out = [K::Value::zero(); 6];
-    let rule = crate::quadrature::duffy_rule(p, 64);
-    accumulate(
-        kernel,
-        target,
-        &map_rule(&elem.geom, &FULL, &rule),
-        nb,
-        &mut out,
-    );
-    out
+    rule_moments(kernel, target, elem, &crate::quadrature::duffy_rule(p, 64))
 }
 
 #[cfg(test)]

@@ -36,6 +36,18 @@ fn squirmer_slip(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
     Squirmer::two_mode(b1, b2).slip(x)
 }
 
+/// The exact-sphere problem on the icosahedron level 1 and the squirmer slip at its nodes.
+fn squirmer_on_icosphere(b1: f64, b2: f64) -> (StokesProblem, Vec<Vector3<f64>>) {
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let nodal = p
+        .space()
+        .nodes()
+        .iter()
+        .map(|x| squirmer_slip(&x.coords, b1, b2))
+        .collect();
+    (p, nodal)
+}
+
 /// Blake (1971), lab frame, swimming along +z with `U = 2 B1 / 3`.
 fn blake(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
     Squirmer::two_mode(b1, b2).velocity(x)
@@ -312,13 +324,8 @@ fn gmres_iterations_are_moderate() {
 #[test]
 fn per_element_continuous_slip_equals_the_nodal_path() {
     let (b1, b2) = (1.0, 0.7);
-    let p = problem(SphereKind::Icosahedron, 1, true);
+    let (p, nodal) = squirmer_on_icosphere(b1, b2);
     let s = p.space();
-    let nodal: Vec<Vector3<f64>> = s
-        .nodes()
-        .iter()
-        .map(|x| squirmer_slip(&x.coords, b1, b2))
-        .collect();
     let per: Vec<[Vector3<f64>; 6]> = s.elements().iter().map(|d| d.map(|j| nodal[j])).collect();
     let a = p.solve_full(&SlipData::Nodal(&nodal)).unwrap();
     let b = p.solve_full(&SlipData::PerElement(&per)).unwrap();
@@ -353,13 +360,8 @@ fn per_element_continuous_slip_equals_the_nodal_path() {
 #[test]
 fn flow_fast_path_equals_the_moment_path() {
     let (b1, b2) = (1.0, 0.7);
-    let p = problem(SphereKind::Icosahedron, 1, true);
+    let (p, nodal) = squirmer_on_icosphere(b1, b2);
     let s = p.space();
-    let nodal: Vec<Vector3<f64>> = s
-        .nodes()
-        .iter()
-        .map(|x| squirmer_slip(&x.coords, b1, b2))
-        .collect();
     // A per-element slip that jumps across every edge (each element's own constant added).
     let per: Vec<[Vector3<f64>; 6]> = s
         .elements()
@@ -426,75 +428,6 @@ fn per_element_double_layer_of_a_rigid_motion_vanishes_outside() {
         // near-singular part there), round-off far away.
         assert!(v.norm() < 2e-4, "{x:?}: {v:?}");
     }
-}
-
-/// `U` error 4.9e-6 and worst field error 3.0e-2 (r = 1.1) measured at Janus level 1; twice that.
-const TOL_U_JUMP: f64 = 1e-5;
-const TOL_FIELD_JUMP: f64 = 6e-2;
-
-/// A slip that jumps at the equator of a rim-conforming Janus mesh, `u_theta = s sin(theta)` with
-/// `s = 1` on `z > 0` and `s = beta` below, given per element (each element its own side's values),
-/// against Lamb's exact solution of the same slip (squirmer modes
-/// `B_n = (2n+1)/4 int_-1^1 (1 - x^2) P_n'(x) s(x) dx`, polynomial on each half, so Gauss is exact):
-/// `U = (1 + beta) / 3`. The nodal interpolant (mean at the rim) is off by 9 % in `U` at this level.
-#[test]
-fn per_element_slip_with_a_jump_matches_lamb() {
-    let beta = -2.0;
-    let flat = janus_mesh::janus_sphere(&janus_mesh::JanusOptions::new(0.0, 1)).unwrap();
-    let q = QuadMesh::from_flat(&flat, &Shape::JanusSphere { chi: 0.0 }).unwrap();
-    let space = BoundarySpace::quadratic_on_sphere(
-        &q,
-        Point3::origin(),
-        1.0,
-        &QuadratureOptions::default(),
-    )
-    .unwrap();
-    let p = StokesProblem::new(space, &StokesOptions::default().fast_quadrature()).unwrap();
-    let s = p.space();
-    let slip = |x: &Vector3<f64>, upper: bool| {
-        let n = x.normalize();
-        let st = (1.0 - n.z * n.z).max(0.0).sqrt();
-        let phi = n.y.atan2(n.x);
-        let sgn = if upper { 1.0 } else { beta };
-        Vector3::new(n.z * phi.cos(), n.z * phi.sin(), -st) * (sgn * st)
-    };
-    let per: Vec<[Vector3<f64>; 6]> = s
-        .elements()
-        .iter()
-        .zip(s.prepared())
-        .map(|(d, el)| d.map(|j| slip(&s.nodes()[j].coords, el.centre.z > 0.0)))
-        .collect();
-    let full = p.solve_full(&SlipData::PerElement(&per)).unwrap();
-    let nmax = 80;
-    // u_theta = s sin(theta) = s sqrt(1 - x^2), s = 1 on x > 0 and beta below.
-    let lamb = Squirmer::from_slip_in_cos_theta(
-        |x: f64| (if x > 0.0 { 1.0 } else { beta }) * (1.0 - x * x).max(0.0).sqrt(),
-        &[(0.0, 1.0), (-1.0, 0.0)],
-        nmax,
-        &crate::quadrature::gauss_legendre(60),
-    );
-    let b = &lamb.modes;
-    let exact_u = (1.0 + beta) / 3.0;
-    assert!((2.0 / 3.0 * b[1] - exact_u).abs() < 1e-13, "B1 {}", b[1]);
-    assert!(
-        (full.velocity.u - Vector3::z() * exact_u).norm() < TOL_U_JUMP,
-        "U {:?}",
-        full.velocity.u
-    );
-    let ff = FlowField::new(&p, &full, &FlowOptions::default());
-    let mut worst: f64 = 0.0;
-    for r in [1.1, 2.0, 5.0] {
-        for th in [0.3f64, 1.0, 2.2, 2.9] {
-            let x = Vector3::new(th.sin() * 0.8, th.sin() * 0.6, th.cos()) * r;
-            let want = lamb.velocity(&x);
-            let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
-            worst = worst.max(e);
-        }
-    }
-    assert!(
-        worst < TOL_FIELD_JUMP,
-        "worst relative field error {worst:e}"
-    );
 }
 
 /// The mass matrix on unknowns of one's own numbering ([`adjoint::MassMatrix::with_unknowns`]) against

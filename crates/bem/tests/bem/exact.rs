@@ -32,6 +32,11 @@ fn exact_space(level: u32) -> BoundarySpace {
     .unwrap()
 }
 
+/// `P_l(cos theta)` at every node of `s`.
+fn legendre_at_nodes(s: &BoundarySpace, l: usize) -> Vec<f64> {
+    s.nodes().iter().map(|x| legendre_p(l, x.z)).collect()
+}
+
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
@@ -54,7 +59,7 @@ fn double_layer_of_one_is_minus_one_half_and_single_layer_eigenvalues_are_one_ov
         assert!(k_err < 2e-8, "level {level}: max |K1 + 1/2| = {k_err:e}");
         let mut e: f64 = 0.0;
         for l in 0..=4 {
-            let p: Vec<f64> = s.nodes().iter().map(|x| legendre_p(l, x.z)).collect();
+            let p = legendre_at_nodes(&s, l);
             let vp = matvec(&op.components[0], &p);
             let want: Vec<f64> = p.iter().map(|v| v * single_layer_eigenvalue(l)).collect();
             e = e.max(max_abs_diff(&vp, &want));
@@ -77,7 +82,7 @@ fn neumann_data_p_l_gives_minus_p_l_over_l_plus_1() {
         let mut e: f64 = 0.0;
         for l in 0..=4 {
             let nodes = op.space().nodes();
-            let g: Vec<f64> = nodes.iter().map(|x| legendre_p(l, x.z)).collect();
+            let g = legendre_at_nodes(op.space(), l);
             let sol = op.solve(&NeumannData::nodal(g)).unwrap();
             assert!(sol.residual < 1e-12);
             let want: Vec<f64> = nodes

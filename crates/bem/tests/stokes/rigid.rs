@@ -1,6 +1,6 @@
 //! Exact Stokes answers: the squirmer's field (Blake 1971) near and far, the prolate spheroid's
-//! resistance (Oberbeck; Chwang and Wu 1975), and the two routes to (U, Omega). References from
-//! janus-exact.
+//! resistance (Oberbeck; Chwang and Wu 1975), the two routes to (U, Omega), and a slip that jumps at
+//! the equator against Lamb's solution. References from janus-exact.
 
 use janus_bem::integrate::QuadratureOptions;
 use janus_bem::stokes::{
@@ -9,8 +9,10 @@ use janus_bem::stokes::{
 use janus_bem::BoundarySpace;
 use janus_exact::{prolate_spheroid, Squirmer};
 use janus_mesh::{sphere, spheroid, QuadMesh, Shape, SphereKind, SphereOptions, SpheroidOptions};
-use nalgebra::{Point3, Vector3};
+use nalgebra::Vector3;
 use std::f64::consts::PI;
+
+use super::exact_sphere_problem;
 
 #[test]
 fn squirmer_on_the_exact_sphere_velocity_and_field() {
@@ -20,14 +22,7 @@ fn squirmer_on_the_exact_sphere_velocity_and_field() {
     })
     .unwrap();
     let q = QuadMesh::from_flat(&flat, &Shape::Sphere).unwrap();
-    let space = BoundarySpace::quadratic_on_sphere(
-        &q,
-        Point3::origin(),
-        1.0,
-        &QuadratureOptions::default(),
-    )
-    .unwrap();
-    let p = StokesProblem::new(space, &StokesOptions::default().fast_quadrature()).unwrap();
+    let p = exact_sphere_problem(&q);
     let squirmer = Squirmer::two_mode(-0.8, 1.3);
     let f = |s: &SurfacePoint| squirmer.slip(&s.x);
     let u = Vector3::z() * squirmer.speed();
@@ -102,4 +97,66 @@ fn prolate_spheroid_resistance_along_and_across() {
     assert!((rec.u - full.velocity.u).norm() < 1e-3 * scale);
     assert!((rec.omega - full.velocity.omega).norm() < 1e-3 * scale);
     assert!(full.net_force.iter().all(|v| v.abs() < 1e-8));
+}
+
+/// `U` error 4.9e-6 and worst field error 3.0e-2 (r = 1.1) measured at Janus level 1; twice that.
+const TOL_U_JUMP: f64 = 1e-5;
+const TOL_FIELD_JUMP: f64 = 6e-2;
+
+/// A slip that jumps at the equator of a rim-conforming Janus mesh, `u_theta = s sin(theta)` with
+/// `s = 1` on `z > 0` and `s = beta` below, given per element (each element its own side's values),
+/// against Lamb's exact solution of the same slip (squirmer modes
+/// `B_n = (2n+1)/4 int_-1^1 (1 - x^2) P_n'(x) s(x) dx`, polynomial on each half, so Gauss is exact):
+/// `U = (1 + beta) / 3`. The nodal interpolant (mean at the rim) is off by 9 % in `U` at this level.
+#[test]
+fn per_element_slip_with_a_jump_matches_lamb() {
+    let beta = -2.0;
+    let flat = janus_mesh::janus_sphere(&janus_mesh::JanusOptions::new(0.0, 1)).unwrap();
+    let q = QuadMesh::from_flat(&flat, &Shape::JanusSphere { chi: 0.0 }).unwrap();
+    let p = exact_sphere_problem(&q);
+    let s = p.space();
+    let slip = |x: &Vector3<f64>, upper: bool| {
+        let n = x.normalize();
+        let st = (1.0 - n.z * n.z).max(0.0).sqrt();
+        let phi = n.y.atan2(n.x);
+        let sgn = if upper { 1.0 } else { beta };
+        Vector3::new(n.z * phi.cos(), n.z * phi.sin(), -st) * (sgn * st)
+    };
+    let per: Vec<[Vector3<f64>; 6]> = s
+        .elements()
+        .iter()
+        .zip(s.prepared())
+        .map(|(d, el)| d.map(|j| slip(&s.nodes()[j].coords, el.centre.z > 0.0)))
+        .collect();
+    let full = p.solve_full(&SlipData::PerElement(&per)).unwrap();
+    let nmax = 80;
+    // u_theta = s sin(theta) = s sqrt(1 - x^2), s = 1 on x > 0 and beta below.
+    let lamb = Squirmer::from_slip_in_cos_theta(
+        |x: f64| (if x > 0.0 { 1.0 } else { beta }) * (1.0 - x * x).max(0.0).sqrt(),
+        &[(0.0, 1.0), (-1.0, 0.0)],
+        nmax,
+        &janus_bem::quadrature::gauss_legendre(60),
+    );
+    let b = &lamb.modes;
+    let exact_u = (1.0 + beta) / 3.0;
+    assert!((2.0 / 3.0 * b[1] - exact_u).abs() < 1e-13, "B1 {}", b[1]);
+    assert!(
+        (full.velocity.u - Vector3::z() * exact_u).norm() < TOL_U_JUMP,
+        "U {:?}",
+        full.velocity.u
+    );
+    let ff = FlowField::new(&p, &full, &FlowOptions::default());
+    let mut worst: f64 = 0.0;
+    for r in [1.1, 2.0, 5.0] {
+        for th in [0.3f64, 1.0, 2.2, 2.9] {
+            let x = Vector3::new(th.sin() * 0.8, th.sin() * 0.6, th.cos()) * r;
+            let want = lamb.velocity(&x);
+            let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
+            worst = worst.max(e);
+        }
+    }
+    assert!(
+        worst < TOL_FIELD_JUMP,
+        "worst relative field error {worst:e}"
+    );
 }
