@@ -10,6 +10,12 @@
 //! [`assemble`] is generic over [`Kernel`]: a kernel with `LEN` scalar components yields `LEN` matrices
 //! (a 3x3 tensor kernel, `LEN = 9`, yields the blocks of the 3N x 3N operator).
 //! [`entry_reference`] recomputes one entry by the slow polar rule (tests).
+//!
+//! Tested by: this module's tests
+//! (`double_layer_of_a_constant_is_minus_one_half_and_v_has_eigenvalues_one_over_2l_plus_1`,
+//! `double_layer_of_one_is_exactly_minus_one_half_at_smooth_points_of_the_discrete_surface`,
+//! `fast_entries_match_the_slow_reference` against [`entry_reference`]) and
+//! `crates/bem/tests/bem/exact.rs` (single-layer eigenvalues on the exact sphere).
 
 use crate::integrate::{
     element_moments, element_moments_reference, NodeSingularRules, TargetLocation,

@@ -10,6 +10,10 @@
 //! The geometry map is `x(xi, eta) = sum_a N_a(xi, eta) x_a` with the same basis as the unknown
 //! (isoparametric). The area vector `x_xi x x_eta` has length `|J|` (so `dS = |J| dxi deta`) and points
 //! OUT of the body for counter-clockwise (seen from outside) node order, the mesh crate's convention.
+//!
+//! Tested by: this module's tests (`shape_functions_interpolate_and_sum_to_one`,
+//! `derivatives_match_central_differences`,
+//! `surface_gradient_of_a_linear_function_is_its_tangential_projection`).
 
 use nalgebra::{Point3, Vector3};
 

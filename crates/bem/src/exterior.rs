@@ -23,6 +23,10 @@
 //! nodal interpolant plus one constant per element group ([`NeumannData`]): the group constants are
 //! integrated exactly (`V 1_g` columns from the assembly), so a flux that jumps across a group boundary
 //! is not smeared.
+//!
+//! Tested by: `crates/bem/tests/bem/exact.rs` (`neumann_data_p_l_gives_minus_p_l_over_l_plus_1`: the
+//! eigen-relation above; `uniform_flux_sphere_has_c_equal_one_over_r`: a group constant;
+//! `gmres_matches_lu_and_reports_its_residual`).
 
 use crate::assembly::assemble;
 use crate::error::BemError;

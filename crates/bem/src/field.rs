@@ -5,6 +5,12 @@
 //! with the adaptive element integrals of [`crate::integrate`] so that accuracy holds as `x` approaches
 //! `S` (tested down to distances of 1e-6 element sizes). Surface gradient on an element:
 //! `grad_s u = sum_ij g^{ij} (du/dxi_j) t_i` from the interpolant ([`crate::element::MappedPoint`]).
+//!
+//! Tested by: `crates/bem/tests/bem/exact.rs` (`exterior_fast_path_equals_the_moment_path`, the
+//! representation formula against the exact exterior harmonics), `crates/bem/src/element.rs` tests (the
+//! surface gradient of a linear function), the root `tests/bem/particle.rs`
+//! (`point_source_converges_at_order_three_in_c_and_recovered_gradient_beats_the_interpolant`: the
+//! recovered gradient).
 
 use crate::error::BemError;
 use crate::exterior::NeumannData;

@@ -13,6 +13,10 @@
 //!   against adaptive subdivision).
 //!
 //! Generic over [`Kernel`]: scalar, multi-scalar and tensor kernels share every rule.
+//!
+//! Tested by: this module's tests (`singular_rule_matches_duffy_reference_on_curved_element`,
+//! `interior_singular_point_matches_duffy_reference` against [`element_moments_reference`],
+//! `near_singular_accuracy_holds_as_the_target_approaches`).
 
 use crate::element::{ElementGeometry, Order};
 use crate::kernel::{Kernel, KernelValue, Source, Target};

@@ -14,6 +14,10 @@
 //! With this sign the double layer of the constant 1, `K1(x) = int_S dG/dn_y dS_y`, is `-1` inside the
 //! body, `0` outside, and `-1/2` at a smooth point of `S` (Gauss's solid-angle identity; tested). On the
 //! unit sphere `(x - y) . n_y = -|x - y|^2 / 2`, so `dG/dn_y = -G/2` there and `K = -V/2` exactly.
+//!
+//! Tested by: this module's tests (`pair_equals_the_two_scalar_kernels_and_dg_is_a_derivative`); `K1 =
+//! -1/2` and `K = -V/2` on the sphere: `crates/bem/tests/bem/exact.rs`, `crates/bem/src/assembly.rs`
+//! tests.
 
 use nalgebra::Vector3;
 use std::f64::consts::PI;

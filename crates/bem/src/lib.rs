@@ -17,6 +17,10 @@
 //!   `u(x) = (K u)(x) - (V g)(x)` for `x` outside, and on `S` (jump relation `K u -> K u + u/2` from outside)
 //!   `(1/2) u - K u = -V g`.
 //! - Lengths and values are whatever the caller's are: the crate has no units of its own.
+//!
+//! Tested by: `crates/bem/tests/bem/exact.rs` (K 1 = -1/2, single-layer eigenvalues, Neumann data P_l,
+//! uniform flux), `crates/bem/src/assembly.rs` tests (the same on the P2 interpolant and at smooth
+//! points of the discrete surface); the Stokes conventions in [`stokes`].
 
 // Numerical loops index several parallel arrays by basis-function number; iterators would obscure them.
 #![allow(clippy::needless_range_loop)]

@@ -14,6 +14,10 @@
 //!   composite in the angle (split at the corners), Gauss in the radius. Tests compare the two.
 //!
 //! Every rule returns points and weights on `T`; weights sum to `1/2`.
+//!
+//! Tested by: this module's tests (`gauss_legendre_exact_to_degree_2n_minus_1`,
+//! `triangle_rules_exact_for_their_degree`, `singular_rule_matches_duffy_reference_on_inverse_distance`
+//! against [`polar_rule`]).
 
 use std::f64::consts::PI;
 

@@ -3,6 +3,9 @@
 //!
 //! GMRES(m): Arnoldi with modified Gram-Schmidt and Givens rotations (Saad and Schultz 1986); the
 //! residual `|b - A x| / |b|` is recomputed explicitly at every restart and at the end.
+//!
+//! Tested by: this module's tests (`lu_and_gmres_agree_with_the_residual_bound`,
+//! `gmres_reports_non_convergence_with_its_residual`).
 
 use crate::error::BemError;
 use faer::linalg::solvers::{PartialPivLu, Solve};

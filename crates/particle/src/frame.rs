@@ -8,6 +8,10 @@
 //! the singularity (global origin, particle centre at `R R-hat`) sits at
 //! `Q^T (-R R-hat) = -R (sin Theta, 0, cos Theta)` in the mesh frame. The mesh and hence the BEM operator
 //! never move: only the singularity does, so one factorization serves every `(alpha, R, Theta)`.
+//!
+//! Tested by: the root `tests/bem/particle.rs` (`point_source_matches_the_closed_form_neumann_image`:
+//! BEM values at `(theta_s, phi_s)` against the closed form in the global frame),
+//! `crates/scene/tests/surface.rs`.
 
 use nalgebra::{Matrix3, Vector3};
 

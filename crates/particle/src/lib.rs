@@ -23,6 +23,11 @@
 //! sphere: `int_cap grad_s C dS = int_cap 2 C n dS + oint_rim C nu dl` and
 //! `int_cap n x grad_s C dS = oint_rim C t dl` (`nu` the cap's outward conormal, `t` its boundary tangent
 //! with the cap on the left seen from outside). The rim is a ring of mesh edges.
+//!
+//! Tested by: the root `tests/bem/particle.rs` (the point source against the closed-form Neumann image,
+//! orders), `tests/bem/cases.rs` (the case matrix against the series, Eq. 3), `tests/stokes/janus.rs`
+//! (the Stokes route against the series), `crates/scene/tests/flow.rs` (the flow against the exact
+//! squirmer field).
 
 pub mod error;
 pub mod flow;

@@ -1,4 +1,9 @@
 //! Building and solving the Janus concentration problem (paper Eqs. 5-6, SI A1-A4) with [`janus_bem`].
+//!
+//! Tested by: the root `tests/bem/particle.rs` (`point_source_matches_the_closed_form_neumann_image`,
+//! `point_source_converges_at_order_three_in_c_and_recovered_gradient_beats_the_interpolant`,
+//! `bad_scene_parameters_are_typed_errors`), `tests/bem/cases.rs`, `crates/scene/tests/surface.rs`
+//! (`surface_fields_match_the_series`).
 
 use crate::error::ParticleError;
 use crate::frame::{angles, mesh_point, Frame};

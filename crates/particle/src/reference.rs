@@ -3,6 +3,9 @@
 //!
 //! The L2 norms use the 7-point rule of every element ([`JanusSolution::surface_samples`]); the
 //! reference is evaluated at the radial projection of each sample onto the unit sphere.
+//!
+//! Tested by: the root `tests/bem/particle.rs` and `tests/bem/cases.rs` (which use these errors against
+//! their tolerances).
 
 use crate::error::ParticleError;
 use crate::problem::{JanusSolution, Singularity};

@@ -21,6 +21,11 @@
 //!
 //! [`StokesRoute::velocity_sampled`] is the naive alternative (the recovered slip at the 7-point rule
 //! of every element), kept as a diagnostic.
+//!
+//! Tested by: the root `tests/stokes/janus.rs`
+//! (`janus_velocities_through_the_stokes_solver_match_the_series`: by-parts route against the series
+//! and against Eq. 3, `u0` scaling; `janus_velocities_for_unequal_caps`), `crates/scene/tests/stl.rs`
+//! (a general mesh).
 
 use crate::error::ParticleError;
 use crate::frame::Frame;

@@ -17,6 +17,10 @@
 //! edges are projected onto the sphere like the elements), `alpha C_sin` from its exact values with adaptive quadrature
 //! (surface: the near-singular element rules of `janus-bem` with the singularity as target; rim: adaptive
 //! Gauss on each rim edge).
+//!
+//! Tested by: the root `tests/bem/cases.rs` (`case_matrix_matches_the_series`,
+//! `chi_zero_velocities_at_r2_and_near_contact`, `non_conforming_mesh_is_much_less_accurate`),
+//! `tests/stokes/janus.rs` (the Stokes route against Eq. 3 on the same concentration).
 
 use crate::error::ParticleError;
 use crate::problem::{c_sin, JanusSolution};

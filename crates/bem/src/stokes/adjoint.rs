@@ -12,6 +12,11 @@
 //! curved P2), and `int u_s . f^(k)` inherits it, while the output functional computed consistently
 //! with the adjoint converges at about twice the rate (measured in `docs/bem-stokes.md`: the squirmer's
 //! `U` to 5e-7 at 1926 DOF against 1e-4 with `f^(k)`).
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs` (`squirmer_velocity_routes_and_field`: the reciprocal
+//! route with the adjoint tractions against the full route and `U = 2 B1 / 3`;
+//! `mass_matrix_on_own_unknowns_equals_the_space_path`: [`MassMatrix::with_unknowns`] against
+//! [`MassMatrix::new`], 1e-13).
 
 use super::surface::QuadPoint;
 use crate::error::BemError;

@@ -19,6 +19,12 @@
 //! differ from the nodal means, and is assembled on the fly for those elements only (the same singular
 //! and near-singular rules as the assembly). For continuous data it vanishes and the nodal path is
 //! recovered exactly.
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs` (`per_element_continuous_slip_equals_the_nodal_path`:
+//! the jump part vanishes for continuous data;
+//! `per_element_double_layer_of_a_rigid_motion_vanishes_outside`), `crates/bem/tests/stokes/rigid.rs`
+//! (`per_element_slip_with_a_jump_matches_lamb`: a slip that jumps at the equator against Lamb's
+//! solution).
 
 use super::kernels::StokesPair;
 use crate::element::Order;

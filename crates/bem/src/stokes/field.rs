@@ -21,6 +21,10 @@
 //! points ([`FlowField::new`]) and the kernels contracted with them directly, instead of forming the
 //! six shape-function moments per point; the same sums in another order, tested against the
 //! moment path ([`FlowField::velocity_reference`]) to rounding.
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs` (`flow_fast_path_equals_the_moment_path`,
+//! `squirmer_velocity_routes_and_field`: the Blake field), `crates/bem/tests/stokes/rigid.rs`
+//! (`squirmer_on_the_exact_sphere_velocity_and_field`, near and far).
 
 use super::kernels::StokesPair;
 use super::problem::{StokesProblem, TractionSolution};

@@ -12,6 +12,10 @@
 //! Identities (tested): `(1/8pi) int_S T_ijk n_k dS_y = delta_ij` for `x` inside, `delta_ij / 2` at a
 //! smooth point of `S`, `0` outside; `int_S G_ij n_j dS_y = 0` on and outside `S`; on the unit sphere
 //! `(1/8pi) int_S G dS = (2/3) I` on `S`.
+//!
+//! Tested by: this module's test (`stresslet_is_the_stress_of_the_stokeslet_flow`); the identities:
+//! `crates/bem/src/stokes/tests.rs` (`double_layer_of_a_constant_and_single_layer_of_the_normal`,
+//! `single_layer_of_a_constant_on_the_sphere`).
 
 use crate::kernel::{Kernel, Source, Target};
 use std::f64::consts::PI;

@@ -64,6 +64,11 @@
 //! P1/P2 density that jumps across element edges (the double layer of a smooth surface is weakly
 //! singular, so it is integrable); at a collocation node on a jump the free term takes the
 //! angle-weighted mean of the one-sided values, and the flow field integrates each element's own values.
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs` (`rigid_sphere_drag_traction_torque`: drag, traction,
+//! torque of the conventions; `double_layer_of_a_constant_and_single_layer_of_the_normal`;
+//! `squirmer_velocity_routes_and_field`: both routes, Eq. 3's `U`), `crates/bem/tests/stokes/rigid.rs`
+//! (the exact-sphere squirmer, the prolate spheroid's resistance, a slip with a jump).
 
 pub mod adjoint;
 pub mod discontinuous;

@@ -11,6 +11,10 @@
 //! `L = D + blockdiag(I - sum_j D_ij)` ([`double_layer_operator`]): the free term comes from the
 //! assembled 3x3 block row sums, so `L e = e` holds for every constant `e` exactly and for rotations to
 //! quadrature accuracy.
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs`
+//! (`double_layer_of_a_constant_and_single_layer_of_the_normal`: `L e = e` and the row sums;
+//! `rigid_sphere_drag_traction_torque`).
 
 use super::kernels::{StokesPair, StokesPairRotations};
 use crate::element::Surface;

@@ -1,6 +1,10 @@
 //! The assembled, factored Stokes problem of one mesh: the six rigid-body solutions, the resistance
 //! matrix, and the two routes to the velocities of a force- and torque-free particle with slip
 //! (module doc of [`crate::stokes`]).
+//!
+//! Tested by: `crates/bem/src/stokes/tests.rs` (`rigid_sphere_drag_traction_torque`,
+//! `squirmer_velocity_routes_and_field`, `gmres_iterations_are_moderate`,
+//! `errors_carry_the_offending_value`), `crates/bem/tests/stokes/rigid.rs`.
 
 use super::adjoint::MassMatrix;
 use super::discontinuous;

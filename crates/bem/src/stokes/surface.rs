@@ -9,6 +9,11 @@
 //! corner `c`, `p = c + s ((v0 - c) + t (v1 - v0))`, and `1 - s = sigma^q`, so the distance to the edge is
 //! `O(sigma^q)` and `log(distance) sigma^(q-1)` is smooth enough for Gauss in `sigma`; with one singular
 //! corner the Duffy map about that corner and `s = sigma^q`. No quadrature point is on the singular set.
+//!
+//! Tested by: the regular rule through every resistance-route test (`crates/bem/src/stokes/tests.rs`,
+//! `crates/bem/tests/stokes/rigid.rs`); the graded rule toward a [`SingularSet`]: the same
+//! `tests.rs`, `graded_surface_rule_integrates_a_log_singularity_at_the_rim` (`int ln|z| dS` to 1e-6,
+//! where the regular rule is off by 8e-2).
 
 use crate::element::Order;
 use crate::quadrature::{collapsed_gauss, gauss_legendre, RefPoint};

@@ -19,6 +19,9 @@
 //!    Laplace solution on the sphere, else the Stokes by-parts route), and the full route again.
 //!
 //! Unit sphere about the origin for phases 2 and 3 (the Janus Stokes mesh, or the Laplace mesh itself).
+//!
+//! Tested by: `crates/scene/tests/flow.rs` (`free_space_flow_matches_the_exact_squirmer_field`,
+//! `rim_layers_resolve_the_near_field`: the flow against the exact squirmer of the series' slip).
 
 pub mod moments;
 pub mod rigid;

@@ -12,6 +12,9 @@
 //! of the ten fields (nodal, by the Gram matrix on the same rule) that gives it these moments. The
 //! moments carry the stresslet (and the rotlet dipole); the fields are orthogonal to the rigid-mode
 //! slips of [`super::rigid`], so `U` and `Omega` are unchanged. Unit sphere about the origin.
+//!
+//! Tested by: `crates/scene/tests/flow.rs` (`free_space_flow_matches_the_exact_squirmer_field`: `B2`
+//! after the moment correction).
 
 use super::slip::emitting_elements;
 use super::ElementSlip;

@@ -7,6 +7,9 @@
 //! the Stokes by-parts route's ([`StokesRoute::rigid_velocity`]); both need `C` only, not its gradient.
 //! On the sphere Eq. 3 is the more accurate (with rim layers at level 2: 2e-5 against the by-parts
 //! route's 2.6e-4 for the free particle, docs/fields.md).
+//!
+//! Tested by: `crates/scene/tests/flow.rs` (`rim_layers_resolve_the_near_field`: the corrected flow's
+//! `U`; `free_space_flow_matches_the_exact_squirmer_field`).
 
 use super::ElementSlip;
 use crate::error::ParticleError;

@@ -9,6 +9,10 @@
 //! nodes alone (numbered in the space's order) on the cap's quadrature points
 //! ([`MassMatrix::with_unknowns`]), solved by preconditioned conjugate gradients to `1e-13` relative
 //! residual per component.
+//!
+//! Tested by: `crates/scene/tests/flow.rs` (`free_space_flow_matches_the_exact_squirmer_field`: the
+//! stresslet `B2` of the projected slip), `crates/bem/src/stokes/tests.rs`
+//! (`mass_matrix_on_own_unknowns_equals_the_space_path`: the per-cap mass matrix).
 
 use super::ElementSlip;
 use crate::error::ParticleError;
