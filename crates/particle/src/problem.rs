@@ -296,6 +296,34 @@ fn absorbing_edges(space: &BoundarySpace) -> HashSet<(usize, usize)> {
     out
 }
 
+/// Whether the edge between local nodes `a` and `b` of an element with nodes `dofs` is in `edges`
+/// (sorted corner pairs, [`absorbing_edges`]).
+fn on_edge_set(edges: &HashSet<(usize, usize)>, dofs: &[usize; 6], a: usize, b: usize) -> bool {
+    edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b])))
+}
+
+/// The edges of the emitting elements (group 0) for which `is_rim(element, a, b)` holds (local corners
+/// `a`, `b` in the element's counter-clockwise order), with their local mid-edge node on P2.
+fn rim_edges(space: &BoundarySpace, is_rim: impl Fn(usize, usize, usize) -> bool) -> Vec<RimEdge> {
+    let nn = space.order().nodes();
+    let mut rim = Vec::new();
+    for e in 0..space.elements().len() {
+        if space.groups()[e] != 0 {
+            continue;
+        }
+        for (a, b, m) in [(0, 1, 3), (1, 2, 4), (2, 0, 5)] {
+            if is_rim(e, a, b) {
+                rim.push(RimEdge {
+                    element: e,
+                    corners: [a, b],
+                    mid: (nn == 6).then_some(m),
+                });
+            }
+        }
+    }
+    rim
+}
+
 impl JanusBem {
     /// Mesh the particle with balance `chi`, assemble and (for LU) factor.
     pub fn new(chi: f64, spec: &MeshSpec) -> Result<Self, ParticleError> {
@@ -352,28 +380,14 @@ impl JanusBem {
         } else {
             absorbing_edges(&space)
         };
-        let mut rim = Vec::new();
-        let nn = space.order().nodes();
-        for (e, el) in space.prepared().iter().enumerate() {
-            if space.groups()[e] != 0 {
-                continue;
+        let rim = rim_edges(&space, |e, a, b| {
+            if spec.conforming {
+                let nodes = &space.prepared()[e].geom.nodes;
+                on_rim(&nodes[a]) && on_rim(&nodes[b])
+            } else {
+                on_edge_set(&absorbing_edges, &space.elements()[e], a, b)
             }
-            let dofs = &space.elements()[e];
-            for (a, b, m) in [(0, 1, 3), (1, 2, 4), (2, 0, 5)] {
-                let is_rim = if spec.conforming {
-                    on_rim(&el.geom.nodes[a]) && on_rim(&el.geom.nodes[b])
-                } else {
-                    absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b])))
-                };
-                if is_rim {
-                    rim.push(RimEdge {
-                        element: e,
-                        corners: [a, b],
-                        mid: (nn == 6).then_some(m),
-                    });
-                }
-            }
-        }
+        });
         let op = ExteriorNeumann::new(space, spec.solver)?;
         Ok(Self {
             chi,
@@ -404,21 +418,9 @@ impl JanusBem {
         let groups = cap_groups(caps);
         let space = BoundarySpace::linear(mesh, &spec.quadrature)?.with_groups(groups)?;
         let absorbing_edges = absorbing_edges(&space);
-        let mut rim = Vec::new();
-        for (e, dofs) in space.elements().iter().enumerate() {
-            if space.groups()[e] != 0 {
-                continue;
-            }
-            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
-                if absorbing_edges.contains(&(dofs[a].min(dofs[b]), dofs[a].max(dofs[b]))) {
-                    rim.push(RimEdge {
-                        element: e,
-                        corners: [a, b],
-                        mid: None,
-                    });
-                }
-            }
-        }
+        let rim = rim_edges(&space, |e, a, b| {
+            on_edge_set(&absorbing_edges, &space.elements()[e], a, b)
+        });
         let op = ExteriorNeumann::new(space, spec.solver)?;
         Ok(Self {
             chi,
