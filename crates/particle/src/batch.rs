@@ -311,6 +311,7 @@ impl BemBatch {
         case: &VelocityCase,
     ) -> Result<BatchRow<PlanarVelocity>, BatchError> {
         let t0 = Instant::now();
+        let params = JanusParams::new(case.chi, case.beta, case.u0)?;
         let mut values = Vec::with_capacity(2);
         let Singularity { r, theta, .. } = case.singularity;
         for level in levels(self.options.level) {
@@ -323,7 +324,7 @@ impl BemBatch {
             let bem = mesh(&mut self.meshes, key, case.chi, &spec)?;
             let sol = bem.solve(case.singularity)?;
             let v = match self.options.route {
-                VelocityRoute::Eq3 => sol.velocity(case.beta, case.u0)?,
+                VelocityRoute::Eq3 => sol.velocity(&params)?,
                 VelocityRoute::Resistance | VelocityRoute::Full => {
                     let route = self
                         .routes
@@ -339,10 +340,9 @@ impl BemBatch {
                         .as_ref()
                         .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
                     if self.options.route == VelocityRoute::Full {
-                        let params = JanusParams::new(case.chi, case.beta, case.u0)?;
                         full_route_velocity(route, &sol, params)?
                     } else {
-                        route.velocity(&sol, case.beta, case.u0)?
+                        route.velocity(&sol, &params)?
                     }
                 }
             };

@@ -17,13 +17,17 @@
 //! edges are projected onto the sphere like the elements), `alpha C_sin` from its exact values with adaptive quadrature
 //! (surface: the near-singular element rules of `janus-bem` with the singularity as target; rim: adaptive
 //! Gauss on each rim edge).
+//!
+//! Tested by: the root `tests/bem/cases.rs` (`case_matrix_matches_the_series`,
+//! `chi_zero_velocities_at_r2_and_near_contact`, `non_conforming_mesh_is_much_less_accurate`),
+//! `tests/stokes/janus.rs` (the Stokes route against Eq. 3 on the same concentration).
 
 use crate::error::ParticleError;
 use crate::problem::{c_sin, JanusSolution};
 use janus_bem::integrate::{element_moments, TargetLocation};
 use janus_bem::kernel::{Kernel, Source, Target};
 use janus_bem::quadrature::gauss_legendre;
-use janus_core::PlanarVelocity;
+use janus_core::{JanusParams, PlanarVelocity};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -107,25 +111,17 @@ fn rim_sin(
 }
 
 impl JanusSolution<'_> {
-    /// The reciprocal-theorem velocity for mobility ratio `beta`, scaled by `u0`.
-    pub fn velocity(&self, beta: f64, u0: f64) -> Result<PlanarVelocity, ParticleError> {
-        for (name, value) in [("beta", beta), ("u0", u0)] {
-            if !value.is_finite() {
-                return Err(ParticleError::InvalidParameter {
-                    name,
-                    value,
-                    reason: "must be finite",
-                });
-            }
-        }
+    /// The reciprocal-theorem velocity of the particle `params` (mobility ratio `beta`, scaled by `u0`;
+    /// its chi must be the mesh's).
+    pub fn velocity(&self, params: &JanusParams) -> Result<PlanarVelocity, ParticleError> {
+        self.check_chi(params)?;
+        let (beta, u0) = (params.beta(), params.u0());
+        let space = self.bem.operator().space();
         if !self.bem.is_sphere() {
-            return Err(ParticleError::InvalidParameter {
-                name: "Eq. 3",
-                value: 0.0,
-                reason: "the reciprocal-theorem formulas of Eq. 3 hold for the unit sphere only; use the Stokes resistance route for a general mesh",
+            return Err(ParticleError::Eq3NeedsSphere {
+                elements: space.elements().len(),
             });
         }
-        let space = self.bem.operator().space();
         let alpha = self.sing.alpha;
         let nb = space.order().nodes();
         // S_E, S_A.

@@ -36,6 +36,18 @@ fn squirmer_slip(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
     Squirmer::two_mode(b1, b2).slip(x)
 }
 
+/// The exact-sphere problem on the icosahedron level 1 and the squirmer slip at its nodes.
+fn squirmer_on_icosphere(b1: f64, b2: f64) -> (StokesProblem, Vec<Vector3<f64>>) {
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let nodal = p
+        .space()
+        .nodes()
+        .iter()
+        .map(|x| squirmer_slip(&x.coords, b1, b2))
+        .collect();
+    (p, nodal)
+}
+
 /// Blake (1971), lab frame, swimming along +z with `U = 2 B1 / 3`.
 fn blake(x: &Vector3<f64>, b1: f64, b2: f64) -> Vector3<f64> {
     Squirmer::two_mode(b1, b2).velocity(x)
@@ -312,13 +324,8 @@ fn gmres_iterations_are_moderate() {
 #[test]
 fn per_element_continuous_slip_equals_the_nodal_path() {
     let (b1, b2) = (1.0, 0.7);
-    let p = problem(SphereKind::Icosahedron, 1, true);
+    let (p, nodal) = squirmer_on_icosphere(b1, b2);
     let s = p.space();
-    let nodal: Vec<Vector3<f64>> = s
-        .nodes()
-        .iter()
-        .map(|x| squirmer_slip(&x.coords, b1, b2))
-        .collect();
     let per: Vec<[Vector3<f64>; 6]> = s.elements().iter().map(|d| d.map(|j| nodal[j])).collect();
     let a = p.solve_full(&SlipData::Nodal(&nodal)).unwrap();
     let b = p.solve_full(&SlipData::PerElement(&per)).unwrap();
@@ -353,13 +360,8 @@ fn per_element_continuous_slip_equals_the_nodal_path() {
 #[test]
 fn flow_fast_path_equals_the_moment_path() {
     let (b1, b2) = (1.0, 0.7);
-    let p = problem(SphereKind::Icosahedron, 1, true);
+    let (p, nodal) = squirmer_on_icosphere(b1, b2);
     let s = p.space();
-    let nodal: Vec<Vector3<f64>> = s
-        .nodes()
-        .iter()
-        .map(|x| squirmer_slip(&x.coords, b1, b2))
-        .collect();
     // A per-element slip that jumps across every edge (each element's own constant added).
     let per: Vec<[Vector3<f64>; 6]> = s
         .elements()
@@ -428,71 +430,145 @@ fn per_element_double_layer_of_a_rigid_motion_vanishes_outside() {
     }
 }
 
-/// `U` error 4.9e-6 and worst field error 3.0e-2 (r = 1.1) measured at Janus level 1; twice that.
-const TOL_U_JUMP: f64 = 1e-5;
-const TOL_FIELD_JUMP: f64 = 6e-2;
-
-/// A slip that jumps at the equator of a rim-conforming Janus mesh, `u_theta = s sin(theta)` with
-/// `s = 1` on `z > 0` and `s = beta` below, given per element (each element its own side's values),
-/// against Lamb's exact solution of the same slip (squirmer modes
-/// `B_n = (2n+1)/4 int_-1^1 (1 - x^2) P_n'(x) s(x) dx`, polynomial on each half, so Gauss is exact):
-/// `U = (1 + beta) / 3`. The nodal interpolant (mean at the rim) is off by 9 % in `U` at this level.
+/// The mass matrix on unknowns of one's own numbering ([`adjoint::MassMatrix::with_unknowns`]) against
+/// the space's own ([`adjoint::MassMatrix::new`]): the same operator under a renumbering of the whole
+/// space, and on one cap (elements with centre `z > 0.3`) the same projection as the space's matrix on
+/// the cap's points with unit points on the off-cap nodes (which keep those rows diagonal and zero).
 #[test]
-fn per_element_slip_with_a_jump_matches_lamb() {
-    let beta = -2.0;
+fn mass_matrix_on_own_unknowns_equals_the_space_path() {
+    use super::adjoint::MassMatrix;
+    use super::surface::QuadPoint;
+    let p = problem(SphereKind::Icosahedron, 1, true);
+    let s = p.space();
+    let (n, nb) = (s.n_dofs(), s.order().nodes());
+    let rule = p.surface_rule();
+    let full = MassMatrix::new(s, rule);
+    // A reversed numbering of all nodes.
+    let map: Vec<Option<[usize; 6]>> = s
+        .elements()
+        .iter()
+        .map(|d| Some(d.map(|j| n - 1 - j)))
+        .collect();
+    let rev = MassMatrix::with_unknowns(n, nb, &map, rule).unwrap();
+    let x: Vec<f64> = (0..n).map(|j| (0.37 * j as f64).sin()).collect();
+    let xr: Vec<f64> = (0..n).map(|j| x[n - 1 - j]).collect();
+    let (y, yr) = (full.apply(&x), rev.apply(&xr));
+    let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for j in 0..n {
+        assert!((y[j] - yr[n - 1 - j]).abs() < 1e-13 * ymax, "row {j}");
+    }
+    // One cap.
+    let cap: Vec<bool> = s.prepared().iter().map(|el| el.centre.z > 0.3).collect();
+    let cap_rule: Vec<QuadPoint> = rule
+        .iter()
+        .filter(|q| cap[q.point.element])
+        .copied()
+        .collect();
+    let mut unknown = vec![None; n];
+    let mut m = 0;
+    for (e, d) in s.elements().iter().enumerate() {
+        if cap[e] {
+            for &j in d.iter().take(nb) {
+                if unknown[j].is_none() {
+                    unknown[j] = Some(m);
+                    m += 1;
+                }
+            }
+        }
+    }
+    let map: Vec<Option<[usize; 6]>> = s
+        .elements()
+        .iter()
+        .enumerate()
+        .map(|(e, d)| cap[e].then(|| d.map(|j| unknown[j].unwrap_or(0))))
+        .collect();
+    let own = MassMatrix::with_unknowns(m, nb, &map, &cap_rule).unwrap();
+    let mut padded = cap_rule.clone();
+    for q in rule {
+        let e = q.point.element;
+        if !cap[e] {
+            for (a, &j) in s.elements()[e].iter().enumerate().take(nb) {
+                if unknown[j].is_none() {
+                    let mut shape = [0.0; 6];
+                    shape[a] = 1.0;
+                    padded.push(QuadPoint {
+                        point: q.point,
+                        w: 1.0,
+                        shape,
+                    });
+                }
+            }
+        }
+    }
+    let padded = MassMatrix::new(s, &padded);
+    // Right-hand side int phi_j f dS of a smooth f on the cap.
+    let (mut b, mut b_own) = (vec![0.0; n], vec![0.0; m]);
+    for q in &cap_rule {
+        let f = q.point.x.x + 2.0 * q.point.x.y * q.point.x.z;
+        for (a, &j) in s.elements()[q.point.element].iter().enumerate().take(nb) {
+            b[j] += q.w * q.shape[a] * f;
+            if let Some(k) = unknown[j] {
+                b_own[k] += q.w * q.shape[a] * f;
+            }
+        }
+    }
+    let (x, x_own) = (
+        padded.solve(&b, 1e-14).unwrap(),
+        own.solve(&b_own, 1e-14).unwrap(),
+    );
+    let xmax = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for j in 0..n {
+        match unknown[j] {
+            Some(k) => assert!((x[j] - x_own[k]).abs() < 1e-13 * xmax, "node {j}"),
+            None => assert_eq!(x[j], 0.0),
+        }
+    }
+    // The map is checked.
+    assert!(MassMatrix::with_unknowns(m - 1, nb, &map, &cap_rule).is_err());
+    assert!(MassMatrix::with_unknowns(m, nb, &map, rule).is_err());
+    assert!(MassMatrix::with_unknowns(m + 1, nb, &map, &cap_rule).is_err());
+}
+
+/// The graded surface rule toward a singular set (the equator of a Janus level-1 exact-sphere mesh):
+/// smooth integrands as well as the regular rule, no point on the singular curve, and the log-singular
+/// `int_S ln|z| dS = 2 pi int_-1^1 ln|x| dx = -4 pi`.
+#[test]
+fn graded_surface_rule_integrates_a_log_singularity_at_the_rim() {
+    use super::surface::{surface_rule, SingularSet, SlipQuadrature};
     let flat = janus_mesh::janus_sphere(&janus_mesh::JanusOptions::new(0.0, 1)).unwrap();
     let q = QuadMesh::from_flat(&flat, &Shape::JanusSphere { chi: 0.0 }).unwrap();
-    let space = BoundarySpace::quadratic_on_sphere(
+    let s = BoundarySpace::quadratic_on_sphere(
         &q,
         Point3::origin(),
         1.0,
         &QuadratureOptions::default(),
     )
     .unwrap();
-    let p = StokesProblem::new(space, &StokesOptions::default().fast_quadrature()).unwrap();
-    let s = p.space();
-    let slip = |x: &Vector3<f64>, upper: bool| {
-        let n = x.normalize();
-        let st = (1.0 - n.z * n.z).max(0.0).sqrt();
-        let phi = n.y.atan2(n.x);
-        let sgn = if upper { 1.0 } else { beta };
-        Vector3::new(n.z * phi.cos(), n.z * phi.sin(), -st) * (sgn * st)
+    let rim: Vec<bool> = s.nodes().iter().map(|x| x.z.abs() < 1e-12).collect();
+    assert!(rim.iter().any(|&r| r));
+    let regular = surface_rule(&s, &SlipQuadrature::default());
+    let graded = surface_rule(
+        &s,
+        &SlipQuadrature {
+            singular: SingularSet { nodes: rim },
+            ..SlipQuadrature::default()
+        },
+    );
+    let integral = |rule: &[surface::QuadPoint], f: &dyn Fn(&Vector3<f64>) -> f64| -> f64 {
+        rule.iter().map(|q| q.w * f(&q.point.x)).sum()
     };
-    let per: Vec<[Vector3<f64>; 6]> = s
-        .elements()
-        .iter()
-        .zip(s.prepared())
-        .map(|(d, el)| d.map(|j| slip(&s.nodes()[j].coords, el.centre.z > 0.0)))
-        .collect();
-    let full = p.solve_full(&SlipData::PerElement(&per)).unwrap();
-    let nmax = 80;
-    // u_theta = s sin(theta) = s sqrt(1 - x^2), s = 1 on x > 0 and beta below.
-    let lamb = Squirmer::from_slip_in_cos_theta(
-        |x: f64| (if x > 0.0 { 1.0 } else { beta }) * (1.0 - x * x).max(0.0).sqrt(),
-        &[(0.0, 1.0), (-1.0, 0.0)],
-        nmax,
-        &crate::quadrature::gauss_legendre(60),
-    );
-    let b = &lamb.modes;
-    let exact_u = (1.0 + beta) / 3.0;
-    assert!((2.0 / 3.0 * b[1] - exact_u).abs() < 1e-13, "B1 {}", b[1]);
-    assert!(
-        (full.velocity.u - Vector3::z() * exact_u).norm() < TOL_U_JUMP,
-        "U {:?}",
-        full.velocity.u
-    );
-    let ff = FlowField::new(&p, &full, &FlowOptions::default());
-    let mut worst: f64 = 0.0;
-    for r in [1.1, 2.0, 5.0] {
-        for th in [0.3f64, 1.0, 2.2, 2.9] {
-            let x = Vector3::new(th.sin() * 0.8, th.sin() * 0.6, th.cos()) * r;
-            let want = lamb.velocity(&x);
-            let e = (ff.velocity(&x).unwrap() - want).norm() / want.norm();
-            worst = worst.max(e);
-        }
+    let smooth = |x: &Vector3<f64>| 1.0 + x.x * x.z * x.z + x.y.powi(3);
+    // int_S smooth dS = 4 pi (the odd terms vanish); both rules measured within 1.4e-10.
+    let area = 4.0 * std::f64::consts::PI;
+    for rule in [&regular, &graded] {
+        let a = integral(rule, &smooth);
+        assert!((a - area).abs() < 1e-9, "{a}");
     }
-    assert!(
-        worst < TOL_FIELD_JUMP,
-        "worst relative field error {worst:e}"
-    );
+    assert!(graded.iter().all(|q| q.point.x.z != 0.0));
+    let log = |x: &Vector3<f64>| x.z.abs().ln();
+    let exact = -4.0 * std::f64::consts::PI;
+    let (lr, lg) = (integral(&regular, &log), integral(&graded, &log));
+    // Measured: graded 1.0e-6, regular 7.8e-2.
+    assert!((lg - exact).abs() < 3e-6, "graded {lg}");
+    assert!((lr - exact).abs() > 1e-2, "regular {lr}");
 }

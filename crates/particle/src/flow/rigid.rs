@@ -7,6 +7,9 @@
 //! the Stokes by-parts route's ([`StokesRoute::rigid_velocity`]); both need `C` only, not its gradient.
 //! On the sphere Eq. 3 is the more accurate (with rim layers at level 2: 2e-5 against the by-parts
 //! route's 2.6e-4 for the free particle, docs/fields.md).
+//!
+//! Tested by: `crates/scene/tests/flow.rs` (`rim_layers_resolve_the_near_field`: the corrected flow's
+//! `U`; `free_space_flow_matches_the_exact_squirmer_field`).
 
 use super::ElementSlip;
 use crate::error::ParticleError;
@@ -24,13 +27,13 @@ pub fn target(
 ) -> Result<RigidVelocity, ParticleError> {
     if sol.bem.is_sphere() {
         // In the plane of motion: U_z = Omega_x = Omega_y = 0 by the mirror symmetry z -> -z.
-        let v = sol.velocity(params.beta(), params.u0())?;
+        let v = sol.velocity(&params)?;
         Ok(RigidVelocity {
             u: sol.frame.to_mesh(&Vector3::new(v.u_r, v.u_phi, 0.0)),
             omega: sol.frame.to_mesh(&Vector3::new(0.0, 0.0, v.omega_z)),
         })
     } else {
-        let by_parts = route.rigid_velocity(sol, params.beta())?;
+        let by_parts = route.rigid_velocity(sol, &params)?;
         Ok(RigidVelocity {
             u: by_parts.u * params.u0(),
             omega: by_parts.omega * params.u0(),
