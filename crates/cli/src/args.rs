@@ -45,6 +45,14 @@ pub struct OutputFolder {
 }
 
 impl OutputFolder {
+    /// Create the folder and check the named files in it, before any computing.
+    pub fn files<const N: usize>(&self, names: [&str; N]) -> Result<[OutputFile; N]> {
+        let checked = self.create()?.files(names)?;
+        checked
+            .try_into()
+            .map_err(|_| anyhow::anyhow!("internal: output file count"))
+    }
+
     /// Create the folder; its file names are checked with [`OutputDir::files`] before any work.
     pub fn create(&self) -> Result<OutputDir> {
         OutputDir::create(&self.out, self.force)

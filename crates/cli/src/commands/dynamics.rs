@@ -4,7 +4,6 @@
 //! Every output file is checked before computing and written atomically ([`crate::output`]).
 
 use crate::args::{help, OutputFolder, TimeLimit};
-use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_dynamics::figures::{diagram_figures, portrait_figure, trajectory_figure};
@@ -215,15 +214,6 @@ fn seconds_per_point(source: VelocityArg) -> f64 {
 /// Seconds per state-diagram cell (a fixed-point search with the series; measured about 0.03 s).
 const SECONDS_PER_DIAGRAM_CELL: f64 = 0.03;
 
-/// The output folder created and the named files in it checked, before any computing.
-fn files<const N: usize>(out: &OutputFolder, names: [&str; N]) -> Result<[OutputFile; N]> {
-    let dir = out.create()?;
-    let checked = dir.files(names)?;
-    checked
-        .try_into()
-        .map_err(|_| anyhow::anyhow!("internal: output file count"))
-}
-
 /// Run a dynamics subcommand.
 pub fn run(cmd: DynamicsCommand) -> Result<ExitCode> {
     match cmd {
@@ -262,7 +252,7 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
         record_every: a.every,
         ..TrajectoryOptions::default()
     };
-    let [csv, png_file] = files(&a.out, ["trajectory.csv", "trajectory.png"])?;
+    let [csv, png_file] = a.out.files(["trajectory.csv", "trajectory.png"])?;
     let tr = integrate(
         field.as_ref(),
         State::from_r_phi_theta(a.r0, a.phi0, a.theta0),
@@ -339,7 +329,7 @@ fn portrait(a: PortraitArgs) -> Result<ExitCode> {
         n_theta: a.n_theta,
         ..PortraitGrid::default()
     };
-    let [csv, png_file] = files(&a.out, ["portrait.csv", "portrait.png"])?;
+    let [csv, png_file] = a.out.files(["portrait.csv", "portrait.png"])?;
     let d = phase_portrait(field.as_ref(), &grid)?;
     csv.write(d.to_csv().as_bytes())?;
     let png = janus_plot::render_png(&portrait_figure(&d, &grid, &a.p.title()), 900, 700)?;
@@ -365,7 +355,7 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
         a.n,
         (a.r_min, a.r_max),
     )?;
-    let [csv, png_file] = files(&a.out, ["diagram.csv", "diagram.png"])?;
+    let [csv, png_file] = a.out.files(["diagram.csv", "diagram.png"])?;
     let cells = state_diagram(&opts)?;
     csv.write(diagram_csv(&cells).as_bytes())?;
     let mut figs = diagram_figures(&cells, a.n, &format!("chi={} U0={}", a.chi, a.u0));
@@ -384,7 +374,7 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
 }
 
 fn report(a: ReportArgs) -> Result<ExitCode> {
-    let [csv, md] = files(&a.out, ["diagram.csv", "report.md"])?;
+    let [csv, md] = a.out.files(["diagram.csv", "report.md"])?;
     let dir = a.out.create()?;
     let rep = dynamics_report(&ReportOptions {
         diagram_n: a.diagram_n,

@@ -5,16 +5,16 @@
 //! `laplace-convergence` (docs/bem-laplace.md), `stokes-convergence|janus-stokes-target`
 //! (docs/bem-stokes.md) one markdown file each.
 
-use crate::output::write_atomic;
-use anyhow::{Context, Result};
+use crate::args::OutputFolder;
+use crate::output::OutputFile;
+use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use janus_validate::report;
 use janus_validate::studies::{
     errata, hard_cases, janus_stokes_target, laplace_convergence, mesh, mesh_table, refine_scan,
-    sections, series_tables, speed, stokes_convergence, truncation,
+    sections, series_batch, series_tables, speed, stokes_convergence, truncation,
 };
 use janus_validate::Verdict;
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Study subcommands.
@@ -54,6 +54,67 @@ pub enum StudyCommand {
     /// The Janus target: chi = 0, R/a = 2, 64 configurations by the Stokes resistance route against the
     /// series, with set-up and per-configuration times (docs/bem-stokes.md).
     JanusStokesTarget(JanusStokesTargetArgs),
+    /// The random-box batch benchmark of `series velocity --cases`: distinct random rows over the
+    /// documented box at the default tolerance, parse + compute + format and the file write timed
+    /// (docs/series.md).
+    SeriesBatch(SeriesBatchArgs),
+}
+
+/// `series-batch` arguments.
+#[derive(Debug, Args)]
+pub struct SeriesBatchArgs {
+    #[command(flatten)]
+    pub out: StudyArgs,
+    /// Rows (at most 10^7: about 300 bytes of text per row are held in memory).
+    #[arg(long, default_value_t = 1_000_000)]
+    pub rows: usize,
+    /// Seed of the random rows.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+/// Most rows of `study series-batch`: the input and output texts are held in memory.
+const MAX_BATCH_ROWS: usize = 10_000_000;
+
+fn series_batch_study(a: &SeriesBatchArgs) -> Result<ExitCode> {
+    if a.rows == 0 || a.rows > MAX_BATCH_ROWS {
+        bail!(
+            "--rows must lie in 1..={MAX_BATCH_ROWS} (about {} MB of text per million rows), got {}",
+            300,
+            a.rows
+        );
+    }
+    let [md_file, scratch] = a
+        .out
+        .files(["series_batch.md", ".series_batch_output.csv"])?;
+    let input = series_batch::random_box_csv(a.rows, a.seed);
+    let t0 = std::time::Instant::now();
+    let (text, errors) = crate::commands::series::velocity_batch_text(
+        &input,
+        &janus_series::SeriesOptions::default(),
+    )?;
+    let compute_s = t0.elapsed().as_secs_f64();
+    let t1 = std::time::Instant::now();
+    scratch.write(text.as_bytes())?;
+    let write_s = t1.elapsed().as_secs_f64();
+    std::fs::remove_file(scratch.path())?;
+    let timing = series_batch::BatchTiming {
+        rows: a.rows,
+        failed: errors.len(),
+        compute_s,
+        write_s,
+        threads: rayon::current_num_threads(),
+        seed: a.seed,
+    };
+    for e in errors.iter().take(10) {
+        eprintln!("{e}");
+    }
+    write_markdown(md_file, &series_batch::markdown(&timing))?;
+    Ok(if timing.failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 /// Arguments of a study with a smoke-run switch.
@@ -190,17 +251,11 @@ fn flow_rim_study(a: &FlowRimArgs) -> Result<ExitCode> {
         default_assembly: a.default_assembly,
         modes_check: a.modes_check,
     };
-    prepare(&a.out.out)?;
+    let [csv, md_file] = a.out.files(["flow_rim.csv", "flow_rim.md"])?;
     let r = flow_rim::run(&o)?;
     let md = flow_rim::markdown(&r);
-    write_atomic(
-        &a.out.out.join("flow_rim.csv"),
-        flow_rim::csv(&r).as_bytes(),
-        a.out.force,
-    )?;
-    write_atomic(&a.out.out.join("flow_rim.md"), md.as_bytes(), a.out.force)?;
-    out!("{md}");
-    Ok(ExitCode::SUCCESS)
+    csv.write(flow_rim::csv(&r).as_bytes())?;
+    write_markdown(md_file, &md)
 }
 
 /// `mesh` arguments.
@@ -226,21 +281,20 @@ pub struct SpeedArgs {
 /// Where to write.
 #[derive(Debug, Args)]
 pub struct StudyArgs {
-    /// Output folder (created if missing).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Overwrite existing files.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    folder: OutputFolder,
 }
 
-fn prepare(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
+impl std::ops::Deref for StudyArgs {
+    type Target = OutputFolder;
+    fn deref(&self) -> &OutputFolder {
+        &self.folder
+    }
 }
 
 /// Write a table-only study's markdown as `DIR/name` and print it.
-fn write_markdown(a: &StudyArgs, name: &str, md: &str) -> Result<ExitCode> {
-    write_atomic(&a.out.join(name), md.as_bytes(), a.force)?;
+fn write_markdown(file: OutputFile, md: &str) -> Result<ExitCode> {
+    file.write(md.as_bytes())?;
     out!("{md}");
     Ok(ExitCode::SUCCESS)
 }
@@ -249,89 +303,79 @@ fn write_markdown(a: &StudyArgs, name: &str, md: &str) -> Result<ExitCode> {
 pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
     match cmd {
         StudyCommand::Truncation(a) => {
-            prepare(&a.out)?;
+            let [csv, md_file, png_file] =
+                a.files(["truncation.csv", "truncation.md", "truncation.png"])?;
             let curves = truncation::run()?;
             let md = truncation::markdown(&curves);
-            write_atomic(
-                &a.out.join("truncation.csv"),
-                truncation::csv(&curves).as_bytes(),
-                a.force,
-            )?;
-            write_atomic(&a.out.join("truncation.md"), md.as_bytes(), a.force)?;
+            csv.write(truncation::csv(&curves).as_bytes())?;
+            md_file.write(md.as_bytes())?;
             let png = janus_plot::render_panels_png(&truncation::figures(&curves), 3, 560, 420)?;
-            write_atomic(&a.out.join("truncation.png"), &png, a.force)?;
+            png_file.write(&png)?;
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::Speed(SpeedArgs { out: a, max_level }) => {
-            prepare(&a.out)?;
+            let [csv, md_file, png_file] = a.files(["speed.csv", "speed.md", "speed.png"])?;
             let (ladders, b_time) = speed::run(max_level)?;
             let md = speed::markdown(&ladders, b_time);
-            write_atomic(
-                &a.out.join("speed.csv"),
-                speed::csv(&ladders).as_bytes(),
-                a.force,
-            )?;
-            write_atomic(&a.out.join("speed.md"), md.as_bytes(), a.force)?;
+            csv.write(speed::csv(&ladders).as_bytes())?;
+            md_file.write(md.as_bytes())?;
             let png = janus_plot::render_panels_png(&speed::figures(&ladders), 2, 640, 480)?;
-            write_atomic(&a.out.join("speed.png"), &png, a.force)?;
+            png_file.write(&png)?;
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::Mesh(MeshArgs { out: a, max_level }) => {
-            prepare(&a.out)?;
+            let [csv, md_file, png_file] = a.files(["mesh.csv", "mesh.md", "mesh.png"])?;
             let rows = mesh::run(max_level)?;
             let md = mesh::markdown(&rows);
-            write_atomic(
-                &a.out.join("mesh.csv"),
-                mesh::csv(&rows).as_bytes(),
-                a.force,
-            )?;
-            write_atomic(&a.out.join("mesh.md"), md.as_bytes(), a.force)?;
+            csv.write(mesh::csv(&rows).as_bytes())?;
+            md_file.write(md.as_bytes())?;
             let png = janus_plot::render_panels_png(&mesh::figures(&rows), 2, 640, 480)?;
-            write_atomic(&a.out.join("mesh.png"), &png, a.force)?;
+            png_file.write(&png)?;
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
         StudyCommand::FlowRim(a) => flow_rim_study(&a),
+        StudyCommand::SeriesBatch(a) => series_batch_study(&a),
         StudyCommand::MeshTable(MeshTableArgs { out: a, max_level }) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["mesh_table.md"])?;
             let md = sections::markdown(&mesh_table::run(max_level)?);
-            write_markdown(&a, "mesh_table.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::RefineScan(RefineScanArgs { out: a, max_rounds }) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["refine_scan.md"])?;
             let scan = refine_scan::run(max_rounds)?;
             let md = format!(
                 "{}\n{}",
                 sections::markdown(&refine_scan::sections(&scan)),
                 refine_scan::worst_cases(&scan)
             );
-            write_markdown(&a, "refine_scan.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::SeriesTables(SeriesTablesArgs { out: a, quick }) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["series_tables.md"])?;
             let reps = if quick { 200 } else { series_tables::REPS };
             let md = sections::markdown(&series_tables::run(reps)?);
-            write_markdown(&a, "series_tables.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::Errata(a) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["errata.md"])?;
             let (tables, check) = errata::run()?;
             let md = format!("{}{check}", sections::markdown(&tables));
-            write_markdown(&a, "errata.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::LaplaceConvergence(QuickArgs { out: a, quick }) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["laplace_convergence.md"])?;
             let md = sections::markdown(&laplace_convergence::run(quick)?);
-            write_markdown(&a, "laplace_convergence.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::StokesConvergence(StokesConvergenceArgs {
             out: QuickArgs { out: a, quick },
             full,
             janus,
         }) => {
-            prepare(&a.out)?;
+            let [md_file] = a.files(["stokes_convergence.md"])?;
             let (title, tables) =
                 stokes_convergence::run(&stokes_convergence::StokesConvergenceOptions {
                     full,
@@ -339,10 +383,10 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
                     quick,
                 })?;
             let md = format!("{title}\n{}", sections::markdown(&tables));
-            write_markdown(&a, "stokes_convergence.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::JanusStokesTarget(t) => {
-            prepare(&t.out.out)?;
+            let [md_file] = t.out.files(["janus_stokes_target.md"])?;
             let (table, summary) =
                 janus_stokes_target::run(&janus_stokes_target::JanusTargetOptions {
                     laplace_level: t.laplace_level,
@@ -351,10 +395,10 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
                     exact_sphere: t.geometry == "exact",
                 })?;
             let md = format!("{}\n{summary}\n", sections::markdown(&[table]));
-            write_markdown(&t.out, "janus_stokes_target.md", &md)
+            write_markdown(md_file, &md)
         }
         StudyCommand::HardCases(a) => {
-            prepare(&a.out)?;
+            let [csv, txt] = a.files(["hard_cases.csv", "hard_cases.txt"])?;
             let mut ok = Vec::new();
             let mut text = String::new();
             for r in hard_cases::run() {
@@ -364,12 +408,8 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
                 }
             }
             text.push_str(&report::text_table(&ok));
-            write_atomic(
-                &a.out.join("hard_cases.csv"),
-                report::csv(&ok).as_bytes(),
-                a.force,
-            )?;
-            write_atomic(&a.out.join("hard_cases.txt"), text.as_bytes(), a.force)?;
+            csv.write(report::csv(&ok).as_bytes())?;
+            txt.write(text.as_bytes())?;
             out!("{text}");
             let bad = ok.iter().any(|r| r.verdict == Verdict::Disagree)
                 || ok.iter().any(|r| {

@@ -90,3 +90,32 @@ fn bem_convergence_studies_write_their_markdown_on_the_coarsest_meshes() {
         assert!(md.contains("|---|"), "{md}");
     }
 }
+
+/// The batch benchmark at a small size: every random-box row converges at the default tolerance (the
+/// contract the benchmark times at 10^6 rows), and the scratch output is removed.
+#[test]
+fn series_batch_rows_all_converge() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = janus(&[
+        "study",
+        "series-batch",
+        "--rows",
+        "20000",
+        "--seed",
+        "3",
+        "--out",
+        out,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(dir.path().join("series_batch.md")).unwrap();
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| 20000 |"))
+        .unwrap_or_else(|| panic!("no result row in\n{md}"));
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    assert_eq!(cells[3], "0", "failed rows: {row}");
+    assert!(!dir.path().join(".series_batch_output.csv").exists());
+    let o = janus(&["study", "series-batch", "--rows", "0", "--out", out]);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -101,10 +101,15 @@ pub fn markdown(t: &BatchTiming) -> String {
     let box_text: Vec<String> = BOX
         .iter()
         .map(|&(name, lo, hi)| {
+            let hi_text = if hi == std::f64::consts::PI {
+                "pi".to_string()
+            } else {
+                hi.to_string()
+            };
             if lo == hi {
                 format!("{name} = {lo}")
             } else {
-                format!("{name} in [{lo}, {hi:.4}]")
+                format!("{name} in [{lo}, {hi_text}]")
             }
         })
         .collect();
