@@ -1,0 +1,119 @@
+//! numpy broadcasting of the array arguments, and numpy arrays out.
+//!
+//! The shape of the result follows numpy's rules (align trailing axes; each axis of an argument is
+//! the result's or 1). An argument of one element is kept as that number; the others are copied
+//! once, in C order, so that the work runs without the GIL on plain slices.
+
+use crate::errors::{janus_error, value_error};
+use numpy::ndarray::{ArrayD, ArrayViewD, IxDyn};
+use numpy::{AllowTypeChange, Element, PyArray, PyArrayDyn, PyArrayLikeDyn};
+use pyo3::prelude::*;
+
+/// An `f64` argument converted by `numpy.asarray(x, dtype=float64)`.
+pub type F64Arg<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
+
+/// One broadcast argument: a single number or its values in C order over the broadcast shape.
+#[derive(Debug, Clone)]
+pub enum Column {
+    /// One element, shared by every result element.
+    Scalar(f64),
+    /// One value per result element.
+    Full(Vec<f64>),
+}
+
+impl Column {
+    /// The value for result element `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> f64 {
+        match self {
+            Column::Scalar(v) => *v,
+            Column::Full(v) => v[i],
+        }
+    }
+}
+
+/// The broadcast shape of `shapes` (numpy's rules), or `ValueError` naming the arguments.
+pub fn broadcast_shape(names: &[&str], shapes: &[Vec<usize>]) -> PyResult<Vec<usize>> {
+    let ndim = shapes.iter().map(Vec::len).max().unwrap_or(0);
+    let mut out = vec![1usize; ndim];
+    for (k, slot) in out.iter_mut().enumerate() {
+        for s in shapes {
+            let Some(axis) = (k + s.len()).checked_sub(ndim) else {
+                continue;
+            };
+            let n = s[axis];
+            if n != 1 {
+                if *slot != 1 && *slot != n {
+                    let list: Vec<String> = names
+                        .iter()
+                        .zip(shapes)
+                        .map(|(name, s)| format!("{name} {s:?}"))
+                        .collect();
+                    return Err(value_error(format!(
+                        "shape mismatch: the arguments cannot be broadcast to a single shape: {}",
+                        list.join(", ")
+                    )));
+                }
+                *slot = n;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Broadcast the named arguments together: the shape and one [`Column`] per argument.
+pub fn broadcast(args: &[(&str, ArrayViewD<'_, f64>)]) -> PyResult<(Vec<usize>, Vec<Column>)> {
+    let names: Vec<&str> = args.iter().map(|a| a.0).collect();
+    let shapes: Vec<Vec<usize>> = args.iter().map(|a| a.1.shape().to_vec()).collect();
+    let shape = broadcast_shape(&names, &shapes)?;
+    let mut cols = Vec::with_capacity(args.len());
+    for (name, view) in args {
+        if view.len() == 1 {
+            cols.push(Column::Scalar(
+                view.iter().copied().next().unwrap_or(f64::NAN),
+            ));
+            continue;
+        }
+        let b = view.broadcast(IxDyn(&shape)).ok_or_else(|| {
+            value_error(format!(
+                "{name} of shape {:?} does not broadcast to {shape:?}",
+                view.shape()
+            ))
+        })?;
+        cols.push(Column::Full(b.iter().copied().collect()));
+    }
+    Ok((shape, cols))
+}
+
+/// A numpy array of `shape` holding `values` (C order).
+pub fn to_array<'py, T: Element>(
+    py: Python<'py>,
+    shape: &[usize],
+    values: Vec<T>,
+) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    let a = ArrayD::from_shape_vec(IxDyn(shape), values)
+        .map_err(|e| janus_error(format!("internal: result shape {shape:?}: {e}")))?;
+    Ok(PyArray::from_owned_array(py, a))
+}
+
+/// The multi-index of flat C-order element `i` of `shape`, for error messages.
+pub fn index_of(shape: &[usize], mut i: usize) -> Vec<usize> {
+    let mut idx = vec![0; shape.len()];
+    for (k, &n) in shape.iter().enumerate().rev() {
+        if n > 0 {
+            idx[k] = i % n;
+            i /= n;
+        }
+    }
+    idx
+}
+
+/// "" for a 0-d result, else " at index (i, j)".
+pub fn at_index(shape: &[usize], i: usize) -> String {
+    if shape.is_empty() {
+        String::new()
+    } else {
+        let idx: Vec<String> = index_of(shape, i).iter().map(usize::to_string).collect();
+        format!(" at index ({})", idx.join(", "))
+    }
+}
