@@ -11,9 +11,9 @@
 //! rim plane z = -chi; points, slips and velocities are in the global frame (R-hat, phi-hat, z-hat),
 //! from the particle centre, as the CLI's and the scene's points are.
 //!
-//! Pickling sends the specification (chi, level, grading, or the mesh), not the factorization:
-//! `janus_bem.bem._rebuild` rebuilds it, once per process, from a cache keyed by the specification, so
-//! that every task of a worker that shares a mesh reuses one factorization.
+//! `spec()` is what the Python wrapper pickles (chi, level, grading, or the mesh), never the
+//! factorization: `janus_bem.bem._rebuild` rebuilds the particle once per process from a cache keyed by
+//! the specification, so that every task of a worker that shares a mesh reuses one factorization.
 
 use crate::broadcast::{at_index, broadcast, to_array, F64Arg};
 use crate::errors::{particle as particle_err, particle_with_message, value_error};
@@ -514,13 +514,6 @@ impl Particle {
                 ("mesh", self.chi, v, t, c).into_pyobject(py)
             }
         }
-    }
-
-    /// Pickle as `janus_bem.bem._rebuild(spec)` (the factorization is rebuilt, once per process).
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let rebuild = py.import("janus_bem.bem")?.getattr("_rebuild")?;
-        let spec = self.spec(py)?;
-        (rebuild, (spec,)).into_pyobject(py)
     }
 
     fn __repr__(&self) -> String {
