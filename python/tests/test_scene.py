@@ -77,7 +77,7 @@ def test_grid_equals_janus_field_csv(tmp_path, run_cli):
 
 def test_points_array_replaces_the_points_file():
     s = {k: v for k, v in SCENE.items()}
-    s["outputs"] = {"velocities": False}
+    s["outputs"] = {"velocities": True}
     pts = np.array([[2.0, 0.0, 0.0], [0.5, 0.0, 0.0], [0.0, 3.0, 1.0]])
     res = scene.run(s, points=pts)
     p = res["points"]
