@@ -214,8 +214,16 @@ def test_errors_are_value_errors_with_the_rust_message():
     assert issubclass(janus_bem.JanusError, RuntimeError)
 
 
+def box_cases(n: int, seed: int):
+    """The parameter box of `janus study series-batch` (R in [2, 8], every row its own chi)."""
+    rng = np.random.default_rng(seed)
+    return dict(chi=rng.uniform(-0.9, 0.9, n), beta=rng.uniform(-15, 10, n),
+                alpha=rng.uniform(-10, 10, n), u0=np.ones(n), r=rng.uniform(2, 8, n),
+                theta=rng.uniform(0, np.pi, n))
+
+
 def test_gil_is_released_during_a_long_call():
-    c = random_cases(1_000_000, 3)
+    c = box_cases(1_000_000, 3)
     ticks = []
     stop = threading.Event()
 
