@@ -214,8 +214,14 @@ impl Particle {
             Some(c) => c
                 .as_array()
                 .iter()
-                .map(|&x| u8::try_from(x).unwrap_or(u8::MAX))
-                .collect(),
+                .enumerate()
+                .map(|(k, &x)| match x {
+                    0 | 1 => Ok(x as u8),
+                    _ => Err(value_error(format!(
+                        "cap label of triangle {k} must be 0 (emitting) or 1 (absorbing), got {x}"
+                    ))),
+                })
+                .collect::<PyResult<_>>()?,
             None => {
                 let plain = tri_mesh(&vertices, &tris, &vec![0; tris.len()])?;
                 caps_by_centroid(&plain, chi)

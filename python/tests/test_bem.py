@@ -126,6 +126,8 @@ def test_mesh_out_and_in(p1):
     # An open mesh is refused with the mesh validator's message.
     with pytest.raises(ValueError):
         bem.Particle.from_mesh(0.3, v, t[:-1])
+    with pytest.raises(ValueError, match="cap label of triangle 0"):
+        bem.Particle.from_mesh(0.3, v, t, np.full(len(t), -1))
     with pytest.raises(ValueError, match="negative vertex index"):
         bem.Particle.from_mesh(0.3, v, -t)
 
