@@ -19,7 +19,7 @@ use crate::broadcast::{at_index, broadcast, to_array, F64Arg};
 use crate::errors::{particle as particle_err, particle_with_message, value_error};
 use janus_bem_core::stokes::StokesOptions;
 use janus_bem_core::Order;
-use janus_core::PlanarVelocity;
+use janus_core::{JanusParams, PlanarVelocity};
 use janus_mesh::{Cap, TriMesh};
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
@@ -122,10 +122,11 @@ impl Particle {
         beta: f64,
         u0: f64,
     ) -> Result<PlanarVelocity, ParticleError> {
+        let params = JanusParams::new(self.bem.chi(), beta, u0)?;
         let sol = self.bem.solve(sing)?;
         match route {
-            Route::Eq3 => sol.velocity(beta, u0),
-            Route::Resistance => self.stokes()?.velocity(&sol, beta, u0),
+            Route::Eq3 => sol.velocity(&params),
+            Route::Resistance => self.stokes()?.velocity(&sol, &params),
         }
     }
 }

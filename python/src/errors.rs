@@ -44,15 +44,20 @@ fn bem_is_input(e: &BemError) -> bool {
 fn particle_is_input(e: &ParticleError) -> bool {
     match e {
         ParticleError::Bem(b) => bem_is_input(b),
-        ParticleError::Series(_)
+        ParticleError::Params(_)
+        | ParticleError::Series(_)
         | ParticleError::Mesh(_)
         | ParticleError::SingularityInside { .. }
         | ParticleError::InvalidParameter { .. }
         | ParticleError::NotOnMesh { .. }
         | ParticleError::NoCapLabels
         | ParticleError::EmptyCap { .. }
-        | ParticleError::ChiMismatch { .. } => true,
-        _ => false,
+        | ParticleError::ChiMismatch { .. }
+        | ParticleError::Eq3NeedsSphere { .. }
+        | ParticleError::StokesMeshNeedsSphere { .. }
+        | ParticleError::SampledSlipNeedsSameMesh { .. } => true,
+        // Numerical failures, not the input's fault (every variant named: a new one must be placed).
+        ParticleError::Recovery { .. } | ParticleError::SingularMomentGram { .. } => false,
     }
 }
 

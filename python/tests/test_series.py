@@ -48,9 +48,6 @@ def readme_example_lines():
     return [l.strip() for l in text.splitlines() if l.strip().startswith("U_R = ")]
 
 
-@pytest.mark.xfail(strict=True, reason="README.md's worked-example digits predate the B(chi) "
-                   "Chebyshev fit: the CLI and the package print U_R = 1.077451891125108e0, "
-                   "U_phi = -1.138738070239411e0 (and -1.702324503131148e-1 printed)")
 def test_readme_text_matches_the_code():
     lines = readme_example_lines()
     assert len(lines) == 2
