@@ -15,10 +15,16 @@
 //! function (the A6 series does not converge usefully at the rim). All six components are returned, so
 //! the ones that must vanish by symmetry (U_z, Omega_R, Omega_phi) are checked too.
 //!
+//! The work is bounded: a resolution needing more than [`MAX_EVALUATIONS`] integrand evaluations
+//! ([`ReferenceOptions::evaluations`]) is refused up front with [`ReferenceError::WorkLimit`] (near
+//! contact the azimuthal rule needs ~ 1 / (R - 1) points, and a caller scaling the resolution with R
+//! would otherwise run for minutes).
+//!
 //! Tested by: `crates/series/tests/series/velocity.rs` (`corrected_forms_match_reference_quadrature`: Eq. 3
 //! against the closed forms, and the components that vanish by symmetry),
 //! `crates/series/tests/series/tolerance.rs`
-//! (`cancelling_cases_converge_and_agree_with_the_reference_quadrature`).
+//! (`cancelling_cases_converge_and_agree_with_the_reference_quadrature`),
+//! `crates/series/src/reference.rs` (`work_beyond_the_limit_is_refused_up_front`: the bound on the work).
 
 use crate::activity_field;
 use crate::error::SeriesError;
@@ -27,6 +33,33 @@ use crate::singular_field;
 use crate::velocity::check_position;
 use janus_core::frame::{cross, dot, lin, OrientationFrame, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI};
+use thiserror::Error;
+
+/// The most integrand evaluations one reference quadrature may take (about 5 s on one core).
+pub const MAX_EVALUATIONS: f64 = 5e7;
+
+/// Why the reference quadrature gives no value.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ReferenceError {
+    /// The scene's parameters are rejected (the series' own checks).
+    #[error(transparent)]
+    Series(#[from] SeriesError),
+    /// The requested resolution would take more than [`MAX_EVALUATIONS`] integrand evaluations.
+    #[error(
+        "the reference quadrature at theta level {theta_level} with {phi_points} phi points needs \
+         {evaluations:.1e} integrand evaluations, more than its limit {limit:.0e}"
+    )]
+    WorkLimit {
+        /// tanh-sinh level requested.
+        theta_level: u32,
+        /// Trapezoidal points requested.
+        phi_points: usize,
+        /// Integrand evaluations it would take ([`ReferenceOptions::evaluations`]).
+        evaluations: f64,
+        /// The limit, [`MAX_EVALUATIONS`].
+        limit: f64,
+    },
+}
 
 /// Resolution of the reference quadrature.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,6 +68,16 @@ pub struct ReferenceOptions {
     pub theta_level: u32,
     /// Trapezoidal points in phi_s (even).
     pub phi_points: usize,
+}
+
+impl ReferenceOptions {
+    /// Upper bound on the integrand evaluations of one quadrature at this resolution: at most three
+    /// theta_s pieces of `2 ceil(3.2 2^level) + 1` nodes, times the phi_s points (in floating point, so
+    /// that absurd resolutions do not overflow).
+    pub fn evaluations(&self) -> f64 {
+        let per_piece = 2.0 * (3.2 * 2f64.powi(self.theta_level.min(1100) as i32)).ceil() + 1.0;
+        3.0 * per_piece * self.phi_points.max(4) as f64
+    }
 }
 
 impl Default for ReferenceOptions {
@@ -99,7 +142,16 @@ pub fn velocity(
     r: f64,
     theta: f64,
     options: &ReferenceOptions,
-) -> Result<ReferenceVelocity, SeriesError> {
+) -> Result<ReferenceVelocity, ReferenceError> {
+    let evaluations = options.evaluations();
+    if evaluations > MAX_EVALUATIONS {
+        return Err(ReferenceError::WorkLimit {
+            theta_level: options.theta_level,
+            phi_points: options.phi_points,
+            evaluations,
+            limit: MAX_EVALUATIONS,
+        });
+    }
     let (r, theta) = check_position(r, theta)?;
     let frame = OrientationFrame::new(theta);
     let theta_rim = balance.rim_angle();
@@ -174,4 +226,45 @@ pub fn velocity(
         omega: [acc[0][3], acc[0][4], acc[0][5]],
         err_estimate,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn work_beyond_the_limit_is_refused_up_front() {
+        let balance = JanusBalance::new(0.0).unwrap();
+        for options in [
+            ReferenceOptions {
+                theta_level: 8,
+                phi_points: 320_000,
+            },
+            ReferenceOptions {
+                theta_level: 60,
+                phi_points: 128,
+            },
+            ReferenceOptions {
+                theta_level: u32::MAX,
+                phi_points: usize::MAX,
+            },
+        ] {
+            let start = std::time::Instant::now();
+            let e = velocity(balance, -2.0, 10.0, 1.0001, 0.9, &options).unwrap_err();
+            assert!(start.elapsed().as_secs_f64() < 0.1);
+            match e {
+                ReferenceError::WorkLimit {
+                    evaluations, limit, ..
+                } => assert!(evaluations > limit && limit == MAX_EVALUATIONS),
+                other => panic!("{other:?}"),
+            }
+        }
+        // The default and the validation's resolutions stay within it.
+        assert!(ReferenceOptions::default().evaluations() <= MAX_EVALUATIONS);
+        let near = ReferenceOptions {
+            theta_level: 8,
+            phi_points: 640,
+        };
+        assert!(velocity(balance, -2.0, 10.0, 1.05, 0.9, &near).is_ok());
+    }
 }

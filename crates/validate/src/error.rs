@@ -27,6 +27,14 @@ pub enum ValidateError {
         /// The series error.
         source: janus_series::SeriesError,
     },
+    /// The reference quadrature rejected a scene's parameters.
+    #[error("case `{name}`: {source}")]
+    Reference {
+        /// The case name.
+        name: String,
+        /// The reference's error.
+        source: janus_series::reference::ReferenceError,
+    },
     /// The BEM failed on a scene (mesh, assembly or solve).
     #[error("BEM: {source}")]
     Bem {

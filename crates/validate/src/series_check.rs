@@ -3,11 +3,15 @@
 //! Verdict: `Agree` when the series and the reference differ by no more than their combined error
 //! (three times the series bound plus the reference's measured error, floored at 1e-12 of the velocity
 //! scale); `Disagree` beyond that; `Unresolved` when the reference itself has not converged to 1e-7 of
-//! the scale (then nothing can be said).
+//! the scale, or when the resolution it needs ([`reference_options`], ~ 1 / (R - 1) azimuthal points)
+//! is beyond its work limit ([`janus_series::reference::MAX_EVALUATIONS`], reached below R/a ~ 1.003):
+//! then nothing can be said, and the reference columns are NaN.
+//!
+//! Tested by: `crates/validate/src/series_check.rs` (`near_contact_beyond_the_work_limit_is_unresolved`).
 
 use crate::cases::Case;
 use crate::error::ValidateError;
-use janus_series::reference::{velocity as reference, ReferenceOptions};
+use janus_series::reference::{velocity as reference, ReferenceError, ReferenceOptions};
 use janus_series::{Formula, JanusParticle, SeriesOptions, SeriesVelocity, Truncation};
 use serde::Serialize;
 use std::time::Instant;
@@ -32,7 +36,7 @@ pub struct CaseResult {
     pub series: SeriesVelocity,
     /// Wall time of the series evaluation (s), B(chi) excluded (computed once per particle).
     pub series_time_s: f64,
-    /// Reference quadrature: U_R, U_phi, Omega_z.
+    /// Reference quadrature: U_R, U_phi, Omega_z (NaN when it was beyond its work limit).
     pub reference: [f64; 3],
     /// The reference's error estimate (its two resolutions, and full against half resolution).
     pub reference_err: f64,
@@ -137,18 +141,35 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
                 [case.u0 * q.u[0], case.u0 * q.u[1], case.u0 * q.omega[2]],
             )
         })
-        .map_err(wrap)
     };
-    let (_, vc) = run(&coarse)?;
-    let (qf, vf) = run(&fine)?;
+    // The fine rule first: it is the one that may be beyond the work limit.
+    let quadratures = run(&fine).and_then(|fine| run(&coarse).map(|coarse| (coarse, fine)));
     let reference_time_s = t1.elapsed().as_secs_f64();
-    let max_diff =
-        |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+    let (vc, qf, vf, work_limit) = match quadratures {
+        Ok(((_, vc), (qf, vf))) => (vc, qf.err_estimate, vf, None),
+        Err(e @ ReferenceError::WorkLimit { .. }) => {
+            ([f64::NAN; 3], f64::INFINITY, [f64::NAN; 3], Some(e))
+        }
+        Err(source) => {
+            return Err(ValidateError::Reference {
+                name: case.name.clone(),
+                source,
+            })
+        }
+    };
+    // NaN when the reference has no value (f64::max alone would drop it).
+    let max_diff = |a: [f64; 3], b: [f64; 3]| {
+        if b.iter().any(|x| x.is_nan()) {
+            f64::NAN
+        } else {
+            (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+        }
+    };
     let sv = series.velocity.components();
     let pv = printed.velocity.components();
     // Conservative: the coarse-to-fine change bounds the fine result's error in practice, and the fine
     // rule's own full-against-half estimate is kept if larger.
-    let reference_err = max_diff(vc, vf).max(qf.err_estimate * case.u0.abs());
+    let reference_err = max_diff(vc, vf).max(qf * case.u0.abs());
     // The velocity scale: the magnitudes of the terms that Eq. 7 adds (so that a velocity that vanishes by
     // cancellation, e.g. at the zero of Gamma, is judged against what cancelled).
     let omb = (1.0 - case.beta).abs();
@@ -162,6 +183,11 @@ pub fn check_case(case: &Case) -> Result<CaseResult, ValidateError> {
         (
             Verdict::Disagree,
             Some("series value not finite".to_string()),
+        )
+    } else if let Some(limit) = work_limit {
+        (
+            Verdict::Unresolved,
+            Some(format!("R/a = {}: {limit}", case.r)),
         )
     } else if reference_err > 1e-7 * scale {
         (
@@ -205,4 +231,38 @@ pub fn run_cases<F: Fn() + Sync>(
             r
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case(r: f64) -> Case {
+        Case {
+            name: format!("near-{r}"),
+            chi: 0.0,
+            beta: -2.0,
+            alpha: 10.0,
+            u0: 1.0,
+            r,
+            theta: 0.9425,
+        }
+    }
+
+    #[test]
+    fn near_contact_beyond_the_work_limit_is_unresolved() {
+        for r in [1.0001, 1.001, 1.0 + 1e-12] {
+            let start = Instant::now();
+            let result = check_case(&case(r)).unwrap();
+            assert!(start.elapsed().as_secs_f64() < 1.0, "R/a = {r}");
+            assert_eq!(result.verdict, Verdict::Unresolved, "R/a = {r}");
+            let reason = result.reason.unwrap();
+            assert!(
+                reason.contains("limit") && reason.contains(&format!("R/a = {r}")),
+                "{reason}"
+            );
+            assert!(result.reference.iter().all(|v| v.is_nan()));
+            assert!(result.discrepancy.is_nan() && result.printed_discrepancy.is_nan());
+        }
+    }
 }

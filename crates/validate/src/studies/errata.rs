@@ -8,8 +8,8 @@
 //! `omega = -Omega_z / (3/2 alpha (1 - beta) sin(Theta) u0)`; then the leading-order check at R/a = 20.
 
 use janus_core::MarkdownTable;
-use janus_series::reference::{velocity as reference, ReferenceOptions};
-use janus_series::{shape_functions, Formula, JanusParticle, SeriesError, SeriesOptions};
+use janus_series::reference::{velocity as reference, ReferenceError, ReferenceOptions};
+use janus_series::{shape_functions, Formula, JanusParticle, SeriesOptions};
 
 use super::sections::Section;
 
@@ -23,7 +23,7 @@ pub const SCENES: [(f64, f64, f64); 5] = [
 ];
 
 /// The table and the leading-order check (as text after it).
-pub fn run() -> Result<(Vec<Section>, String), SeriesError> {
+pub fn run() -> Result<(Vec<Section>, String), ReferenceError> {
     let (beta, alpha, u0) = (-2.0, 10.0, 1.0);
     let refopt = ReferenceOptions {
         theta_level: 7,
