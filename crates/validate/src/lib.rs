@@ -21,4 +21,5 @@ pub mod studies;
 pub use bem_check::{run_bem, BemPlan, BemResult, SeriesSide};
 pub use cases::{default_cases, full_cases, parse_cases, Case};
 pub use error::ValidateError;
+pub use report::Counts;
 pub use series_check::{check_case, run_cases, CaseResult, Verdict};

@@ -1,9 +1,73 @@
 //! Tables of results: a compact text table for the terminal, CSV and JSON files.
+//!
+//! The count line counts every scene of the matrix: those compared (agree, disagree, unresolved) and
+//! the invalid ones, rejected with an error before any comparison ([`Counts`]).
+//!
+//! Tested by: `crates/validate/src/report.rs` (`invalid_cases_are_counted_and_fail_the_run`).
 
 use crate::series_check::{CaseResult, Verdict};
+use std::fmt;
 
-/// The terminal table.
+/// The verdict counts of a run, the invalid scenes included.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Counts {
+    /// Scenes whose overall verdict is `Agree`.
+    pub agree: usize,
+    /// Scenes whose overall verdict is `Disagree`.
+    pub disagree: usize,
+    /// Scenes whose overall verdict is `Unresolved`.
+    pub unresolved: usize,
+    /// Scenes rejected with an error (invalid parameters, a failed BEM), so without a verdict.
+    pub invalid: usize,
+}
+
+impl Counts {
+    /// The counts of the compared scenes `results` and of `invalid` rejected ones.
+    pub fn of(results: &[CaseResult], invalid: usize) -> Self {
+        let count = |v| results.iter().filter(|r| r.overall() == v).count();
+        Self {
+            agree: count(Verdict::Agree),
+            disagree: count(Verdict::Disagree),
+            unresolved: count(Verdict::Unresolved),
+            invalid,
+        }
+    }
+    /// Every scene of the matrix.
+    pub fn total(&self) -> usize {
+        self.agree + self.disagree + self.unresolved + self.invalid
+    }
+    /// Whether the run passes (its exit status): nothing disagrees and nothing is invalid.
+    pub fn passed(&self) -> bool {
+        self.disagree == 0 && self.invalid == 0
+    }
+}
+
+impl fmt::Display for Counts {
+    /// `N cases: a agree, d disagree, u unresolved`, then `, i invalid` when there are any.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} cases: {} agree, {} disagree, {} unresolved",
+            self.total(),
+            self.agree,
+            self.disagree,
+            self.unresolved
+        )?;
+        if self.invalid > 0 {
+            write!(f, ", {} invalid", self.invalid)?;
+        }
+        Ok(())
+    }
+}
+
+/// The terminal table, every scene a result.
 pub fn text_table(results: &[CaseResult]) -> String {
+    text_table_with_invalid(results, 0)
+}
+
+/// The terminal table of the compared scenes `results`, with a count line that includes the `invalid`
+/// scenes (those that ended in an error, reported on their own).
+pub fn text_table_with_invalid(results: &[CaseResult], invalid: usize) -> String {
     let mut s = String::new();
     s.push_str(&format!(
         "{:<16} {:>5} {:>6} {:>6} {:>5} {:>7} | {:>13} {:>13} {:>13} | {:>8} {:>6} | {:>8} {:>8} | {:>8} | {:>8} {:>8} {:>5} {:>5} | {}\n",
@@ -34,14 +98,7 @@ pub fn text_table(results: &[CaseResult]) -> String {
             s.push_str(&format!("    {} (BEM): {why}\n", c.name));
         }
     }
-    let count = |v| results.iter().filter(|r| r.overall() == v).count();
-    s.push_str(&format!(
-        "{} cases: {} agree, {} disagree, {} unresolved\n",
-        results.len(),
-        count(Verdict::Agree),
-        count(Verdict::Disagree),
-        count(Verdict::Unresolved)
-    ));
+    s.push_str(&format!("{}\n", Counts::of(results, invalid)));
     s
 }
 
@@ -79,4 +136,33 @@ pub fn csv(results: &[CaseResult]) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{parse_cases, run_cases};
+
+    #[test]
+    fn invalid_cases_are_counted_and_fail_the_run() {
+        let cases = parse_cases(
+            "name,chi,beta,alpha,u0,r,theta\nok,0,-2,10,1,4,0.9425\ninside,0,-2,10,1,0.5,0.9425\nchi,1.5,-2,10,1,3,0.9425\n",
+        )
+        .unwrap();
+        let (ok, invalid): (Vec<_>, Vec<_>) = run_cases(&cases, || {})
+            .into_iter()
+            .partition(Result::is_ok);
+        let ok: Vec<CaseResult> = ok.into_iter().flatten().collect();
+        let counts = Counts::of(&ok, invalid.len());
+        assert_eq!(counts.total(), 3);
+        assert!(!counts.passed());
+        let table = text_table_with_invalid(&ok, invalid.len());
+        assert!(
+            table.ends_with("3 cases: 1 agree, 0 disagree, 0 unresolved, 2 invalid\n"),
+            "{table}"
+        );
+        // Without invalid scenes the line is as it always was.
+        assert!(text_table(&ok).ends_with("1 cases: 1 agree, 0 disagree, 0 unresolved\n"));
+        assert!(Counts::of(&ok, 0).passed());
+    }
 }
