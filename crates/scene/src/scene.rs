@@ -45,6 +45,25 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
+/// The largest `|x|` or `|y|` a grid may reach, in particle radii (far beyond any field of interest:
+/// the near field decays within tens of radii).
+pub const MAX_GRID_EXTENT: f64 = 1e6;
+
+/// The most points along one grid axis.
+pub const MAX_GRID_AXIS_POINTS: i64 = 2000;
+
+/// The values held per grid point ([`grid_memory_bytes`]): coordinates (3), status, concentration and
+/// its series check (2) when asked, flow (3) when asked.
+fn grid_fields(concentration: bool, flow: bool) -> usize {
+    4 + if concentration { 2 } else { 0 } + if flow { 3 } else { 0 }
+}
+
+/// Estimated memory of an `nx` by `ny` grid's fields: points x fields x 8 bytes (in floating point,
+/// so that absurd sizes do not overflow).
+pub fn grid_memory_bytes(nx: f64, ny: f64, concentration: bool, flow: bool) -> f64 {
+    nx * ny * grid_fields(concentration, flow) as f64 * 8.0
+}
+
 /// How the figure draws the flow.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -93,14 +112,14 @@ struct RawSingularity {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawGrid {
-    x: Spanned<[f64; 2]>,
-    y: Spanned<[f64; 2]>,
+    x: Spanned<Vec<f64>>,
+    y: Spanned<Vec<f64>>,
     nx: Spanned<i64>,
     ny: Spanned<i64>,
     concentration: Option<bool>,
     flow: Option<bool>,
     frame: Option<FlowFrame>,
-    series_check: Option<bool>,
+    series_check: Option<Spanned<bool>>,
     flow_style: Option<FlowStyle>,
 }
 
@@ -111,7 +130,7 @@ struct RawPoints {
     concentration: Option<bool>,
     flow: Option<bool>,
     frame: Option<FlowFrame>,
-    series_check: Option<bool>,
+    series_check: Option<Spanned<bool>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -380,6 +399,29 @@ pub struct Scene {
     pub surface: bool,
 }
 
+/// The first of `points` (global frame) in the fluid around the mesh particle (oriented by `theta`) but
+/// inside the unit sphere, where the series check (Eq. A9, which is the unit sphere's) is undefined.
+fn first_fluid_point_inside_unit_sphere(
+    mesh: &ParticleMesh,
+    theta: f64,
+    points: impl Iterator<Item = [f64; 3]>,
+) -> Option<[f64; 3]> {
+    let frame = janus_particle::frame::Frame::new(theta);
+    points.into_iter().find(|q| {
+        let q = nalgebra::Vector3::new(q[0], q[1], q[2]);
+        q.norm() < 1.0 && !crate::surface::inside_mesh(&mesh.mesh, &frame.to_mesh(&q), 1e-9)
+    })
+}
+
+fn series_check_reason(mesh: &ParticleMesh, q: [f64; 3]) -> String {
+    let r = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    format!(
+        "is on (it is by default), but the point ({}, {}, {}) lies in the fluid around the particle mesh {} at |p| = {r:.6} < 1, where the series check (Eq. A9, the unit sphere's) is undefined: set series_check = false or keep the points outside the unit sphere",
+        q[0], q[1], q[2],
+        mesh.path.display()
+    )
+}
+
 /// Line (1-based) of a byte offset.
 fn line_of(src: &str, offset: usize) -> usize {
     src[..offset.min(src.len())].matches('\n').count() + 1
@@ -572,8 +614,22 @@ impl Scene {
         };
         let grid = match &raw.outputs.grid {
             Some(g) => {
-                for (key, v) in [("outputs.grid.x", &g.x), ("outputs.grid.y", &g.y)] {
-                    let [a, b] = *v.get_ref();
+                let mut range = [[0.0; 2]; 2];
+                for (out, (key, v)) in range
+                    .iter_mut()
+                    .zip([("outputs.grid.x", &g.x), ("outputs.grid.y", &g.y)])
+                {
+                    let values = v.get_ref();
+                    let [a, b] = values[..] else {
+                        return c.err(
+                            key,
+                            v.span(),
+                            format!(
+                                "must be [lo, hi] (two numbers), got {} numbers: {values:?}",
+                                values.len()
+                            ),
+                        );
+                    };
                     if !(a.is_finite() && b.is_finite() && a < b) {
                         return c.err(
                             key,
@@ -581,18 +637,57 @@ impl Scene {
                             format!("must be [lo, hi] with finite lo < hi, got [{a}, {b}]"),
                         );
                     }
+                    if a.abs().max(b.abs()) > MAX_GRID_EXTENT {
+                        return c.err(
+                            key,
+                            v.span(),
+                            format!(
+                                "must lie within [-{MAX_GRID_EXTENT:e}, {MAX_GRID_EXTENT:e}] (particle radii), got [{a:e}, {b:e}]"
+                            ),
+                        );
+                    }
+                    *out = [a, b];
                 }
-                let nx = c.level("outputs.grid.nx", &g.nx, 2, 2000)? as usize;
-                let ny = c.level("outputs.grid.ny", &g.ny, 2, 2000)? as usize;
+                let concentration = g.concentration.unwrap_or(true);
+                let flow = g.flow.unwrap_or(false);
+                for (key, v) in [("outputs.grid.nx", &g.nx), ("outputs.grid.ny", &g.ny)] {
+                    let n = *v.get_ref();
+                    if !(2..=MAX_GRID_AXIS_POINTS).contains(&n) {
+                        let (nx, ny) = (*g.nx.get_ref() as f64, *g.ny.get_ref() as f64);
+                        let estimate = if n > MAX_GRID_AXIS_POINTS {
+                            format!(
+                                " (the grid would be {nx} x {ny} = {:.1e} points, about {:.1e} bytes: {} values of 8 bytes per point; the limit is {MAX_GRID_AXIS_POINTS} x {MAX_GRID_AXIS_POINTS} = {:.1e} bytes)",
+                                nx * ny,
+                                grid_memory_bytes(nx, ny, concentration, flow),
+                                grid_fields(concentration, flow),
+                                grid_memory_bytes(
+                                    MAX_GRID_AXIS_POINTS as f64,
+                                    MAX_GRID_AXIS_POINTS as f64,
+                                    concentration,
+                                    flow
+                                ),
+                            )
+                        } else {
+                            String::new()
+                        };
+                        return c.err(
+                            key,
+                            v.span(),
+                            format!("must lie in 2..={MAX_GRID_AXIS_POINTS}, got {n}{estimate}"),
+                        );
+                    }
+                }
+                let nx = *g.nx.get_ref() as usize;
+                let ny = *g.ny.get_ref() as usize;
                 Some(GridSpec {
-                    x: *g.x.get_ref(),
-                    y: *g.y.get_ref(),
+                    x: range[0],
+                    y: range[1],
                     nx,
                     ny,
-                    concentration: g.concentration.unwrap_or(true),
-                    flow: g.flow.unwrap_or(false),
+                    concentration,
+                    flow,
                     frame: g.frame.unwrap_or_default(),
-                    series_check: g.series_check.unwrap_or(true),
+                    series_check: g.series_check.as_ref().is_none_or(|v| *v.get_ref()),
                     flow_style: g.flow_style.unwrap_or_default(),
                 })
             }
@@ -612,7 +707,7 @@ impl Scene {
                     concentration: pt.concentration.unwrap_or(true),
                     flow: pt.flow.unwrap_or(false),
                     frame: pt.frame.unwrap_or_default(),
-                    series_check: pt.series_check.unwrap_or(true),
+                    series_check: pt.series_check.as_ref().is_none_or(|v| *v.get_ref()),
                 })
             }
             None => None,
@@ -627,6 +722,47 @@ impl Scene {
                     "particle.mesh",
                     p.mesh.as_ref().map_or(0..0, |m| m.span()),
                     "a mesh-file particle gives the concentration and the velocities (Stokes resistance route), not the flow field (the slip pipeline assumes the sphere): set flow = false".into(),
+                );
+            }
+        }
+        if let Some(m) = &mesh {
+            let grid_check = grid.as_ref().filter(|g| g.concentration && g.series_check);
+            let points_check = points
+                .as_ref()
+                .filter(|p| p.concentration && p.series_check);
+            let grid_points = grid_check.into_iter().flat_map(|g| {
+                (0..g.nx * g.ny).map(move |k| {
+                    let (x, y) = g.point(k % g.nx, k / g.nx);
+                    [x, y, 0.0]
+                })
+            });
+            if let Some(q) = first_fluid_point_inside_unit_sphere(m, theta, grid_points) {
+                let (key, span) = match raw
+                    .outputs
+                    .grid
+                    .as_ref()
+                    .and_then(|g| g.series_check.as_ref())
+                {
+                    Some(v) => ("outputs.grid.series_check", v.span()),
+                    None => (
+                        "outputs.grid.series_check",
+                        raw.outputs.grid.as_ref().map_or(0..0, |g| g.x.span()),
+                    ),
+                };
+                return c.err(key, span, series_check_reason(m, q));
+            }
+            let listed = points_check
+                .into_iter()
+                .flat_map(|p| p.points.iter().copied());
+            if let Some(q) = first_fluid_point_inside_unit_sphere(m, theta, listed) {
+                let span = match raw.outputs.points.as_ref() {
+                    Some(p) => p.series_check.as_ref().map_or(p.file.span(), |v| v.span()),
+                    None => 0..0,
+                };
+                return c.err(
+                    "outputs.points.series_check",
+                    span,
+                    series_check_reason(m, q),
                 );
             }
         }

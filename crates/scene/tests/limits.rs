@@ -1,0 +1,133 @@
+//! Bad and extreme grids are refused while parsing, with the key, its line and the value: a range of
+//! three numbers, extents that are not finite or absurd, sizes beyond the limit (with the memory
+//! estimate), and the series check at fluid points inside the unit sphere around a mesh particle.
+
+use janus_mesh::{read_stl, write_stl, StlFormat, StlReadOptions, TriMesh};
+use janus_scene::scene::{MAX_GRID_AXIS_POINTS, MAX_GRID_EXTENT};
+use janus_scene::{Scene, SceneError};
+use nalgebra::Point3;
+use std::path::{Path, PathBuf};
+
+fn grid_scene(grid: &str) -> String {
+    format!(
+        "[particle]\nchi = 0.0\nbeta = -2.0\n\n[singularity]\nalpha = 5.0\nr = 3.0\n\n[outputs.grid]\n{grid}\n"
+    )
+}
+
+fn invalid(src: &str) -> (String, usize, String) {
+    match Scene::parse(src) {
+        Err(SceneError::Invalid { key, line, reason }) => (key, line, reason),
+        other => panic!("expected SceneError::Invalid, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_range_of_three_numbers_is_an_error_naming_the_key_and_the_values() {
+    let (key, line, reason) = invalid(&grid_scene(
+        "x = [-3.5, 0, 2.0]\ny = [-2.0, 2.0]\nnx = 5\nny = 5",
+    ));
+    assert_eq!((key.as_str(), line), ("outputs.grid.x", 10));
+    assert!(
+        reason.contains("3 numbers") && reason.contains("-3.5"),
+        "{reason}"
+    );
+    let (key, _, reason) = invalid(&grid_scene("x = [-2.0, 2.0]\ny = [1.0]\nnx = 5\nny = 5"));
+    assert_eq!(key, "outputs.grid.y");
+    assert!(reason.contains("1 numbers"), "{reason}");
+    // The file reader gives the same typed error (the command line names the file).
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("janus-scene-limits");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("three.toml");
+    std::fs::write(
+        &file,
+        grid_scene("x = [-3.5, 0, 2.0]\ny = [-2.0, 2.0]\nnx = 5\nny = 5"),
+    )
+    .unwrap();
+    assert!(matches!(
+        Scene::from_file(&file),
+        Err(SceneError::Invalid { key, .. }) if key == "outputs.grid.x"
+    ));
+}
+
+#[test]
+fn absurd_or_non_finite_extents_are_refused() {
+    for (x, what) in [
+        ("[-1e160, 1e160]", "1e6"),
+        ("[0.0, 2e6]", "1e6"),
+        ("[nan, 1.0]", "finite"),
+        ("[-inf, 1.0]", "finite"),
+        ("[-1.7e308, 1.7e308]", "1e6"),
+    ] {
+        let (key, _, reason) = invalid(&grid_scene(&format!(
+            "x = {x}\ny = [-2.0, 2.0]\nnx = 5\nny = 5"
+        )));
+        assert_eq!(key, "outputs.grid.x", "{x}");
+        assert!(reason.contains(what), "{x}: {reason}");
+    }
+    assert_eq!(MAX_GRID_EXTENT, 1e6);
+    // At the limit it is accepted.
+    Scene::parse(&grid_scene(
+        "x = [-1e6, 1e6]\ny = [-2.0, 2.0]\nnx = 5\nny = 5",
+    ))
+    .unwrap();
+}
+
+#[test]
+fn huge_grids_are_refused_with_the_memory_estimate_and_the_limit() {
+    let (key, _, reason) = invalid(&grid_scene(
+        "x = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = 100000\nny = 100000",
+    ));
+    assert_eq!(key, "outputs.grid.nx");
+    // 1e10 points x 6 values (coordinates, status, concentration and its series check) x 8 bytes.
+    assert!(reason.contains("1.0e10 points"), "{reason}");
+    assert!(reason.contains("4.8e11 bytes"), "{reason}");
+    assert!(
+        reason.contains(&format!("{MAX_GRID_AXIS_POINTS} x {MAX_GRID_AXIS_POINTS}")),
+        "{reason}"
+    );
+    let (key, _, reason) = invalid(&grid_scene(
+        "x = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = 5\nny = 9223372036854775807",
+    ));
+    assert_eq!(key, "outputs.grid.ny");
+    assert!(reason.contains("bytes"), "{reason}");
+    let (_, _, reason) = invalid(&grid_scene(
+        "x = [-2.0, 2.0]\ny = [-2.0, 2.0]\nnx = -5\nny = 5",
+    ));
+    assert!(reason.contains("got -5"), "{reason}");
+}
+
+fn small_sphere_stl() -> PathBuf {
+    let mesh_file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../meshes/icosphere_l2.stl");
+    let sphere = read_stl(&mesh_file, &StlReadOptions::default()).unwrap();
+    let small: Vec<Point3<f64>> = sphere.vertices().iter().map(|p| p * 0.6).collect();
+    let mesh = TriMesh::new(small, sphere.triangles().to_vec()).unwrap();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("janus-scene-limits");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("small-sphere.stl");
+    write_stl(&path, &mesh, StlFormat::Binary).unwrap();
+    path
+}
+
+/// A particle smaller than the unit sphere: grid points between it and the unit sphere are in the
+/// fluid, where the series (the unit sphere's) is undefined. The default series check used to fail
+/// in the run with the series' message twice and no key or file.
+#[test]
+fn series_check_inside_the_unit_sphere_around_a_mesh_particle_names_the_key_and_the_file() {
+    let stl = small_sphere_stl();
+    let src = |check: &str| {
+        format!(
+            "[particle]\nchi = 0.0\nbeta = -2.0\ntheta_over_pi = 0.3\nmesh = \"{}\"\n\n[singularity]\nalpha = 5.0\nr = 3.0\n\n[outputs.grid]\nx = [-1.0, 1.0]\ny = [-1.0, 1.0]\nnx = 11\nny = 11\n{check}",
+            stl.display()
+        )
+    };
+    let (key, line, reason) = invalid(&src(""));
+    assert_eq!((key.as_str(), line), ("outputs.grid.series_check", 12));
+    assert!(reason.contains(&stl.display().to_string()), "{reason}");
+    assert!(reason.contains("series_check = false"), "{reason}");
+    let e = Scene::parse(&src("")).unwrap_err().to_string();
+    assert_eq!(e.matches("undefined").count(), 1, "{e}");
+    let (key, line, _) = invalid(&src("series_check = true\n"));
+    assert_eq!((key.as_str(), line), ("outputs.grid.series_check", 16));
+    let scene = Scene::parse(&src("series_check = false\n")).unwrap();
+    assert!(!scene.grid.unwrap().series_check);
+}
