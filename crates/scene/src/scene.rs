@@ -37,7 +37,10 @@
 //! ```
 //!
 //! Tested by: `crates/scene/tests/scene.rs` (`parses_the_example`; `unknown_keys_name_the_key_and_line`;
-//! `out_of_range_values_name_the_key_and_line`).
+//! `out_of_range_values_name_the_key_and_line`), `crates/scene/tests/limits.rs` (ranges of two numbers,
+//! extents within [`MAX_GRID_EXTENT`], sizes with the memory estimate, the series check around a mesh
+//! particle), `crates/scene/tests/hostile.rs` (random and hostile TOML: no panic, no hang, typed
+//! errors).
 
 use crate::error::SceneError;
 use serde::Deserialize;
@@ -197,6 +200,10 @@ impl ParticleMesh {
             path: path.to_path_buf(),
             message: e.to_string(),
         };
+        regular_file(path).map_err(|message| SceneError::Mesh {
+            path: path.to_path_buf(),
+            message,
+        })?;
         let mesh =
             janus_mesh::read_stl(path, &janus_mesh::StlReadOptions::default()).map_err(named)?;
         janus_mesh::validate(&mesh, &janus_mesh::ValidateOptions::default())
@@ -215,7 +222,7 @@ impl ParticleMesh {
                     message: format!(
                         "no {} element: the rim plane z = -chi = {} misses the mesh (the particle frame is the file's, d-hat = +z)",
                         if cap == janus_mesh::Cap::Emitting { "emitting" } else { "absorbing" },
-                        -chi
+                        compact(-chi)
                     ),
                 });
             }
@@ -225,6 +232,17 @@ impl ParticleMesh {
             path: path.to_path_buf(),
             mesh,
         })
+    }
+}
+
+/// Files a scene names must be regular files: a device (`/dev/zero`), a pipe or a directory would be
+/// read without end or fail obscurely. The error is the message (the caller names the file).
+fn regular_file(path: &Path) -> Result<(), String> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() => Ok(()),
+        Ok(_) => Err("not a regular file (a directory, a device or a pipe)".into()),
+        // Left to the reader, which reports the system's message.
+        Err(_) => Ok(()),
     }
 }
 
@@ -312,6 +330,10 @@ impl PointsSpec {
 
 /// Read a points CSV file ([`parse_points_csv`]).
 pub fn read_points_file(path: &Path) -> Result<Vec<[f64; 3]>, SceneError> {
+    regular_file(path).map_err(|message| SceneError::Io {
+        path: path.to_path_buf(),
+        message,
+    })?;
     let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
         path: path.to_path_buf(),
         message: e.to_string(),
@@ -422,6 +444,40 @@ fn series_check_reason(mesh: &ParticleMesh, q: [f64; 3]) -> String {
     )
 }
 
+/// A number for a message: as written when short, in exponent form when huge or tiny (1e308 is not
+/// 309 digits).
+fn compact(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// A message with every number of more than 20 digits in exponent form (the TOML parser writes the
+/// float 1e308 with all its 309 digits).
+fn compact_long_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let tail = &rest[start..];
+        let end = tail
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(tail.len());
+        let number = &tail[..end];
+        let digits = number.chars().filter(char::is_ascii_digit).count();
+        match number.parse::<f64>() {
+            Ok(x) if digits > 20 => out.push_str(&format!("{x:e}")),
+            _ => out.push_str(number),
+        }
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// Line (1-based) of a byte offset.
 fn line_of(src: &str, offset: usize) -> usize {
     src[..offset.min(src.len())].matches('\n').count() + 1
@@ -483,7 +539,7 @@ impl Scene {
     /// [`Scene::parse`] with the files the scene names relative to `base`.
     pub fn parse_in(src: &str, base: &Path) -> Result<Self, SceneError> {
         let raw: RawScene = toml::from_str(src).map_err(|e| SceneError::Toml {
-            message: e.to_string(),
+            message: compact_long_numbers(&e.to_string()),
         })?;
         let c = Checker { src };
         let p = &raw.particle;
@@ -492,7 +548,7 @@ impl Scene {
             return c.err(
                 "particle.chi",
                 p.chi.span(),
-                format!("must lie in (-1, 1), got {chi}"),
+                format!("must lie in (-1, 1), got {}", compact(chi)),
             );
         }
         let beta = c.finite("particle.beta", &p.beta)?;
@@ -515,7 +571,17 @@ impl Scene {
                 )
             }
             (Some(a), None) => c.finite("particle.theta", a)?,
-            (None, Some(b)) => c.finite("particle.theta_over_pi", b)? * PI,
+            (None, Some(b)) => {
+                let theta = c.finite("particle.theta_over_pi", b)? * PI;
+                if !theta.is_finite() {
+                    return c.err(
+                        "particle.theta_over_pi",
+                        b.span(),
+                        format!("times pi overflows: got {}", compact(*b.get_ref())),
+                    );
+                }
+                theta
+            }
             (None, None) => 0.0,
         };
         let mesh_level = match &p.mesh_level {
@@ -540,8 +606,9 @@ impl Scene {
                         "particle.grading",
                         v.span(),
                         format!(
-                            "must lie in [1, {g_max}]{}, got {g}",
-                            if rim_layers { " with rim_layers" } else { "" }
+                            "must lie in [1, {g_max}]{}, got {}",
+                            if rim_layers { " with rim_layers" } else { "" },
+                            compact(g)
                         ),
                     );
                 }
@@ -605,7 +672,7 @@ impl Scene {
                     return c.err(
                         "singularity.r",
                         s.r.span(),
-                        format!("must exceed 1 (the particle radius), got {r}"),
+                        format!("must exceed 1 (the particle radius), got {}", compact(r)),
                     );
                 }
                 Some(SingularitySpec { alpha, r })
@@ -634,7 +701,11 @@ impl Scene {
                         return c.err(
                             key,
                             v.span(),
-                            format!("must be [lo, hi] with finite lo < hi, got [{a}, {b}]"),
+                            format!(
+                                "must be [lo, hi] with finite lo < hi, got [{}, {}]",
+                                compact(a),
+                                compact(b)
+                            ),
                         );
                     }
                     if a.abs().max(b.abs()) > MAX_GRID_EXTENT {

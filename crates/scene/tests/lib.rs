@@ -4,6 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
 
 mod flow;
+mod hostile;
 mod limits;
 mod points;
 mod scene;
