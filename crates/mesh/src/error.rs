@@ -110,6 +110,17 @@ pub enum MeshError {
         /// How many triangles use it.
         uses: usize,
     },
+    /// A vertex whose triangles do not form one fan: two surfaces touch at it (a pinch point), so the
+    /// surface is not a manifold there even though every edge has two uses.
+    #[error(
+        "vertex {vertex}: non-manifold, its triangles form {fans} separate fans (surfaces touching at a point)"
+    )]
+    NonManifoldVertex {
+        /// The vertex index.
+        vertex: usize,
+        /// Number of separate fans of triangles around it (2 or more).
+        fans: usize,
+    },
     /// A triangle whose orientation disagrees with its neighbours (it is flipped).
     #[error("triangle {triangle}: orientation inconsistent with its neighbours (flipped)")]
     InconsistentOrientation {

@@ -12,7 +12,7 @@
 //!
 //! Tested by: `crates/mesh/tests/lib.rs` (`binary_file_with_a_solid_header_is_read_as_binary`;
 //! `welding_merges_within_tolerance_only`; `nan_and_inf_coordinates`;
-//! `stl_write_read_round_trip_binary_and_ascii`).
+//! `stl_write_read_round_trip_binary_and_ascii`; `non_manifold_vertex::weld_tolerance_must_be_finite_and_non_negative`).
 
 use crate::geometry::bbox_diagonal;
 use crate::{MeshError, TriMesh};
@@ -38,6 +38,23 @@ pub struct StlReadOptions {
     pub weld_tolerance: f64,
 }
 
+impl StlReadOptions {
+    /// The weld tolerance must be a finite number `>= 0` ([`MeshError::InvalidOption`] otherwise: a
+    /// negative or NaN tolerance used to be read as 0 silently).
+    pub fn check(&self) -> Result<(), MeshError> {
+        let w = self.weld_tolerance;
+        if w.is_finite() && w >= 0.0 {
+            Ok(())
+        } else {
+            Err(MeshError::InvalidOption {
+                name: "weld_tolerance",
+                value: w,
+                reason: "the relative weld tolerance must be a finite number >= 0",
+            })
+        }
+    }
+}
+
 impl Default for StlReadOptions {
     fn default() -> Self {
         StlReadOptions {
@@ -48,12 +65,14 @@ impl Default for StlReadOptions {
 
 /// Read an STL file (see the module doc).
 pub fn read_stl(path: &Path, opts: &StlReadOptions) -> Result<TriMesh, MeshError> {
+    opts.check()?;
     let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, &e))?;
     read_stl_bytes(&bytes, opts)
 }
 
 /// Read STL from bytes (see the module doc).
 pub fn read_stl_bytes(bytes: &[u8], opts: &StlReadOptions) -> Result<TriMesh, MeshError> {
+    opts.check()?;
     if bytes.is_empty() {
         return Err(MeshError::Empty);
     }

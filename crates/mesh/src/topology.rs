@@ -5,8 +5,12 @@
 //! *forward* when the triangle traverses `i -> j`. On a consistently oriented manifold each interior edge
 //! has one forward and one backward use.
 //!
+//! The *fans* of a vertex `v` are the connected components of its link: the graph on `v`'s neighbours
+//! whose edges are the opposite sides `[a, b]` of the triangles `(v, a, b)`. On a manifold the link is
+//! one cycle (one path on an open boundary); two surfaces touching at `v` give two or more fans.
+//!
 //! Tested by: `crates/mesh/tests/lib.rs` (`open_surface`; `non_manifold_edge`; `one_flipped_triangle`;
-//! `two_components`).
+//! `two_components`; `non_manifold_vertex::two_spheres_touching_at_one_vertex`).
 
 use std::collections::BTreeMap;
 
@@ -141,4 +145,64 @@ pub(crate) fn propagate_orientation(
         }
     }
     Orientation { flip, conflicts }
+}
+
+/// The vertices of the included triangles with more than one fan (see the module doc), each with its
+/// number of fans, in increasing vertex order.
+pub(crate) fn vertex_fans(
+    num_vertices: usize,
+    triangles: &[[usize; 3]],
+    include: &[bool],
+) -> Vec<(usize, usize)> {
+    // Incident triangles of each vertex.
+    let mut incident: Vec<Vec<usize>> = vec![Vec::new(); num_vertices];
+    for (t, tri) in triangles.iter().enumerate() {
+        if !include.get(t).copied().unwrap_or(false) || tri.iter().any(|&v| v >= num_vertices) {
+            continue;
+        }
+        for &v in tri {
+            if incident[v].last() != Some(&t) {
+                incident[v].push(t);
+            }
+        }
+    }
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    let mut out = Vec::new();
+    let mut local: Vec<usize> = Vec::new();
+    for (v, list) in incident.iter().enumerate() {
+        if list.len() < 2 {
+            continue;
+        }
+        // The link's vertices (v's neighbours), numbered locally.
+        local.clear();
+        for &t in list {
+            local.extend(triangles[t].iter().copied().filter(|&u| u != v));
+        }
+        local.sort_unstable();
+        local.dedup();
+        let id = |u: usize| local.binary_search(&u).unwrap_or(0);
+        let mut parent: Vec<usize> = (0..local.len()).collect();
+        for &t in list {
+            let mut others = triangles[t].iter().copied().filter(|&u| u != v);
+            if let (Some(a), Some(b)) = (others.next(), others.next()) {
+                let (ra, rb) = (find(&mut parent, id(a)), find(&mut parent, id(b)));
+                if ra != rb {
+                    parent[ra] = rb;
+                }
+            }
+        }
+        let fans = (0..local.len())
+            .filter(|&i| find(&mut parent, i) == i)
+            .count();
+        if fans > 1 {
+            out.push((v, fans));
+        }
+    }
+    out
 }

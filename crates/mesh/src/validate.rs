@@ -4,16 +4,18 @@
 //! Checks, in order: non-finite coordinates; degenerate triangles (repeated vertex, or area at most
 //! `degenerate_area * diag^2` with `diag` the bounding-box diagonal); duplicated triangles (same vertex
 //! set as an earlier one); then, on the remaining triangles: open edges (one use), non-manifold edges
-//! (three or more uses), orientation (propagated across two-use edges; the triangles that disagree with
+//! (three or more uses), non-manifold vertices (the triangles around a vertex form more than one fan: two
+//! surfaces touching at a point), orientation (propagated across two-use edges; the triangles that disagree with
 //! the majority of their component are reported as flipped; a contradiction means non-orientable),
 //! number of connected components, and, for a closed consistently oriented surface, inward normals
 //! (negative signed volume). Normals must point OUT of the body.
 //!
 //! Tested by: `crates/mesh/tests/lib.rs` (`every_problem_is_collected`; `degenerate_triangle`;
-//! `duplicated_triangle`; `all_flipped_is_inward`: inward normals).
+//! `duplicated_triangle`; `all_flipped_is_inward`: inward normals;
+//! `non_manifold_vertex::two_spheres_touching_at_one_vertex`).
 
 use crate::geometry::bbox_diagonal;
-use crate::topology::{components, edge_uses, propagate_orientation};
+use crate::topology::{components, edge_uses, propagate_orientation, vertex_fans};
 use crate::{MeshError, TriMesh};
 use std::collections::HashMap;
 
@@ -42,6 +44,8 @@ pub struct ValidationReport {
     pub errors: Vec<MeshError>,
     /// No open and no non-manifold edges.
     pub closed: bool,
+    /// No non-manifold edge and no non-manifold vertex (every vertex has one fan of triangles).
+    pub manifold: bool,
     /// Consistently oriented (no flipped triangle, orientable).
     pub oriented: bool,
     /// Closed, oriented and with positive signed volume.
@@ -74,6 +78,7 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
         return ValidationReport {
             errors: vec![MeshError::Empty],
             closed: false,
+            manifold: false,
             oriented: false,
             outward: false,
             components: 0,
@@ -164,6 +169,14 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
         }
     }
 
+    // Vertices: one fan of triangles each.
+    let pinched = vertex_fans(v.len(), tris, &include);
+    let non_manifold_edges = uses.values().any(|list| list.len() > 2);
+    let manifold = pinched.is_empty() && !non_manifold_edges;
+    for &(vertex, fans) in &pinched {
+        errors.push(MeshError::NonManifoldVertex { vertex, fans });
+    }
+
     // Orientation.
     let orient = propagate_orientation(tris.len(), &uses, &include);
     let (comp, ncomp) = components(v.len(), tris, &include);
@@ -226,6 +239,7 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
     ValidationReport {
         errors,
         closed,
+        manifold,
         oriented,
         outward,
         components: ncomp,

@@ -1126,3 +1126,105 @@ mod shipped_meshes {
         }
     }
 }
+
+mod non_manifold_vertex {
+    use super::*;
+    use nalgebra::{Point3, Vector3};
+
+    /// Two unit icospheres (level 2) touching at one vertex: the second is the first mirrored through
+    /// the plane z = 1 (so its south pole lands on the first's north pole, vertex `top`), with its
+    /// triangles reversed to keep the normals outward, and the shared pole welded.
+    fn two_spheres_sharing_a_vertex() -> (TriMesh, usize) {
+        let s = sphere(&SphereOptions {
+            kind: SphereKind::Icosahedron,
+            level: 2,
+        })
+        .unwrap();
+        // Rotate so that a vertex sits exactly on +z.
+        let top_dir = s.vertices()[0].coords.normalize();
+        let rot = nalgebra::Rotation3::rotation_between(&top_dir, &Vector3::z()).unwrap();
+        let a: Vec<Point3<f64>> = s.vertices().iter().map(|p| rot * p).collect();
+        let top = 0;
+        let n = a.len();
+        let mut vertices = a.clone();
+        // Mirror through z = 1: the image of `top` is `top` itself.
+        let image = |i: usize| if i == top { top } else { n + i };
+        vertices.extend(a.iter().map(|p| Point3::new(p.x, p.y, 2.0 - p.z)));
+        let mut triangles = s.triangles().to_vec();
+        triangles.extend(
+            s.triangles()
+                .iter()
+                .map(|t| [image(t[0]), image(t[2]), image(t[1])]),
+        );
+        // The mirrored copy of `top` (index n + top) is unused; drop it by renumbering.
+        let used: Vec<bool> = (0..vertices.len())
+            .map(|i| triangles.iter().any(|t| t.contains(&i)))
+            .collect();
+        let mut new_index = vec![usize::MAX; vertices.len()];
+        let mut kept = Vec::new();
+        for (i, p) in vertices.iter().enumerate() {
+            if used[i] {
+                new_index[i] = kept.len();
+                kept.push(*p);
+            }
+        }
+        let triangles = triangles.iter().map(|t| t.map(|i| new_index[i])).collect();
+        (TriMesh::new(kept, triangles).unwrap(), new_index[top])
+    }
+
+    #[test]
+    fn two_spheres_touching_at_one_vertex() {
+        let (mesh, top) = two_spheres_sharing_a_vertex();
+        let report = validate(&mesh, &ValidateOptions::default());
+        // Every edge has two uses and the orientation is consistent and outward: only the vertex shows.
+        assert!(
+            report.closed && report.oriented && report.outward,
+            "{report:?}"
+        );
+        assert_eq!(report.components, 1);
+        assert!(!report.manifold);
+        assert_eq!(
+            report.errors,
+            vec![MeshError::NonManifoldVertex {
+                vertex: top,
+                fans: 2
+            }]
+        );
+        assert!(report.errors[0]
+            .to_string()
+            .contains(&format!("vertex {top}")));
+        // Through STL: read back and welded, the same finding.
+        let bytes = stl_bytes(&mesh, StlFormat::Binary).unwrap();
+        let read = read_stl_bytes(&bytes, &StlReadOptions::default()).unwrap();
+        let report = validate(&read, &ValidateOptions::default());
+        assert!(matches!(
+            report.errors[..],
+            [MeshError::NonManifoldVertex { fans: 2, .. }]
+        ));
+        // One sphere alone is a manifold.
+        let one = sphere(&SphereOptions::default()).unwrap();
+        assert!(validate(&one, &ValidateOptions::default()).manifold);
+    }
+
+    #[test]
+    fn weld_tolerance_must_be_finite_and_non_negative() {
+        let one = sphere(&SphereOptions::default()).unwrap();
+        let bytes = stl_bytes(&one, StlFormat::Binary).unwrap();
+        for w in [-1.0, f64::NAN, f64::INFINITY, -f64::MIN_POSITIVE] {
+            let opts = StlReadOptions { weld_tolerance: w };
+            let e = read_stl_bytes(&bytes, &opts).unwrap_err();
+            assert!(
+                matches!(e, MeshError::InvalidOption { name: "weld_tolerance", value, .. } if value.is_nan() == w.is_nan() && (w.is_nan() || value == w)),
+                "{w}: {e:?}"
+            );
+            let path = std::path::Path::new("/nonexistent.stl");
+            assert!(matches!(
+                read_stl(path, &opts),
+                Err(MeshError::InvalidOption { .. })
+            ));
+        }
+        for w in [0.0, 1e-6, 0.5] {
+            read_stl_bytes(&bytes, &StlReadOptions { weld_tolerance: w }).unwrap();
+        }
+    }
+}
