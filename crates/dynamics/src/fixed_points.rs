@@ -17,6 +17,18 @@
 //!
 //! Solutions with Theta in (-pi, 0) are the mirror images (Theta -> -Theta) of those found.
 //!
+//! Far field: both grids have a fixed number of points uniform in a logarithm of R, so a huge r_max
+//! (1e300) would stretch their cells past the fixed points. The search therefore stops at the
+//! far-field radius ([`far_field_radius`]): beyond [`FAR_FIELD_FROM`], the first R of a doubling ladder
+//! where, at nine orientations Theta = k pi / 8, the field has settled to its far-field form (U_R and
+//! U_phi change by at most [`FAR_FIELD_TOL`] times [`VelocityField::speed_scale`] from R to 2 R, and
+//! R Omega_z decays) and that form has no fixed point: U_R != 0 at Theta = 0, pi (no stationary point)
+//! and |R Omega_z| < |U_phi| / 2 inside (so R dTheta/dt = R Omega_z - U_phi cannot vanish: no orbiting
+//! state). The cap is 2 R. Beyond it the singularity's terms (U_R, U_phi: alpha / R^2; R Omega_z:
+//! alpha / R) only shrink, so no fixed point lies there and the fixed points found do not depend on
+//! r_max. When the far field is degenerate (Gamma ~ 0) no cap is applied. For Fig. 4b (alpha = 10,
+//! beta = 0) the cap is about 1e6.
+
 //! The Jacobian J = dF/d(R, Theta) is taken by central differences with one Richardson extrapolation,
 //! D = (4 D(h/2) - D(h)) / 3, error O(h^4) + O(eps / h); with a series accuracy eps ~ 1e-12 the steps
 //! h_R = 5e-3 (R - 1) and h_Theta = 5e-3 balance the two terms at ~1e-10 relative. Eigenvalues of the
@@ -25,7 +37,8 @@
 //!
 //! Tested by: `crates/dynamics/src/fixed_points.rs` (`classification_of_known_matrices`;
 //! `brent_finds_cubic_root`), `crates/dynamics/tests/lib.rs` (`stationary_fixed_point_found`;
-//! `jacobian_matches_finite_differences_at_two_steps`: the Richardson Jacobian; `fig4b_fixed_points`).
+//! `jacobian_matches_finite_differences_at_two_steps`: the Richardson Jacobian; `fig4b_fixed_points`;
+//! `fixed_points_do_not_depend_on_a_huge_r_max`: the far-field cap).
 
 use crate::error::{finite, radial_range, DynamicsError};
 use crate::field::VelocityField;
@@ -174,9 +187,64 @@ impl SearchOptions {
         Ok(())
     }
 
+    /// These options with r_max cut to the far-field radius ([`far_field_radius`]).
+    pub fn far_field_capped(&self, field: &dyn VelocityField) -> Result<Self, DynamicsError> {
+        self.validate()?;
+        Ok(Self {
+            r_max: far_field_radius(field, self.r_min, self.r_max)?,
+            ..*self
+        })
+    }
+
     fn grid(&self, n: usize) -> Vec<f64> {
         log_grid(self.r_min, self.r_max, n)
     }
+}
+
+/// Below this r_max the search range is used as given (no far-field cap).
+pub const FAR_FIELD_FROM: f64 = 1e4;
+
+/// Change of U_R and U_phi from R to 2 R (relative to [`VelocityField::speed_scale`]) below which the
+/// field counts as settled to its far-field form: a hundred times the series' default tolerance.
+pub const FAR_FIELD_TOL: f64 = 1e-10;
+
+/// The radius beyond which the search need not look (see the module docs), at most `r_max`; `r_max`
+/// itself when it is at most [`FAR_FIELD_FROM`] or the far field is degenerate.
+pub fn far_field_radius(
+    field: &dyn VelocityField,
+    r_min: f64,
+    r_max: f64,
+) -> Result<f64, DynamicsError> {
+    if r_max <= FAR_FIELD_FROM {
+        return Ok(r_max);
+    }
+    let tol = FAR_FIELD_TOL * field.speed_scale();
+    let thetas: Vec<f64> = (0..9).map(|k| PI * k as f64 / 8.0).collect();
+    let mut r = FAR_FIELD_FROM.max(r_min);
+    while 2.0 * r < r_max {
+        let mut settled = true;
+        let mut free_of_fixed_points = true;
+        for &theta in &thetas {
+            let (v, w) = (field.velocity(r, theta)?, field.velocity(2.0 * r, theta)?);
+            let change = (v.u_r - w.u_r).abs().max((v.u_phi - w.u_phi).abs());
+            // R Omega_z decays (like 1 / R in the far field).
+            let decaying = (2.0 * r * w.omega_z).abs() <= 0.6 * (r * v.omega_z).abs() + tol;
+            if change > tol || !decaying {
+                settled = false;
+                break;
+            }
+            free_of_fixed_points &= if theta.sin() < 1e-12 {
+                v.u_r.abs() > 1e3 * tol
+            } else {
+                (r * v.omega_z).abs() < 0.5 * v.u_phi.abs()
+            };
+        }
+        if settled && free_of_fixed_points {
+            return Ok(2.0 * r);
+        }
+        r *= 2.0;
+    }
+    Ok(r_max)
 }
 
 /// n points with R - 1 log-spaced between r_min - 1 and r_max - 1.
@@ -392,7 +460,7 @@ pub fn stationary_points(
     field: &dyn VelocityField,
     opts: &SearchOptions,
 ) -> Result<Vec<FixedPoint>, DynamicsError> {
-    opts.validate()?;
+    let opts = &opts.far_field_capped(field)?;
     let grid = opts.grid(opts.n_radial);
     let mut out = Vec::new();
     for theta in [0.0, PI] {
@@ -503,7 +571,7 @@ pub fn orbiting_points(
     field: &dyn VelocityField,
     opts: &SearchOptions,
 ) -> Result<Vec<FixedPoint>, DynamicsError> {
-    opts.validate()?;
+    let opts = &opts.far_field_capped(field)?;
     let rs = orbit_grid(opts.r_min, opts.r_max, opts.orbit_n_r);
     let nt = opts.orbit_n_theta;
     let ths: Vec<f64> = (0..nt).map(|k| PI * (k as f64 + 0.5) / nt as f64).collect();

@@ -316,6 +316,40 @@ fn fig4b_fixed_points() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+/// Figs. 4b and 5a: the fixed points found with r_max from 200 up to 1e308 are the same (the orbiting
+/// saddle was lost at r_max = 1e300: the orbit grid's cells were stretched past it); beyond the
+/// far-field radius the search range stops.
+#[test]
+fn fixed_points_do_not_depend_on_a_huge_r_max() -> Result<(), Box<dyn std::error::Error>> {
+    for (beta, alpha) in [(0.0, 10.0), (-15.0, -10.0)] {
+        let field = SeriesField::new(0.0, beta, alpha, 1.0)?;
+        let base = find_fixed_points(&field, &SearchOptions::default())?;
+        assert!(base.iter().any(|p| p.kind == FixedPointKind::Orbiting));
+        let cap = janus_dynamics::fixed_points::far_field_radius(&field, 1.001, 1e300)?;
+        assert!(cap > 1e4 && cap < 1e8, "far-field radius {cap:e}");
+        for r_max in [1e6, 1e200, 1e300, f64::MAX] {
+            let opts = SearchOptions {
+                r_max,
+                ..SearchOptions::default()
+            };
+            let pts = find_fixed_points(&field, &opts)?;
+            assert_eq!(
+                pts.len(),
+                base.len(),
+                "beta {beta}, r_max {r_max:e}: {pts:?}"
+            );
+            for (p, q) in pts.iter().zip(&base) {
+                assert_eq!((p.kind, p.stability), (q.kind, q.stability));
+                assert!(
+                    (p.r - q.r).abs() < 1e-8 * q.r && (p.theta - q.theta).abs() < 1e-8,
+                    "beta {beta}, r_max {r_max:e}: {p:?} against {q:?}"
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
 #[test]
 fn bad_inputs_are_typed_errors() -> Result<(), Box<dyn std::error::Error>> {
     let field = SeriesField::new(0.0, 0.0, 10.0, 1.0)?;
