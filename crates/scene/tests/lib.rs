@@ -20,6 +20,8 @@ macro_rules! janus_scene_toml {
 }
 
 mod flow;
+mod hostile;
+mod limits;
 mod points;
 mod scene;
 mod stl;
