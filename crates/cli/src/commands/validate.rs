@@ -105,6 +105,8 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             }
         }
     }
+    // Cases rejected before any comparison: counted as invalid in the table's count line.
+    let invalid = failed;
     let plan = BemPlan {
         level: args.bem_level,
         near_level: args.bem_level,
@@ -129,7 +131,7 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             }
         }
     }
-    out!("{}", report::text_table(&ok));
+    out!("{}", report::text_table_with_invalid(&ok, invalid));
     let elapsed = start.elapsed().as_secs_f64();
     outln!(
         "wall time {elapsed:.1} s (series and reference {series_s:.1} s, BEM {:.1} s)",

@@ -3,3 +3,4 @@
 mod limits;
 mod pipe;
 mod study;
+mod validate;
