@@ -15,12 +15,11 @@ use crate::broadcast::{at_index, broadcast, to_array, F64Arg};
 use crate::errors::{series as series_err, value_error};
 use janus_series::concentration::{concentration as series_concentration, FieldPoint, Placement};
 use janus_series::{
-    Formula, JanusBalance, JanusParticle, SeriesError, SeriesOptions, SeriesVelocity, Truncation,
+    Formula, JanusBalance, ParticleCache, SeriesError, SeriesOptions, SeriesVelocity, Truncation,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use rayon::prelude::*;
-use std::collections::HashMap;
 
 /// Elements per rayon work item: the particle cache of one item pays, two cores stay balanced (the
 /// CLI batch's chunk).
@@ -42,22 +41,6 @@ fn formula(name: &str) -> PyResult<Formula> {
         other => Err(value_error(format!(
             "formula must be \"corrected\" or \"printed\", got {other:?}"
         ))),
-    }
-}
-
-/// Particles keyed by the bits of (chi, beta, u0), as the CLI batch keeps them.
-#[derive(Default)]
-struct ParticleCache(HashMap<[u64; 3], JanusParticle>);
-
-impl ParticleCache {
-    fn get(&mut self, chi: f64, beta: f64, u0: f64) -> Result<JanusParticle, SeriesError> {
-        let key = [chi.to_bits(), beta.to_bits(), u0.to_bits()];
-        if let Some(p) = self.0.get(&key) {
-            return Ok(*p);
-        }
-        let p = JanusParticle::new(chi, beta, u0)?;
-        self.0.insert(key, p);
-        Ok(p)
     }
 }
 

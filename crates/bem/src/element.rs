@@ -70,33 +70,9 @@ pub fn shape(order: Order, xi: f64, eta: f64) -> Shape {
             deta: [-1.0, 0.0, 1.0, 0.0, 0.0, 0.0],
         },
         Order::Quadratic => {
-            let (l1, l2) = (xi, eta);
-            Shape {
-                n: [
-                    l0 * (2.0 * l0 - 1.0),
-                    l1 * (2.0 * l1 - 1.0),
-                    l2 * (2.0 * l2 - 1.0),
-                    4.0 * l0 * l1,
-                    4.0 * l1 * l2,
-                    4.0 * l2 * l0,
-                ],
-                dxi: [
-                    1.0 - 4.0 * l0,
-                    4.0 * l1 - 1.0,
-                    0.0,
-                    4.0 * (l0 - l1),
-                    4.0 * l2,
-                    -4.0 * l2,
-                ],
-                deta: [
-                    1.0 - 4.0 * l0,
-                    0.0,
-                    4.0 * l2 - 1.0,
-                    -4.0 * l1,
-                    4.0 * l1,
-                    4.0 * (l0 - l2),
-                ],
-            }
+            // mesh's 6-node functions (Gmsh order): the geometry and the unknowns share them.
+            let (n, dxi, deta) = janus_mesh::quadratic::shape_functions(xi, eta);
+            Shape { n, dxi, deta }
         }
     }
 }

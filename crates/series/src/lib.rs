@@ -33,6 +33,7 @@ pub mod concentration;
 pub mod error;
 pub mod janus_balance;
 pub mod legendre;
+pub mod particle_cache;
 pub mod printed;
 pub mod quadrature;
 pub mod reference;
@@ -44,6 +45,7 @@ pub use concentration::{FieldPoint, SurfaceField};
 pub use error::SeriesError;
 pub use janus_balance::JanusBalance;
 pub use janus_core::{JanusParams, PlanarVelocity};
+pub use particle_cache::ParticleCache;
 pub use truncation::{Certified, Truncation};
 pub use velocity::{
     shape_functions, ErrorLimit, Formula, JanusParticle, SeriesOptions, SeriesVelocity,

@@ -14,9 +14,10 @@ use crate::table::{num, parse_rows, read_rows, report, Row};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_series::concentration::{concentration, FieldPoint, Placement};
-use janus_series::{Formula, JanusBalance, JanusParticle, SeriesOptions, Truncation};
+use janus_series::{
+    Formula, JanusBalance, JanusParticle, ParticleCache, SeriesOptions, Truncation,
+};
 use rayon::prelude::*;
-use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -126,27 +127,6 @@ fn options(t: &TruncationArgs, formula: FormulaArg) -> SeriesOptions {
             FormulaArg::Corrected => Formula::Corrected,
             FormulaArg::Printed => Formula::Printed,
         },
-    }
-}
-
-/// Particles keyed by the bits of (chi, beta, u0), so that B(chi) is computed once per particle.
-#[derive(Default)]
-struct ParticleCache(HashMap<[u64; 3], JanusParticle>);
-
-impl ParticleCache {
-    fn get(
-        &mut self,
-        chi: f64,
-        beta: f64,
-        u0: f64,
-    ) -> Result<JanusParticle, janus_series::SeriesError> {
-        let key = [chi.to_bits(), beta.to_bits(), u0.to_bits()];
-        if let Some(p) = self.0.get(&key) {
-            return Ok(*p);
-        }
-        let p = JanusParticle::new(chi, beta, u0)?;
-        self.0.insert(key, p);
-        Ok(p)
     }
 }
 
