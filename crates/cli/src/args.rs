@@ -59,6 +59,19 @@ impl OutputFolder {
     }
 }
 
+/// The outputs of the field commands (`field`, `bem flow`): the folder, the PNG panel size and the
+/// memory limit the images are checked against.
+#[derive(Debug, Clone, Args)]
+pub struct FieldOutputs {
+    #[command(flatten)]
+    pub folder: OutputFolder,
+    /// Panel size of the PNG in pixels (grid scenes; at least 100).
+    #[arg(long, default_value_t = 900)]
+    pub panel: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
+}
+
 /// The memory limit of a command that allocates by its arguments (dense BEM matrices, image buffers):
 /// the estimate is checked against it before anything is allocated.
 #[derive(Debug, Clone, Copy, Args)]

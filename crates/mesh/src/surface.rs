@@ -54,6 +54,28 @@ fn check_cap_count(caps: &[Cap], triangles: usize) -> Result<(), MeshError> {
     }
 }
 
+/// The cap-tag methods of [`TriMesh`] and [`QuadMesh`] (one tag per triangle, checked on entry).
+macro_rules! cap_tag_methods {
+    () => {
+        /// The same mesh with one cap tag per triangle.
+        pub fn with_caps(mut self, caps: Vec<Cap>) -> Result<Self, MeshError> {
+            check_cap_count(&caps, self.triangles.len())?;
+            self.caps = Some(caps);
+            Ok(self)
+        }
+
+        /// Cap tags, one per triangle, for Janus-conforming meshes.
+        pub fn caps(&self) -> Option<&[Cap]> {
+            self.caps.as_deref()
+        }
+
+        /// The cap of triangle `t`, if the mesh is tagged and `t` is in range.
+        pub fn cap(&self, t: usize) -> Option<Cap> {
+            self.caps.as_ref().and_then(|c| c.get(t).copied())
+        }
+    };
+}
+
 /// A surface of flat 3-node triangles.
 ///
 /// Invariants (checked by [`TriMesh::new`]): every vertex index is in range, and cap tags, when present,
@@ -77,12 +99,7 @@ impl TriMesh {
         })
     }
 
-    /// The same mesh with one cap tag per triangle.
-    pub fn with_caps(mut self, caps: Vec<Cap>) -> Result<Self, MeshError> {
-        check_cap_count(&caps, self.triangles.len())?;
-        self.caps = Some(caps);
-        Ok(self)
-    }
+    cap_tag_methods!();
 
     /// The same mesh without cap tags.
     pub fn without_caps(mut self) -> Self {
@@ -98,16 +115,6 @@ impl TriMesh {
     /// Triangles as vertex indices, counter-clockwise seen from outside for a valid mesh.
     pub fn triangles(&self) -> &[[usize; 3]] {
         &self.triangles
-    }
-
-    /// Cap tags, one per triangle, for Janus-conforming meshes.
-    pub fn caps(&self) -> Option<&[Cap]> {
-        self.caps.as_deref()
-    }
-
-    /// The cap of triangle `t`, if the mesh is tagged and `t` is in range.
-    pub fn cap(&self, t: usize) -> Option<Cap> {
-        self.caps.as_ref().and_then(|c| c.get(t).copied())
     }
 
     /// Number of vertices.
@@ -172,12 +179,7 @@ impl QuadMesh {
         })
     }
 
-    /// The same mesh with one cap tag per triangle.
-    pub fn with_caps(mut self, caps: Vec<Cap>) -> Result<Self, MeshError> {
-        check_cap_count(&caps, self.triangles.len())?;
-        self.caps = Some(caps);
-        Ok(self)
-    }
+    cap_tag_methods!();
 
     /// All nodes (corners and mid-edge nodes).
     pub fn nodes(&self) -> &[Point3<f64>] {
@@ -187,16 +189,6 @@ impl QuadMesh {
     /// 6-node triangles (Gmsh order).
     pub fn triangles(&self) -> &[[usize; 6]] {
         &self.triangles
-    }
-
-    /// Cap tags, one per triangle, for Janus-conforming meshes.
-    pub fn caps(&self) -> Option<&[Cap]> {
-        self.caps.as_deref()
-    }
-
-    /// The cap of triangle `t`, if tagged.
-    pub fn cap(&self, t: usize) -> Option<Cap> {
-        self.caps.as_ref().and_then(|c| c.get(t).copied())
     }
 
     /// Number of triangles.

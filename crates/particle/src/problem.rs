@@ -388,14 +388,7 @@ impl JanusBem {
                 on_edge_set(&absorbing_edges, &space.elements()[e], a, b)
             }
         });
-        let op = ExteriorNeumann::new(space, spec.solver)?;
-        Ok(Self {
-            chi,
-            recovery: spec.recovery,
-            op,
-            rim,
-            sphere: true,
-        })
+        Self::assemble(chi, space, rim, spec, true)
     }
 
     /// A Janus particle on a general closed mesh (e.g. read from STL), in the particle frame
@@ -421,13 +414,23 @@ impl JanusBem {
         let rim = rim_edges(&space, |e, a, b| {
             on_edge_set(&absorbing_edges, &space.elements()[e], a, b)
         });
-        let op = ExteriorNeumann::new(space, spec.solver)?;
+        Self::assemble(chi, space, rim, spec, false)
+    }
+
+    /// Assemble and factor the exterior Neumann operator on `space` (both constructors' last step).
+    fn assemble(
+        chi: f64,
+        space: BoundarySpace,
+        rim: Vec<RimEdge>,
+        spec: &MeshSpec,
+        sphere: bool,
+    ) -> Result<Self, ParticleError> {
         Ok(Self {
             chi,
             recovery: spec.recovery,
-            op,
+            op: ExteriorNeumann::new(space, spec.solver)?,
             rim,
-            sphere: false,
+            sphere,
         })
     }
 

@@ -9,6 +9,13 @@ use janus_scene::squirmer::series_squirmer;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
+/// No singularity (alpha = 0): the free particle.
+const FREE_SPACE: Singularity = Singularity {
+    alpha: 0.0,
+    r: 10.0,
+    theta: 0.0,
+};
+
 /// Relative errors `|u - u_exact| / |u_exact|` of the scene pipeline (per-cap projected recovered slip,
 /// discontinuous at the rim, by-parts degree-2 moments, rigid-mode correction), Laplace and Stokes level
 /// 2, measured; the test allows twice these.
@@ -54,13 +61,7 @@ fn rim_layers_resolve_the_near_field() {
     spec.rim_layers = true;
     spec.grading_rate = janus_scene::compute::RIM_LAYER_RATE;
     let bem = JanusBem::new(chi, &spec).unwrap();
-    let sol = bem
-        .solve(Singularity {
-            alpha: 0.0,
-            r: 10.0,
-            theta: 0.0,
-        })
-        .unwrap();
+    let sol = bem.solve(FREE_SPACE).unwrap();
     let route = StokesRoute::with_mesh(
         &bem,
         StokesMesh::Same,
@@ -110,13 +111,7 @@ fn free_space_flow_matches_the_exact_squirmer_field() {
     // U = 2 B1 / 3 along d against the series. free-space velocity (1 + beta) / 2 = -1/2 here.
     assert!((2.0 / 3.0 * b[1] + 0.5).abs() < 1e-6, "B1 = {}", b[1]);
     let bem = JanusBem::new(chi, &MeshSpec::new(2)).unwrap();
-    let sol = bem
-        .solve(Singularity {
-            alpha: 0.0,
-            r: 10.0,
-            theta: 0.0,
-        })
-        .unwrap();
+    let sol = bem.solve(FREE_SPACE).unwrap();
     let mesh = StokesMesh::Janus {
         level: 2,
         exact_sphere: true,

@@ -6,35 +6,12 @@
 
 use janus_scene::{Scene, SceneError};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::mpsc;
+use std::sync::{mpsc, LazyLock};
 use std::time::{Duration, Instant};
 
-const BASE: &str = r#"title = "hostile"
-[particle]
-chi = 0.2
-beta = -2.0
-u0 = 1.0
-theta_over_pi = 0.3
-mesh_level = 1
-stokes_level = 1
-
-[singularity]
-alpha = 5.0
-r = 3.0
-
-[outputs]
-velocities = true
-surface = false
-[outputs.grid]
-x = [-2.0, 2.0]
-y = [-2.0, 2.0]
-nx = 9
-ny = 7
-concentration = true
-flow = false
-frame = "lab"
-flow_style = "arrows"
-"#;
+/// The tests' base scene with the grid's frame and arrow style spelled out.
+static BASE: LazyLock<String> =
+    LazyLock::new(|| format!("{}frame = \"lab\"\nflow_style = \"arrows\"\n", crate::BASE));
 
 /// Marsaglia's xorshift64.
 struct XorShift(u64);
@@ -136,10 +113,10 @@ fn inputs() -> Vec<(String, bool)> {
     }
     // Structural damage.
     for (text, bad) in [
-        (format!("{BASE}[particle]\nchi = 0.1\n"), true),
-        (format!("{BASE}[outputs.grid]\nnx = 3\n"), true),
+        (format!("{}[particle]\nchi = 0.1\n", *BASE), true),
+        (format!("{}[outputs.grid]\nnx = 3\n", *BASE), true),
         (BASE.replace("chi = 0.2", "chi = 0.2\nchi = 0.3"), true),
-        (format!("{BASE}unknown = 1\n"), true),
+        (format!("{}unknown = 1\n", *BASE), true),
         (
             BASE.replace("[singularity]", "[singularity]\nstrength = 2"),
             true,
@@ -147,12 +124,12 @@ fn inputs() -> Vec<(String, bool)> {
         (BASE.replace("[outputs]", "[output]"), true),
         (BASE.replace("[particle]", "[[particle]]"), true),
         (
-            format!("{BASE}[outputs.points]\nfile = \"/dev/zero\"\n"),
+            format!("{}[outputs.points]\nfile = \"/dev/zero\"\n", *BASE),
             true,
         ),
-        (format!("{BASE}[outputs.points]\nfile = \"\"\n"), true),
+        (format!("{}[outputs.points]\nfile = \"\"\n", *BASE), true),
         (
-            format!("{BASE}[outputs.points]\nfile = \"/nonexistent/p.csv\"\n"),
+            format!("{}[outputs.points]\nfile = \"/nonexistent/p.csv\"\n", *BASE),
             true,
         ),
         (
@@ -164,12 +141,13 @@ fn inputs() -> Vec<(String, bool)> {
             true,
         ),
         (
-            format!("{BASE}deep = {}{}\n", "[".repeat(5000), "]".repeat(5000)),
+            format!("{}deep = {}{}\n", *BASE, "[".repeat(5000), "]".repeat(5000)),
             true,
         ),
         (
             format!(
-                "{BASE}deep = {}1{}\n",
+                "{}deep = {}1{}\n",
+                *BASE,
                 "{ a = ".repeat(2000),
                 " }".repeat(2000)
             ),

@@ -19,6 +19,28 @@ macro_rules! janus_scene_toml {
     };
 }
 
+/// The tests' base scene: the particle of [`janus_scene_toml`] at Theta = 0.3 pi on level-1 meshes,
+/// velocities and a 9 x 7 concentration grid.
+pub(crate) const BASE: &str = janus_scene_toml!(
+    "title = \"t\"\n",
+    [
+        "u0 = 1.0",
+        "theta_over_pi = 0.3",
+        "mesh_level = 1",
+        "stokes_level = 1"
+    ],
+    r#"[outputs]
+velocities = true
+[outputs.grid]
+x = [-2.0, 2.0]
+y = [-2.0, 2.0]
+nx = 9
+ny = 7
+concentration = true
+flow = false
+"#
+);
+
 mod flow;
 mod hostile;
 mod limits;

@@ -9,25 +9,7 @@ use janus_series::{FieldPoint, JanusBalance, Truncation};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-const BASE: &str = janus_scene_toml!(
-    "title = \"t\"\n",
-    [
-        "u0 = 1.0",
-        "theta_over_pi = 0.3",
-        "mesh_level = 1",
-        "stokes_level = 1"
-    ],
-    r#"[outputs]
-velocities = true
-[outputs.grid]
-x = [-2.0, 2.0]
-y = [-2.0, 2.0]
-nx = 9
-ny = 7
-concentration = true
-flow = false
-"#
-);
+use crate::BASE;
 
 #[test]
 fn parses_the_example() {

@@ -37,6 +37,11 @@ velocities = true
 /// `meshes/janus_chi0_l3.stl` is the rim-conforming Janus mesh for chi = 0 (510 vertices): its caps by
 /// centroid are exactly the conforming caps. Flat P1 on it: the velocity error of flat P1 at about 510
 /// DOF is 0.85-1.7 % (docs/validation.md); the Stokes route adds its own flat-P1 error.
+/// `max_i |b_i - s_i|` over the velocity scale `max(|(U_R, U_phi)|, |Omega_z|)` of the series.
+fn relative_error(b: &janus_core::PlanarVelocity, s: &janus_core::PlanarVelocity) -> f64 {
+    b.max_abs_diff(s) / s.u_r.hypot(s.u_phi).max(s.omega_z.abs())
+}
+
 #[test]
 fn stl_sphere_gives_the_sphere_velocities() {
     let src = scene(&mesh_file("janus_chi0_l3.stl"), 0.0, "");
@@ -45,12 +50,7 @@ fn stl_sphere_gives_the_sphere_velocities() {
     assert!(v.bem_eq3.is_none(), "Eq. 3 is sphere-only");
     let b = v.stokes_by_parts.unwrap();
     let s = v.series;
-    let scale = s.u_r.hypot(s.u_phi).max(s.omega_z.abs());
-    let err = [b.u_r - s.u_r, b.u_phi - s.u_phi, b.omega_z - s.omega_z]
-        .map(f64::abs)
-        .into_iter()
-        .fold(0.0, f64::max)
-        / scale;
+    let err = relative_error(&b, &s);
     println!(
         "STL (P1, {} DOF): {b:?}\nseries: {s:?}\nrelative error {err:.2e}",
         res.dofs.0
@@ -70,12 +70,7 @@ fn stl_icosphere_with_a_zigzag_rim_and_the_concentration() {
         res.velocities.stokes_by_parts.unwrap(),
         res.velocities.series,
     );
-    let scale = s.u_r.hypot(s.u_phi).max(s.omega_z.abs());
-    let err = [b.u_r - s.u_r, b.u_phi - s.u_phi, b.omega_z - s.omega_z]
-        .map(f64::abs)
-        .into_iter()
-        .fold(0.0, f64::max)
-        / scale;
+    let err = relative_error(&b, &s);
     println!("icosphere: {b:?}\nseries: {s:?}\nrelative error {err:.2e}");
     assert!(err < 3e-2, "{err:e}");
     let g = res.grid.as_ref().unwrap();

@@ -417,40 +417,33 @@ impl JanusParticle {
                 .max(alpha.abs() * rho2 * (2.0 + omb))
     }
 
+    /// `v` if its velocity, bound and scale are finite, else [`SeriesError::Overflow`] naming the
+    /// parameter of largest magnitude.
+    fn checked(&self, v: SeriesVelocity, alpha: f64) -> Result<SeriesVelocity, SeriesError> {
+        if v.velocity.is_finite() && v.err_bound.is_finite() && v.scale.is_finite() {
+            return Ok(v);
+        }
+        let (parameter, value) = [
+            ("alpha", alpha),
+            ("beta", self.params.beta()),
+            ("u0", self.params.u0()),
+        ]
+        .into_iter()
+        .fold(
+            ("alpha", alpha),
+            |m, p| if p.1.abs() > m.1.abs() { p } else { m },
+        );
+        Err(SeriesError::Overflow {
+            quantity: "the velocity",
+            parameter,
+            value,
+        })
+    }
+
     /// U_R, U_phi and Omega_z of Eq. 7 for a singularity of strength alpha (the paper's alpha-tilde) at
     /// distance R, with the particle at orientation Theta. Finite parameters whose velocity or bound
     /// would not be finite (|alpha| or |beta| near the largest float) give [`SeriesError::Overflow`].
     pub fn velocity(
-        &self,
-        alpha: f64,
-        r: f64,
-        theta: f64,
-        options: &SeriesOptions,
-    ) -> Result<SeriesVelocity, SeriesError> {
-        let v = self.sum_velocity(alpha, r, theta, options)?;
-        if v.velocity.is_finite() && v.err_bound.is_finite() && v.scale.is_finite() {
-            Ok(v)
-        } else {
-            let (parameter, value) = [
-                ("alpha", alpha),
-                ("beta", self.params.beta()),
-                ("u0", self.params.u0()),
-            ]
-            .into_iter()
-            .fold(
-                ("alpha", alpha),
-                |m, p| if p.1.abs() > m.1.abs() { p } else { m },
-            );
-            Err(SeriesError::Overflow {
-                quantity: "the velocity",
-                parameter,
-                value,
-            })
-        }
-    }
-
-    /// [`Self::velocity`] before its overflow check.
-    fn sum_velocity(
         &self,
         alpha: f64,
         r: f64,
@@ -484,14 +477,15 @@ impl JanusParticle {
                 Truncation::Tolerance(_) => (false, ErrorLimit::Rounding),
                 Truncation::Terms(_) => (true, ErrorLimit::FixedTerms),
             };
-            return Ok(SeriesVelocity {
+            let v = SeriesVelocity {
                 velocity,
                 err_bound,
                 terms: 0,
                 converged,
                 limit,
                 scale: mag,
-            });
+            };
+            return self.checked(v, alpha);
         }
         let coupling = alpha * omb; // multiplies M, N, omega
         let uc = (u0 * coupling).abs();
@@ -539,13 +533,14 @@ impl JanusParticle {
             Truncation::Tolerance(_) => (false, ErrorLimit::TermCap),
             Truncation::Terms(_) => (true, ErrorLimit::FixedTerms),
         };
-        Ok(SeriesVelocity {
+        let v = SeriesVelocity {
             velocity: PlanarVelocity::new(u_r, u_phi, omega_z),
             err_bound,
             terms: p.terms,
             converged,
             limit,
             scale: mag,
-        })
+        };
+        self.checked(v, alpha)
     }
 }

@@ -18,7 +18,7 @@
 //! The run and the writing are `janus field`'s ([`super::field::run_and_write`]).
 
 use super::field::{check_panel, run_and_write, SceneFile, SceneOutputs, SceneWrite};
-use crate::args::{MemoryLimit, OutputFolder};
+use crate::args::FieldOutputs;
 use anyhow::{bail, Result};
 use clap::Args;
 use janus_scene::PointsSpec;
@@ -36,12 +36,7 @@ pub struct FlowArgs {
     #[arg(long, value_name = "IN.csv")]
     pub points: Option<PathBuf>,
     #[command(flatten)]
-    pub out: OutputFolder,
-    /// Panel size of the PNG in pixels (grid scenes; at least 100).
-    #[arg(long, default_value_t = 900)]
-    pub panel: u32,
-    #[command(flatten)]
-    pub memory: MemoryLimit,
+    pub out: FieldOutputs,
 }
 
 /// Run `janus bem flow`.
@@ -73,12 +68,12 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
         );
     }
     if scene.grid.is_some() {
-        check_panel(args.panel, 1, &args.memory)?;
+        check_panel(args.out.panel, 1, &args.out.memory)?;
     }
-    let dir = args.out.create()?;
+    let dir = args.out.folder.create()?;
     let files = SceneOutputs::check(&dir, &scene, &stem)?;
     let write = SceneWrite {
-        panel: args.panel,
+        panel: args.out.panel,
         free_space_panel: false,
     };
     run_and_write(&scene, &files, &write)?;
@@ -89,6 +84,7 @@ pub fn run(args: &FlowArgs) -> Result<ExitCode> {
 mod tests {
     use super::super::field::test_scene;
     use super::*;
+    use crate::args::{MemoryLimit, OutputFolder};
     use std::sync::LazyLock;
 
     static SCENE: LazyLock<String> = LazyLock::new(|| {
@@ -104,12 +100,14 @@ mod tests {
         FlowArgs {
             scene: dir.join("s.toml"),
             points,
-            out: OutputFolder {
-                out: dir.join("out"),
-                force,
+            out: FieldOutputs {
+                folder: OutputFolder {
+                    out: dir.join("out"),
+                    force,
+                },
+                panel: 200,
+                memory: MemoryLimit::default(),
             },
-            panel: 200,
-            memory: MemoryLimit::default(),
         }
     }
 

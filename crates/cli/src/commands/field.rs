@@ -9,7 +9,7 @@
 //! it is computed; existing files are kept unless `--force`. `janus bem flow` shares this code
 //! ([`run_and_write`]).
 
-use crate::args::{MemoryLimit, OutputFolder};
+use crate::args::{FieldOutputs, MemoryLimit};
 use crate::output::{OutputDir, OutputFile};
 use anyhow::{bail, Context, Result};
 use clap::Args;
@@ -32,12 +32,7 @@ pub struct FieldArgs {
     #[arg(long, value_name = "NAME")]
     pub combined: Option<String>,
     #[command(flatten)]
-    pub out: OutputFolder,
-    /// Panel size of the PNG in pixels (at least 100).
-    #[arg(long, default_value_t = 900)]
-    pub panel: u32,
-    #[command(flatten)]
-    pub memory: MemoryLimit,
+    pub out: FieldOutputs,
 }
 
 /// Run the scenes and write their outputs: every scene is parsed and every output path checked before
@@ -69,10 +64,14 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
         Some(_) => scenes.iter().filter(|s| s.scene.grid.is_some()).count(),
         None => 0,
     };
-    check_panel(args.panel, figure_panels.max(combined_panels), &args.memory)?;
-    let dir = args.out.create()?;
+    check_panel(
+        args.out.panel,
+        figure_panels.max(combined_panels),
+        &args.out.memory,
+    )?;
+    let dir = args.out.folder.create()?;
     let write = SceneWrite {
-        panel: args.panel,
+        panel: args.out.panel,
         free_space_panel: true,
     };
     let mut planned = Vec::with_capacity(scenes.len());
@@ -101,7 +100,7 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     }
     if let Some(file) = combined {
         let panels: Vec<&SceneResult> = mains.iter().filter(|r| r.grid.is_some()).collect();
-        let png = figures_png(&panels, args.panel)?;
+        let png = figures_png(&panels, args.out.panel)?;
         file.write(&png)?;
         outln!("wrote {}", file.path().display());
     }
@@ -261,6 +260,7 @@ pub(crate) fn test_scene(title: &str, particle: &str, n: usize, grid: &str) -> S
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::args::OutputFolder;
     use std::sync::LazyLock;
 
     static SCENE: LazyLock<String> = LazyLock::new(|| test_scene("cli test", "", 9, ""));
@@ -269,12 +269,14 @@ mod tests {
         FieldArgs {
             scenes: vec![scene.to_path_buf()],
             combined: None,
-            out: OutputFolder {
-                out: dir.join("out"),
-                force,
+            out: FieldOutputs {
+                folder: OutputFolder {
+                    out: dir.join("out"),
+                    force,
+                },
+                panel: 300,
+                memory: MemoryLimit::default(),
             },
-            panel: 300,
-            memory: MemoryLimit::default(),
         }
     }
 
@@ -371,7 +373,7 @@ mod tests {
         std::fs::write(&scene, &*SCENE).unwrap();
         for (panel, what) in [(100_000, "--max-memory"), (50, "at least 100")] {
             let mut a = args(dir.path(), &scene, false);
-            a.panel = panel;
+            a.out.panel = panel;
             let e = run(a).unwrap_err().to_string();
             assert!(e.contains(what), "{e}");
             assert!(!dir.path().join("out").exists());

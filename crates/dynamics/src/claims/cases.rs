@@ -34,6 +34,16 @@ pub struct PaperCase {
     pub u0: f64,
 }
 
+impl PaperCase {
+    /// "alpha{eq}A{sep}beta{eq}B{sep}U0{eq}U" (the report's headings and the figures' titles).
+    fn parameters(&self, eq: &str, sep: &str) -> String {
+        format!(
+            "alpha{eq}{}{sep}beta{eq}{}{sep}U0{eq}{}",
+            self.alpha, self.beta, self.u0
+        )
+    }
+}
+
 const fn case(name: &'static str, alpha: f64, beta: f64, u0: f64) -> PaperCase {
     PaperCase {
         name,
@@ -111,16 +121,8 @@ pub fn cases_markdown(studies: &[CaseStudy]) -> String {
         "## Fixed points of the paper's cases (chi = 0, search R in [1.001, 200])\n\n",
     );
     for s in studies {
-        let PaperCase {
-            name,
-            alpha,
-            beta,
-            u0,
-        } = s.case;
-        let _ = writeln!(
-            md,
-            "### {name}: alpha = {alpha}, beta = {beta}, U0 = {u0}\n"
-        );
+        let name = s.case.name;
+        let _ = writeln!(md, "### {name}: {}\n", s.case.parameters(" = ", ", "));
         md.push_str(&fixed_point_table(&s.points));
         md.push('\n');
         let _ = writeln!(md, "![{name} portrait]({name}_portrait.png)\n");
@@ -130,13 +132,8 @@ pub fn cases_markdown(studies: &[CaseStudy]) -> String {
 
 /// The portrait (900 x 700) and trajectories (700 x 700) figures of a case.
 pub fn case_figures(s: &CaseStudy) -> [ReportFigure; 2] {
-    let PaperCase {
-        name,
-        alpha,
-        beta,
-        u0,
-    } = s.case;
-    let title = format!("{name}: alpha={alpha} beta={beta} U0={u0}");
+    let name = s.case.name;
+    let title = format!("{name}: {}", s.case.parameters("=", " "));
     let trs: Vec<&Trajectory> = s.portrait.trajectories.iter().collect();
     [
         ReportFigure::one(
