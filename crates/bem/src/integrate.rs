@@ -124,7 +124,9 @@ impl PreparedElement {
     /// The rule [`element_moments`] uses for an off-surface target at `x`.
     pub fn off_rule(&self, x: &Vector3<f64>, opts: &QuadratureOptions) -> OffRule {
         let d = (x - self.centre).norm();
-        if d > opts.far_ratio * self.radius {
+        // A distance that is not a number (a target beyond f64's range) is far, so the work stays
+        // bounded; its value is then what the far rule gives.
+        if d.is_nan() || d > opts.far_ratio * self.radius {
             OffRule::Far
         } else if d > opts.mid_ratio * self.radius {
             OffRule::Mid
@@ -192,7 +194,7 @@ fn adaptive<K: Kernel>(
 ) {
     let (c, r) = sub_centre_radius(geom, v);
     let d = (target.x - c).norm();
-    if d > opts.far_ratio * r {
+    if d.is_nan() || d > opts.far_ratio * r {
         accumulate(
             kernel,
             target,
@@ -354,6 +356,25 @@ mod tests {
             p(m12.0, m12.1),
             p(m20.0, m20.1),
         ])
+    }
+
+    /// A target whose distance is not a number (beyond f64's range, or NaN) takes the far rule: the
+    /// adaptive subdivision used to run to its full depth (4^24 children) for it.
+    #[test]
+    fn a_target_beyond_range_takes_the_far_rule() {
+        let opts = QuadratureOptions::default();
+        let e = PreparedElement::new(sphere_element(), &opts);
+        for x in [
+            Vector3::new(1e160, 0.0, 0.0),
+            Vector3::new(f64::MAX, f64::MAX, 0.0),
+            Vector3::new(f64::NAN, 0.0, 0.0),
+        ] {
+            assert_eq!(e.off_rule(&x, &opts), OffRule::Far, "{x:?}");
+        }
+        assert_eq!(
+            e.off_rule(&Vector3::new(0.0, 0.0, 1.01), &opts),
+            OffRule::Adaptive
+        );
     }
 
     #[test]

@@ -390,6 +390,15 @@ pub fn parse_points_csv(text: &str, file: &Path) -> Result<Vec<[f64; 3]>, SceneE
             if !x.is_finite() {
                 return Err(bad(line, format!("`{name}` must be finite, got {x}")));
             }
+            if x.abs() > MAX_GRID_EXTENT {
+                return Err(bad(
+                    line,
+                    format!(
+                        "`{name}` = {x:e} lies beyond {MAX_GRID_EXTENT:e} particle radii (the \
+                         largest extent of a grid or a point)"
+                    ),
+                ));
+            }
             *v = x;
         }
         out.push(p);

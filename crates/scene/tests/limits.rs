@@ -131,3 +131,22 @@ fn series_check_inside_the_unit_sphere_around_a_mesh_particle_names_the_key_and_
     let scene = Scene::parse(&src("series_check = false\n")).unwrap();
     assert!(!scene.grid.unwrap().series_check);
 }
+
+/// A point at 1e160 sent the BEM field evaluation into 4^24 adaptive subdivisions: points beyond the
+/// largest extent are refused while reading, with the line and the value.
+#[test]
+fn points_beyond_the_largest_extent_are_refused_while_reading() {
+    let text = "x,y,z\n3,0,0\n1e160,0,0\n";
+    match janus_scene::scene::parse_points_csv(text, Path::new("p.csv")) {
+        Err(SceneError::Points { line, reason, .. }) => {
+            assert_eq!(line, 3);
+            assert!(
+                reason.contains("1e160") && reason.contains("1e6"),
+                "{reason}"
+            );
+        }
+        other => panic!("expected SceneError::Points, got {other:?}"),
+    }
+    let edge = format!("x,y,z\n{MAX_GRID_EXTENT},0,0\n");
+    assert!(janus_scene::scene::parse_points_csv(&edge, Path::new("p.csv")).is_ok());
+}
