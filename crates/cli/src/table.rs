@@ -29,17 +29,12 @@ pub fn read_rows(path: &Path, required: &[&str]) -> Result<(Vec<Row>, Vec<String
 /// [`read_rows`] on text.
 pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String>)> {
     let mut lines = text.lines().enumerate();
-    let header = loop {
-        match lines.next() {
-            Some((_, l)) if l.trim().is_empty() => continue,
-            Some((_, l)) => break l,
-            None => bail!(
-                "the file is empty: expected the header {}",
-                required.join(",")
-            ),
-        }
+    let Some(header) = header_line(&mut lines) else {
+        bail!(
+            "the file is empty: expected the header {}",
+            required.join(",")
+        );
     };
-    let header = header.strip_prefix('\u{feff}').unwrap_or(header);
     let names: Vec<&str> = header.split(',').map(str::trim).collect();
     for (i, n) in names.iter().enumerate() {
         if names[..i].contains(n) {
@@ -99,6 +94,18 @@ pub fn parse_rows(text: &str, required: &[&str]) -> Result<(Vec<Row>, Vec<String
     Ok((rows, errors))
 }
 
+/// The header: the first non-blank line, without a byte-order mark.
+fn header_line<'a>(lines: &mut impl Iterator<Item = (usize, &'a str)>) -> Option<&'a str> {
+    let (_, header) = lines.find(|(_, l)| !l.trim().is_empty())?;
+    Some(header.strip_prefix('\u{feff}').unwrap_or(header))
+}
+
+/// Whether the header of `text` names the column `name`.
+pub fn has_column(text: &str, name: &str) -> bool {
+    header_line(&mut text.lines().enumerate())
+        .is_some_and(|h| h.split(',').any(|c| c.trim() == name))
+}
+
 /// `text` cut to 40 characters (with an ellipsis) for an error message.
 fn clip(text: &str) -> String {
     const MAX: usize = 40;
@@ -151,6 +158,13 @@ mod tests {
         assert_eq!((rows.len(), errors.len()), (1, 0));
         let e = parse_rows("a,a,b\n1,2,3\n", &["a", "b"]).unwrap_err();
         assert!(e.to_string().contains("names the column `a` twice"), "{e}");
+    }
+
+    #[test]
+    fn has_column_reads_the_header_as_parse_rows_does() {
+        assert!(has_column("\n\u{feff}a, r_p\n1,2\n", "r_p"));
+        assert!(!has_column("a,b\nr_p\n", "r_p"));
+        assert!(!has_column("", "r_p"));
     }
 
     #[test]

@@ -10,7 +10,7 @@
 
 use crate::args::{help, BatchFiles};
 use crate::output::OutputFile;
-use crate::table::{num, parse_rows, read_rows, report, Row};
+use crate::table::{has_column, num, parse_rows, report, Row};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_series::concentration::{concentration, FieldPoint, Placement};
@@ -292,17 +292,17 @@ fn velocity_row(cache: &mut ParticleCache, values: &[f64], opts: &SeriesOptions)
 
 fn concentration_batch(args: ConcentrationArgs) -> Result<ExitCode> {
     let out = args.files.output()?;
-    let header = std::fs::read_to_string(&args.files.cases).unwrap_or_default();
-    let has_rp = header
-        .lines()
-        .next()
-        .is_some_and(|h| h.split(',').any(|c| c.trim() == "r_p"));
+    let cases = &args.files.cases;
+    let input = std::fs::read_to_string(cases)
+        .with_context(|| format!("cannot read {}", cases.display()))?;
+    let has_rp = has_column(&input, "r_p");
     let mut cols = vec!["chi", "alpha", "r", "theta", "theta_s", "phi_s"];
     if has_rp {
         cols.push("r_p");
     }
     let truncation = args.truncation.truncation().validate()?;
-    let (rows, mut errors) = read_rows(&args.files.cases, &cols)?;
+    let (rows, mut errors) =
+        parse_rows(&input, &cols).with_context(|| format!("in {}", cases.display()))?;
     let results = par_rows(&rows, |_: &mut (), v| {
         let point = FieldPoint {
             r_p: if has_rp { v[6] } else { 1.0 },

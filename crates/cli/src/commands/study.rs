@@ -278,19 +278,8 @@ pub struct SpeedArgs {
     pub max_level: u32,
 }
 
-/// Where to write.
-#[derive(Debug, Args)]
-pub struct StudyArgs {
-    #[command(flatten)]
-    folder: OutputFolder,
-}
-
-impl std::ops::Deref for StudyArgs {
-    type Target = OutputFolder;
-    fn deref(&self) -> &OutputFolder {
-        &self.folder
-    }
-}
+/// Where a study writes: `--out DIR [--force]`.
+pub type StudyArgs = OutputFolder;
 
 /// Write a table-only study's markdown as `DIR/name` and print it.
 fn write_markdown(file: OutputFile, md: &str) -> Result<ExitCode> {
