@@ -539,6 +539,7 @@ mod tests {
         assert!(matches!(bad(2.0, 0), BatchError::Level { level: 0 }));
         let mut batch = BemBatch::new(BatchOptions {
             level: 1,
+            route: VelocityRoute::Eq3,
             ..BatchOptions::default()
         })
         .unwrap();
@@ -557,11 +558,9 @@ mod tests {
             inside,
             BatchError::Particle(ParticleError::SingularityInside { r }) if r == 0.9
         ));
-        // A failed mesh is remembered and shared by every case that needs it.
-        for _ in 0..2 {
-            let e = batch.velocity(&case(1.5, 2.0)).unwrap_err();
-            assert!(matches!(e, BatchError::Shared(_)), "{e}");
-        }
+        // A balance outside (-1, 1) is refused before any mesh is built.
+        let e = batch.velocity(&case(1.5, 2.0)).unwrap_err();
+        assert!(matches!(e, BatchError::Params(_)), "{e}");
         let row = batch.velocity(&case(0.0, 2.0)).unwrap();
         assert_eq!((row.dof, row.err_est), (218, None));
     }

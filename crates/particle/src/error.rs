@@ -75,6 +75,15 @@ pub enum ParticleError {
         /// The cap without elements.
         cap: janus_mesh::Cap,
     },
+    /// A route asked for a shape it does not solve (the series and the 3D mesh routes take the unit
+    /// sphere only; the spheroid is on the axisymmetric route).
+    #[error("the {route} route does not take this shape (aspect ratio {aspect}): the series and the 3D mesh routes take the unit sphere, the axisymmetric route the sphere and the spheroid")]
+    RouteShape {
+        /// The route's name.
+        route: &'static str,
+        /// The shape's aspect ratio.
+        aspect: f64,
+    },
     /// The particle parameters' chi is not the chi the meshes were built for.
     #[error("particle chi = {params} but the meshes were built for chi = {mesh}")]
     ChiMismatch {

@@ -37,6 +37,7 @@ pub mod flow;
 pub mod frame;
 pub mod problem;
 pub mod reference;
+pub mod seam;
 pub mod spheroid;
 pub mod spheroid_field;
 pub mod stokes_route;
@@ -52,6 +53,10 @@ pub use problem::{
     Refinement, Singularity, SlipGradient, SurfaceSample,
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
+pub use seam::{
+    velocity_solver, Configuration, ErrorKind, Estimate, JanusShape, Route, SeriesSolver,
+    SolveInfo, Solved, Source, VelocitySolver,
+};
 pub use spheroid::{SpheroidJanus, SpheroidVelocity};
 pub use spheroid_field::{FieldFrame, FieldValue, SpheroidFields};
 

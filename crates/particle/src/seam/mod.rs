@@ -1,0 +1,25 @@
+//! The solver seam: one way to ask "the velocity of this Janus particle in this configuration, with
+//! its error", whatever the route.
+//!
+//! - [`Configuration`]: the particle's parameters, its [`Source`] (free space or a point singularity)
+//!   and its orientation;
+//! - [`JanusShape`]: the sphere or the equal-volume spheroid, validated once;
+//! - [`Estimate`]: a value with its error and whether that error is a bound or an estimate, and
+//!   [`Solved`], the estimate with the solve's diagnostics ([`SolveInfo`]);
+//! - [`VelocitySolver`]: the trait every route implements ([`Route`]), set up once per shape and chi;
+//!   [`velocity_solver`] builds the one a route and a shape name.
+//!
+//! Tested by: `crates/particle/tests/seam.rs`.
+
+mod configuration;
+mod estimate;
+pub mod routes;
+mod shape;
+mod velocity_solver;
+
+pub use configuration::{Configuration, Source};
+pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
+pub use routes::{velocity_solver, SeriesSolver};
+pub use shape::{JanusShape, ASPECT_RANGE};
+pub(crate) use velocity_solver::same_chi;
+pub use velocity_solver::{Route, VelocitySolver};

@@ -1,0 +1,50 @@
+//! The Janus spheroid on the axisymmetric Laplace and Stokes solvers ([`SpheroidJanus`]: the
+//! resistance route with the body's own tractions) behind the seam; the error is the fine cut against
+//! a coarser one plus the rounding floor.
+
+use crate::error::ParticleError;
+use crate::seam::{
+    same_chi, Configuration, Estimate, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
+};
+use crate::SpheroidJanus;
+use janus_core::PlanarVelocity;
+use std::time::Instant;
+
+impl VelocitySolver for SpheroidJanus {
+    fn route(&self) -> Route {
+        Route::Axisymmetric
+    }
+    fn shape(&self) -> JanusShape {
+        JanusShape::Spheroid {
+            aspect: self.aspect(),
+        }
+    }
+    fn chi(&self) -> f64 {
+        SpheroidJanus::chi(self)
+    }
+    fn setup_s(&self) -> f64 {
+        SpheroidJanus::setup_s(self)
+    }
+    fn gap(&self, r: f64, theta: f64) -> f64 {
+        SpheroidJanus::gap(self, r, theta)
+    }
+
+    fn velocity(&self, config: &Configuration) -> Result<Solved<PlanarVelocity>, ParticleError> {
+        same_chi(SpheroidJanus::chi(self), config)?;
+        let t0 = Instant::now();
+        // Free space: alpha = 0 drops the singularity; its position only has to be outside the body.
+        let (alpha, r) = match config.source() {
+            Source::Free => (0.0, 1e3),
+            Source::Point { alpha, r } => (alpha, r),
+        };
+        let v = SpheroidJanus::velocity(self, config.params(), alpha, r, config.theta())?;
+        Ok(Solved {
+            estimate: Estimate::estimated(v.velocity, v.err_est),
+            info: SolveInfo {
+                dof: self.unknowns(),
+                terms: 0,
+                time_s: t0.elapsed().as_secs_f64(),
+            },
+        })
+    }
+}

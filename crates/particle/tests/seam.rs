@@ -1,0 +1,157 @@
+//! The solver seam: configurations and shapes validated once, estimates that carry their kind, and
+//! every route behind `VelocitySolver` against the series at converged truncation on a random box.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use janus_core::JanusParams;
+use janus_particle::{
+    velocity_solver, Configuration, ErrorKind, Estimate, JanusShape, ParticleError, Route,
+    SeriesSolver, Source, VelocitySolver,
+};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::PI;
+
+#[test]
+fn configuration_validates_once() {
+    let p = JanusParams::new(0.3, -2.0, 1.0).unwrap();
+    // alpha = 0 is free space, whatever r.
+    assert_eq!(Source::point(0.0, 2.5).unwrap(), Source::Free);
+    assert_eq!(Source::point(-0.0, -7.0).unwrap(), Source::Free);
+    let c = Configuration::point(p, 10.0, 2.5, 0.7).unwrap();
+    assert_eq!(
+        c.source(),
+        Source::Point {
+            alpha: 10.0,
+            r: 2.5
+        }
+    );
+    assert_eq!(c.source().alpha(), 10.0);
+    assert_eq!(c.source().distance(), Some(2.5));
+    assert_eq!(Source::Free.distance(), None);
+    for (alpha, r) in [
+        (f64::NAN, 2.0),
+        (1.0, f64::INFINITY),
+        (1.0, 0.0),
+        (1.0, -2.0),
+    ] {
+        assert!(matches!(
+            Source::point(alpha, r),
+            Err(ParticleError::InvalidParameter { .. })
+        ));
+    }
+    assert!(Configuration::free(p, f64::NAN).is_err());
+    assert!(c.with_theta(f64::INFINITY).is_err());
+    assert_eq!(c.with_source(Source::Free).source(), Source::Free);
+}
+
+#[test]
+fn estimates_carry_their_kind() {
+    let b = Estimate::bounded(1.0, 1e-12);
+    assert_eq!(b.kind, ErrorKind::Bound);
+    assert_eq!(b.kind.column(), "err_bound");
+    let e = Estimate::estimated(2.0, 1e-9).map(|x| -x);
+    assert_eq!(
+        (e.value, e.error, e.kind),
+        (-2.0, 1e-9, ErrorKind::Estimate)
+    );
+    assert_eq!(e.kind.column(), "err_est");
+}
+
+#[test]
+fn shape_semi_axes_and_contact_radius() {
+    assert_eq!(JanusShape::Sphere.semi_axes(), (1.0, 1.0));
+    assert_eq!(JanusShape::Sphere.contact_radius(0.4), 1.0);
+    for bad in [0.2, 4.5, f64::NAN, f64::INFINITY, -1.0] {
+        assert!(matches!(
+            JanusShape::spheroid(bad),
+            Err(ParticleError::InvalidParameter { name: "aspect", .. })
+        ));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    for _ in 0..200 {
+        let a = (rng.random_range(0.25f64.ln()..=4f64.ln())).exp();
+        let s = JanusShape::spheroid(a).unwrap();
+        let (b, c) = s.semi_axes();
+        // Equal volume and the aspect ratio.
+        assert!((b * b * c - 1.0).abs() < 1e-14, "volume at A = {a}");
+        assert!((c / b - a).abs() < 1e-14 * a, "aspect at A = {a}");
+        // Along d-hat the surface is at c, across it at b; the point at R_c(Theta) is on the ellipse.
+        assert!((s.contact_radius(0.0) - c).abs() < 1e-15 * c);
+        assert!((s.contact_radius(PI / 2.0) - b).abs() < 1e-15);
+        let t = rng.random_range(-PI..PI);
+        let r = s.contact_radius(t);
+        let (x, z) = (r * t.sin(), r * t.cos());
+        assert!(((x / b).powi(2) + (z / c).powi(2) - 1.0).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn a_solver_refuses_another_chi() {
+    let s = SeriesSolver::new(0.2).unwrap();
+    let c = Configuration::point(JanusParams::new(0.3, 1.0, 1.0).unwrap(), 1.0, 3.0, 0.0).unwrap();
+    assert!(matches!(
+        s.velocity(&c),
+        Err(ParticleError::ChiMismatch { .. })
+    ));
+    assert!(matches!(
+        velocity_solver(Route::Series, JanusShape::spheroid(2.0).unwrap(), 0.0),
+        Err(ParticleError::RouteShape {
+            route: "series",
+            ..
+        })
+    ));
+    assert!(SeriesSolver::new(1.0).is_err());
+}
+
+/// One random configuration of the documented box for balance `chi`: beta in [-3, 10], alpha in
+/// [-10, 10] (a fifth of them free space), R/a log-uniform in [1.2, 8], Theta in (-pi, pi], U0 = 1 or
+/// -0.7.
+fn random_configuration(rng: &mut ChaCha8Rng, chi: f64) -> Configuration {
+    let beta = rng.random_range(-3.0..10.0);
+    let u0 = if rng.random_bool(0.5) { 1.0 } else { -0.7 };
+    let params = JanusParams::new(chi, beta, u0).unwrap();
+    let theta = rng.random_range(-PI..PI);
+    if rng.random_bool(0.2) {
+        return Configuration::free(params, theta).unwrap();
+    }
+    let alpha = rng.random_range(-10.0..10.0);
+    let r = (rng.random_range(1.2f64.ln()..8f64.ln())).exp();
+    Configuration::point(params, alpha, r, theta).unwrap()
+}
+
+/// Every axisymmetric route (the sphere's adjoint Eq. 3, the spheroid at aspect 1) agrees with the
+/// series at converged truncation within the two errors, and to 1e-9 of the row's scale
+/// max(|U|, |U0|): the accuracy `docs/bem-laplace.md` and `docs/spheroids.md` state (measured worst
+/// 1.2e-12 and 8.4e-11 there).
+#[test]
+fn every_route_agrees_with_the_series_on_a_random_box() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    let shapes = [JanusShape::Sphere, JanusShape::spheroid(1.0).unwrap()];
+    for shape in shapes {
+        let chi = rng.random_range(-0.9..0.9);
+        let series = velocity_solver(Route::Series, JanusShape::Sphere, chi).unwrap();
+        let bem = velocity_solver(Route::Axisymmetric, shape, chi).unwrap();
+        assert_eq!(bem.shape(), shape);
+        assert_eq!(bem.chi(), chi);
+        for _ in 0..24 {
+            let c = random_configuration(&mut rng, chi);
+            let s = series.velocity(&c).unwrap();
+            let b = bem.velocity(&c).unwrap();
+            assert_eq!(s.estimate.kind, ErrorKind::Bound);
+            assert_eq!(b.estimate.kind, ErrorKind::Estimate);
+            assert!(b.info.dof > 0 && s.info.terms <= 10_000);
+            let diff = s.value().max_abs_diff(b.value());
+            let scale = s.value().max_abs().max(c.params().u0().abs());
+            assert!(
+                diff <= 1e-9 * scale,
+                "{shape:?} {c:?}: |series - bem| = {diff:e}, scale {scale}"
+            );
+            assert!(
+                diff <= s.error() + b.error(),
+                "{shape:?} {c:?}: |series - bem| = {diff:e} beyond the errors {:e} + {:e}",
+                s.error(),
+                b.error()
+            );
+        }
+    }
+}
