@@ -4,7 +4,7 @@
 //! ([`Singularity`]). A concentration case asks for `(C - C_inf) / C0` at one point (surface point
 //! `(theta_s, phi_s)`, or the exterior point at radius `r_p > 1`) of the exterior Neumann problem of
 //! paper Eqs. 5-6 (SI A1-A4); a velocity case for `(U_R, U_phi, Omega_z)` by the chosen
-//! [`VelocityRoute`]: the axisymmetric adjoint route (default: [`AxisymmetricJanus`], the rim resolved on
+//! [`Route`]: the axisymmetric adjoint route (default: [`crate::AxisymmetricJanus`], the rim resolved on
 //! the meridian, one set-up per chi, `err_est` its fine-against-coarse estimate), the sphere's
 //! reciprocal-theorem formulas (Eq. 3) on the Laplace slip, the Stokes
 //! resistance route ([`StokesRoute`]) or the full traction solve ([`JanusFlow`]). Units and frames are
@@ -13,8 +13,8 @@
 //!
 //! Meshes (curved P2, exact sphere geometry, rim grading [`BatchOptions::grading`]) are built, assembled
 //! and factored once and kept for every later case that needs them, keyed by the bits of `chi` and the
-//! level; a mesh whose build failed is remembered and its error shared by those cases
-//! ([`BatchError::Shared`]). Concentration cases use the plain mesh of the level. Velocity cases with
+//! level; a concentration mesh or a velocity solver whose set-up failed is remembered and its error
+//! shared by the cases that need it ([`BatchError::Shared`]). Concentration cases use the plain mesh of the level. Velocity cases with
 //! `R >= 1.5` use the same plain mesh; a near-contact case (`R < 1.5`) gets the mesh one level coarser
 //! refined toward the surface point nearest the singularity ([`NearContact::Batch`]), cached per
 //! `(chi, R, Theta)`. The Stokes routes factor their problem once per Laplace mesh, on a Janus mesh one
@@ -25,9 +25,14 @@
 //! over the three components). `time_s` is the wall-clock time of the row: the solves and evaluations,
 //! plus the meshes, assemblies and factorizations the row was the first to need.
 //!
-//! Shape ([`BatchOptions::spheroid`]): `None` is the unit sphere; `Some(A)` the equal-volume Janus
-//! spheroid of aspect ratio `A` ([`SpheroidJanus`]), on the axisymmetric route only (one set-up of two
-//! cuts per `(A, chi)`, `err_est` their difference plus a rounding floor, `dof` the fine cut's unknowns).
+//! Shape ([`BatchOptions::shape`]): the unit sphere, or the equal-volume Janus spheroid
+//! ([`crate::SpheroidJanus`]), on the axisymmetric route only (one set-up of two cuts per
+//! `(A, chi)`, `err_est` their difference plus a rounding floor, `dof` the fine cut's unknowns).
+//!
+//! Velocity cases go through the solver seam ([`crate::seam`]): one [`VelocitySolver`] per chi, built
+//! on first use ([`velocity_solver_with`]; the 3D mesh routes are [`crate::MeshSolver`], whose module
+//! doc states the meshes and the estimate above). A free-space case (`alpha = 0`) is solved on the
+//! plain mesh whatever its `R`.
 //!
 //! Memory: a factored Laplace operator of `N` unknowns holds [`LAPLACE_DENSE_MATRICES`] dense `N x N`
 //! matrices of `f64`, a Stokes problem of `N` nodes [`STOKES_DENSE_MATRICES`] of `3N x 3N`;
@@ -36,12 +41,15 @@
 
 use crate::error::ParticleError;
 use crate::frame::Frame;
-use crate::stokes_route::{StokesMesh, StokesRoute};
-use crate::{
-    richardson_error, AxisymmetricJanus, JanusBem, JanusFlow, JanusSolution, MeshSpec, NearContact,
-    Singularity, SlipGradient, SpheroidJanus,
+use crate::seam::{
+    velocity_solver_with, CapFluxSource, Configuration, JanusShape, MeshRouteOptions, Route,
+    VelocitySolver,
 };
-use janus_bem::stokes::StokesOptions;
+use crate::stokes_route::StokesRoute;
+use crate::{
+    richardson_error, JanusBem, JanusFlow, JanusSolution, MeshSpec, NearContact, Singularity,
+    SlipGradient,
+};
 use janus_core::{JanusParams, ParamError, PlanarVelocity};
 use janus_mesh::{janus_sphere, refine_near_point, JanusOptions, RefineOptions, Shape, TriMesh};
 use nalgebra::Point3;
@@ -61,22 +69,6 @@ pub const LAPLACE_DENSE_MATRICES: u64 = 3;
 /// single and double layers and the LU factor.
 pub const STOKES_DENSE_MATRICES: u64 = 3;
 
-/// How a velocity case is solved.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VelocityRoute {
-    /// The sphere's reciprocal-theorem formulas in adjoint form on the axisymmetric solver, the rim
-    /// resolved on the meridian ([`AxisymmetricJanus`]); one set-up per chi, no mesh level.
-    Axisymmetric,
-    /// The sphere's reciprocal-theorem formulas (paper Eq. 3) on the Laplace slip.
-    Eq3,
-    /// The Stokes BEM resistance route: six rigid-body problems once per mesh, the reciprocal theorem
-    /// per case ([`StokesRoute::velocity`]).
-    Resistance,
-    /// The Stokes BEM full route: the traction solve with the recovered, rim-discontinuous slip, without
-    /// the rigid-mode correction ([`JanusFlow::solve_uncorrected`]).
-    Full,
-}
-
 /// The options of a batch.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BatchOptions {
@@ -85,20 +77,23 @@ pub struct BatchOptions {
     /// Rim grading of the ring mesh, in `[1, 8]` (1: uniform).
     pub grading: f64,
     /// How velocity cases are solved.
-    pub route: VelocityRoute,
-    /// The particle's shape: `None` the unit sphere, `Some(A)` the equal-volume Janus spheroid of aspect
-    /// ratio `A = c / b` (velocity cases on the axisymmetric route only).
-    pub spheroid: Option<f64>,
+    pub route: Route,
+    /// The particle's shape (the spheroid: velocity cases on the axisymmetric route only).
+    pub shape: JanusShape,
+    /// Where the 3D mesh routes solve the cap flux (default: on the meridian).
+    pub cap_flux: CapFluxSource,
 }
 
 impl Default for BatchOptions {
-    /// Level 3, grading 2, the axisymmetric route: `janus bem`'s defaults.
+    /// Level 3, grading 2, the axisymmetric route, the sphere, the mesh routes' cap flux on the meridian:
+    /// `janus bem`'s defaults.
     fn default() -> Self {
         Self {
             level: 3,
             grading: 2.0,
-            route: VelocityRoute::Axisymmetric,
-            spheroid: None,
+            route: Route::Axisymmetric,
+            shape: JanusShape::Sphere,
+            cap_flux: CapFluxSource::Meridian,
         }
     }
 }
@@ -209,9 +204,7 @@ struct MeshKey {
 pub struct BemBatch {
     options: BatchOptions,
     meshes: HashMap<MeshKey, Result<JanusBem, Arc<ParticleError>>>,
-    routes: HashMap<MeshKey, Result<StokesRoute, Arc<ParticleError>>>,
-    axisymmetric: HashMap<u64, Result<AxisymmetricJanus, Arc<ParticleError>>>,
-    spheroids: HashMap<(u64, u64), Result<SpheroidJanus, Arc<ParticleError>>>,
+    solvers: HashMap<u64, Result<Box<dyn VelocitySolver>, Arc<ParticleError>>>,
 }
 
 /// The levels of a case: the fine one, and the coarse one for the Richardson estimate.
@@ -294,9 +287,7 @@ impl BemBatch {
         Ok(Self {
             options,
             meshes: HashMap::new(),
-            routes: HashMap::new(),
-            axisymmetric: HashMap::new(),
-            spheroids: HashMap::new(),
+            solvers: HashMap::new(),
         })
     }
 
@@ -307,7 +298,7 @@ impl BemBatch {
 
     /// The concentration of one case.
     pub fn concentration(&mut self, case: &ConcentrationCase) -> Result<BatchRow<f64>, BatchError> {
-        if let Some(aspect) = self.options.spheroid {
+        if let JanusShape::Spheroid { aspect } = self.options.shape {
             return Err(BatchError::SpheroidUnsupported {
                 aspect,
                 what: "no concentration batch",
@@ -336,106 +327,63 @@ impl BemBatch {
         }))
     }
 
-    /// The velocity of one case.
+    /// The velocity of one case, by the batch's route on the solver of the case's chi (set up on
+    /// first use and kept: [`velocity_solver_with`]).
     pub fn velocity(
         &mut self,
         case: &VelocityCase,
     ) -> Result<BatchRow<PlanarVelocity>, BatchError> {
         let t0 = Instant::now();
         let params = JanusParams::new(case.chi, case.beta, case.u0)?;
-        if let Some(aspect) = self.options.spheroid {
-            if self.options.route != VelocityRoute::Axisymmetric {
+        let BatchOptions {
+            level,
+            grading,
+            route,
+            shape,
+            cap_flux,
+        } = self.options;
+        if let JanusShape::Spheroid { aspect } = shape {
+            if route != Route::Axisymmetric {
                 return Err(BatchError::SpheroidUnsupported {
                     aspect,
                     what: "no 3D mesh route",
                 });
             }
-            let p = self
-                .spheroids
-                .entry((aspect.to_bits(), case.chi.to_bits()))
-                .or_insert_with(|| SpheroidJanus::new(aspect, case.chi).map_err(Arc::new))
-                .as_ref()
-                .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
-            let Singularity { alpha, r, theta } = case.singularity;
-            let v = p.velocity(&params, alpha, r, theta)?;
-            return Ok(BatchRow {
-                value: v.velocity,
-                dof: p.unknowns(),
-                time_s: t0.elapsed().as_secs_f64(),
-                err_est: Some(v.err_est),
-            });
         }
-        if self.options.route == VelocityRoute::Axisymmetric {
-            let axi = self
-                .axisymmetric
-                .entry(case.chi.to_bits())
-                .or_insert_with(|| AxisymmetricJanus::new(case.chi).map_err(Arc::new))
-                .as_ref()
-                .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
-            let Singularity { alpha, r, theta } = case.singularity;
-            let v = axi.velocity(&params, alpha, r, theta)?;
-            return Ok(BatchRow {
-                value: v.velocity,
-                dof: 2 * axi.unknowns(),
-                time_s: t0.elapsed().as_secs_f64(),
-                err_est: Some(v.err_est),
-            });
-        }
-        let mut values = Vec::with_capacity(2);
-        let Singularity { r, theta, .. } = case.singularity;
-        for level in levels(self.options.level) {
-            let (spec, local) = velocity_spec(level, self.options.grading, r, theta);
-            let key = MeshKey {
-                chi: case.chi.to_bits(),
-                level,
-                near: local.then(|| (r.to_bits(), theta.to_bits())),
-            };
-            let bem = mesh(&mut self.meshes, key, case.chi, &spec)?;
-            let sol = bem.solve(case.singularity)?;
-            let v = match self.options.route {
-                VelocityRoute::Eq3 | VelocityRoute::Axisymmetric => sol.velocity(&params)?,
-                VelocityRoute::Resistance | VelocityRoute::Full => {
-                    let route = self
-                        .routes
-                        .entry(key)
-                        .or_insert_with(|| {
-                            let mesh = StokesMesh::Janus {
-                                level: stokes_level(level),
-                                exact_sphere: true,
-                            };
-                            StokesRoute::with_mesh(bem, mesh, &StokesOptions::default())
-                                .map_err(Arc::new)
-                        })
-                        .as_ref()
-                        .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
-                    if self.options.route == VelocityRoute::Full {
-                        full_route_velocity(route, &sol, params)?
-                    } else {
-                        route.velocity(&sol, &params)?
-                    }
-                }
-            };
-            values.push((v, bem.dofs()));
-        }
-        Ok(BatchRow::from_levels(&values, t0, |f, c| {
-            f.components()
-                .iter()
-                .zip(c.components())
-                .map(|(&f, c)| richardson_error(f, c, RICHARDSON_ORDER))
-                .fold(0.0, f64::max)
-        }))
+        let mesh = MeshRouteOptions {
+            level,
+            grading,
+            cap_flux,
+        };
+        let solver = self
+            .solvers
+            .entry(case.chi.to_bits())
+            .or_insert_with(|| {
+                velocity_solver_with(route, shape, case.chi, &mesh).map_err(Arc::new)
+            })
+            .as_ref()
+            .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
+        let Singularity { alpha, r, theta } = case.singularity;
+        let solved = solver.velocity(&Configuration::point(params, alpha, r, theta)?)?;
+        let error = solved.error();
+        Ok(BatchRow {
+            value: solved.estimate.value,
+            dof: solved.info.dof,
+            time_s: t0.elapsed().as_secs_f64(),
+            err_est: error.is_finite().then_some(error),
+        })
     }
 
     /// Estimated bytes of the dense matrices one case of balance `chi` holds away from contact: the
     /// factored Laplace operators of its levels, and (Stokes routes) their Stokes problems. Counted on
     /// the flat meshes; refused levels or balances are the mesh generator's errors.
     pub fn row_memory_estimate(&self, chi: f64) -> Result<u64, ParticleError> {
-        if self.options.spheroid.is_some() {
+        if matches!(self.options.shape, JanusShape::Spheroid { .. }) {
             // Two cuts, two modes: the Stokes operators of at most 1000 slip nodes (the default cut:
             // about 800) and the Laplace ones of the slip and source nodes.
             return Ok(4 * (stokes_bytes(1000) + 2 * laplace_bytes(1000)));
         }
-        if self.options.route == VelocityRoute::Axisymmetric {
+        if self.options.route == Route::Axisymmetric {
             // Two cuts, two modes, three dense matrices of at most 2000 unknowns (the default cut: 560).
             return Ok(4 * laplace_bytes(2000));
         }
@@ -443,7 +391,7 @@ impl BemBatch {
         for level in levels(self.options.level) {
             let spec = concentration_spec(level, self.options.grading);
             bytes = bytes.saturating_add(laplace_bytes(p2_dofs(chi, &spec)?));
-            if self.options.route != VelocityRoute::Eq3 {
+            if self.options.route != Route::Eq3 {
                 let nodes = p2_dofs(chi, &MeshSpec::new(stokes_level(level)))?;
                 bytes = bytes.saturating_add(stokes_bytes(nodes));
             }
@@ -529,8 +477,8 @@ mod tests {
             BemBatch::new(BatchOptions {
                 level,
                 grading,
-                route: VelocityRoute::Eq3,
-                spheroid: None,
+                route: Route::Eq3,
+                ..BatchOptions::default()
             })
             .unwrap_err()
         };
@@ -539,7 +487,7 @@ mod tests {
         assert!(matches!(bad(2.0, 0), BatchError::Level { level: 0 }));
         let mut batch = BemBatch::new(BatchOptions {
             level: 1,
-            route: VelocityRoute::Eq3,
+            route: Route::Eq3,
             ..BatchOptions::default()
         })
         .unwrap();

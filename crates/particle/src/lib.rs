@@ -54,8 +54,9 @@ pub use problem::{
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 pub use seam::{
-    velocity_solver, Configuration, ErrorKind, Estimate, JanusShape, Route, SeriesSolver,
-    SolveInfo, Solved, Source, VelocitySolver,
+    velocity_solver, velocity_solver_with, CapFluxSource, Configuration, ErrorKind, Estimate,
+    JanusShape, MeshRouteOptions, MeshSolver, Route, SeriesSolver, SolveInfo, Solved, Source,
+    VelocitySolver,
 };
 pub use spheroid::{SpheroidJanus, SpheroidVelocity};
 pub use spheroid_field::{FieldFrame, FieldValue, SpheroidFields};

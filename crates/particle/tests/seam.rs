@@ -28,16 +28,16 @@ fn configuration_validates_once() {
     assert_eq!(c.source().alpha(), 10.0);
     assert_eq!(c.source().distance(), Some(2.5));
     assert_eq!(Source::Free.distance(), None);
-    for (alpha, r) in [
-        (f64::NAN, 2.0),
-        (1.0, f64::INFINITY),
-        (1.0, 0.0),
-        (1.0, -2.0),
-    ] {
+    for (alpha, r) in [(f64::NAN, 2.0), (1.0, f64::INFINITY), (1.0, f64::NAN)] {
         assert!(matches!(
             Source::point(alpha, r),
             Err(ParticleError::InvalidParameter { .. })
         ));
+    }
+    // A distance inside the particle is the solver's to refuse (it depends on the shape).
+    for r in [0.0, -2.0, 0.5] {
+        let inside = Configuration::point(p, 1.0, r, 0.0).unwrap();
+        assert!(SeriesSolver::new(0.3).unwrap().velocity(&inside).is_err());
     }
     assert!(Configuration::free(p, f64::NAN).is_err());
     assert!(c.with_theta(f64::INFINITY).is_err());
@@ -154,4 +154,81 @@ fn every_route_agrees_with_the_series_on_a_random_box() {
             );
         }
     }
+}
+
+/// The 3D mesh route (Eq. 3 on the level-2 mesh, the cap flux on the meridian) behind the seam: within
+/// 1e-3 of the row's scale of the series on a random box away from contact (the route's documented
+/// accuracy at level 3 is 6.4e-6 median, 7.9e-4 worst), free space the same as a point of strength
+/// 0, no estimate on a single level, and bad options refused.
+#[test]
+fn mesh_routes_match_the_batch_engine() {
+    use janus_particle::{MeshRouteOptions, MeshSolver};
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let chi = rng.random_range(-0.5..0.5);
+    let options = MeshRouteOptions {
+        level: 2,
+        ..MeshRouteOptions::default()
+    };
+    let mesh = MeshSolver::new(Route::Eq3, chi, options).unwrap();
+    let series = SeriesSolver::new(chi).unwrap();
+    for _ in 0..6 {
+        let params = JanusParams::new(chi, rng.random_range(-3.0..10.0), 1.0).unwrap();
+        let r = rng.random_range(2.0..6.0);
+        let c = Configuration::point(
+            params,
+            rng.random_range(-5.0..5.0),
+            r,
+            rng.random_range(-PI..PI),
+        )
+        .unwrap();
+        let (m, s) = (mesh.velocity(&c).unwrap(), series.velocity(&c).unwrap());
+        let scale = s.value().max_abs().max(1.0);
+        assert!(m.error().is_finite() && m.info.dof > 0);
+        assert!(
+            m.value().max_abs_diff(s.value()) <= 1e-3 * scale,
+            "{c:?}: {:?} vs {:?}",
+            m.value(),
+            s.value()
+        );
+        let free = Configuration::free(params, c.theta()).unwrap();
+        let zero = Configuration::point(params, 0.0, 1.2, c.theta()).unwrap();
+        assert_eq!(
+            mesh.velocity(&free).unwrap().value(),
+            mesh.velocity(&zero).unwrap().value()
+        );
+    }
+    let single = MeshSolver::new(
+        Route::Eq3,
+        chi,
+        MeshRouteOptions {
+            level: 1,
+            ..options
+        },
+    )
+    .unwrap();
+    let c = Configuration::point(JanusParams::new(chi, 0.0, 1.0).unwrap(), 1.0, 3.0, 0.4).unwrap();
+    assert_eq!(single.velocity(&c).unwrap().error(), f64::INFINITY);
+    for bad in [
+        MeshRouteOptions {
+            level: 0,
+            ..options
+        },
+        MeshRouteOptions {
+            grading: 9.0,
+            ..options
+        },
+        MeshRouteOptions {
+            grading: f64::NAN,
+            ..options
+        },
+    ] {
+        assert!(matches!(
+            MeshSolver::new(Route::Eq3, chi, bad),
+            Err(ParticleError::InvalidParameter { .. })
+        ));
+    }
+    assert!(matches!(
+        MeshSolver::new(Route::Axisymmetric, chi, options),
+        Err(ParticleError::RouteShape { .. })
+    ));
 }

@@ -47,9 +47,7 @@ use crate::commands::merge::{settings, BatchInput, TableOutput};
 use crate::table::{has_column, num, parse_rows, report};
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
-use janus_particle::batch::{
-    BatchOptions, BatchRow, BemBatch, ConcentrationCase, VelocityCase, VelocityRoute,
-};
+use janus_particle::batch::{BatchOptions, BatchRow, BemBatch, ConcentrationCase, VelocityCase};
 use janus_particle::Singularity;
 use std::process::ExitCode;
 
@@ -132,12 +130,12 @@ pub enum Route {
 }
 
 impl Route {
-    fn velocity_route(self) -> VelocityRoute {
+    fn velocity_route(self) -> janus_particle::Route {
         match self {
-            Route::Axisymmetric => VelocityRoute::Axisymmetric,
-            Route::Eq3 => VelocityRoute::Eq3,
-            Route::Resistance => VelocityRoute::Resistance,
-            Route::Full => VelocityRoute::Full,
+            Route::Axisymmetric => janus_particle::Route::Axisymmetric,
+            Route::Eq3 => janus_particle::Route::Eq3,
+            Route::Resistance => janus_particle::Route::Resistance,
+            Route::Full => janus_particle::Route::Full,
         }
     }
 }
@@ -189,13 +187,16 @@ fn start(args: &BatchArgs, command: &'static str) -> Result<(BemBatch, TableOutp
     let route = if velocity {
         args.route.velocity_route()
     } else {
-        VelocityRoute::Eq3
+        janus_particle::Route::Eq3
     };
     let batch = BemBatch::new(BatchOptions {
         level,
         grading,
         route,
-        spheroid,
+        shape: spheroid.map_or(janus_particle::JanusShape::Sphere, |aspect| {
+            janus_particle::JanusShape::Spheroid { aspect }
+        }),
+        ..BatchOptions::default()
     })?;
     let estimate = batch.row_memory_estimate(0.0)?;
     let what = if spheroid.is_some() {

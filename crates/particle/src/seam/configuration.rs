@@ -22,7 +22,7 @@ pub enum Source {
     Point {
         /// Strength, nonzero and finite.
         alpha: f64,
-        /// Centre distance, finite (its position against the surface is the solver's to check: it
+        /// Centre distance, finite (whether it is outside the particle is the solver's to check: it
         /// depends on the shape).
         r: f64,
     },
@@ -35,15 +35,10 @@ impl Source {
         if alpha == 0.0 {
             return Ok(Self::Free);
         }
-        let r = finite("r", r)?;
-        if r <= 0.0 {
-            return Err(ParticleError::InvalidParameter {
-                name: "r",
-                value: r,
-                reason: "the centre distance must be positive",
-            });
-        }
-        Ok(Self::Point { alpha, r })
+        Ok(Self::Point {
+            alpha,
+            r: finite("r", r)?,
+        })
     }
 
     /// The strength alpha (0 for free space).

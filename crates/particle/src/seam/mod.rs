@@ -19,7 +19,10 @@ mod velocity_solver;
 
 pub use configuration::{Configuration, Source};
 pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
-pub use routes::{velocity_solver, SeriesSolver};
+pub use routes::{
+    velocity_solver, velocity_solver_with, CapFluxSource, MeshRouteOptions, MeshSolver,
+    SeriesSolver,
+};
 pub use shape::{JanusShape, ASPECT_RANGE};
 pub(crate) use velocity_solver::same_chi;
 pub use velocity_solver::{Route, VelocitySolver};

@@ -1197,7 +1197,8 @@ fn csv(cfgs: &[Config], refs: &[Reference], methods: &[Method]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use janus_particle::batch::{BemBatch, VelocityCase, VelocityRoute};
+    use janus_particle::batch::{BemBatch, VelocityCase};
+    use janus_particle::Route;
 
     #[test]
     fn the_fit_recovers_known_coefficients() {
@@ -1290,15 +1291,15 @@ mod tests {
         ] {
             let row = engine.row(&cfg, 2, 2.0, true).unwrap();
             for (route, mine) in [
-                (VelocityRoute::Eq3, row.eq3),
-                (VelocityRoute::Resistance, row.resistance),
-                (VelocityRoute::Full, row.full.unwrap()),
+                (Route::Eq3, row.eq3),
+                (Route::Resistance, row.resistance),
+                (Route::Full, row.full.unwrap()),
             ] {
                 let mut batch = BemBatch::new(BatchOptions {
                     level: 2,
                     grading: 2.0,
                     route,
-                    spheroid: None,
+                    ..BatchOptions::default()
                 })
                 .unwrap();
                 let b = batch

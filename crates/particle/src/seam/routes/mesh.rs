@@ -1,0 +1,234 @@
+//! The 3D triangulated routes behind the seam: paper Eq. 3 on the Laplace slip ([`Route::Eq3`]), the
+//! Stokes resistance route ([`Route::Resistance`]) and the full traction solve ([`Route::Full`]) on
+//! curved-P2, rim-graded Janus sphere meshes ([`JanusBem`], [`StokesRoute`]).
+//!
+//! Meshes: a configuration with `R >= 1.5` uses the plain mesh of its level; a near-contact one
+//! (`R < 1.5`) the mesh one level coarser refined toward the surface point nearest the singularity
+//! ([`velocity_spec`], [`crate::NearContact::Batch`]), kept per `(R, Theta)`. The Stokes routes factor
+//! their problem once per Laplace mesh, on a Janus mesh one ring level coarser (at least 1) with exact
+//! sphere geometry. Every mesh is built, assembled and factored on first use and kept for the life of
+//! the solver (a failed build is not kept: the next configuration that needs it tries again).
+//!
+//! The cap-flux part of the concentration ([`CapFluxSource`]) is an explicit setting: by default it is
+//! solved on the meridian and added exactly ([`crate::MeshSpec::flux_on_meridian`]: the rim's `s ln s`
+//! resolved there), which exists for the sphere only; [`CapFluxSource::Mesh`] solves it on the 3D mesh
+//! with the rest, the 3D method on its own.
+//!
+//! Error: every configuration is solved at `level` and (for `level > 1`) at `level - 1`; the error is the
+//! Richardson estimate `|fine - coarse| / (2^p - 1)` with `p` = [`RICHARDSON_ORDER`], the largest over
+//! the three components; at level 1 there is no coarser mesh and the error is `+inf` (not estimated).
+//!
+//! Tested by: `crates/particle/tests/seam.rs` (`mesh_routes_match_the_batch_engine`), and through
+//! `BemBatch` by `crates/cli/tests/` (`janus bem velocity` byte-identical rows).
+
+use crate::batch::{full_route_velocity, velocity_spec, RICHARDSON_ORDER};
+use crate::error::ParticleError;
+use crate::seam::{
+    same_chi, Configuration, Estimate, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
+};
+use crate::stokes_route::{StokesMesh, StokesRoute};
+use crate::{richardson_error, JanusBem, Singularity};
+use janus_bem::stokes::StokesOptions;
+use janus_core::PlanarVelocity;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+/// Where the 3D mesh routes take the cap-flux part of the concentration from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum CapFluxSource {
+    /// Solved on the meridian of the sphere and added exactly (the default, as `janus bem velocity`
+    /// runs its mesh routes).
+    #[default]
+    Meridian,
+    /// Solved on the 3D mesh with the singular part: the triangulated method alone.
+    Mesh,
+}
+
+/// The discretization of the 3D mesh routes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshRouteOptions {
+    /// Ring-generator level of the fine mesh (at least 1; the error needs at least 2).
+    pub level: u32,
+    /// Rim grading, in `[1, 8]` (1: uniform).
+    pub grading: f64,
+    /// Where the cap flux is solved.
+    pub cap_flux: CapFluxSource,
+}
+
+impl Default for MeshRouteOptions {
+    /// Level 3, grading 2, the cap flux on the meridian: `janus bem velocity`'s defaults.
+    fn default() -> Self {
+        Self {
+            level: 3,
+            grading: 2.0,
+            cap_flux: CapFluxSource::Meridian,
+        }
+    }
+}
+
+impl MeshRouteOptions {
+    /// Check the level (at least 1) and the grading (in `[1, 8]`).
+    pub fn validated(self) -> Result<Self, ParticleError> {
+        if self.level < 1 {
+            return Err(ParticleError::InvalidParameter {
+                name: "level",
+                value: f64::from(self.level),
+                reason: "the mesh level must be at least 1",
+            });
+        }
+        if !(self.grading.is_finite() && (1.0..=8.0).contains(&self.grading)) {
+            return Err(ParticleError::InvalidParameter {
+                name: "grading",
+                value: self.grading,
+                reason: "the rim grading must lie in [1, 8]",
+            });
+        }
+        Ok(self)
+    }
+}
+
+/// The key of a cached mesh: level, and `(R, Theta)` bits for a near-contact mesh.
+type MeshKey = (u32, Option<(u64, u64)>);
+
+/// One factored Laplace mesh and (Stokes routes) its factored Stokes problem.
+#[derive(Debug)]
+struct MeshLevel {
+    bem: JanusBem,
+    stokes: Option<StokesRoute>,
+}
+
+/// A 3D mesh route for the Janus sphere of one balance chi (module doc).
+#[derive(Debug)]
+pub struct MeshSolver {
+    route: Route,
+    chi: f64,
+    options: MeshRouteOptions,
+    meshes: Mutex<HashMap<MeshKey, Arc<MeshLevel>>>,
+}
+
+impl MeshSolver {
+    /// The route `route` (Eq3, Resistance or Full) for balance `chi`; no mesh is built yet.
+    pub fn new(route: Route, chi: f64, options: MeshRouteOptions) -> Result<Self, ParticleError> {
+        if !matches!(route, Route::Eq3 | Route::Resistance | Route::Full) {
+            return Err(ParticleError::RouteShape {
+                route: route.name(),
+                aspect: 1.0,
+            });
+        }
+        let chi = janus_core::error::janus_balance(chi)?;
+        Ok(Self {
+            route,
+            chi,
+            options: options.validated()?,
+            meshes: Mutex::new(HashMap::new()),
+        })
+    }
+
+    /// The discretization.
+    pub fn options(&self) -> MeshRouteOptions {
+        self.options
+    }
+
+    /// The factored mesh of `level` for a singularity at `(r, theta)`, built now if it is new.
+    fn mesh(&self, level: u32, r: f64, theta: f64) -> Result<Arc<MeshLevel>, ParticleError> {
+        let (mut spec, local) = velocity_spec(level, self.options.grading, r, theta);
+        if self.options.cap_flux == CapFluxSource::Mesh {
+            spec = spec.flux_on_mesh();
+        }
+        let key = (level, local.then(|| (r.to_bits(), theta.to_bits())));
+        let mut meshes = self.meshes.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(m) = meshes.get(&key) {
+            return Ok(Arc::clone(m));
+        }
+        let bem = JanusBem::new(self.chi, &spec)?;
+        let stokes = match self.route {
+            Route::Resistance | Route::Full => {
+                let mesh = StokesMesh::Janus {
+                    level: level.saturating_sub(1).max(1),
+                    exact_sphere: true,
+                };
+                Some(StokesRoute::with_mesh(
+                    &bem,
+                    mesh,
+                    &StokesOptions::default(),
+                )?)
+            }
+            _ => None,
+        };
+        let m = Arc::new(MeshLevel { bem, stokes });
+        meshes.insert(key, Arc::clone(&m));
+        Ok(m)
+    }
+
+    /// The velocity and the unknowns on the mesh of `level`.
+    fn on_level(
+        &self,
+        config: &Configuration,
+        sing: Singularity,
+        level: u32,
+    ) -> Result<(PlanarVelocity, usize), ParticleError> {
+        let m = self.mesh(level, sing.r, sing.theta)?;
+        let sol = m.bem.solve(sing)?;
+        let v = match (&m.stokes, self.route) {
+            (Some(route), Route::Full) => full_route_velocity(route, &sol, *config.params())?,
+            (Some(route), _) => route.velocity(&sol, config.params())?,
+            (None, _) => sol.velocity(config.params())?,
+        };
+        Ok((v, m.bem.dofs()))
+    }
+}
+
+impl VelocitySolver for MeshSolver {
+    fn route(&self) -> Route {
+        self.route
+    }
+    fn shape(&self) -> JanusShape {
+        JanusShape::Sphere
+    }
+    fn chi(&self) -> f64 {
+        self.chi
+    }
+    /// Meshes are built on first use, inside the first configuration's time.
+    fn setup_s(&self) -> f64 {
+        0.0
+    }
+    fn gap(&self, r: f64, _theta: f64) -> f64 {
+        r - 1.0
+    }
+
+    fn velocity(&self, config: &Configuration) -> Result<Solved<PlanarVelocity>, ParticleError> {
+        same_chi(self.chi, config)?;
+        let t0 = Instant::now();
+        // Free space: alpha = 0 drops the singular part; at R = 10 the plain mesh is used.
+        let (alpha, r) = match config.source() {
+            Source::Free => (0.0, 10.0),
+            Source::Point { alpha, r } => (alpha, r),
+        };
+        let sing = Singularity {
+            alpha,
+            r,
+            theta: config.theta(),
+        };
+        let level = self.options.level;
+        let (fine, dof) = self.on_level(config, sing, level)?;
+        let error = if level > 1 {
+            let (coarse, _) = self.on_level(config, sing, level - 1)?;
+            fine.components()
+                .iter()
+                .zip(coarse.components())
+                .map(|(&f, c)| richardson_error(f, c, RICHARDSON_ORDER))
+                .fold(0.0, f64::max)
+        } else {
+            f64::INFINITY
+        };
+        Ok(Solved {
+            estimate: Estimate::estimated(fine, error),
+            info: SolveInfo {
+                dof,
+                terms: 0,
+                time_s: t0.elapsed().as_secs_f64(),
+            },
+        })
+    }
+}
