@@ -3,7 +3,8 @@
 //! - [`BatchFiles`]: `--cases IN.csv --out OUT.csv [--force]`, the CSV-in, CSV-out pair of every batch
 //!   command (`series`, `bem concentration|velocity`); `--out` is a file.
 //! - [`OutputFolder`]: `--out DIR [--force]` of every command that writes several files (`field`,
-//!   `bem flow`, `dynamics`, `study`); `--out` is a folder, created if missing.
+//!   `bem flow`, `dynamics`, `study`); `--out` is a folder, created if missing, its set of files
+//!   written beside it and swapped in whole ([`crate::output::folder`]).
 //!
 //! - [`ShardArg`]: `--shard K/N` of the commands whose work is a list of rows (`validate`, `dynamics
 //!   diagram`, the batch commands): run only the rows i (0-based, input order) with i % N == K - 1, and
@@ -44,10 +45,11 @@ impl BatchFiles {
 /// The output folder of a command that writes several files.
 #[derive(Debug, Clone, Args)]
 pub struct OutputFolder {
-    /// Output folder (created if missing; existing files are never overwritten without --force).
+    /// Output folder (created if missing; its files are written beside it and appear together; existing
+    /// files are never overwritten without --force).
     #[arg(long)]
     pub out: PathBuf,
-    /// Overwrite existing output files.
+    /// Replace the files this run writes (as one set; other files in the folder are kept).
     #[arg(long)]
     pub force: bool,
 }

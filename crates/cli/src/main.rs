@@ -36,10 +36,10 @@ fn emit(args: std::fmt::Arguments<'_>) {
     use std::io::Write;
     if let Err(e) = std::io::stdout().lock().write_fmt(args) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
-            std::process::exit(141);
+            output::exit(141);
         }
         eprintln!("error: writing to standard output: {e}");
-        std::process::exit(2);
+        output::exit(2);
     }
 }
 

@@ -105,7 +105,7 @@ fn series_batch_study(a: &SeriesBatchArgs) -> Result<ExitCode> {
     let t1 = std::time::Instant::now();
     scratch.write(text.as_bytes())?;
     let write_s = t1.elapsed().as_secs_f64();
-    std::fs::remove_file(scratch.path())?;
+    scratch.remove()?;
     let timing = series_batch::BatchTiming {
         rows: a.rows,
         failed: errors.len(),

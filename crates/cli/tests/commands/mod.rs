@@ -1,5 +1,6 @@
 //! Subcommands run end to end.
 
+mod concurrent;
 mod interrupt;
 mod limits;
 mod messages;
