@@ -254,7 +254,7 @@ impl Staged {
         let order = fs::File::open(parent).ok().filter(|f| f.lock().is_ok());
         // The interrupt handler waits until the swap is over.
         let mut list = live();
-        let old = self.swap(&state.declared)?;
+        let old = self.swap(&state.declared, exchange)?;
         state.committed = true;
         list.folders.retain(|p| *p != self.staging);
         if let Some(old) = old {
@@ -266,7 +266,12 @@ impl Staged {
     }
 
     /// Put the staging folder at the target; returns where the old folder went, if there was one.
-    fn swap(&self, declared: &BTreeSet<String>) -> Result<Option<PathBuf>> {
+    /// `exchange` swaps two folders ([`exchange`]; the tests make it unsupported or fail).
+    fn swap(
+        &self,
+        declared: &BTreeSet<String>,
+        exchange: impl FnOnce(&Path, &Path) -> std::io::Result<()>,
+    ) -> Result<Option<PathBuf>> {
         let shown = self.shown.display();
         match rename_noreplace(&self.staging, &self.target) {
             Ok(()) => return Ok(None),
@@ -506,6 +511,46 @@ mod tests {
         assert_eq!(listing(&out), pairs(&[("b.md", "another run")]));
         drop((a, b, dir));
         only(d.path(), "out");
+    }
+
+    /// Without an exchange the old folder is moved aside and the result is the same; an exchange that
+    /// fails puts every moved entry back, and the old folder is as it was.
+    #[test]
+    fn the_swap_without_an_exchange_and_after_a_failed_one() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("out");
+        let declared: BTreeSet<String> = ["a.csv".to_string()].into();
+        let old = pairs(&[("a.csv", "a0"), ("notes.txt", "mine")]);
+        for unsupported in [true, false] {
+            fs::create_dir_all(&out).unwrap();
+            fs::write(out.join("a.csv"), b"a0").unwrap();
+            fs::write(out.join("notes.txt"), b"mine").unwrap();
+            let s = Staged::create(&out, resolve(&out).unwrap(), true).unwrap();
+            fs::write(s.staging.join("a.csv"), b"a1").unwrap();
+            let got = s.swap(&declared, |_, _| {
+                Err(if unsupported {
+                    ErrorKind::Unsupported.into()
+                } else {
+                    std::io::Error::other("exchange refused")
+                })
+            });
+            if unsupported {
+                let aside = got.unwrap().unwrap();
+                lock(&s.state).committed = true;
+                s.clear_old(&aside, &declared);
+                assert_eq!(
+                    listing(&out),
+                    pairs(&[("a.csv", "a1"), ("notes.txt", "mine")])
+                );
+            } else {
+                let e = format!("{:#}", got.unwrap_err());
+                assert!(e.contains("exchange refused"), "{e}");
+                assert_eq!(listing(&out), old);
+            }
+            drop(s);
+            only(d.path(), "out");
+            fs::remove_dir_all(&out).unwrap();
+        }
     }
 
     #[test]
