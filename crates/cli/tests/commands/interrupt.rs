@@ -9,11 +9,19 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// `mesh sphere --level 2`: a binary STL of 320 triangles, 84 + 50 x 320 bytes.
-const STL_BYTES: u64 = 84 + 50 * 320;
+/// `mesh sphere --level 5`: a binary STL of 20 x 4^5 triangles, 84 + 50 x 20480 bytes (1 MB, so that
+/// the write is a good part of the run).
+const STL_BYTES: u64 = 84 + 50 * 20480;
 
 /// The signals sent in turn, with the exit status each gives.
 const SIGNALS: [(&str, i32); 3] = [("INT", 130), ("TERM", 143), ("HUP", 129)];
+
+/// Send the signal `status - 128` to `child` (a system call: spawning `kill` would take as long as
+/// the run).
+fn send(child: &std::process::Child, status: i32) -> bool {
+    let signal = rustix::process::Signal::from_named_raw(status - 128).unwrap();
+    rustix::process::kill_process(rustix::process::Pid::from_child(child), signal).is_ok()
+}
 
 fn entries(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
@@ -44,12 +52,21 @@ fn janus() -> Command {
     c
 }
 
-/// Wall time of one uninterrupted run of `cmd` (which must succeed).
-fn duration(mut cmd: Command) -> Duration {
-    let t0 = Instant::now();
-    let status = cmd.status().unwrap();
-    assert!(status.success(), "{status:?}");
-    t0.elapsed()
+/// Wall time of an uninterrupted run of `cmd` (which must succeed): the median of three, `clean`
+/// removing the output after each.
+fn duration(cmd: impl Fn() -> Command, clean: impl Fn()) -> Duration {
+    let mut t: Vec<Duration> = (0..3)
+        .map(|_| {
+            let t0 = Instant::now();
+            let status = cmd().status().unwrap();
+            assert!(status.success(), "{status:?}");
+            let t = t0.elapsed();
+            clean();
+            t
+        })
+        .collect();
+    t.sort();
+    t[1]
 }
 
 /// Start `cmd`, send `signal` after `delay`, and return whether the signal ended it (checked: the
@@ -59,23 +76,19 @@ fn interrupt(mut cmd: Command, delay: Duration, (signal, status): (&str, i32)) -
     use std::os::unix::process::ExitStatusExt;
     let mut child = cmd.spawn().unwrap();
     std::thread::sleep(delay);
-    let sent = Command::new("kill")
-        .args([format!("-{signal}"), child.id().to_string()])
-        .stderr(Stdio::null())
-        .status()
-        .unwrap();
+    let sent = send(&child, status);
     let got = child.wait().unwrap();
-    if sent.success() && (got.code() == Some(status) || got.signal() == Some(status - 128)) {
+    if sent && (got.code() == Some(status) || got.signal() == Some(status - 128)) {
         return true;
     }
     assert_eq!(got.code(), Some(0), "SIG{signal} after {delay:?}: {got:?}");
     false
 }
 
-/// `count` delays drawn uniformly in [0, 2 t] (seeded): about half arrive while the run works.
+/// `count` delays drawn uniformly in [0, 1.5 t] (seeded): most arrive while the run works.
 fn delays(seed: u64, count: usize, t: Duration) -> Vec<Duration> {
     let mut rng = fastrand::Rng::with_seed(seed);
-    (0..count).map(|_| t.mul_f64(2.0 * rng.f64())).collect()
+    (0..count).map(|_| t.mul_f64(1.5 * rng.f64())).collect()
 }
 
 /// A file output interrupted at random moments: afterwards the folder holds nothing or the whole
@@ -86,12 +99,11 @@ fn an_interrupted_file_output_is_absent_or_whole() {
     let out = dir.path().join("sphere.stl");
     let cmd = || {
         let mut c = janus();
-        c.args(["mesh", "sphere", "--level", "2", "--out"])
+        c.args(["mesh", "sphere", "--level", "5", "--out"])
             .arg(&out);
         c
     };
-    let t = duration(cmd());
-    std::fs::remove_file(&out).unwrap();
+    let t = duration(cmd, || std::fs::remove_file(&out).unwrap());
     let mut interrupted = 0;
     for (i, delay) in delays(20_260_122, 24, t).into_iter().enumerate() {
         let signal = SIGNALS[i % SIGNALS.len()];
@@ -141,15 +153,18 @@ fn folder_run(cases: &Path, out: &Path) -> Command {
 fn an_interrupted_folder_output_is_the_old_set_or_the_new_set() {
     let dir = tempfile::tempdir().unwrap();
     let (input, out) = (dir.path().join("cases.csv"), dir.path().join("out"));
-    std::fs::write(&input, cases(200, 1)).unwrap();
+    std::fs::write(&input, cases(2000, 1)).unwrap();
     assert!(folder_run(&input, &out).status().unwrap().success());
     std::fs::write(out.join("notes.txt"), b"the user's own file").unwrap();
     let old = contents(&out);
-    std::fs::write(&input, cases(200, 2)).unwrap();
+    std::fs::write(&input, cases(2000, 2)).unwrap();
     let reference = dir.path().join("reference");
-    let t = duration(folder_run(&input, &reference));
+    assert!(folder_run(&input, &reference).status().unwrap().success());
     let mut new = contents(&reference);
-    std::fs::remove_dir_all(&reference).unwrap();
+    let t = duration(
+        || folder_run(&input, &reference),
+        || std::fs::remove_dir_all(&reference).unwrap(),
+    );
     new.insert("notes.txt".into(), b"the user's own file".to_vec());
     assert_ne!(old, new);
     let (mut interrupted, mut replaced) = (0, 0);
@@ -182,7 +197,7 @@ fn an_interrupted_folder_output_is_the_old_set_or_the_new_set() {
 fn a_file_size_limit_leaves_no_temporary_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sphere.stl");
-    // A limit of 4 blocks (2 or 4 KiB) against a 16 KB file.
+    // A limit of 4 blocks (2 or 4 KiB) against a 16 KB file (level 2).
     let o = Command::new("sh")
         .arg("-c")
         .arg("ulimit -f 4 && exec \"$0\" \"$@\"")
