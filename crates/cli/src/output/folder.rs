@@ -17,8 +17,9 @@
 //! again at the swap, any of its files that the folder already holds. The folder keeps its permission
 //! bits; it is a new folder (a new inode), so a shell whose current folder it is would be left in the
 //! removed old one: a folder holding the current folder is refused as an output. A symbolic link to a
-//! folder is followed (the folder it names is the one replaced). A file declared and then removed by
-//! the run (a scratch file) removes an old file of that name.
+//! folder is followed (the folder it names is the one replaced). The staging folder is made in the
+//! folder's parent, so the parent must be writable. A file declared and then removed by the run (a
+//! scratch file) removes an old file of that name.
 //!
 //! Where the filesystem has no exchange (not Linux, or e.g. some network filesystems), the old folder
 //! is renamed aside and the new one renamed in: the folder path is absent for the instant between the
@@ -26,8 +27,9 @@
 //!
 //! Tested by: the unit tests below (the swap keeps foreign files, refuses without `--force`, leaves
 //! the old set on a failed write and nothing behind), `crates/cli/tests/commands/interrupt.rs`
-//! (`an_interrupted_folder_output_is_the_old_set_or_the_new_set`: signals at seeded random moments
-//! across a `validate --out --force` run; `a_full_disk_leaves_the_old_folder_set`) and
+//! (`an_interrupted_folder_output_is_the_old_set_or_the_new_set`: 30 signals at seeded random moments
+//! across a `series velocity --shard 1/1 --force` run over an earlier run's folder holding a user's
+//! file; `a_full_disk_leaves_the_old_folder_set`: a file-size limit that the first file passes) and
 //! `crates/cli/tests/commands/concurrent.rs` (two concurrent `--force` runs into one folder).
 
 use super::rename::{exchange, rename_noreplace};
