@@ -555,6 +555,37 @@ mod tests {
         }
     }
 
+    /// A link to a folder stays a link; the folder it names receives the set, keeping its mode.
+    #[cfg(unix)]
+    #[test]
+    fn a_link_to_a_folder_is_followed() {
+        use std::os::unix::fs::PermissionsExt;
+        let d = tempfile::tempdir().unwrap();
+        let (real, link) = (d.path().join("real"), d.path().join("link"));
+        fs::create_dir(&real).unwrap();
+        fs::set_permissions(&real, fs::Permissions::from_mode(0o750)).unwrap();
+        fs::write(real.join("notes.txt"), b"mine").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        let dir = OutputDir::create(&link, false).unwrap();
+        dir.file("a.csv").unwrap().write(b"a1").unwrap();
+        assert!(fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(
+            listing(&real),
+            pairs(&[("a.csv", "a1"), ("notes.txt", "mine")])
+        );
+        let mode = fs::metadata(&real).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o750);
+        let mut names = fs::read_dir(d.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect::<Vec<_>>();
+        names.sort();
+        assert_eq!(names, ["link", "real"]);
+    }
+
     #[test]
     fn refuses_a_folder_holding_the_current_folder_and_bad_names() {
         let d = tempfile::tempdir().unwrap();
