@@ -277,9 +277,8 @@ impl Staged {
         let shown = self.shown.display();
         match rename_noreplace(&self.staging, &self.target) {
             Ok(()) => return Ok(None),
-            Err(e) if fs::symlink_metadata(&self.target).is_ok() => {
-                let _ = e;
-            }
+            // The folder exists (from the start, or another run made it meanwhile): the swap below.
+            Err(_) if fs::symlink_metadata(&self.target).is_ok() => {}
             Err(e) => return Err(e).with_context(|| format!("cannot move output folder {shown}")),
         }
         if !fs::symlink_metadata(&self.target).is_ok_and(|m| m.is_dir()) {
