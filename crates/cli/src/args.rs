@@ -7,12 +7,12 @@
 //!
 //! - [`ShardArg`]: `--shard K/N` of the commands whose work is a list of rows (`validate`, `dynamics
 //!   diagram`, the batch commands): run only the rows i (0-based, input order) with i % N == K - 1, and
-//!   record what was run in the output folder's `shard.json` for `janus merge` ([`crate::commands::merge`]).
+//!   record what was run in the output folder's `shard.json` for `janus merge` ([`crate::shard`]).
 //!
 //! All check their outputs before any work is done ([`crate::output`]).
 
-use crate::commands::merge::TableOutput;
 use crate::output::{OutputDir, OutputFile};
+use crate::shard::TableOutput;
 use anyhow::{bail, Result};
 use clap::Args;
 use std::fmt;

@@ -28,6 +28,7 @@ macro_rules! outln {
 mod args;
 mod commands;
 mod output;
+mod shard;
 mod table;
 
 /// Write to standard output; on a closed pipe exit with status 141 without a message, on any other

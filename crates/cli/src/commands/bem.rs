@@ -43,7 +43,7 @@
 //! rows ran (the mesh cache only saves time).
 
 use crate::args::{BatchFiles, MemoryLimit, ShardArg};
-use crate::commands::merge::{settings, BatchInput, TableOutput};
+use crate::shard::{settings, BatchInput, TableOutput};
 use crate::table::{has_column, num, parse_rows, report};
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};

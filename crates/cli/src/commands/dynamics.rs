@@ -15,8 +15,8 @@
 //! whole grid, so the merged files equal the unsharded ones byte for byte.
 
 use crate::args::{help, OutputFolder, ShardArg, TimeLimit};
-use crate::commands::merge::{settings, Input, ShardRun, MANIFEST};
 use crate::output::OutputFile;
+use crate::shard::{settings, Input, ShardRun, RECORD_FILE};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_dynamics::claims::cases::{PaperCase, PAPER_CASES};
@@ -577,7 +577,7 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     };
-    let [csv, manifest] = a.out.files(["diagram.csv", MANIFEST])?;
+    let [csv, manifest] = a.out.files(["diagram.csv", RECORD_FILE])?;
     let run = ShardRun {
         shard,
         command: "dynamics diagram",
@@ -601,8 +601,9 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
                 .context("internal: a one-cell diagram without its cell")
         })
         .collect::<Result<Vec<_>>>()?;
-    csv.write(diagram_csv(&cells).as_bytes())?;
-    run.manifest(&["diagram.csv"], &rows, 0, true)
+    let table = diagram_csv(&cells);
+    csv.write(table.as_bytes())?;
+    run.record(&[("diagram.csv", table.as_bytes())], &rows, 0, true)
         .write(&manifest)?;
     outln!(
         "{} of {total} grid points (shard {shard}) written to {}",

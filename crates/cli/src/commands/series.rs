@@ -13,7 +13,7 @@
 //! ([`super::merge`]).
 
 use crate::args::{help, BatchFiles, ShardArg};
-use crate::commands::merge::{settings, BatchInput, TableOutput};
+use crate::shard::{settings, BatchInput, TableOutput};
 use crate::table::{has_column, num, parse_rows, report, Row};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};

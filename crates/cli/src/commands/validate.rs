@@ -7,8 +7,8 @@
 //! fields.
 
 use crate::args::{MemoryLimit, ShardArg};
-use crate::commands::merge::{settings, Input, ShardRun, MANIFEST};
 use crate::output::{OutputDir, OutputFile};
+use crate::shard::{settings, Input, ShardRun, RECORD_FILE};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -72,7 +72,7 @@ fn output_files(
 ) -> Result<([OutputFile; 2], Option<OutputFile>)> {
     let dir = OutputDir::create(dir, force)?;
     let [csv, json] = ["results.csv", "results.json"].map(|n| dir.file(n));
-    let manifest = shard.then(|| dir.file(MANIFEST)).transpose()?;
+    let manifest = shard.then(|| dir.file(RECORD_FILE)).transpose()?;
     Ok(([csv?, json?], manifest))
 }
 
@@ -210,7 +210,8 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
         .count();
     let passed = disagree == 0 && failed == 0;
     if let Some(([csv, json_file], manifest)) = &outputs {
-        csv.write(report::csv(&ok).as_bytes())?;
+        let table = report::csv(&ok);
+        csv.write(table.as_bytes())?;
         let json = serde_json::json!({
             "version": env!("CARGO_PKG_VERSION"),
             "matrix": args.cases.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| {
@@ -228,10 +229,15 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
             "wall_time_s": elapsed,
             "results": ok,
         });
-        json_file.write(serde_json::to_string_pretty(&json)?.as_bytes())?;
+        let json = serde_json::to_string_pretty(&json)?;
+        json_file.write(json.as_bytes())?;
         if let (Some(file), Some(run)) = (manifest, &shard) {
             let c = report::Counts::of(&ok, invalid);
-            let mut m = run.manifest(&["results.csv", "results.json"], &ok_rows, failed, passed);
+            let files = [
+                ("results.csv", table.as_bytes()),
+                ("results.json", json.as_bytes()),
+            ];
+            let mut m = run.record(&files, &ok_rows, failed, passed);
             m.counts = Some([c.agree, c.disagree, c.unresolved, c.invalid]);
             m.write(file)?;
         }

@@ -386,7 +386,7 @@ fn merge_refuses_missing_doubled_and_mixed_shards() {
         assert!(stderr(&o).contains(why), "{parts:?}: {}", stderr(&o));
         assert!(!d.join("m").exists(), "{parts:?}");
     };
-    refused(&["p1", "p3"], "shard 2/3 missing (given: 1/3, 3/3)");
+    refused(&["p1", "p3"], "missing 1 of 3 shards: 2 (given: 1, 3)");
     refused(
         &["p1", "p2", "p3", "p2"],
         "shard 2/3 is given more than once: p2, p2",
@@ -432,4 +432,298 @@ fn merge_refuses_missing_doubled_and_mixed_shards() {
         "{}",
         stderr(&o)
     );
+}
+
+/// Rows of a batch input that all succeed (so a record lists no unwritten row, whatever N says).
+const VALID_ROWS: &str = "chi,beta,alpha,u0,r,theta\n\
+    0.3,-2,10,1,2.5,0.7\n\
+    0.1,1,-3,1,3,0.2\n\
+    -0.4,2,5,-1,4,1.2\n\
+    0.5,-1,2,1,6,2.5\n\
+    0,3,1,1,1.2,3\n";
+
+/// Shards 1..=n of `series velocity --cases in.csv` in `d/p1..pn`.
+fn velocity_shards(d: &Path, n: usize) {
+    for k in 1..=n {
+        let s = format!("{k}/{n}");
+        let out = format!("p{k}");
+        let o = janus(
+            d,
+            &[
+                "series", "velocity", "--cases", "in.csv", "--shard", &s, "--out", &out,
+            ],
+        );
+        assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    }
+}
+
+/// `janus merge parts --out out` in `d`, which must be refused (status 2, nothing at `out`) with a
+/// message containing `why`.
+fn merge_refused(d: &Path, parts: &[&str], out: &str, why: &str) {
+    let mut args = vec!["merge"];
+    args.extend(parts);
+    args.extend(["--out", out]);
+    let o = janus(d, &args);
+    assert_eq!(o.status.code(), Some(2), "{parts:?}: {}", stderr(&o));
+    assert!(stderr(&o).contains(why), "{parts:?}: {}", stderr(&o));
+    assert!(!d.join(out).exists(), "{parts:?}");
+}
+
+#[test]
+fn merge_refuses_a_truncated_or_edited_shard() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("in.csv"), VALID_ROWS).unwrap();
+    velocity_shards(d, 2);
+    let path = d.join("p2/velocity.csv");
+    let whole = std::fs::read(&path).unwrap();
+    // The last 30 bytes cut: the last row keeps 9 of its 11 cells.
+    std::fs::write(&path, &whole[..whole.len() - 30]).unwrap();
+    let cut = format!(
+        "p2/velocity.csv has {} bytes, its shard.json says {}",
+        whole.len() - 30,
+        whole.len()
+    );
+    merge_refused(d, &["p1", "p2"], "m", &cut);
+    // A value edited in place (same length): a digit of the last row's first velocity.
+    let text = String::from_utf8(whole.clone()).unwrap();
+    let last = text.trim_end().rsplit('\n').next().unwrap();
+    let at = text.len() - 1 - last.len() + last.find(|c: char| c.is_ascii_digit()).unwrap();
+    let mut edited = whole.clone();
+    edited[at] = if edited[at] == b'1' { b'2' } else { b'1' };
+    std::fs::write(&path, &edited).unwrap();
+    merge_refused(d, &["p1", "p2"], "m", "p2/velocity.csv: its SHA-256 is");
+    std::fs::write(&path, &whole).unwrap();
+    let o = janus(d, &["merge", "p1", "p2", "--out", "m"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+#[test]
+fn merge_refuses_a_file_name_outside_the_shard_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let s = d.join("s");
+    std::fs::create_dir_all(s.join("o")).unwrap();
+    std::fs::write(s.join("in.csv"), VALID_ROWS).unwrap();
+    velocity_shards(&s, 2);
+    // Every record names `../escaped.csv`, which exists beside the shard folders: the merge would
+    // read it from outside each shard and write `o/m/../escaped.csv`, outside --out.
+    for name in [
+        "../escaped.csv",
+        "/tmp/escaped.csv",
+        "..",
+        "",
+        "sub/velocity.csv",
+    ] {
+        for k in 1..=2 {
+            let path = s.join(format!("p{k}/shard.json"));
+            let text = read(&path).replace("\"velocity.csv\"", &format!("{name:?}"));
+            std::fs::write(path, text).unwrap();
+            std::fs::copy(s.join(format!("p{k}/velocity.csv")), s.join("escaped.csv")).unwrap();
+        }
+        merge_refused(
+            &s,
+            &["p1", "p2"],
+            "o/m",
+            &format!("the file name {name:?} is not a plain name inside the shard folder"),
+        );
+        assert!(!s.join("o/escaped.csv").exists());
+        for k in 1..=2 {
+            let path = s.join(format!("p{k}/shard.json"));
+            let text = read(&path).replace(&format!("{name:?}"), "\"velocity.csv\"");
+            std::fs::write(path, text).unwrap();
+        }
+    }
+}
+
+#[test]
+fn merge_bounds_n_by_the_shards_given() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("in.csv"), VALID_ROWS).unwrap();
+    velocity_shards(d, 3);
+    let mut before = "3".to_string();
+    for n in [100_000u64, 100_000_000, u64::MAX] {
+        for k in 1..=3 {
+            let path = d.join(format!("p{k}/shard.json"));
+            let text = read(&path).replace(
+                &format!("\"shards\": {before},"),
+                &format!("\"shards\": {n},"),
+            );
+            std::fs::write(path, text).unwrap();
+        }
+        before = n.to_string();
+        let t0 = std::time::Instant::now();
+        let o = janus(d, &["merge", "p1", "p2", "p3", "--out", "m"]);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{e}");
+        let want = format!(
+            "missing {} of {n} shards: 4, 5, 6, 7, 8 and {} more (given: 1, 2, 3)",
+            n - 3,
+            n - 8
+        );
+        assert!(e.contains(&want), "{n}: {}", &e[..e.len().min(500)]);
+        assert!(e.len() < 400, "{n}: a message of {} bytes", e.len());
+        assert!(t0.elapsed().as_secs_f64() < 30.0);
+        assert!(!d.join("m").exists());
+    }
+}
+
+/// What the random test damages in a shard set.
+#[derive(Debug, Clone, Copy)]
+enum Damage {
+    /// An output file cut at a random byte.
+    Truncate,
+    /// One digit of an output file changed (a cell of a CSV row, a value of a JSON document).
+    Edit,
+    /// A shard left out.
+    Drop,
+    /// A shard given twice (a copy of its folder).
+    Duplicate,
+}
+
+/// Copy the folder `from` to `to` (flat: a shard folder has no subfolders).
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+    }
+}
+
+#[test]
+fn merge_refuses_random_damage_and_merges_the_intact_set_unchanged() {
+    use rand::seq::SliceRandom;
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(0x5eed_2022);
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("in.csv"), VELOCITY_ROWS).unwrap();
+    std::fs::write(
+        d.join("cases.csv"),
+        "name,chi,beta,alpha,u0,r,theta\na,0,-2,10,1,4,0.7\nbad,1.5,-2,10,1,4,0.7\n\
+         c,0.3,1,-5,1,3,pi/2\nd,0,-2,0,1,4,0.7\ne,-0.2,1,3,1,2,0.3\n",
+    )
+    .unwrap();
+    // (command, N, files, timing fields masked in the comparison with the unsharded run)
+    let velocity: Vec<&str> = vec!["series", "velocity", "--cases", "in.csv"];
+    let validate: Vec<&str> = vec!["validate", "--no-bem", "--cases", "cases.csv"];
+    let sets = [
+        (velocity.clone(), 2, "all.csv", vec!["velocity.csv"]),
+        (velocity, 4, "all.csv", vec!["velocity.csv"]),
+        (validate, 3, "all", vec!["results.csv", "results.json"]),
+    ];
+    for (set, (base, n, whole_out, files)) in sets.iter().enumerate() {
+        let root = d.join(format!("set{set}"));
+        std::fs::create_dir(&root).unwrap();
+        for f in ["in.csv", "cases.csv"] {
+            std::fs::copy(d.join(f), root.join(f)).unwrap();
+        }
+        let mut args = base.clone();
+        args.extend(["--out", whole_out]);
+        let whole = janus(&root, &args);
+        assert!(
+            matches!(whole.status.code(), Some(0 | 1)),
+            "{}",
+            stderr(&whole)
+        );
+        for k in 1..=*n {
+            let shard = format!("{k}/{n}");
+            let part = format!("pristine/p{k}");
+            let mut args = base.clone();
+            args.extend(["--shard", &shard, "--out", &part]);
+            let o = janus(&root, &args);
+            assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+        }
+        for trial in 0..16 {
+            let damage = [
+                Damage::Truncate,
+                Damage::Edit,
+                Damage::Drop,
+                Damage::Duplicate,
+            ][trial % 4];
+            let t = root.join(format!("t{trial}"));
+            let mut parts: Vec<String> = (1..=*n).map(|k| format!("p{k}")).collect();
+            for p in &parts {
+                copy_dir(&root.join("pristine").join(p), &t.join(p));
+            }
+            // The digits after a file's header line (cells of data rows, JSON values).
+            let digits = |bytes: &[u8]| -> Vec<usize> {
+                let start = bytes.iter().position(|&b| b == b'\n').unwrap();
+                (start..bytes.len())
+                    .filter(|&i| bytes[i].is_ascii_digit())
+                    .collect()
+            };
+            // A shard and file to damage (to edit: one with data rows).
+            let (k, file, bytes) = loop {
+                let k = rng.random_range(1..=*n);
+                let file = files[rng.random_range(0..files.len())];
+                let bytes = std::fs::read(t.join(format!("p{k}/{file}"))).unwrap();
+                if !matches!(damage, Damage::Edit) || !digits(&bytes).is_empty() {
+                    break (k, file, bytes);
+                }
+            };
+            let path = t.join(format!("p{k}/{file}"));
+            let why = match damage {
+                Damage::Truncate => {
+                    let cut = rng.random_range(0..bytes.len());
+                    std::fs::write(&path, &bytes[..cut]).unwrap();
+                    format!(
+                        "p{k}/{file} has {cut} bytes, its shard.json says {}",
+                        bytes.len()
+                    )
+                }
+                Damage::Edit => {
+                    let digits = digits(&bytes);
+                    let mut edited = bytes.clone();
+                    let at = digits[rng.random_range(0..digits.len())];
+                    edited[at] = b'0' + (edited[at] - b'0' + rng.random_range(1..10)) % 10;
+                    std::fs::write(&path, &edited).unwrap();
+                    format!("p{k}/{file}: its SHA-256 is")
+                }
+                Damage::Drop => {
+                    parts.retain(|p| *p != format!("p{k}"));
+                    format!("missing 1 of {n} shards: {k} (given: ")
+                }
+                Damage::Duplicate => {
+                    copy_dir(&t.join(format!("p{k}")), &t.join("again"));
+                    parts.push("again".into());
+                    format!("shard {k}/{n} is given more than once: ")
+                }
+            };
+            parts.shuffle(&mut rng);
+            let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
+            merge_refused(&t, &parts, "m", &why);
+        }
+        // The intact set, in a random order, merges to the unsharded outputs.
+        let mut parts: Vec<String> = (1..=*n).map(|k| format!("pristine/p{k}")).collect();
+        parts.shuffle(&mut rng);
+        let mut args = vec!["merge"];
+        args.extend(parts.iter().map(String::as_str));
+        args.extend(["--out", "merged"]);
+        let merged = janus(&root, &args);
+        assert_eq!(
+            merged.status.code(),
+            whole.status.code(),
+            "{}",
+            stderr(&merged)
+        );
+        if files.len() == 1 {
+            assert_eq!(
+                std::fs::read(root.join("merged").join(files[0])).unwrap(),
+                std::fs::read(root.join(whole_out)).unwrap()
+            );
+        } else {
+            let csv_timing = ["series_time_s", "ref_time_s", "bem_time_s"];
+            assert_eq!(
+                mask_csv(&read(root.join("merged/results.csv")), &csv_timing),
+                mask_csv(&read(root.join("all/results.csv")), &csv_timing)
+            );
+            let json_timing = ["series_time_s", "reference_time_s", "time_s", "wall_time_s"];
+            assert_eq!(
+                mask_json(&read(root.join("merged/results.json")), &json_timing),
+                mask_json(&read(root.join("all/results.json")), &json_timing)
+            );
+        }
+    }
 }
