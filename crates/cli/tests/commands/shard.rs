@@ -504,10 +504,17 @@ fn merge_refuses_a_file_name_outside_the_shard_folder() {
     let d = dir.path();
     let s = d.join("s");
     std::fs::create_dir_all(s.join("o")).unwrap();
-    std::fs::write(s.join("in.csv"), VALID_ROWS).unwrap();
+    // Four rows: each of two shards writes two, so that one file fits both records.
+    let four: String = VALID_ROWS
+        .lines()
+        .take(5)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(s.join("in.csv"), four).unwrap();
     velocity_shards(&s, 2);
-    // Every record names `../escaped.csv`, which exists beside the shard folders: the merge would
-    // read it from outside each shard and write `o/m/../escaped.csv`, outside --out.
+    // Every record names `../escaped.csv`, which exists beside the shard folders with the rows a
+    // record lists: without the check the merge reads it from outside each shard and writes
+    // `o/m/../escaped.csv`, outside --out.
     for name in [
         "../escaped.csv",
         "/tmp/escaped.csv",
