@@ -581,6 +581,8 @@ fn merge_bounds_n_by_the_shards_given() {
 enum Damage {
     /// An output file cut at a random byte.
     Truncate,
+    /// The record cut at a random byte before its closing brace.
+    TruncateRecord,
     /// One digit of an output file changed (a cell of a CSV row, a value of a JSON document).
     Edit,
     /// A shard left out.
@@ -612,7 +614,7 @@ fn merge_refuses_random_damage_and_merges_the_intact_set_unchanged() {
          c,0.3,1,-5,1,3,pi/2\nd,0,-2,0,1,4,0.7\ne,-0.2,1,3,1,2,0.3\n",
     )
     .unwrap();
-    // (command, N, files, timing fields masked in the comparison with the unsharded run)
+    // (the command, N, its unsharded --out, the files of a shard)
     let velocity: Vec<&str> = vec!["series", "velocity", "--cases", "in.csv"];
     let validate: Vec<&str> = vec!["validate", "--no-bem", "--cases", "cases.csv"];
     let sets = [
@@ -642,13 +644,14 @@ fn merge_refuses_random_damage_and_merges_the_intact_set_unchanged() {
             let o = janus(&root, &args);
             assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
         }
-        for trial in 0..16 {
+        for trial in 0..20 {
             let damage = [
                 Damage::Truncate,
+                Damage::TruncateRecord,
                 Damage::Edit,
                 Damage::Drop,
                 Damage::Duplicate,
-            ][trial % 4];
+            ][trial % 5];
             let t = root.join(format!("t{trial}"));
             let mut parts: Vec<String> = (1..=*n).map(|k| format!("p{k}")).collect();
             for p in &parts {
@@ -664,7 +667,10 @@ fn merge_refuses_random_damage_and_merges_the_intact_set_unchanged() {
             // A shard and file to damage (to edit: one with data rows).
             let (k, file, bytes) = loop {
                 let k = rng.random_range(1..=*n);
-                let file = files[rng.random_range(0..files.len())];
+                let file = match damage {
+                    Damage::TruncateRecord => "shard.json",
+                    _ => files[rng.random_range(0..files.len())],
+                };
                 let bytes = std::fs::read(t.join(format!("p{k}/{file}"))).unwrap();
                 if !matches!(damage, Damage::Edit) || !digits(&bytes).is_empty() {
                     break (k, file, bytes);
@@ -679,6 +685,12 @@ fn merge_refuses_random_damage_and_merges_the_intact_set_unchanged() {
                         "p{k}/{file} has {cut} bytes, its shard.json says {}",
                         bytes.len()
                     )
+                }
+                Damage::TruncateRecord => {
+                    // The record ends in "}\n": any cut below its last byte loses the brace.
+                    let cut = rng.random_range(0..bytes.len() - 1);
+                    std::fs::write(&path, &bytes[..cut]).unwrap();
+                    format!("p{k}/shard.json is not a shard record")
                 }
                 Damage::Edit => {
                     let digits = digits(&bytes);
