@@ -288,9 +288,9 @@ impl ShardRecord {
                 path.display()
             ),
             None => bail!(
-                "{}: a shard record without `record_version` (written by an earlier janus, without \
-                 file sizes and hashes); this janus reads version {RECORD_VERSION} (rerun the shard \
-                 with this janus)",
+                "{}: a shard record without `record_version` (format 1, without file sizes and \
+                 hashes); this janus reads version {RECORD_VERSION} (rerun the shard with this \
+                 janus)",
                 path.display()
             ),
         }
