@@ -56,8 +56,8 @@ use janus_particle::{
     AxisymmetricStokesJanus, FieldFrame, FlowSolution, JanusBem, JanusFlow, MeshSpec, Singularity,
     SlipGradient, SpheroidFields,
 };
-use janus_series::concentration::{concentration, Placement};
-use janus_series::{FieldPoint, JanusBalance, JanusParticle, SeriesOptions, Truncation};
+use janus_series::concentration::{concentration_at_position, Placement};
+use janus_series::{JanusBalance, JanusParticle, SeriesOptions, Truncation};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 use std::time::Instant;
@@ -423,18 +423,17 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
                 theta: p.theta,
             };
             let t = Instant::now();
+            // From the global-frame position itself (particle centre at the origin, singularity at
+            // -R R-hat): its distance from the singularity and 1 + R-hat . n keep their digits next to
+            // the singularity and next to contact, which the mesh-frame angles would not.
             let sv: Vec<f64> = s_idx
                 .par_iter()
                 .map(|&i| {
-                    let (r_p, theta_s, phi_s) = sph[i];
-                    concentration(
+                    let q = pts[c_idx[i]];
+                    concentration_at_position(
                         balance,
                         placement,
-                        FieldPoint {
-                            r_p,
-                            theta_s,
-                            phi_s,
-                        },
+                        [q.x, q.y, q.z],
                         Truncation::default(),
                     )
                     .map(|c| c.value)

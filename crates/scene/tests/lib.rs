@@ -41,6 +41,7 @@ flow = false
 "#
 );
 
+mod c_series;
 mod flow;
 mod hostile;
 mod limits;

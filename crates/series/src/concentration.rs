@@ -1,10 +1,16 @@
 //! The solute concentration (SI Eq. A9), its surface gradient and the slip velocity (Eqs. 4, B6).
 //!
 //! C - C_inf = C_a + alpha (C_sin + C_d): the isolated particle's field (`activity_field`) plus the
-//! singularity and its image (`singular_field`). In tolerance mode C_s is evaluated in closed form (exact
-//! to rounding) and C_a from the Neumann Green's function (quadrature error below 1e-13); in fixed-term
-//! mode both are the A9 partial sums, and the error reported is their measured distance from the
-//! tolerance-mode value.
+//! singularity and its image (`singular_field`). In tolerance mode C_s is evaluated in closed form and C_a
+//! from the Neumann Green's function (quadrature error below 1e-13); in fixed-term mode both are the A9
+//! partial sums, and the error reported is their measured distance from the tolerance-mode value.
+//!
+//! The point's distance from the singularity and u = 1 + R-hat . n are formed from differences
+//! (`separation.rs`), so next to the singularity (distance down to [`SINGULARITY_RESOLUTION`] R) and
+//! next to contact (R - 1 tested down to 1e-12) C_s keeps a relative error of a few eps, and `err_bound` bounds
+//! the rounding of every term (first order, one eps per operation) plus the quadrature's error estimate
+//! for C_a. Measured over random points at 1e-12..1 from the singularity, R - 1 in 1e-7..9: the error is
+//! at most 0.57 of the bound, and the bound at most 1.8e-14 of |alpha| / dist + |C|.
 //!
 //! Points: `FieldPoint { r_p, theta_s, phi_s }` with r_p the distance from the particle centre
 //! (r_p = 1 on the surface) and (theta_s, phi_s) the polar angle from d-hat and the azimuth about d-hat
@@ -15,12 +21,17 @@
 //! Tested by: `crates/series/tests/series/concentration.rs` (`series_and_closed_forms_agree_in_the_fluid`:
 //! Eq. A9; `neumann_condition_holds_on_the_surface`: Eq. 6;
 //! `surface_gradient_is_the_derivative_of_the_surface_concentration`: grad_s C and its frame;
-//! `slip_scales_with_the_cap_mobility`: u_s = -2 (b / b_e) grad_s C).
+//! `slip_scales_with_the_cap_mobility`: u_s = -2 (b / b_e) grad_s C),
+//! `crates/series/tests/series/near_singularity.rs` (`field_point_next_to_the_singularity_is_bounded`,
+//! `surface_next_to_contact_is_bounded`, `random_points_near_the_singularity_are_within_their_bound`,
+//! `cartesian_points_match_the_exact_neumann_image`: values within their bounds of the image system
+//! built from hand-made differences; `point_within_rounding_of_the_singularity_is_refused`).
 
 use crate::activity_field;
 use crate::error::SeriesError;
 use crate::janus_balance::JanusBalance;
 use crate::legendre::LegendreIter;
+use crate::separation::Separation;
 use crate::singular_field;
 use crate::truncation::{Certified, Truncation};
 use crate::velocity::check_position;
@@ -129,14 +140,65 @@ fn singular_series_exterior(r: f64, r_p: f64, x: f64, terms: usize) -> f64 {
 }
 
 /// (C - C_inf) / C0 at a point of the fluid or the surface (Eq. A9); a value or bound that is not
-/// finite for finite parameters is [`SeriesError::Overflow`].
+/// finite for finite parameters is [`SeriesError::Overflow`]. A point closer to the singularity than
+/// [`SINGULARITY_RESOLUTION`] R is [`SeriesError::PointAtSingularity`].
 pub fn concentration(
     balance: JanusBalance,
     placement: Placement,
     point: FieldPoint,
     truncation: Truncation,
 ) -> Result<Certified, SeriesError> {
-    let c = concentration_sum(balance, placement, point, truncation)?;
+    let placement = placement.check()?;
+    let point = check_point(point)?;
+    let truncation = truncation.validate()?;
+    let sep = Separation::from_angles(
+        placement.r,
+        placement.theta,
+        point.r_p,
+        point.theta_s,
+        point.phi_s,
+    );
+    overflow_checked(
+        concentration_sum(balance, placement, &sep, truncation),
+        placement,
+    )
+}
+
+/// [`concentration`] at `position` from the particle centre in the global frame (R-hat, phi-hat, z-hat):
+/// the distance from the singularity and 1 + R-hat . n are taken from the Cartesian differences, so a
+/// point given in Cartesian coordinates keeps its distance to full relative accuracy.
+pub fn concentration_at_position(
+    balance: JanusBalance,
+    placement: Placement,
+    position: Vec3,
+    truncation: Truncation,
+) -> Result<Certified, SeriesError> {
+    let placement = placement.check()?;
+    for (name, v) in ["x", "y", "z"].into_iter().zip(position) {
+        finite(name, v)?;
+    }
+    let truncation = truncation.validate()?;
+    let sep = Separation::from_position(placement.r, placement.theta, position);
+    check_point(FieldPoint {
+        r_p: sep.r_p,
+        theta_s: sep.theta_s,
+        phi_s: sep.phi_s,
+    })?;
+    overflow_checked(
+        concentration_sum(balance, placement, &sep, truncation),
+        placement,
+    )
+}
+
+/// A point closer to the singularity than this times R is refused: the rounding of its coordinates
+/// (a few eps R) is then a sizeable part of its distance.
+pub const SINGULARITY_RESOLUTION: f64 = 16.0 * f64::EPSILON;
+
+fn overflow_checked(
+    c: Result<Certified, SeriesError>,
+    placement: Placement,
+) -> Result<Certified, SeriesError> {
+    let c = c?;
     if c.value.is_finite() && c.err_bound.is_finite() {
         Ok(c)
     } else {
@@ -148,35 +210,36 @@ pub fn concentration(
     }
 }
 
-/// [`concentration`] before its overflow check.
+/// [`concentration`] at a checked point, before its overflow check.
 fn concentration_sum(
     balance: JanusBalance,
     placement: Placement,
-    point: FieldPoint,
+    sep: &Separation,
     truncation: Truncation,
 ) -> Result<Certified, SeriesError> {
-    let placement = placement.check()?;
-    let point = check_point(point)?;
-    let truncation = truncation.validate()?;
-    let frame = OrientationFrame::new(placement.theta);
-    let (n, _) = frame.normal_and_e_theta(point.theta_s, point.phi_s);
-    let x = n[0].clamp(-1.0, 1.0); // R-hat . n
-    let (r, r_p) = (placement.r, point.r_p);
-    let dist2 = r * r + r_p * r_p + 2.0 * r * r_p * x;
-    if placement.alpha != 0.0 && dist2 <= (1e-12 * r).powi(2) {
-        return Err(SeriesError::PointAtSingularity {
-            distance: dist2.max(0.0).sqrt(),
-        });
+    let (r, r_p) = (placement.r, sep.r_p);
+    if placement.alpha != 0.0 {
+        let resolution = SINGULARITY_RESOLUTION * r.max(r_p);
+        if sep.dist <= resolution || sep.dist_err >= 0.25 * sep.dist {
+            return Err(SeriesError::PointAtSingularity {
+                distance: sep.dist,
+                resolution,
+            });
+        }
     }
     let tau = 1.0 / r_p;
-    let ca = activity_field::concentration(balance, point.theta_s, tau);
-    let cs = if placement.alpha == 0.0 {
-        0.0
+    let ca = activity_field::concentration(balance, sep.theta_s, tau);
+    let (cs, cs_err) = if placement.alpha == 0.0 {
+        (0.0, 0.0)
     } else {
-        placement.alpha * singular_field::concentration(r, r_p, x)
+        let (c, e) = singular_field::concentration_bounded(r, sep);
+        (placement.alpha * c, placement.alpha.abs() * e)
     };
     let accurate = ca.value + cs;
-    let err = ca.error + 8.0 * f64::EPSILON * (cs.abs() + ca.value.abs());
+    let err = ca.error
+        + 4.0 * f64::EPSILON * ca.value.abs()
+        + cs_err
+        + f64::EPSILON * (cs.abs() + accurate.abs());
     match truncation {
         Truncation::Tolerance(_) => Ok(Certified {
             value: accurate,
@@ -184,16 +247,16 @@ fn concentration_sum(
             terms: 0,
         }),
         Truncation::Terms(terms) => {
-            let (sa, _) = activity_field::series(balance, point.theta_s, tau, terms);
+            let (sa, _) = activity_field::series(balance, sep.theta_s, tau, terms);
             let ss = if placement.alpha == 0.0 {
                 0.0
             } else {
-                placement.alpha * singular_series_exterior(r, r_p, x, terms)
+                placement.alpha * singular_series_exterior(r, r_p, sep.x(), terms)
             };
             let value = sa + ss;
             Ok(Certified {
                 value,
-                err_bound: (value - accurate).abs() + err,
+                err_bound: (value - accurate).abs() * (1.0 + 2.0 * f64::EPSILON) + err,
                 terms,
             })
         }
@@ -228,22 +291,27 @@ pub fn surface_field(
     };
     let frame = OrientationFrame::new(placement.theta);
     let (n, e_theta) = frame.normal_and_e_theta(point.theta_s, point.phi_s);
-    let x = n[0].clamp(-1.0, 1.0);
     let r = placement.r;
-    let (cs, dcs) = if placement.alpha == 0.0 {
-        (0.0, 0.0)
+    let sep = Separation::from_angles(r, placement.theta, 1.0, point.theta_s, point.phi_s);
+    let x = sep.x();
+    let (cs, cs_err, dcs, dcs_err) = if placement.alpha == 0.0 {
+        (0.0, 0.0, 0.0, 0.0)
     } else {
-        let (c, dc) = singular_field::surface(r, x);
-        (placement.alpha * c, placement.alpha * dc)
+        let (c, ce, dc, dce) = singular_field::surface_bounded(r, sep.u, sep.u_err);
+        let a = placement.alpha;
+        (a * c, a.abs() * ce, a * dc, a.abs() * dce)
     };
     let ca = activity_field::surface_concentration(balance, point.theta_s);
     let dca = activity_field::surface_dtheta(balance, point.theta_s);
     let r_hat = [1.0, 0.0, 0.0];
-    let tangential_r = lin(r_hat, 1.0, n, -dot(r_hat, n)); // R-hat - x n
+    let tangential_r = lin(r_hat, 1.0, n, -dot(r_hat, n)); // R-hat - x n, |.| <= 1
     let accurate_grad = lin(e_theta, dca.value, tangential_r, dcs);
     let accurate_c = ca.value + cs;
-    let c_err = ca.error + 8.0 * f64::EPSILON * (cs.abs() + ca.value.abs());
-    let g_err = dca.error + 8.0 * f64::EPSILON * (dca.value.abs() + dcs.abs());
+    let eps = f64::EPSILON;
+    let c_err =
+        ca.error + 4.0 * eps * ca.value.abs() + cs_err + eps * (cs.abs() + accurate_c.abs());
+    // Each component: the unit vectors carry 2 eps, R-hat - x n 4 eps, the products and the sum 2 eps.
+    let g_err = dca.error + dcs_err + 4.0 * eps * dca.value.abs() + 6.0 * eps * dcs.abs();
     match truncation {
         Truncation::Tolerance(_) => Ok(SurfaceField {
             c: Certified {

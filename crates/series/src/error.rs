@@ -21,11 +21,16 @@ pub enum SeriesError {
         /// Distance of the point from the particle centre.
         value: f64,
     },
-    /// A field point coincides with the point singularity.
-    #[error("field point coincides with the singularity (distance {distance})")]
+    /// A field point lies on the point singularity, to within the rounding of its coordinates.
+    #[error(
+        "field point is at distance {distance:e} from the singularity, within the rounding of its \
+         coordinates ({resolution:e}): the concentration there is not resolved"
+    )]
     PointAtSingularity {
         /// Distance between the point and the singularity.
         distance: f64,
+        /// The smallest distance accepted (16 eps max(R, r_p)).
+        resolution: f64,
     },
     /// The surface gradient (and the slip) is log-singular on the Janus rim n.d = -chi.
     #[error(

@@ -18,6 +18,7 @@
 //! - [`printed`]: the SI's formulas as printed (`Formula::Printed`), for the errata.
 //! - [`singular_field`] and [`activity_field`]: the concentration (Eq. A9) in closed form and by the
 //!   sphere's Neumann Green's function, where the printed series converge only algebraically.
+//! - [`separation`]: a field point's distance from the singularity and 1 + R-hat . n, from differences.
 //! - [`concentration`]: surface and exterior concentration, surface gradient and slip (Eqs. A9, 4, B6).
 //! - [`reference`](mod@reference): the slow, obvious route: Eq. 3 by direct 2-D quadrature of the slip over the
 //!   sphere, split at the rim. Every closed form is tested against it.
@@ -37,6 +38,7 @@ pub mod particle_cache;
 pub mod printed;
 pub mod quadrature;
 pub mod reference;
+pub mod separation;
 pub mod singular_field;
 pub mod truncation;
 pub mod velocity;

@@ -13,39 +13,162 @@
 //!   C_s = alpha sum_n (-1)^n (2n+1)/(n+1) t^(n+1) P_n(x) = alpha [ 2 t / rho - ln((t + x + rho) / (1 + x)) ],
 //!   dC_s/dx = alpha t^2 [ 1 / (rho (rho + 1 + x t)) - 2 / rho^3 ],
 //!
-//! and the surface gradient is dC_s/dx (R-hat - x n). Both logarithms are evaluated in the form that
-//! does not cancel: (t + x + rho)/(1 + x) = (1 - x)/(rho - t - x).
+//! and the surface gradient is dC_s/dx (R-hat - x n).
+//!
+//! Evaluation without cancellation: with u = 1 + x and 1 - tau formed from differences (`separation.rs`
+//! gives u; 1 - tau = (R - 1 + r_p - 1 + (R - 1)(r_p - 1)) / (R r_p) for R r_p <= 2),
+//!
+//!   rho = hypot(1 - tau, sqrt(2 tau u)),
+//!   (tau + x + rho) / (1 + x) = 1 + 2 tau / (rho + 1 - tau)     (as rho - (1 - tau) = 2 tau u / (rho + 1 - tau)),
+//!
+//! so the logarithm is ln_1p of a positive quantity, accurate for every x including the surface point
+//! under a singularity in near contact (rho -> R - 1) and far from the sphere (tau -> 0). Every term is
+//! a product and quotient of non-negative factors, so its relative error is a few eps plus what the error
+//! of u brings; the bounded forms return that bound (first order, one eps per rounding).
 //!
 //! Tested by: `crates/series/src/singular_field.rs` (`closed_form_equals_series`: A8 against its closed
-//! form; `exterior_form_reduces_to_surface_form_and_to_the_point_source_far_away`).
+//! form; `exterior_form_reduces_to_surface_form_and_to_the_point_source_far_away`),
+//! `crates/series/tests/series/near_singularity.rs` (the bounded forms next to the singularity and next to
+//! contact, against the image system of `janus-exact` evaluated from hand-made differences).
 
 use crate::legendre::LegendreIter;
+use crate::separation::Separation;
 
-/// ln[(t + x + rho) / (1 + x)] for t in (0, 1], x in [-1, 1], without cancellation.
-fn log_term(t: f64, x: f64, rho: f64) -> f64 {
-    if t + x >= 0.0 {
-        ((t + x + rho) / (1.0 + x)).ln()
+const EPS: f64 = f64::EPSILON;
+
+/// tau = 1 / (R r_p) and 1 - tau, with bounds on their relative errors.
+fn contact_terms(r: f64, r_p: f64) -> (f64, f64, f64, f64) {
+    let tau = 1.0 / r / r_p;
+    let one_minus_tau = if r <= 2.0 && r_p <= 2.0 && r * r_p <= 2.0 {
+        // R - 1 and r_p - 1 are exact (Sterbenz).
+        let (a, b) = (r - 1.0, r_p - 1.0);
+        (a + b + a * b) / r / r_p
     } else {
-        ((1.0 - x) / (rho - t - x)).ln()
+        1.0 - tau // tau <= 1/2: no cancellation
+    };
+    (tau, one_minus_tau, 2.0 * EPS, 5.0 * EPS)
+}
+
+/// Relative error delta of a value, as the factor delta / (1 - delta) for its reciprocal; infinite when
+/// delta >= 1/2 (the value is not known to a bound).
+fn inverse_rel(delta: f64) -> f64 {
+    if delta < 0.5 {
+        delta / (1.0 - delta)
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The image terms at (r_p, u): rho with its absolute error, and the image part
+/// tau / rho - ln_1p(2 tau / (rho + 1 - tau)) with its absolute error bound.
+struct Image {
+    tau: f64,
+    tau_rel: f64,
+    one_minus_tau: f64,
+    omt_rel: f64,
+    rho: f64,
+    rho_err: f64,
+    value: f64,
+    err: f64,
+    /// tau / rho, for the surface form.
+    kelvin: f64,
+    kelvin_err: f64,
+}
+
+fn image(r: f64, r_p: f64, u: f64, u_err: f64) -> Image {
+    let (tau, omt, tau_rel, omt_rel) = contact_terms(r, r_p);
+    let scale = (2.0 * tau).sqrt();
+    let p = scale * u.sqrt();
+    let p_err = scale * sqrt_err(u, u_err) + p * (0.5 * tau_rel + 3.0 * EPS);
+    let rho = omt.hypot(p);
+    let rho_err = omt * omt_rel + p_err + EPS * rho;
+    let kelvin = tau / rho;
+    let kelvin_err = kelvin * (tau_rel + inverse_rel(rho_err / rho) + EPS);
+    let denom = rho + omt;
+    let y = 2.0 * tau / denom;
+    let y_rel = tau_rel + inverse_rel((rho_err + omt * omt_rel) / denom + EPS) + EPS;
+    let log = y.ln_1p();
+    // ln_1p(y (1 + d)) - ln_1p(y) <= d y / (1 + y) <= d ln_1p(y).
+    let log_err = (y_rel + EPS) * log;
+    Image {
+        tau,
+        tau_rel,
+        one_minus_tau: omt,
+        omt_rel,
+        rho,
+        rho_err,
+        value: kelvin - log,
+        err: kelvin_err + log_err + EPS * (kelvin + log),
+        kelvin,
+        kelvin_err,
+    }
+}
+
+/// sqrt(v) - sqrt(v +- e) bounded for v >= 0.
+fn sqrt_err(v: f64, e: f64) -> f64 {
+    if e == 0.0 {
+        0.0
+    } else if v > 0.0 {
+        (e / v.sqrt()).min(e.sqrt())
+    } else {
+        e.sqrt()
     }
 }
 
 /// C_sin + C_d at the point r_p n (r_p >= 1) for a unit-strength singularity at distance `r` from the
-/// particle centre; `x` = R-hat . n.
+/// particle centre; `x` = R-hat . n. [`concentration_bounded`] is the form accurate next to the
+/// singularity and next to contact.
 pub fn concentration(r: f64, r_p: f64, x: f64) -> f64 {
-    let tau = 1.0 / (r * r_p);
-    let rho = (1.0 + 2.0 * x * tau + tau * tau).sqrt();
-    let direct = 1.0 / (r * r + r_p * r_p + 2.0 * r * r_p * x).sqrt();
-    direct + tau / rho - log_term(tau, x, rho)
+    let u = 1.0 + x;
+    let dist = (r_p - r).hypot((2.0 * r * r_p * u).sqrt());
+    1.0 / dist + image(r, r_p, u, 0.0).value
+}
+
+/// C_sin + C_d for a unit-strength singularity at distance `r` from the particle centre, at the point
+/// `sep`, and a bound on its absolute error (infinite where the distance is not known to a bound).
+pub fn concentration_bounded(r: f64, sep: &Separation) -> (f64, f64) {
+    let im = image(r, sep.r_p, sep.u, sep.u_err);
+    let direct = 1.0 / sep.dist;
+    let direct_err = direct * (inverse_rel(sep.dist_err / sep.dist) + EPS);
+    let value = direct + im.value;
+    (
+        value,
+        direct_err + im.err + EPS * (direct + im.kelvin + im.value.abs()),
+    )
 }
 
 /// C_s on the surface and dC_s/dx, for a unit-strength singularity at distance `r`; `x` = R-hat . n.
 pub fn surface(r: f64, x: f64) -> (f64, f64) {
-    let t = 1.0 / r;
-    let rho = (1.0 + 2.0 * x * t + t * t).sqrt();
-    let c = 2.0 * t / rho - log_term(t, x, rho);
-    let dc = t * t * (1.0 / (rho * (rho + 1.0 + x * t)) - 2.0 / (rho * rho * rho));
-    (c, dc)
+    let s = surface_bounded(r, 1.0 + x, 0.0);
+    (s.0, s.2)
+}
+
+/// C_s on the surface and dC_s/dx at u = 1 + x (with the bound `u_err` on its error), for a
+/// unit-strength singularity at distance `r`: (C_s, its error bound, dC_s/dx, its error bound).
+pub fn surface_bounded(r: f64, u: f64, u_err: f64) -> (f64, f64, f64, f64) {
+    let im = image(r, 1.0, u, u_err);
+    // On the surface the direct term 1 / (R rho) equals the Kelvin term tau / rho.
+    let c = im.kelvin + im.value;
+    let c_err = im.kelvin_err + im.err + EPS * (2.0 * im.kelvin + im.value.abs());
+    // dC_s/dx = t^2 [1 / (rho (rho + 1 - t + u t)) - 2 / rho^3].
+    let (t, rho) = (im.tau, im.rho);
+    let rho_rel = inverse_rel(im.rho_err / rho);
+    let sum = rho + im.one_minus_tau + u * t;
+    let sum_rel =
+        (im.rho_err + im.one_minus_tau * im.omt_rel + u_err * t + u * t * (im.tau_rel + EPS)) / sum
+            + 2.0 * EPS;
+    let t2 = t * t;
+    let first = t2 / (rho * sum);
+    let second = 2.0 * t2 / (rho * rho * rho);
+    let first_err = first * (2.0 * im.tau_rel + rho_rel + inverse_rel(sum_rel) + 4.0 * EPS);
+    let second_err = second * (2.0 * im.tau_rel + 3.0 * rho_rel + 5.0 * EPS);
+    let dc = first - second;
+    (
+        c,
+        c_err,
+        dc,
+        first_err + second_err + EPS * (first + second),
+    )
 }
 
 /// The A9 series of the surface value and its x-derivative with `terms` terms (n = 0..terms), for the

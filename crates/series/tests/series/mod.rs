@@ -2,6 +2,7 @@
 
 mod concentration;
 mod inputs;
+mod near_singularity;
 mod tolerance;
 mod truncation;
 mod velocity;
