@@ -7,10 +7,11 @@
 //!
 //! The point's distance from the singularity and u = 1 + R-hat . n are formed from differences
 //! (`separation.rs`), so next to the singularity (distance down to [`SINGULARITY_RESOLUTION`] R) and
-//! next to contact (R - 1 tested down to 1e-12) C_s keeps a relative error of a few eps, and `err_bound` bounds
-//! the rounding of every term (first order, one eps per operation) plus the quadrature's error estimate
-//! for C_a. Measured over random points at 1e-12..1 from the singularity, R - 1 in 1e-7..9: the error is
-//! at most 0.57 of the bound, and the bound at most 1.8e-14 of |alpha| / dist + |C|.
+//! next to contact (R - 1 tested down to 1e-12) C_s keeps a relative error of a few eps, and
+//! `err_bound` bounds the rounding of every term (first order, one eps per operation) plus the
+//! quadrature's error estimate for C_a. Measured over random points at 1e-12..1 from the singularity,
+//! R - 1 in 1e-7..9: the error is at most 0.57 of the bound, and the bound at most 1.8e-14 of
+//! |alpha| / dist + |C|.
 //!
 //! Points: `FieldPoint { r_p, theta_s, phi_s }` with r_p the distance from the particle centre
 //! (r_p = 1 on the surface) and (theta_s, phi_s) the polar angle from d-hat and the azimuth about d-hat
@@ -190,8 +191,8 @@ pub fn concentration_at_position(
     )
 }
 
-/// A point closer to the singularity than this times R is refused: the rounding of its coordinates
-/// (a few eps R) is then a sizeable part of its distance.
+/// A point closer to the singularity than this times max(R, r_p) is refused: the rounding of its
+/// coordinates (a few eps R) is then a sizeable part of its distance.
 pub const SINGULARITY_RESOLUTION: f64 = 16.0 * f64::EPSILON;
 
 fn overflow_checked(
