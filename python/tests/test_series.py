@@ -150,6 +150,31 @@ def test_concentration_equals_cli_batch(tmp_path, run_cli):
     np.testing.assert_array_equal(got.err_bound, want[:, 1])
 
 
+def test_concentration_next_to_the_singularity_is_within_its_bound():
+    """(chi, alpha, R, Theta, theta_s, phi_s) = (0.3, 10, 2.5, 0, pi, 0) at r_p = R + 1e-4..1e-12:
+    c = alpha / dist + (a regular part smooth at the singularity) within err_bound, with dist formed
+    here from the differences (theta_s = pi misses pi by PI_LO) and the regular part's value at the
+    singularity: the image 1 / (R^2 - 1) + ln(1 - 1 / R^2) and C_a there (alpha = 0); its gradient is
+    below 20 here. Next to contact (R = 1 + 1e-7) the surface point under the singularity has
+    c (R - 1) / (2 alpha) -> 1."""
+    pi_lo = 1.2246467991473532e-16
+    chi, alpha, r = 0.3, 10.0, 2.5
+    d = 10.0 ** -np.arange(4, 13)
+    r_p = r + d
+    dist = np.hypot(r_p - r, r * pi_lo)
+    got = series.concentration(chi, alpha, r, 0.0, np.pi, 0.0, r_p)
+    c_a = series.concentration(chi, 0.0, r, 0.0, np.pi, 0.0, r).c
+    regular = c_a + alpha * (1.0 / (r * r - 1.0) + np.log1p(-1.0 / (r * r)))
+    want = alpha / dist + regular
+    tol = got.err_bound + 4e-16 * np.abs(want) + 20.0 * dist
+    assert np.all(np.abs(got.c - want) <= tol), (got.c - want, tol)
+    assert np.all(got.err_bound <= 1e-14 * np.abs(want))
+    gap = 1e-7
+    s = series.concentration(chi, alpha, 1.0 + gap, 0.0, np.pi, 0.0)
+    product = float(s.c) * ((1.0 + gap) - 1.0) / (2.0 * alpha)
+    assert abs(product - 1.0) < 3.0 * gap ** 0.5, product
+
+
 def test_broadcasting_shapes_follow_numpy():
     chi = np.array([[0.0], [0.3], [-0.5]])  # (3, 1)
     theta = np.linspace(0, np.pi, 4)  # (4,)
