@@ -9,9 +9,10 @@
 use crate::broadcast::to_array;
 use crate::errors::{dynamics as dyn_err, value_error};
 use janus_dynamics::{
-    find_fixed_points, integrate, EndReason, Method, SearchOptions, State, TrajectoryOptions,
-    VelocityField, VelocitySource,
+    find_fixed_points, integrate, EndReason, Method, SearchOptions, SeriesField, SolverField, State,
+    TrajectoryOptions, VelocityField,
 };
+use janus_particle::{JanusShape, Route};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -22,16 +23,18 @@ fn field(
     u0: f64,
     velocity: &str,
 ) -> PyResult<Box<dyn VelocityField>> {
-    let src = match velocity {
-        "series" => VelocitySource::Series,
-        "bem" => VelocitySource::Bem,
+    let field: Result<Box<dyn VelocityField>, _> = match velocity {
+        "series" => SeriesField::new(chi, beta, alpha, u0).map(|f| Box::new(f) as _),
+        // Eq. 3 on the level-3 mesh, as `janus dynamics --velocity bem`.
+        "bem" => SolverField::new(Route::Eq3, JanusShape::Sphere, chi, beta, alpha, u0)
+            .map(|f| Box::new(f) as _),
         other => {
             return Err(value_error(format!(
                 "velocity must be \"series\" or \"bem\", got {other:?}"
             )))
         }
     };
-    src.build(chi, beta, alpha, u0).map_err(|e| dyn_err(&e))
+    field.map_err(|e| dyn_err(&e))
 }
 
 /// One trajectory (a dict of arrays and the end reason).

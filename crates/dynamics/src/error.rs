@@ -48,17 +48,9 @@ pub enum DynamicsError {
         /// Minimum.
         min: usize,
     },
-    /// The requested velocity source is not implemented yet.
-    #[error("velocity source `{name}` is not available yet: {detail}")]
-    SourceUnavailable {
-        /// The source's name.
-        name: &'static str,
-        /// What is missing.
-        detail: &'static str,
-    },
-    /// The boundary-element velocity source failed (mesh, assembly, solve or input); the detail is the
-    /// source error.
-    #[error("BEM velocity source")]
+    /// A velocity solver of `janus-particle` failed (set-up, input or solve: the boundary-element
+    /// routes and the series behind the seam); the detail is the solver's error.
+    #[error("velocity solver")]
     Bem(#[from] ParticleError),
     /// The velocity source returned a non-finite velocity.
     #[error("non-finite velocity at R = {r}, Theta = {theta}")]

@@ -7,10 +7,11 @@
 //!   U_phi / U0   = sin(Theta) (Gamma - alpha (1 - beta) N(chi, R, Theta))              (7b)
 //!   Omega_z a/U0 = -(3/2) alpha (1 - beta) sin(Theta) omega(chi, R, Theta)             (7c)
 //!
-//! [`VelocityField`] is the seam where another solver plugs in: [`SeriesField`] wraps the analytic
-//! series of `janus-series`; [`crate::bem_field::BemField`] implements the same trait with the boundary-
-//! element solver (one right-hand side per call on a factorized mesh), and everything in this crate
-//! (trajectories, fixed points, portraits, diagrams) works with it unchanged.
+//! [`VelocityField`] is what trajectories, fixed points, portraits and diagrams evaluate:
+//! [`SeriesField`] wraps the analytic series of `janus-series` directly; [`crate::SolverField`]
+//! implements the same trait over any route of `janus-particle`'s solver seam (the series, the
+//! axisymmetric sphere and spheroid, the 3D Eq. 3 mesh), and everything in this crate works with it
+//! unchanged.
 //!
 //! Units: lengths in a (the particle radius, a = 1), velocities in U0 (which may be negative), rates
 //! in U0 / a. The mirror symmetry Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
@@ -39,7 +40,7 @@ pub trait VelocityField: Sync {
 
     /// The centre distance R_c(Theta) at which the singularity, on the ray at orientation `theta`, lies
     /// on the particle's surface: the field is defined for R > R_c(Theta) only. Default 1 (the unit
-    /// sphere); a spheroid's depends on Theta ([`crate::spheroid_field::SpheroidField`]).
+    /// sphere); a spheroid's depends on Theta ([`crate::SolverField`]).
     fn contact_radius(&self, _theta: f64) -> f64 {
         1.0
     }
@@ -119,38 +120,5 @@ impl VelocityField for SeriesField {
             self.alpha,
             self.particle.u0()
         )
-    }
-}
-
-/// Which velocity source to use (the CLI's `--velocity`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum VelocitySource {
-    /// The analytic series (paper Eq. 7).
-    #[default]
-    Series,
-    /// The Laplace BEM with the reciprocal theorem ([`crate::bem_field::BemField`], mesh level
-    /// [`crate::bem_field::DEFAULT_BEM_LEVEL`]).
-    Bem,
-}
-
-impl VelocitySource {
-    /// Build the field for one parameter set.
-    pub fn build(
-        self,
-        chi: f64,
-        beta: f64,
-        alpha: f64,
-        u0: f64,
-    ) -> Result<Box<dyn VelocityField>, DynamicsError> {
-        match self {
-            VelocitySource::Series => Ok(Box::new(SeriesField::new(chi, beta, alpha, u0)?)),
-            VelocitySource::Bem => Ok(Box::new(crate::bem_field::BemField::new(
-                chi,
-                beta,
-                alpha,
-                u0,
-                crate::bem_field::DEFAULT_BEM_LEVEL,
-            )?)),
-        }
     }
 }

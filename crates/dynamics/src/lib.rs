@@ -9,8 +9,10 @@
 //! `janus-series`: lengths in a, velocities in U0 (may be negative), rates in U0 / a, time in a / U0,
 //! R-hat from the singularity to the centre, d-hat = cos(Theta) R-hat + sin(Theta) phi-hat.
 //!
-//! - [`field`]: the [`VelocityField`] trait (the plug-in point for other solvers) and [`SeriesField`];
-//!   [`bem_field`]: the boundary-element source [`BemField`] and the BEM confirmation of fixed points.
+//! - [`field`]: the [`VelocityField`] trait (what everything below evaluates) and [`SeriesField`];
+//!   [`solver_field`]: [`SolverField`], the field of any route of `janus-particle`'s solver seam (the
+//!   series, the axisymmetric sphere and spheroid, the 3D Eq. 3 mesh; one cached set-up per route,
+//!   shape and chi); [`confirmation`]: the BEM confirmation of fixed points on two meshes.
 //! - [`mod@integrate`]: the paper's explicit Euler (Methods Eq. D1) and adaptive Dormand-Prince 5(4), with
 //!   events (contact, escape, fixed point, time/step budget).
 //! - [`fixed_points`]: stationary (Theta = 0, pi) and orbiting (0 < Theta < pi) states, the Jacobian of
@@ -19,8 +21,8 @@
 //! - [`diagram`]: which fixed points exist over an (alpha, beta) grid (paper Fig. 3), in parallel.
 //! - [`claims`]: the paper's claims (Figs. 3-7, SI) as [`Claim`] records with a [`Verdict`], and the
 //!   report of `janus dynamics report` ([`dynamics_report`]).
-//! - [`spheroid_field`]: the Janus spheroid's BEM field [`SpheroidField`] (axisymmetric solver, one
-//!   set-up per (aspect, chi), cached); [`mod@spheroid_states`]: the paper's cases against aspect ratio.
+//! - [`mod@spheroid_states`]: the paper's cases against aspect ratio on the Janus spheroid's
+//!   [`SolverField`].
 //! - [`figures`]: the plots of all of the above (on `janus-plot`); [`tables`]: fixed points as text.
 //!
 //! Library code returns `Result<_, DynamicsError>` and never prints.
@@ -28,8 +30,8 @@
 //! Tested by: `crates/dynamics/tests/lib.rs` (`radial_motion_closed_form`: Eq. 1;
 //! `straight_line_free_particle`: the frame and Theta = gamma - phi).
 
-pub mod bem_field;
 pub mod claims;
+pub mod confirmation;
 pub mod diagram;
 pub mod error;
 pub mod field;
@@ -37,23 +39,23 @@ pub mod figures;
 pub mod fixed_points;
 pub mod integrate;
 pub mod portrait;
-pub mod spheroid_field;
+pub mod solver_field;
 pub mod spheroid_states;
 pub mod tables;
 
-pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
 pub use claims::{dynamics_report, Claim, DynamicsReport, ReportFigure, ReportOptions, Verdict};
+pub use confirmation::{confirm_fixed_point, Confirmation};
 pub use diagram::{
     diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass, StabilityFlags,
 };
 pub use error::DynamicsError;
-pub use field::{SeriesField, VelocityField, VelocitySource};
+pub use field::{SeriesField, VelocityField};
 pub use fixed_points::{
     classify, find_fixed_points, jacobian, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
 };
 pub use integrate::{integrate, EndReason, Method, Sample, State, Trajectory, TrajectoryOptions};
 pub use portrait::{direction_field, phase_portrait, FieldSample, Portrait, PortraitGrid};
-pub use spheroid_field::{spheroid_solver, SpheroidField};
+pub use solver_field::SolverField;
 pub use spheroid_states::{
     branches, spheroid_search, spheroid_states, states_csv, states_diagram_table,
     states_points_table, states_summary, Branch, CaseStates, StatesOptions, STUDY_ASPECTS,

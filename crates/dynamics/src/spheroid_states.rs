@@ -1,6 +1,6 @@
 //! Trapped and orbiting states of the Janus spheroid against elongation: the paper's cases (Figs. 4-7,
 //! [`PAPER_CASES`]; chi = 0) rerun on the BEM field of the equal-volume spheroid
-//! ([`SpheroidField`]) for several aspect ratios A = c / b, and each state followed across A (where it
+//! ([`SolverField`] on the axisymmetric route) for several aspect ratios A = c / b, and each state followed across A (where it
 //! moves, appears or vanishes).
 //!
 //! Equations: the fixed points of F(R, Theta) = (dR/dt, dTheta/dt) = (U_R, Omega_z - U_phi / R) (paper
@@ -29,9 +29,11 @@ use crate::claims::cases::{PaperCase, PAPER_CASES};
 use crate::diagram::OrientationClass;
 use crate::error::DynamicsError;
 use crate::fixed_points::{find_fixed_points, FixedPoint, FixedPointKind, SearchOptions};
-use crate::spheroid_field::{spheroid_solver, SpheroidField};
+use crate::solver_field::SolverField;
 use crate::tables::format_eigenvalue;
 use janus_core::MarkdownTable;
+use janus_particle::seam::shared_velocity_solver;
+use janus_particle::{JanusShape, Route};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -90,8 +92,15 @@ impl Default for StatesOptions {
 }
 
 /// The BEM field of a case on the spheroid of aspect ratio `aspect` (chi = 0).
-pub fn case_spheroid_field(c: &PaperCase, aspect: f64) -> Result<SpheroidField, DynamicsError> {
-    SpheroidField::new(aspect, 0.0, c.beta, c.alpha, c.u0)
+pub fn case_spheroid_field(c: &PaperCase, aspect: f64) -> Result<SolverField, DynamicsError> {
+    SolverField::new(
+        Route::Axisymmetric,
+        JanusShape::spheroid(aspect)?,
+        0.0,
+        c.beta,
+        c.alpha,
+        c.u0,
+    )
 }
 
 /// The fixed points of one case on one shape.
@@ -116,7 +125,9 @@ pub fn spheroid_states(opts: &StatesOptions) -> Result<Vec<CaseStates>, Dynamics
     opts.search.validate()?;
     opts.aspects
         .par_iter()
-        .map(|&a| spheroid_solver(a, 0.0).map(|_| ()))
+        .map(|&a| {
+            shared_velocity_solver(Route::Axisymmetric, JanusShape::spheroid(a)?, 0.0).map(|_| ())
+        })
         .collect::<Result<Vec<()>, _>>()?;
     let jobs: Vec<(PaperCase, f64)> = opts
         .cases

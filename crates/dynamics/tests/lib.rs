@@ -3,10 +3,14 @@
 //! over the short times used here).
 
 mod claims;
+mod solver_field;
 mod spheroid;
 
 use janus_dynamics::*;
+use janus_particle::seam::MeshEq3;
+use janus_particle::{JanusShape, Route};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 fn tight() -> TrajectoryOptions {
     TrajectoryOptions {
@@ -386,11 +390,11 @@ fn bad_inputs_are_typed_errors() -> Result<(), Box<dyn std::error::Error>> {
         Err(DynamicsError::Series(_))
     ));
     assert!(matches!(
-        VelocitySource::Bem.build(1.0, 0.0, 1.0, 1.0),
+        SolverField::new(Route::Eq3, JanusShape::Sphere, 1.0, 0.0, 1.0, 1.0),
         Err(DynamicsError::Bem(_))
     ));
     assert!(matches!(
-        BemField::new(0.0, f64::NAN, 1.0, 1.0, 1),
+        SolverField::new(Route::Eq3, JanusShape::Sphere, 0.0, f64::NAN, 1.0, 1.0),
         Err(DynamicsError::NonFinite { name: "beta", .. })
     ));
     Ok(())
@@ -402,8 +406,10 @@ fn bad_inputs_are_typed_errors() -> Result<(), Box<dyn std::error::Error>> {
 fn bem_field_matches_series_and_confirms_a_fixed_point() -> Result<(), DynamicsError> {
     let (chi, beta, alpha, u0) = (0.0, 10.0, -10.0, 1.0);
     let series = SeriesField::new(chi, beta, alpha, u0)?;
-    let coarse = BemField::new(chi, beta, alpha, u0, 1)?;
-    let fine = BemField::new(chi, beta, alpha, u0, 2)?;
+    let params = series.particle().params();
+    // Levels 2 and 1.
+    let mesh = Arc::new(MeshEq3::new(chi, 2)?);
+    let fine = SolverField::from_solver(mesh.clone(), params, alpha)?;
     for (r, theta) in [(3.0, 0.4), (5.0, 2.0)] {
         let s = series.velocity(r, theta)?;
         let b = fine.velocity(r, theta)?;
@@ -420,11 +426,11 @@ fn bem_field_matches_series_and_confirms_a_fixed_point() -> Result<(), DynamicsE
         .iter()
         .find(|p| p.kind == FixedPointKind::Stationary)
         .expect("Fig. 5c has a stationary point");
-    let c = confirm_fixed_point(&coarse, &fine, st)?;
+    let c = confirm_fixed_point(&mesh, &params, alpha, st)?;
     assert!(c.vanishes, "{c:?}");
     // Away from the fixed point the same test fails: dR/dt is resolved and nonzero there.
     let mut off = *st;
     off.r += 0.5;
-    assert!(!confirm_fixed_point(&coarse, &fine, &off)?.vanishes);
+    assert!(!confirm_fixed_point(&mesh, &params, alpha, &off)?.vanishes);
     Ok(())
 }

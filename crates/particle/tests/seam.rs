@@ -3,13 +3,15 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use janus_core::JanusParams;
+use janus_particle::seam::{shared_velocity_solver, MeshEq3, DEFAULT_MESH_LEVEL};
 use janus_particle::{
-    velocity_solver, Configuration, ErrorKind, Estimate, JanusShape, ParticleError, Route,
-    SeriesSolver, Source, VelocitySolver,
+    richardson_error, velocity_solver, Configuration, ErrorKind, Estimate, JanusBem, JanusShape,
+    MeshSpec, ParticleError, Route, SeriesSolver, Singularity, Source, VelocitySolver,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 #[test]
 fn configuration_validates_once() {
@@ -137,6 +139,7 @@ fn every_route_agrees_with_the_series_on_a_random_box() {
             let c = random_configuration(&mut rng, chi);
             let s = series.velocity(&c).unwrap();
             let b = bem.velocity(&c).unwrap();
+            assert_eq!(bem.velocity_value(&c).unwrap(), *b.value());
             assert_eq!(s.estimate.kind, ErrorKind::Bound);
             assert_eq!(b.estimate.kind, ErrorKind::Estimate);
             assert!(b.info.dof > 0 && s.info.terms <= 10_000);
@@ -153,5 +156,110 @@ fn every_route_agrees_with_the_series_on_a_random_box() {
                 b.error()
             );
         }
+    }
+}
+
+/// The Eq. 3 mesh route is `JanusBem` on `MeshSpec::new(level)` to the last bit, its estimate the
+/// Richardson estimate of the level below (order 3), its value alone the same value; on the random box
+/// (R/a >= 1.2) level 2 agrees with the series to 1e-2 of max(|U|, |U0|) (measured 2.2e-3 at R = 1.33:
+/// the uniform mesh's error near contact) and within twice its estimate plus 1e-9 |U0| (measured at
+/// most 0.78 times the estimate; free space: the estimate and the error are both at rounding). Level 1
+/// and a wrong shape are refused; the route's default is level 3.
+#[test]
+fn the_mesh_route_is_the_janus_bem_and_its_estimate() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let chi = 0.3;
+    let mesh = MeshEq3::new(chi, 2).unwrap();
+    assert_eq!(
+        (mesh.route(), mesh.shape(), mesh.levels()),
+        (Route::Eq3, JanusShape::Sphere, [2, 1])
+    );
+    let bem = JanusBem::new(chi, &MeshSpec::new(2)).unwrap();
+    assert_eq!(mesh.dofs()[0], bem.dofs());
+    let series = SeriesSolver::new(chi).unwrap();
+    let mut worst: f64 = 0.0;
+    for _ in 0..12 {
+        let c = random_configuration(&mut rng, chi);
+        let solved = mesh.velocity(&c).unwrap();
+        assert_eq!(solved.estimate.kind, ErrorKind::Estimate);
+        assert_eq!(solved.info.dof, bem.dofs());
+        assert_eq!(mesh.velocity_value(&c).unwrap(), *solved.value());
+        let (alpha, r) = match c.source() {
+            Source::Free => (0.0, 2.0),
+            Source::Point { alpha, r } => (alpha, r),
+        };
+        let direct = bem
+            .solve(Singularity {
+                alpha,
+                r,
+                theta: c.theta(),
+            })
+            .unwrap()
+            .velocity(c.params())
+            .unwrap();
+        assert_eq!(direct, *solved.value());
+        let [fine, coarse] = mesh.level_velocities(&c).unwrap();
+        assert_eq!(fine, direct);
+        let richardson = fine
+            .components()
+            .iter()
+            .zip(coarse.components())
+            .map(|(&f, c)| richardson_error(f, c, 3.0))
+            .fold(0.0, f64::max);
+        assert_eq!(solved.error(), richardson);
+        let s = series.velocity(&c).unwrap();
+        let diff = s.value().max_abs_diff(solved.value());
+        let scale = s.value().max_abs().max(c.params().u0().abs());
+        worst = worst.max(diff / scale);
+        assert!(diff <= 1e-2 * scale, "{c:?}: {diff:e} of {scale}");
+        assert!(
+            diff <= 2.0 * solved.error() + 1e-9 * c.params().u0().abs(),
+            "{c:?}: {diff:e} against the estimate {:e}",
+            solved.error()
+        );
+    }
+    println!("Eq. 3 level 2 against the series: worst {worst:.2e} of max(|U|, |U0|)");
+    assert!(matches!(
+        MeshEq3::new(chi, 1),
+        Err(ParticleError::InvalidParameter { name: "level", .. })
+    ));
+    assert!(matches!(
+        velocity_solver(Route::Eq3, JanusShape::spheroid(2.0).unwrap(), chi),
+        Err(ParticleError::RouteShape { route: "eq3", .. })
+    ));
+    let c = Configuration::point(JanusParams::new(0.0, 1.0, 1.0).unwrap(), 1.0, 3.0, 0.0).unwrap();
+    assert!(matches!(
+        mesh.velocity(&c),
+        Err(ParticleError::ChiMismatch { .. })
+    ));
+    assert_eq!(DEFAULT_MESH_LEVEL, 3);
+}
+
+/// One set-up per (route, shape, chi): the same key gives the same solver, `-0.0` is `+0.0`, another
+/// chi, route or shape (the sphere apart from the spheroid of aspect 1) another set-up.
+#[test]
+fn the_cache_shares_one_set_up_per_key() {
+    let sphere = JanusShape::Sphere;
+    let a = shared_velocity_solver(Route::Series, sphere, 0.0).unwrap();
+    let b = shared_velocity_solver(Route::Series, sphere, -0.0).unwrap();
+    let c = shared_velocity_solver(Route::Series, sphere, 0.0).unwrap();
+    assert!(Arc::ptr_eq(&a, &b) && Arc::ptr_eq(&a, &c));
+    assert_eq!(b.chi().to_bits(), 0.0f64.to_bits());
+    let d = shared_velocity_solver(Route::Series, sphere, 0.5).unwrap();
+    assert!(!Arc::ptr_eq(&a, &d));
+    assert_eq!(d.chi(), 0.5);
+    let e = shared_velocity_solver(Route::Eq3, sphere, 0.0).unwrap();
+    assert!(!Arc::ptr_eq(&a, &e));
+    assert_eq!(e.route(), Route::Eq3);
+    assert!(Arc::ptr_eq(
+        &e,
+        &shared_velocity_solver(Route::Eq3, sphere, -0.0).unwrap()
+    ));
+    // A failed set-up is not kept: the same error again.
+    for _ in 0..2 {
+        assert!(matches!(
+            shared_velocity_solver(Route::Series, JanusShape::spheroid(2.0).unwrap(), 0.0),
+            Err(ParticleError::RouteShape { .. })
+        ));
     }
 }

@@ -3,8 +3,9 @@
 //! the Janus spheroid's states against aspect ratio (`spheroid-states`, docs/spheroids.md).
 //!
 //! `trajectory`, `fixed-points` and `portrait` take `--shape sphere|spheroid --aspect A`: the sphere
-//! (default) uses `--velocity series|bem`; the spheroid the axisymmetric BEM ([`SpheroidField`], one
-//! set-up per (A, chi)), and `--velocity` does not apply to it; `--aspect` with the sphere is refused
+//! (default) uses `--velocity series|bem` (the series, or Eq. 3 on the level-3 mesh: [`SolverField`]
+//! on `Route::Eq3`); the spheroid the axisymmetric BEM ([`SolverField`] on `Route::Axisymmetric`, one
+//! cached set-up per (A, chi)), and `--velocity` does not apply to it; `--aspect` with the sphere is refused
 //! unless A = 1.
 //!
 //! Every output file is checked before computing and written atomically ([`crate::output`]).
@@ -22,6 +23,7 @@ use clap::{Args, Subcommand, ValueEnum};
 use janus_dynamics::claims::cases::{PaperCase, PAPER_CASES};
 use janus_dynamics::figures::{diagram_figures, portrait_figure, trajectory_figure};
 use janus_dynamics::*;
+use janus_particle::{JanusShape, Route};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -116,16 +118,18 @@ impl ParticleArgs {
         }
     }
     fn field(&self) -> Result<Box<dyn VelocityField>> {
-        if let Some(aspect) = self.aspect()? {
-            return Ok(Box::new(SpheroidField::new(
-                aspect, self.chi, self.beta, self.alpha, self.u0,
-            )?));
-        }
-        let src = match self.velocity.unwrap_or(VelocityArg::Series) {
-            VelocityArg::Series => VelocitySource::Series,
-            VelocityArg::Bem => VelocitySource::Bem,
+        let (route, shape) = match (self.aspect()?, self.velocity.unwrap_or(VelocityArg::Series)) {
+            (Some(aspect), _) => (Route::Axisymmetric, JanusShape::spheroid(aspect)?),
+            (None, VelocityArg::Series) => {
+                return Ok(Box::new(SeriesField::new(
+                    self.chi, self.beta, self.alpha, self.u0,
+                )?))
+            }
+            (None, VelocityArg::Bem) => (Route::Eq3, JanusShape::Sphere),
         };
-        Ok(src.build(self.chi, self.beta, self.alpha, self.u0)?)
+        Ok(Box::new(SolverField::new(
+            route, shape, self.chi, self.beta, self.alpha, self.u0,
+        )?))
     }
     fn title(&self) -> String {
         let shape = match self.aspect {

@@ -4,16 +4,17 @@
 //! ([`confirm_fixed_point`]): |fine| <= 2 |fine - coarse| + 1e-9 |U0| for dR/dt and dTheta/dt (and
 //! U_phi at stationary points, where it vanishes by symmetry).
 //!
-//! The two meshes are assembled and factored once (they depend on chi only, 0 here); every case is a
-//! new right-hand side.
+//! The two meshes ([`MeshEq3`]: the fine level and the level below) are assembled and factored once
+//! (they depend on chi only, 0 here); every case is a new right-hand side.
 //!
 //! Tested by: `crates/dynamics/tests/claims/mod.rs` (`bem_confirmation_of_fig5c`).
 
-use super::cases::PaperCase;
-use crate::bem_field::{confirm_fixed_point, vanishing_rates, BemField, Confirmation, RATE_NAMES};
+use super::cases::{case_field, PaperCase};
+use crate::confirmation::{confirm_fixed_point, vanishing_rates, Confirmation, RATE_NAMES};
 use crate::error::DynamicsError;
 use crate::fixed_points::FixedPoint;
 use janus_core::MarkdownTable;
+use janus_particle::seam::MeshEq3;
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -46,30 +47,37 @@ pub struct BemConfirmation {
     pub points: Vec<ConfirmedPoint>,
 }
 
-/// Confirm every fixed point of every case (chi = 0) on meshes of `levels` (coarse, fine).
+/// Confirm every fixed point of every case (chi = 0) on meshes of `levels` (coarse, fine): the coarse
+/// level is the fine one minus 1 (else [`DynamicsError::OutOfRange`] naming `levels`).
 pub fn confirm_cases(
     cases: &[(PaperCase, &[FixedPoint])],
     levels: [u32; 2],
 ) -> Result<BemConfirmation, DynamicsError> {
+    if levels[0].checked_add(1) != Some(levels[1]) {
+        return Err(DynamicsError::OutOfRange {
+            name: "levels",
+            value: f64::from(levels[0]),
+            requirement: "the coarse mesh level must be the fine level minus 1",
+        });
+    }
     let start = Instant::now();
-    let mut coarse = BemField::new(0.0, 0.0, 1.0, 1.0, levels[0])?;
-    let mut fine = BemField::new(0.0, 0.0, 1.0, 1.0, levels[1])?;
+    let mesh = MeshEq3::new(0.0, levels[1])?;
     let setup_seconds = start.elapsed().as_secs_f64();
     let mut points = Vec::new();
     for &(case, pts) in cases {
-        coarse.set_parameters(case.beta, case.alpha, case.u0)?;
-        fine.set_parameters(case.beta, case.alpha, case.u0)?;
+        let params = case_field(&case)?.particle().params();
         for p in pts {
             points.push(ConfirmedPoint {
                 case,
                 point: *p,
-                confirmation: confirm_fixed_point(&coarse, &fine, p)?,
+                confirmation: confirm_fixed_point(&mesh, &params, case.alpha, p)?,
             });
         }
     }
+    let [dof_fine, dof_coarse] = mesh.dofs();
     Ok(BemConfirmation {
         levels,
-        dofs: [coarse.dofs(), fine.dofs()],
+        dofs: [dof_coarse, dof_fine],
         setup_seconds,
         total_seconds: start.elapsed().as_secs_f64(),
         points,

@@ -5,10 +5,27 @@
 use janus_dynamics::claims::cases::PAPER_CASES;
 use janus_dynamics::spheroid_states::case_states;
 use janus_dynamics::*;
-use janus_particle::ParticleError;
+use janus_particle::{JanusShape, ParticleError, Route};
 use std::f64::consts::PI;
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
+
+/// The axisymmetric field of the equal-volume spheroid of aspect ratio `aspect` (chi = 0).
+fn spheroid_field(
+    aspect: f64,
+    beta: f64,
+    alpha: f64,
+    u0: f64,
+) -> Result<SolverField, Box<dyn std::error::Error>> {
+    Ok(SolverField::new(
+        Route::Axisymmetric,
+        JanusShape::spheroid(aspect)?,
+        0.0,
+        beta,
+        alpha,
+        u0,
+    )?)
+}
 
 /// |a - b| relative to the larger of b's largest component and `floor` (the particle's own speed: near a
 /// fixed point every component of b is small).
@@ -26,7 +43,7 @@ fn rel_diff(a: &janus_core::PlanarVelocity, b: &janus_core::PlanarVelocity, floo
 fn sphere_limit_matches_the_series() -> TestResult {
     let mut worst: f64 = 0.0;
     for c in [PAPER_CASES[1], PAPER_CASES[5], PAPER_CASES[6]] {
-        let sph = SpheroidField::new(1.0, 0.0, c.beta, c.alpha, c.u0)?;
+        let sph = spheroid_field(1.0, c.beta, c.alpha, c.u0)?;
         let ser = SeriesField::new(0.0, c.beta, c.alpha, c.u0)?;
         assert!((sph.speed_scale() - ser.speed_scale()).abs() < 1e-10 * ser.speed_scale());
         for (r, th) in [(1.3, 0.0), (2.0, 0.7), (3.86, PI), (4.6, 0.45), (20.0, 1.6)] {
@@ -78,7 +95,7 @@ fn sphere_limit_fixed_points_match_the_series() -> TestResult {
 
 #[test]
 fn contact_radius_and_gap_of_a_prolate_spheroid() -> TestResult {
-    let f = SpheroidField::new(2.0, 0.0, 1.0, 0.0, 1.0)?;
+    let f = spheroid_field(2.0, 1.0, 0.0, 1.0)?;
     let (b, c) = f.semi_axes();
     // Equal volume: b^2 c = 1, c / b = 2.
     assert!((b * b * c - 1.0).abs() < 1e-14 && (c / b - 2.0).abs() < 1e-14);
@@ -111,7 +128,7 @@ fn contact_radius_and_gap_of_a_prolate_spheroid() -> TestResult {
 #[test]
 fn spheroid_field_mirror_symmetry() -> TestResult {
     // Theta -> -Theta maps (U_R, U_phi, Omega_z) to (U_R, -U_phi, -Omega_z).
-    let f = SpheroidField::new(2.0, 0.0, 10.0, -10.0, 1.0)?;
+    let f = spheroid_field(2.0, 10.0, -10.0, 1.0)?;
     let mut worst: f64 = 0.0;
     for (r, th) in [(2.5, 0.4), (4.0, 2.2), (1.2, 1.5)] {
         let (p, m) = (f.velocity(r, th)?, f.velocity(r, -th)?);
@@ -135,7 +152,7 @@ fn trajectory_contact_on_a_spheroid_is_at_the_gap_margin() -> TestResult {
     // which the sphere's R > 1 would forbid.
     let margin = 1e-2;
     for aspect in [2.0, 0.5] {
-        let f = SpheroidField::new(aspect, 0.0, 1.0, 0.0, 1.0)?;
+        let f = spheroid_field(aspect, 1.0, 0.0, 1.0)?;
         let (_, c) = f.semi_axes();
         let theta = if f.velocity(4.0, 0.0)?.u_r < 0.0 {
             0.0
@@ -176,22 +193,39 @@ fn trajectory_contact_on_a_spheroid_is_at_the_gap_margin() -> TestResult {
 
 #[test]
 fn bad_inputs_are_typed_errors() -> TestResult {
+    let field = |aspect: f64, alpha: f64| {
+        SolverField::new(
+            Route::Axisymmetric,
+            JanusShape::Spheroid { aspect },
+            0.0,
+            1.0,
+            alpha,
+            1.0,
+        )
+    };
     assert!(matches!(
-        SpheroidField::new(5.0, 0.0, 1.0, 1.0, 1.0),
+        field(5.0, 1.0),
         Err(DynamicsError::Bem(ParticleError::InvalidParameter {
             name: "aspect",
             ..
         }))
     ));
     assert!(matches!(
-        SpheroidField::new(f64::NAN, 0.0, 1.0, 1.0, 1.0),
-        Err(DynamicsError::NonFinite { name: "aspect", .. })
+        JanusShape::spheroid(f64::NAN),
+        Err(ParticleError::InvalidParameter { name: "aspect", .. })
     ));
     assert!(matches!(
-        SpheroidField::new(2.0, 0.0, 1.0, f64::INFINITY, 1.0),
+        field(f64::NAN, 1.0),
+        Err(DynamicsError::Bem(ParticleError::InvalidParameter {
+            name: "aspect",
+            ..
+        }))
+    ));
+    assert!(matches!(
+        field(2.0, f64::INFINITY),
         Err(DynamicsError::NonFinite { name: "alpha", .. })
     ));
-    let f = SpheroidField::new(2.0, 0.0, 1.0, 1.0, 1.0)?;
+    let f = spheroid_field(2.0, 1.0, 1.0, 1.0)?;
     // R = 1.2 < c = 1.59 on the axis: inside the spheroid.
     assert!(matches!(
         f.velocity(1.2, 0.0),

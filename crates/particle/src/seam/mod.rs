@@ -7,19 +7,22 @@
 //! - [`Estimate`]: a value with its error and whether that error is a bound or an estimate, and
 //!   [`Solved`], the estimate with the solve's diagnostics ([`SolveInfo`]);
 //! - [`VelocitySolver`]: the trait every route implements ([`Route`]), set up once per shape and chi;
-//!   [`velocity_solver`] builds the one a route and a shape name.
+//!   [`velocity_solver`] builds the one a route and a shape name, [`shared_velocity_solver`] keeps
+//!   one set-up per (route, shape, chi) for the process.
 //!
 //! Tested by: `crates/particle/tests/seam.rs`.
 
+mod cache;
 mod configuration;
 mod estimate;
 pub mod routes;
 mod shape;
 mod velocity_solver;
 
+pub use cache::shared_velocity_solver;
 pub use configuration::{Configuration, Source};
 pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
-pub use routes::{velocity_solver, SeriesSolver};
+pub use routes::{velocity_solver, MeshEq3, SeriesSolver, DEFAULT_MESH_LEVEL};
 pub use shape::{JanusShape, ASPECT_RANGE};
 pub(crate) use velocity_solver::same_chi;
 pub use velocity_solver::{Route, VelocitySolver};

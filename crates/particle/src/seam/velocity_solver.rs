@@ -10,7 +10,8 @@
 //! depend on beta, U0, alpha, R or Theta); every configuration of that chi is one call.
 //!
 //! Tested by: `crates/particle/tests/seam.rs` (`every_route_agrees_with_the_series_on_a_random_box`,
-//! `a_solver_refuses_another_chi`).
+//! `a_solver_refuses_another_chi`; the value alone: `every_route_agrees_with_the_series_on_a_random_box`,
+//! `the_mesh_route_is_the_janus_bem_and_its_estimate`).
 
 use super::{Configuration, JanusShape, Solved};
 use crate::error::ParticleError;
@@ -68,6 +69,14 @@ pub trait VelocitySolver: Send + Sync + std::fmt::Debug {
     /// The velocity `(U_R, U_phi, Omega_z)` in the global frame `(R-hat, phi-hat, z-hat)`, units of U0
     /// (Omega in U0 / a), with its error and diagnostics.
     fn velocity(&self, config: &Configuration) -> Result<Solved<PlanarVelocity>, ParticleError>;
+
+    /// The value of [`VelocitySolver::velocity`] without its error: for callers that evaluate the
+    /// velocity many times and report no error (an equation of motion's right-hand side). A route
+    /// whose estimate costs a second discretization (the spheroid's coarse cut, the 3D mesh's coarser
+    /// level) skips it here; the value is the same to the last bit. Default: `velocity`'s value.
+    fn velocity_value(&self, config: &Configuration) -> Result<PlanarVelocity, ParticleError> {
+        Ok(self.velocity(config)?.estimate.value)
+    }
 }
 
 /// The check every solver makes first: the configuration's chi is the solver's.

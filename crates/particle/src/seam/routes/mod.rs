@@ -2,9 +2,11 @@
 //! one a [`Route`] and a [`JanusShape`] name.
 
 mod axisymmetric;
+mod mesh_eq3;
 mod series;
 mod spheroid;
 
+pub use mesh_eq3::{MeshEq3, DEFAULT_MESH_LEVEL};
 pub use series::SeriesSolver;
 
 use super::{JanusShape, Route, VelocitySolver};
@@ -12,11 +14,13 @@ use crate::error::ParticleError;
 use crate::{AxisymmetricJanus, SpheroidJanus};
 
 /// The solver of `route` for the particle of `shape` and balance `chi`, at the route's default
-/// discretization (set up now: the axisymmetric sphere about 2 s, the spheroid 5-11 s).
+/// discretization (set up here: the axisymmetric sphere about 2 s, the spheroid 5-11 s, the Eq. 3
+/// meshes about 1 s).
 ///
 /// Routes and shapes: [`Route::Series`] and the 3D mesh routes take the sphere only;
 /// [`Route::Axisymmetric`] takes both ([`AxisymmetricJanus`] for the sphere, [`SpheroidJanus`] for the
-/// spheroid, aspect 1 included). Any other pair is [`ParticleError::RouteShape`].
+/// spheroid, aspect 1 included); [`Route::Eq3`] is [`MeshEq3`] at [`DEFAULT_MESH_LEVEL`]. Any other
+/// pair is [`ParticleError::RouteShape`].
 pub fn velocity_solver(
     route: Route,
     shape: JanusShape,
@@ -28,6 +32,7 @@ pub fn velocity_solver(
         (Route::Axisymmetric, JanusShape::Spheroid { aspect }) => {
             Ok(Box::new(SpheroidJanus::new(aspect, chi)?))
         }
+        (Route::Eq3, JanusShape::Sphere) => Ok(Box::new(MeshEq3::new(chi, DEFAULT_MESH_LEVEL)?)),
         (route, shape) => Err(ParticleError::RouteShape {
             route: route.name(),
             aspect: shape.aspect(),

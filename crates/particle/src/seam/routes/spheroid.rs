@@ -32,11 +32,7 @@ impl VelocitySolver for SpheroidJanus {
     fn velocity(&self, config: &Configuration) -> Result<Solved<PlanarVelocity>, ParticleError> {
         same_chi(SpheroidJanus::chi(self), config)?;
         let t0 = Instant::now();
-        // Free space: alpha = 0 drops the singularity; its position only has to be outside the body.
-        let (alpha, r) = match config.source() {
-            Source::Free => (0.0, 1e3),
-            Source::Point { alpha, r } => (alpha, r),
-        };
+        let (alpha, r) = singularity(config);
         let v = SpheroidJanus::velocity(self, config.params(), alpha, r, config.theta())?;
         Ok(Solved {
             estimate: Estimate::estimated(v.velocity, v.err_est),
@@ -46,5 +42,22 @@ impl VelocitySolver for SpheroidJanus {
                 time_s: t0.elapsed().as_secs_f64(),
             },
         })
+    }
+
+    /// The fine cut alone.
+    fn velocity_value(&self, config: &Configuration) -> Result<PlanarVelocity, ParticleError> {
+        same_chi(SpheroidJanus::chi(self), config)?;
+        let (alpha, r) = singularity(config);
+        self.fine()
+            .resistance_velocity(config.params(), alpha, r, config.theta())
+    }
+}
+
+/// The singularity's strength and distance: free space is alpha = 0, whose position then only has to
+/// be outside the body.
+fn singularity(config: &Configuration) -> (f64, f64) {
+    match config.source() {
+        Source::Free => (0.0, 1e3),
+        Source::Point { alpha, r } => (alpha, r),
     }
 }

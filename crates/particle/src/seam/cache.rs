@@ -1,0 +1,69 @@
+//! The process-wide cache of set-up velocity solvers: one [`VelocitySolver`] per (route, shape, chi),
+//! built on first use by [`velocity_solver`] and shared for the life of the process, so that every
+//! configuration, every (beta, U0, alpha) and every thread reuses one set-up (an assembly and
+//! factorization of seconds).
+//!
+//! Key: the [`Route`], and the bit patterns of the shape's aspect ratio (the sphere apart from the
+//! spheroid of aspect 1: they are different solvers) and of chi, each with `+0.0` added so that
+//! `-0.0` and `+0.0` are one key. Each key has its own lock: different keys build in parallel, the
+//! same key is built once (a second caller waits for the first). A failed set-up is not kept: the next
+//! call tries again and returns its own error.
+//!
+//! Tested by: `crates/particle/tests/seam.rs` (`the_cache_shares_one_set_up_per_key`).
+
+use super::{velocity_solver, JanusShape, Route, VelocitySolver};
+use crate::error::ParticleError;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// The key of a cached solver (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct Key {
+    route: Route,
+    /// `None` for the sphere, the aspect ratio's bits for the spheroid.
+    aspect: Option<u64>,
+    chi: u64,
+}
+
+impl Key {
+    fn new(route: Route, shape: JanusShape, chi: f64) -> Self {
+        Self {
+            route,
+            aspect: match shape {
+                JanusShape::Sphere => None,
+                JanusShape::Spheroid { aspect } => Some((aspect + 0.0).to_bits()),
+            },
+            chi: (chi + 0.0).to_bits(),
+        }
+    }
+}
+
+/// One slot per key, each behind its own lock.
+type Slot = Arc<Mutex<Option<Arc<dyn VelocitySolver>>>>;
+
+fn cache() -> &'static Mutex<HashMap<Key, Slot>> {
+    static CACHE: OnceLock<Mutex<HashMap<Key, Slot>>> = OnceLock::new();
+    CACHE.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+/// The solver of `route` for `shape` and balance `chi` ([`velocity_solver`]), set up on the first
+/// call for its key and shared afterwards (module doc). `-0.0` is `+0.0` (the solver is set up with
+/// `+0.0`). Errors are [`velocity_solver`]'s.
+pub fn shared_velocity_solver(
+    route: Route,
+    shape: JanusShape,
+    chi: f64,
+) -> Result<Arc<dyn VelocitySolver>, ParticleError> {
+    let chi = chi + 0.0;
+    let slot = {
+        let mut map = cache().lock().unwrap_or_else(|e| e.into_inner());
+        map.entry(Key::new(route, shape, chi)).or_default().clone()
+    };
+    let mut guard = slot.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(s) = guard.as_ref() {
+        return Ok(Arc::clone(s));
+    }
+    let solver: Arc<dyn VelocitySolver> = Arc::from(velocity_solver(route, shape, chi)?);
+    *guard = Some(Arc::clone(&solver));
+    Ok(solver)
+}
