@@ -9,8 +9,8 @@
 use crate::broadcast::to_array;
 use crate::errors::{dynamics as dyn_err, value_error};
 use janus_dynamics::{
-    find_fixed_points, integrate, EndReason, Method, SearchOptions, SeriesField, SolverField, State,
-    TrajectoryOptions, VelocityField,
+    find_fixed_points, integrate, EndReason, Method, SearchOptions, SeriesField, SolverField,
+    State, TrajectoryOptions, VelocityField,
 };
 use janus_particle::{JanusShape, Route};
 use pyo3::prelude::*;

@@ -56,6 +56,7 @@ fn particle_is_input(e: &ParticleError) -> bool {
         | ParticleError::ChiMismatch { .. }
         | ParticleError::Eq3NeedsSphere { .. }
         | ParticleError::StokesMeshNeedsSphere { .. }
+        | ParticleError::RouteShape { .. }
         | ParticleError::SampledSlipNeedsSameMesh { .. } => true,
         // Numerical failures, not the input's fault (every variant named: a new one must be placed).
         ParticleError::Recovery { .. } | ParticleError::SingularMomentGram { .. } => false,
