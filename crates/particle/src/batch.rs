@@ -354,6 +354,7 @@ impl BemBatch {
             level,
             grading,
             cap_flux,
+            refine_near_contact: true,
         };
         let solver = self
             .solvers

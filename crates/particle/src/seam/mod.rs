@@ -7,16 +7,19 @@
 //! - [`Estimate`]: a value with its error and whether that error is a bound or an estimate, and
 //!   [`Solved`], the estimate with the solve's diagnostics ([`SolveInfo`]);
 //! - [`VelocitySolver`]: the trait every route implements ([`Route`]), set up once per shape and chi;
-//!   [`velocity_solver`] builds the one a route and a shape name.
+//!   [`velocity_solver`] builds the one a route and a shape name, [`shared_velocity_solver`] keeps
+//!   one set-up per (route, shape, chi) for the process.
 //!
 //! Tested by: `crates/particle/tests/seam.rs`.
 
+mod cache;
 mod configuration;
 mod estimate;
 pub mod routes;
 mod shape;
 mod velocity_solver;
 
+pub use cache::{shared_velocity_solver, shared_velocity_solver_with};
 pub use configuration::{Configuration, Source};
 pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
 pub use routes::{

@@ -2,9 +2,13 @@
 //! Stokes resistance route ([`Route::Resistance`]) and the full traction solve ([`Route::Full`]) on
 //! curved-P2, rim-graded Janus sphere meshes ([`JanusBem`], [`StokesRoute`]).
 //!
-//! Meshes: a configuration with `R >= 1.5` uses the plain mesh of its level; a near-contact one
+//! Meshes ([`MeshRouteOptions`]): by default (`refine_near_contact`, the batch's policy) a
+//! configuration with `R >= 1.5` uses the plain rim-graded mesh of its level and a near-contact one
 //! (`R < 1.5`) the mesh one level coarser refined toward the surface point nearest the singularity
-//! ([`velocity_spec`], [`crate::NearContact::Batch`]), kept per `(R, Theta)`. The Stokes routes factor
+//! ([`velocity_spec`], [`crate::NearContact::Batch`]), kept per `(R, Theta)`;
+//! [`MeshRouteOptions::uniform`] uses the plain mesh of the level for every `R` ([`MeshSpec::new`]:
+//! uniform, for gaps of order 1 and more: a mesh of edge h resolves the slip peak of width ~ R - 1 only
+//! while R - 1 >> h, level 3: h ~ 0.15). The Stokes routes factor
 //! their problem once per Laplace mesh, on a Janus mesh one ring level coarser (at least 1) with exact
 //! sphere geometry. Every mesh is built, assembled and factored on first use and kept for the life of
 //! the solver (a failed build is not kept: the next configuration that needs it tries again).
@@ -17,6 +21,13 @@
 //! Error: every configuration is solved at `level` and (for `level > 1`) at `level - 1`; the error is the
 //! Richardson estimate `|fine - coarse| / (2^p - 1)` with `p` = [`RICHARDSON_ORDER`], the largest over
 //! the three components; at level 1 there is no coarser mesh and the error is `+inf` (not estimated).
+//! [`VelocitySolver::velocity_value`] solves (and builds) the fine level alone, bit-identical to the
+//! value of `velocity`.
+//!
+//! Accuracy (measured, `crates/particle/tests/seam.rs`, random box R/a in [1.2, 8]): the uniform
+//! level 2 within 2.2e-3 of max(|U|, |U0|) of the converged series (the worst at R = 1.33), the error
+//! at most 0.78 times the estimate. Cost (2 shared cores): level 3 (2034 DOF at chi = 0) about 1 s to
+//! mesh, assemble and factor, level 2 (506 DOF) a tenth of that; one velocity about 1 ms on level 3.
 //!
 //! Tested by: `crates/particle/tests/seam.rs` (`mesh_routes_match_the_batch_engine`), and through
 //! `BemBatch` by `crates/cli/tests/` (`janus bem velocity` byte-identical rows).
@@ -27,7 +38,7 @@ use crate::seam::{
     same_chi, Configuration, Estimate, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
 };
 use crate::stokes_route::{StokesMesh, StokesRoute};
-use crate::{richardson_error, JanusBem, Singularity};
+use crate::{richardson_error, JanusBem, MeshSpec, Singularity};
 use janus_bem::stokes::StokesOptions;
 use janus_core::PlanarVelocity;
 use std::collections::HashMap;
@@ -54,20 +65,36 @@ pub struct MeshRouteOptions {
     pub grading: f64,
     /// Where the cap flux is solved.
     pub cap_flux: CapFluxSource,
+    /// Whether a near-contact configuration (`R < 1.5`) gets its own mesh refined toward the
+    /// singularity (module doc); `false`: the plain mesh of the level for every `R`.
+    pub refine_near_contact: bool,
 }
 
 impl Default for MeshRouteOptions {
-    /// Level 3, grading 2, the cap flux on the meridian: `janus bem velocity`'s defaults.
+    /// Level 3, grading 2, the cap flux on the meridian, near-contact meshes refined: `janus bem
+    /// velocity`'s defaults.
     fn default() -> Self {
         Self {
             level: 3,
             grading: 2.0,
             cap_flux: CapFluxSource::Meridian,
+            refine_near_contact: true,
         }
     }
 }
 
 impl MeshRouteOptions {
+    /// The uniform rim-conforming mesh of `level` ([`MeshSpec::new`]: grading 1) for every `R`, the cap
+    /// flux on the meridian: the field of `janus dynamics --velocity bem` (level 3).
+    pub const fn uniform(level: u32) -> Self {
+        Self {
+            level,
+            grading: 1.0,
+            cap_flux: CapFluxSource::Meridian,
+            refine_near_contact: false,
+        }
+    }
+
     /// Check the level (at least 1) and the grading (in `[1, 8]`).
     pub fn validated(self) -> Result<Self, ParticleError> {
         if self.level < 1 {
@@ -132,7 +159,13 @@ impl MeshSolver {
 
     /// The factored mesh of `level` for a singularity at `(r, theta)`, built now if it is new.
     fn mesh(&self, level: u32, r: f64, theta: f64) -> Result<Arc<MeshLevel>, ParticleError> {
-        let (mut spec, local) = velocity_spec(level, self.options.grading, r, theta);
+        let (mut spec, local) = if self.options.refine_near_contact {
+            velocity_spec(level, self.options.grading, r, theta)
+        } else {
+            let mut spec = MeshSpec::new(level);
+            spec.grading = self.options.grading;
+            (spec, false)
+        };
         if self.options.cap_flux == CapFluxSource::Mesh {
             spec = spec.flux_on_mesh();
         }
@@ -159,6 +192,44 @@ impl MeshSolver {
         let m = Arc::new(MeshLevel { bem, stokes });
         meshes.insert(key, Arc::clone(&m));
         Ok(m)
+    }
+
+    /// The levels of the estimate: the fine one and the one below (`level >= 2`).
+    pub fn levels(&self) -> Result<[u32; 2], ParticleError> {
+        let level = self.options.level;
+        if level < 2 {
+            return Err(ParticleError::InvalidParameter {
+                name: "level",
+                value: f64::from(level),
+                reason: "two levels need a fine level of at least 2",
+            });
+        }
+        Ok([level, level - 1])
+    }
+
+    /// The unknowns of the plain meshes of the two levels ([`Self::levels`]: fine, coarse), built now
+    /// if they are new (a set-up ahead of the first configuration).
+    pub fn dofs(&self) -> Result<[usize; 2], ParticleError> {
+        let [fine, coarse] = self.levels()?;
+        Ok([
+            self.mesh(fine, 10.0, 0.0)?.bem.dofs(),
+            self.mesh(coarse, 10.0, 0.0)?.bem.dofs(),
+        ])
+    }
+
+    /// The velocity and the unknowns on the fine and on the coarse mesh ([`Self::levels`]), for callers
+    /// that judge the mesh change themselves.
+    pub fn level_velocities(
+        &self,
+        config: &Configuration,
+    ) -> Result<[(PlanarVelocity, usize); 2], ParticleError> {
+        same_chi(self.chi, config)?;
+        let [fine, coarse] = self.levels()?;
+        let sing = singularity(config);
+        Ok([
+            self.on_level(config, sing, fine)?,
+            self.on_level(config, sing, coarse)?,
+        ])
     }
 
     /// The velocity and the unknowns on the mesh of `level`.
@@ -200,16 +271,7 @@ impl VelocitySolver for MeshSolver {
     fn velocity(&self, config: &Configuration) -> Result<Solved<PlanarVelocity>, ParticleError> {
         same_chi(self.chi, config)?;
         let t0 = Instant::now();
-        // Free space: alpha = 0 drops the singular part; at R = 10 the plain mesh is used.
-        let (alpha, r) = match config.source() {
-            Source::Free => (0.0, 10.0),
-            Source::Point { alpha, r } => (alpha, r),
-        };
-        let sing = Singularity {
-            alpha,
-            r,
-            theta: config.theta(),
-        };
+        let sing = singularity(config);
         let level = self.options.level;
         let (fine, dof) = self.on_level(config, sing, level)?;
         let error = if level > 1 {
@@ -230,5 +292,27 @@ impl VelocitySolver for MeshSolver {
                 time_s: t0.elapsed().as_secs_f64(),
             },
         })
+    }
+
+    /// The fine level alone.
+    fn velocity_value(&self, config: &Configuration) -> Result<PlanarVelocity, ParticleError> {
+        same_chi(self.chi, config)?;
+        Ok(self
+            .on_level(config, singularity(config), self.options.level)?
+            .0)
+    }
+}
+
+/// The singularity of `config`; free space is alpha = 0 (the singular part's exact zero) at R = 10,
+/// where the plain mesh is used.
+fn singularity(config: &Configuration) -> Singularity {
+    let (alpha, r) = match config.source() {
+        Source::Free => (0.0, 10.0),
+        Source::Point { alpha, r } => (alpha, r),
+    };
+    Singularity {
+        alpha,
+        r,
+        theta: config.theta(),
     }
 }
