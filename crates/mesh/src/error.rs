@@ -168,6 +168,40 @@ pub enum MeshError {
         /// Within the surface tolerance of a triangle.
         on_surface: bool,
     },
+    /// A mesh whose estimated size needs more memory than the limit ([`crate::budget`]): refused
+    /// before it is built.
+    #[error(
+        "{option} = {}: the mesh would have about {triangles} triangles needing an estimated {:.3} GB, above the memory limit of {:.3} GB",
+        compact(*value), *bytes as f64 / 1e9, *limit as f64 / 1e9
+    )]
+    TooLarge {
+        /// The option that makes the mesh large.
+        option: &'static str,
+        /// Its value.
+        value: f64,
+        /// The estimated (or counted) triangles.
+        triangles: u64,
+        /// The estimated bytes.
+        bytes: u64,
+        /// The limit in bytes.
+        limit: u64,
+    },
+    /// Two closed components of the mesh overlap: a vertex of one lies inside the other (winding
+    /// number, [`crate::winding_number`]), so the mesh is no union of separate bodies and its volume
+    /// counts the overlap twice.
+    #[error(
+        "components overlap: vertex {vertex} of the component starting at triangle {inner} lies inside the component starting at triangle {outer} (winding number {winding:.3})"
+    )]
+    OverlappingComponents {
+        /// The lowest-numbered triangle of the component with the vertex inside the other.
+        inner: usize,
+        /// The lowest-numbered triangle of the component it lies in.
+        outer: usize,
+        /// The vertex.
+        vertex: usize,
+        /// The winding number of the outer component about it (1 inside an outward surface).
+        winding: f64,
+    },
     /// A generator or operation option out of range.
     #[error("invalid option {name} = {}: {reason}", compact(*value))]
     InvalidOption {

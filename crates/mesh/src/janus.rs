@@ -13,12 +13,15 @@
 //! `grading_rate` per unit arc length away from it. On a small rim the rim edge length is further capped
 //! at `2 pi sqrt(1 - chi^2) / 6`, so a small cap is at least a six-triangle fan.
 //!
+//! Memory: the triangle count is counted exactly before the mesh is built ([`crate::budget`]); a mesh
+//! above the limit (a grading of 1e6 at any level asks for about 1e10 triangles) is refused.
+//!
 //! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`: rim z = -chi, caps;
 //! `janus_spheres_and_caps_converge_at_the_mesh_order`: cap areas 2 pi (1 +- chi);
 //! `grading_refines_the_rim_and_keeps_quality`).
 
-use crate::rings::{ring_mesh, Meridian, Rim};
-use crate::{Cap, MeshError, TriMesh};
+use crate::rings::{ring_layout, ring_mesh, Meridian, Rim, RingLayout};
+use crate::{Cap, MemoryLimit, MeshError, TriMesh};
 
 /// The deepest level accepted by the ring generators.
 pub const MAX_RING_LEVEL: u32 = 8;
@@ -38,6 +41,28 @@ pub(crate) fn check_ring_level(level: u32) -> Result<(), MeshError> {
         });
     }
     Ok(())
+}
+
+/// The ring layout of a ring generator within `limit`: a layout whose rings alone (at least 6
+/// triangles per interior ring) or whose exact triangle count exceed it is [`MeshError::TooLarge`] naming
+/// `option = value`.
+pub(crate) fn bounded_layout(
+    m: &Meridian,
+    h: f64,
+    rim: Option<&Rim>,
+    limit: &MemoryLimit,
+    option: &'static str,
+    value: f64,
+) -> Result<RingLayout, MeshError> {
+    // A segment of `n` ring steps has `n - 1` interior rings of at least 3 points each, so at least
+    // `6 (n - 1)` triangles: more steps than that are above the limit.
+    let max_steps = usize::try_from(limit.max_triangles() / 6)
+        .unwrap_or(usize::MAX)
+        .saturating_add(1);
+    let layout = ring_layout(m, h, rim, max_steps)
+        .map_err(|e| limit.refusal(option, value, 6.0 * (e.steps - 1) as f64))?;
+    limit.check(option, value, layout.triangles() as f64)?;
+    Ok(layout)
 }
 
 /// Options for [`janus_sphere`].
@@ -122,8 +147,15 @@ impl JanusOptions {
     }
 }
 
-/// A Janus-conforming unit sphere with cap tags (see the module doc).
+/// A Janus-conforming unit sphere with cap tags (see the module doc), within the default
+/// [`MemoryLimit`].
 pub fn janus_sphere(opts: &JanusOptions) -> Result<TriMesh, MeshError> {
+    janus_sphere_within(opts, &MemoryLimit::default())
+}
+
+/// [`janus_sphere`] within `limit`: its exact triangle count is counted first, and a mesh above the
+/// limit is [`MeshError::TooLarge`] naming the grading (or the level, for a uniform mesh).
+pub fn janus_sphere_within(opts: &JanusOptions, limit: &MemoryLimit) -> Result<TriMesh, MeshError> {
     opts.check()?;
     let chi = opts.chi;
     let h = ring_edge_length(opts.level);
@@ -143,7 +175,13 @@ pub fn janus_sphere(opts: &JanusOptions) -> Result<TriMesh, MeshError> {
         point: &point,
         speed: &speed,
     };
-    let rm = ring_mesh(&m, h, Some(&rim));
+    let (option, value) = if opts.grading > 1.0 {
+        ("grading", opts.grading)
+    } else {
+        ("level", f64::from(opts.level))
+    };
+    let layout = bounded_layout(&m, h, Some(&rim), limit, option, value)?;
+    let rm = ring_mesh(&m, Some(&rim), &layout);
     let caps = rm.caps.unwrap_or_default();
     let mesh = TriMesh::new(rm.vertices, rm.triangles)?.with_caps(caps)?;
     if opts.anisotropic && !crate::validate(&mesh, &crate::ValidateOptions::default()).is_valid() {

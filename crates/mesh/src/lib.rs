@@ -9,6 +9,8 @@
 //! - 6-node triangles use Gmsh's node order (corners, then mid-edge nodes of `0-1`, `1-2`, `2-0`).
 //! - Generators are deterministic: the same options give the same mesh bit for bit.
 //! - Library code returns [`MeshError`]; it never panics on bad input and never prints.
+//! - Every generator estimates its triangle count before it allocates and refuses a mesh above a
+//!   memory limit ([`budget`]: 8 GB by default, [`MemoryLimit`] in the `_within` variants).
 //!
 //! Main entry points: [`sphere()`], [`janus_sphere`], [`spheroid()`], [`refine_near_point`],
 //! [`QuadMesh::from_flat`], [`read_stl`], [`write_stl`], [`write_msh`], [`read_msh`], [`validate()`],
@@ -18,6 +20,7 @@
 //! orientation; `rim_is_exact_and_no_triangle_straddles_it`: the rim and caps;
 //! `generation_is_deterministic`; `garbage_never_panics`).
 
+pub mod budget;
 pub mod error;
 pub mod geometry;
 mod improve;
@@ -38,15 +41,20 @@ mod topology;
 pub mod validate;
 pub mod winding;
 
+pub use budget::MemoryLimit;
 pub use error::MeshError;
-pub use janus::{exact_cap_area, janus_sphere, ring_edge_length, JanusOptions};
+pub use janus::{
+    exact_cap_area, janus_sphere, janus_sphere_within, ring_edge_length, JanusOptions,
+};
 pub use msh::{msh_string, parse_msh, read_msh, write_msh};
 pub use orient::{fix_orientation, OrientationFix};
 pub use quality::QualityStats;
-pub use refine::{refine_near_point, RefineOptions};
+pub use refine::{
+    refine_near_point, refine_near_point_within, refined_triangle_estimate, RefineOptions,
+};
 pub use shape::Shape;
 pub use sphere::{sphere, SphereKind, SphereOptions};
-pub use spheroid::{spheroid, spheroid_area, SpheroidOptions};
+pub use spheroid::{spheroid, spheroid_area, spheroid_within, SpheroidOptions};
 pub use stl::{read_stl, read_stl_bytes, stl_bytes, write_stl, StlFormat, StlReadOptions};
 pub use surface::{Cap, QuadMesh, TriMesh};
 pub use validate::{validate, ValidateOptions, ValidationReport};

@@ -17,11 +17,15 @@
 //! minimum angle, never move a rim vertex off the rim nor any vertex off the shape, and keep cap tags.
 //! Orientation (outward) and cap tags are inherited. Deterministic.
 //!
+//! Memory: before the first round the result's triangle count is estimated from above
+//! ([`refined_triangle_estimate`]), and after every round the count is checked, against the memory
+//! limit ([`crate::budget`]): a radius that covers the whole mesh at many levels is refused at once.
+//!
 //! Tested by: `crates/mesh/tests/lib.rs` (`local_refinement_keeps_a_valid_conforming_mesh`;
 //! `min_angle_above_20_degrees_on_janus_spheres_with_and_without_grading`;
 //! `refinement_is_deterministic_local_and_rejects_bad_options`).
 
-use crate::{Cap, MeshError, Shape, TriMesh};
+use crate::{Cap, MemoryLimit, MeshError, Shape, TriMesh};
 use nalgebra::Point3;
 use std::collections::{HashMap, HashSet};
 
@@ -65,11 +69,22 @@ fn key(i: usize, j: usize) -> (usize, usize) {
     (i.min(j), i.max(j))
 }
 
-/// Refine `mesh` around `opts.center` (see the module doc).
+/// Refine `mesh` around `opts.center` (see the module doc), within the default [`MemoryLimit`].
 pub fn refine_near_point(
     mesh: &TriMesh,
     shape: &Shape,
     opts: &RefineOptions,
+) -> Result<TriMesh, MeshError> {
+    refine_near_point_within(mesh, shape, opts, &MemoryLimit::default())
+}
+
+/// [`refine_near_point`] within `limit`: a refinement whose [`refined_triangle_estimate`], or whose
+/// triangle count after any round, is above the limit is [`MeshError::TooLarge`] naming the levels.
+pub fn refine_near_point_within(
+    mesh: &TriMesh,
+    shape: &Shape,
+    opts: &RefineOptions,
+    limit: &MemoryLimit,
 ) -> Result<TriMesh, MeshError> {
     if !(opts.radius.is_finite() && opts.radius > 0.0) {
         return Err(MeshError::InvalidOption {
@@ -92,6 +107,8 @@ pub fn refine_near_point(
             reason: "refinement centre must be finite",
         });
     }
+    let levels = f64::from(opts.levels);
+    limit.check("levels", levels, refined_triangle_estimate(mesh, opts))?;
     let (vertices, base, caps) = mesh.clone().into_parts();
     let n = vertices.len();
     if let Some((t, &index)) = base
@@ -119,6 +136,7 @@ pub fn refine_near_point(
             radius: QUALITY_REACH * radius,
         };
         s = refine_step(s, shape, &marks, &reach, 0)?;
+        limit.check("levels", levels, (s.base.len() + s.hanging.len()) as f64)?;
     }
     let (mut v, mut t, caps) = expand(s);
     if opts.levels > 0 {
@@ -130,6 +148,51 @@ pub fn refine_near_point(
         Some(c) => m.with_caps(c),
         None => Ok(m),
     }
+}
+
+/// An upper estimate of the triangles [`refine_near_point`] makes of `mesh` with `opts`, by one pass
+/// over the input triangles that allocates nothing per triangle.
+///
+/// A triangle of round `r` is split only if it lies within the quality reach (`2 rho_r`, `rho_r =
+/// radius / 2^r`, plus its longest edge) of the centre, or next to one that does. It descends from an
+/// input triangle `t` (distance `d_t` from the centre, longest edge `l_t`, area `A_t`), whose round-`r`
+/// descendants have edges of about `l_t / 2^r` and areas of about `A_t / 4^r`; so `t` counts in round
+/// `r` when `d_t <= 2 rho_r + 2 l_t`, with at most `n_r(t) = min(4^r, 4 pi (2 rho_r + 2 l_t / 2^r)^2
+/// 4^r / A_t)` descendants split: all of them, or those in a disc of the reach plus two edges (four
+/// times the disc's area, for a centre off the surface and for curvature), which is
+/// `4 pi (2 radius + 2 l_t)^2 / A_t` in every round. Each split adds 3 triangles and at most 3 green
+/// halves around it, and a round at most quadruples the mesh:
+/// `T_{r+1} = min(4 T_r, T_r + 6 sum_t n_r(t))`. Tested against the refined counts over random centres,
+/// radii and levels (`crates/mesh/tests/lib.rs`,
+/// `memory_limit::the_refinement_estimate_bounds_the_refined_count`).
+pub fn refined_triangle_estimate(mesh: &TriMesh, opts: &RefineOptions) -> f64 {
+    const ROUNDS: usize = 13;
+    let levels = (opts.levels as usize).min(ROUNDS);
+    // split[r]: the estimated triangles split in round r.
+    let mut split = [0f64; ROUNDS];
+    for k in 0..mesh.num_triangles() {
+        let Some([a, b, c]) = mesh.triangle_points(k) else {
+            continue;
+        };
+        let d = crate::winding::distance_to_triangle(&opts.center, &a, &b, &c);
+        let longest = (a - b).norm().max((b - c).norm()).max((c - a).norm());
+        let area = 0.5 * (b - a).cross(&(c - a)).norm();
+        let disc = QUALITY_REACH * opts.radius + 2.0 * longest;
+        let local = 4.0 * std::f64::consts::PI * disc * disc / area;
+        for (r, slot) in split.iter_mut().enumerate().take(levels) {
+            let scale = f64::from(1u32 << r);
+            if d > QUALITY_REACH * opts.radius / scale + 2.0 * longest {
+                break;
+            }
+            // A degenerate triangle (area 0) counts all its descendants.
+            *slot += (scale * scale).min(local);
+        }
+    }
+    split[..levels]
+        .iter()
+        .fold(mesh.num_triangles() as f64, |t, &n| {
+            (4.0 * t).min(t + 6.0 * n)
+        })
 }
 
 fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {

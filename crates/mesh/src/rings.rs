@@ -15,7 +15,12 @@
 //! Everything is a fixed sequence of floating-point operations: the same input gives the same mesh bit
 //! for bit.
 //!
-//! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`;
+//! The layout (ring positions and point counts, [`ring_layout`]) is made first, at a cost per ring, so
+//! the exact triangle count `2 (V - 2)` is known before any point is placed; a meridian asking for
+//! more rings than the caller's bound is refused before its rings are allocated.
+//!
+//! Tested by: `crates/mesh/tests/lib.rs` (`memory_limit::ring_mesh_counts_are_exact`;
+//! `rim_is_exact_and_no_triangle_straddles_it`;
 //! `anisotropic_rim_layers_are_thin_bands_along_the_rim`; `generation_is_deterministic`).
 
 use crate::Cap;
@@ -65,7 +70,8 @@ fn segment_rings(
     t1: f64,
     s0: f64,
     size: &dyn Fn(f64) -> f64,
-) -> Vec<(f64, f64)> {
+    max_steps: usize,
+) -> Result<Vec<(f64, f64)>, TooManyRings> {
     let dt = (t1 - t0) / SAMPLES as f64;
     let mut ts = Vec::with_capacity(SAMPLES + 1);
     let mut ss = Vec::with_capacity(SAMPLES + 1);
@@ -90,7 +96,11 @@ fn segment_rings(
         us.push(u);
     }
     let total = u;
+    // `as` saturates: an unbounded integral gives usize::MAX steps, refused here.
     let n = (total.round() as usize).max(1);
+    if n > max_steps {
+        return Err(TooManyRings { steps: n });
+    }
     let mut out = Vec::with_capacity(n + 1);
     out.push((t0, s0));
     let mut i = 0usize;
@@ -106,50 +116,79 @@ fn segment_rings(
         ));
     }
     out.push((t1, s));
-    out
+    Ok(out)
 }
 
-/// Generate the ring mesh with uniform target size `h` and an optional rim.
-pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
+/// More ring steps along one meridian segment than the caller's bound: the number asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct TooManyRings {
+    /// Ring steps the size field asks for (saturated at `usize::MAX`).
+    pub steps: usize,
+}
+
+/// The rings of a ring mesh and their point counts, without the points: its cost is per ring, not
+/// per triangle, so the exact triangle count is known before the mesh is built.
+pub(crate) struct RingLayout {
+    /// `(t, s)` of every ring, pole to pole.
+    rings: Vec<(f64, f64)>,
+    /// Index of the rim ring.
+    rim_index: Option<usize>,
+    /// Points of every ring (1 at the poles).
+    counts: Vec<usize>,
+    /// Whether the ring copies the previous ring's points (thin anisotropic rim layers).
+    thin: Vec<bool>,
+}
+
+impl RingLayout {
+    /// Triangles of the mesh: `2 (V - 2)` for the `V` vertices of a closed genus-0 ring mesh (every
+    /// band between rings of `n_a` and `n_b` points has `n_a + n_b` triangles, a pole fan `n`).
+    pub fn triangles(&self) -> u64 {
+        let vertices: u64 = self.counts.iter().map(|&n| n as u64).sum();
+        2 * vertices.saturating_sub(2)
+    }
+}
+
+/// The ring layout with uniform target size `h` and an optional rim, or [`TooManyRings`] when a
+/// meridian segment asks for more than `max_steps` ring steps (checked before the rings are
+/// allocated).
+pub(crate) fn ring_layout(
+    m: &Meridian,
+    h: f64,
+    rim: Option<&Rim>,
+    max_steps: usize,
+) -> Result<RingLayout, TooManyRings> {
     // 1. Ring parameters from pole to pole.
     let mut rings: Vec<(f64, f64)> = Vec::new();
     let mut rim_index = None;
     match rim {
         Some(rim) => {
-            let north_len = segment_rings(m, 0.0, rim.t, 0.0, &|_| 1.0)
+            let north_len = segment_rings(m, 0.0, rim.t, 0.0, &|_| 1.0, max_steps)?
                 .last()
                 .map_or(0.0, |r| r.1);
             let size = |s: f64| h.min(rim.h + rim.rate * (s - north_len).abs());
-            let north = segment_rings(m, 0.0, rim.t, 0.0, &size);
+            let north = segment_rings(m, 0.0, rim.t, 0.0, &size, max_steps)?;
             let s_rim = north.last().map_or(0.0, |r| r.1);
-            let south = segment_rings(m, rim.t, PI, s_rim, &size);
+            let south = segment_rings(m, rim.t, PI, s_rim, &size, max_steps)?;
             rings.extend_from_slice(&north);
             rim_index = Some(rings.len() - 1);
             rings.extend(south.into_iter().skip(1));
         }
-        None => rings = segment_rings(m, 0.0, PI, 0.0, &|_| h),
+        None => rings = segment_rings(m, 0.0, PI, 0.0, &|_| h, max_steps)?,
     }
     let nr = rings.len();
 
-    // 2. Points per ring and vertex positions.
-    let mut vertices = Vec::new();
-    let mut ring_start = Vec::with_capacity(nr);
-    let mut ring_count = Vec::with_capacity(nr);
-    let mut phase = 0.0f64;
+    // 2. Points per ring.
+    let mut counts = Vec::with_capacity(nr);
+    let mut thin_rings = Vec::with_capacity(nr);
     let mut prev_n = 1usize;
     for k in 0..nr {
-        let (t, _) = rings[k];
-        let (r, z) = match (rim, rim_index) {
-            (Some(rim), Some(ri)) if ri == k => (rim.r, rim.z),
-            _ => (m.point)(t),
-        };
-        ring_start.push(vertices.len());
         if k == 0 || k == nr - 1 {
-            vertices.push(Point3::new(0.0, 0.0, z));
-            ring_count.push(1);
+            counts.push(1);
+            thin_rings.push(false);
             prev_n = 1;
             continue;
         }
+        let r = ring_point(m, rim, rim_index, &rings, k).0;
         let hloc = (0.5 * (rings[k + 1].1 - rings[k - 1].1)).max(rim.map_or(0.0, |r| r.azimuthal));
         let mut n = ((2.0 * PI * r / hloc).round() as usize).max(3);
         // Thin rim layers keep the previous ring's points (same count, same azimuths) where a
@@ -163,7 +202,60 @@ pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
             && sag > THIN_SAG * (rings[k].1 - rings[k - 1].1);
         if thin {
             n = prev_n;
-        } else {
+        }
+        counts.push(n);
+        thin_rings.push(thin);
+        prev_n = n;
+    }
+    Ok(RingLayout {
+        rings,
+        rim_index,
+        counts,
+        thin: thin_rings,
+    })
+}
+
+/// `(r, z)` of ring `k`: the rim's exact values on the rim ring, else the meridian's.
+fn ring_point(
+    m: &Meridian,
+    rim: Option<&Rim>,
+    rim_index: Option<usize>,
+    rings: &[(f64, f64)],
+    k: usize,
+) -> (f64, f64) {
+    match (rim, rim_index) {
+        (Some(rim), Some(ri)) if ri == k => (rim.r, rim.z),
+        _ => (m.point)(rings[k].0),
+    }
+}
+
+/// Generate the ring mesh of `layout` (made by [`ring_layout`] with the same meridian and rim).
+pub(crate) fn ring_mesh(m: &Meridian, rim: Option<&Rim>, layout: &RingLayout) -> RingMesh {
+    let RingLayout {
+        rings,
+        rim_index,
+        counts,
+        thin,
+    } = layout;
+    let (rim_index, nr) = (*rim_index, rings.len());
+
+    // 2. Vertex positions.
+    let mut vertices = Vec::with_capacity(counts.iter().sum());
+    let mut ring_start = Vec::with_capacity(nr);
+    let mut ring_count = Vec::with_capacity(nr);
+    let mut phase = 0.0f64;
+    let mut prev_n = 1usize;
+    for k in 0..nr {
+        let (r, z) = ring_point(m, rim, rim_index, rings, k);
+        ring_start.push(vertices.len());
+        if k == 0 || k == nr - 1 {
+            vertices.push(Point3::new(0.0, 0.0, z));
+            ring_count.push(1);
+            prev_n = 1;
+            continue;
+        }
+        let n = counts[k];
+        if !thin[k] {
             phase += PI / n.max(prev_n) as f64;
         }
         for j in 0..n {
@@ -175,7 +267,7 @@ pub(crate) fn ring_mesh(m: &Meridian, h: f64, rim: Option<&Rim>) -> RingMesh {
     }
 
     // 3. Zip consecutive rings.
-    let mut triangles = Vec::new();
+    let mut triangles = Vec::with_capacity(usize::try_from(layout.triangles()).unwrap_or(0));
     let mut caps = Vec::new();
     for k in 0..nr - 1 {
         let cap = match rim_index {

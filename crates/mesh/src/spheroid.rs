@@ -5,11 +5,14 @@
 //! `rings.rs`). Normals point outward; lengths in particle radii. The shipped `meshes/spheroid_a1_c2_l3.stl`
 //! has `a = 1`, `c = 2` (aspect ratio 2).
 //!
+//! Memory: the triangle count (which grows as the area, `a` and `c` up to 1e6) is counted exactly
+//! before the mesh is built, and a mesh above the limit is refused ([`crate::budget`]).
+//!
 //! Tested by: `crates/mesh/tests/lib.rs` (`spheroid_area_converges_at_order_2`).
 
-use crate::janus::{check_ring_level, ring_edge_length};
+use crate::janus::{bounded_layout, check_ring_level, ring_edge_length};
 use crate::rings::{ring_mesh, Meridian};
-use crate::{MeshError, TriMesh};
+use crate::{MemoryLimit, MeshError, TriMesh};
 
 /// Options for [`spheroid`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,8 +36,14 @@ impl Default for SpheroidOptions {
     }
 }
 
-/// A spheroid mesh (see the module doc).
+/// A spheroid mesh (see the module doc), within the default [`MemoryLimit`].
 pub fn spheroid(opts: &SpheroidOptions) -> Result<TriMesh, MeshError> {
+    spheroid_within(opts, &MemoryLimit::default())
+}
+
+/// [`spheroid()`] within `limit`: its exact triangle count is counted first, and a mesh above the
+/// limit is [`MeshError::TooLarge`] naming the larger semi-axis.
+pub fn spheroid_within(opts: &SpheroidOptions, limit: &MemoryLimit) -> Result<TriMesh, MeshError> {
     let (a, c) = (opts.equatorial, opts.polar);
     for (name, v) in [("equatorial", a), ("polar", c)] {
         if !(v.is_finite() && v > 0.0 && v <= 1e6) {
@@ -52,7 +61,13 @@ pub fn spheroid(opts: &SpheroidOptions) -> Result<TriMesh, MeshError> {
         point: &point,
         speed: &speed,
     };
-    let rm = ring_mesh(&m, ring_edge_length(opts.level), None);
+    let (option, value) = if a >= c {
+        ("equatorial", a)
+    } else {
+        ("polar", c)
+    };
+    let layout = bounded_layout(&m, ring_edge_length(opts.level), None, limit, option, value)?;
+    let rm = ring_mesh(&m, None, &layout);
     TriMesh::new(rm.vertices, rm.triangles)
 }
 

@@ -7,12 +7,16 @@
 //! (three or more uses), non-manifold vertices (the triangles around a vertex form more than one fan: two
 //! surfaces touching at a point), orientation (propagated across two-use edges; the triangles that disagree with
 //! the majority of their component are reported as flipped; a contradiction means non-orientable),
-//! number of connected components, and, for a closed consistently oriented surface, inward normals
-//! (negative signed volume). Normals must point OUT of the body.
+//! number of connected components, where several are allowed whether one lies inside another (a
+//! vertex of one inside the other by the winding number: overlapping or nested bodies, whose volume
+//! would count the shared part twice; see `winding::first_overlap` for the candidates tested), and,
+//! for a closed consistently oriented surface, inward normals (negative signed volume). Normals must
+//! point OUT of the body.
 //!
 //! Tested by: `crates/mesh/tests/lib.rs` (`every_problem_is_collected`; `degenerate_triangle`;
 //! `duplicated_triangle`; `all_flipped_is_inward`: inward normals;
-//! `non_manifold_vertex::two_spheres_touching_at_one_vertex`).
+//! `non_manifold_vertex::two_spheres_touching_at_one_vertex`;
+//! `overlapping_components::interpenetrating_or_nested_spheres_are_refused`).
 
 use crate::geometry::bbox_diagonal;
 use crate::topology::{components, edge_uses, propagate_orientation, vertex_fans};
@@ -221,6 +225,20 @@ pub fn validate(mesh: &TriMesh, opts: &ValidateOptions) -> ValidationReport {
             components: ncomp,
             first_triangles,
         });
+    }
+
+    // Components that are separate bodies: none inside another (allowed components only; a single
+    // one expected is already an error).
+    if ncomp > 1 && !opts.expect_single_component && closed && oriented {
+        if let Some(o) = crate::winding::first_overlap(mesh, &comp, ncomp) {
+            let first = |c: usize| comp.iter().position(|&x| x == Some(c)).unwrap_or(0);
+            errors.push(MeshError::OverlappingComponents {
+                inner: first(o.inner),
+                outer: first(o.outer),
+                vertex: o.vertex,
+                winding: o.winding,
+            });
+        }
     }
 
     let mut outward = false;

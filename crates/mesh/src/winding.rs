@@ -165,6 +165,104 @@ pub fn check_in_fluid(mesh: &TriMesh, p: &Point3<f64>) -> Result<(), MeshError> 
     })
 }
 
+/// Solid angles one overlap check of [`first_overlap`] may evaluate (about a second of work): past it
+/// only the vertices nearest the other component's centre are tested.
+pub const OVERLAP_WORK: usize = 200_000_000;
+
+/// A vertex of one component inside another ([`first_overlap`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Overlap {
+    /// The component holding the vertex.
+    pub inner: usize,
+    /// The component it lies in.
+    pub outer: usize,
+    /// The vertex.
+    pub vertex: usize,
+    /// The outer component's winding number about it.
+    pub winding: f64,
+}
+
+/// The first vertex of one closed component that lies inside another (winding number of the other
+/// above 1/2 in magnitude), components numbered as `component` numbers the triangles. Only vertices
+/// inside the other component's bounding box are candidates, nearest its vertex centroid first; at
+/// most [`OVERLAP_WORK`] solid angles are evaluated per pair of components, so an overlap that holds
+/// none of the candidates tested (a sliver between vertices, or one reached only past the work bound)
+/// is not found.
+pub(crate) fn first_overlap(
+    mesh: &TriMesh,
+    component: &[Option<usize>],
+    ncomp: usize,
+) -> Option<Overlap> {
+    let v = mesh.vertices();
+    let tris = mesh.triangles();
+    let mut faces: Vec<Vec<usize>> = vec![Vec::new(); ncomp];
+    let mut owner: Vec<Option<usize>> = vec![None; v.len()];
+    for (t, c) in component.iter().enumerate() {
+        let (Some(c), Some(tri)) = (*c, tris.get(t)) else {
+            continue;
+        };
+        faces[c].push(t);
+        for &i in tri {
+            owner[i] = Some(c);
+        }
+    }
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); ncomp];
+    for (i, o) in owner.iter().enumerate() {
+        if let Some(c) = o {
+            members[*c].push(i);
+        }
+    }
+    let boxes: Vec<([f64; 3], [f64; 3], Point3<f64>)> = members
+        .iter()
+        .map(|m| {
+            let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            let mut sum = Vector3::zeros();
+            for &i in m {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(v[i][k]);
+                    hi[k] = hi[k].max(v[i][k]);
+                }
+                sum += v[i].coords;
+            }
+            (lo, hi, Point3::from(sum / m.len().max(1) as f64))
+        })
+        .collect();
+    for outer in 0..ncomp {
+        let (lo, hi, centre) = boxes[outer];
+        let winding = |p: &Point3<f64>| {
+            let omega: f64 = faces[outer]
+                .iter()
+                .map(|&t| {
+                    let [a, b, c] = tris[t].map(|i| (v[i] - p).normalize());
+                    solid_angle(&a, &b, &c)
+                })
+                .sum();
+            omega / (4.0 * std::f64::consts::PI)
+        };
+        let budget = (OVERLAP_WORK / faces[outer].len().max(1)).max(1);
+        for inner in (0..ncomp).filter(|&c| c != outer) {
+            let mut candidates: Vec<(f64, usize)> = members[inner]
+                .iter()
+                .filter(|&&i| (0..3).all(|k| v[i][k] >= lo[k] && v[i][k] <= hi[k]))
+                .map(|&i| ((v[i] - centre).norm(), i))
+                .collect();
+            candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            for &(_, vertex) in candidates.iter().take(budget) {
+                let w = winding(&v[vertex]);
+                if w.abs() > 0.5 {
+                    return Some(Overlap {
+                        inner,
+                        outer,
+                        vertex,
+                        winding: w,
+                    });
+                }
+            }
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used)]

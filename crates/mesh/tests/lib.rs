@@ -1228,3 +1228,291 @@ mod non_manifold_vertex {
         }
     }
 }
+
+/// A seeded linear congruential generator (Knuth's MMIX constants) for the random-box tests.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+
+    fn below(&mut self, n: u32) -> u32 {
+        ((self.next() * f64::from(n)) as u32).min(n - 1)
+    }
+}
+
+/// The memory limit of the generators (`janus_mesh::budget`).
+mod memory_limit {
+    use super::*;
+    use janus_mesh::budget::BYTES_PER_TRIANGLE;
+    use nalgebra::Point3;
+
+    /// A limit of exactly `triangles` triangles.
+    fn limit_of(triangles: usize) -> MemoryLimit {
+        MemoryLimit::from_bytes(triangles as u64 * BYTES_PER_TRIANGLE)
+    }
+
+    /// The layout pass counts the triangles of the ring meshes exactly: a limit of the mesh's own
+    /// count passes, one triangle less is refused with that count, over random Janus spheres (balance,
+    /// level, grading, rate, rim layers) and spheroids.
+    #[test]
+    fn ring_mesh_counts_are_exact() {
+        let mut rng = Lcg(22);
+        for case in 0..40 {
+            let chi = rng.range(-0.95, 0.95);
+            let level = rng.below(5);
+            let mut opts = JanusOptions::new(chi, level).with_grading(rng.range(1.0, 30.0));
+            opts.grading_rate = rng.range(0.1, 2.0);
+            opts.anisotropic = case % 3 == 0;
+            let Ok(m) = janus_sphere(&opts) else {
+                // Rim layers too thin for a small rim are refused whatever the limit.
+                assert!(opts.anisotropic, "{opts:?}");
+                continue;
+            };
+            let n = m.num_triangles();
+            assert_eq!(janus_sphere_within(&opts, &limit_of(n)).unwrap(), m);
+            match janus_sphere_within(&opts, &limit_of(n - 1)) {
+                Err(MeshError::TooLarge {
+                    option, triangles, ..
+                }) => {
+                    assert_eq!(triangles, n as u64, "{opts:?}");
+                    assert_eq!(
+                        option,
+                        if opts.grading > 1.0 {
+                            "grading"
+                        } else {
+                            "level"
+                        }
+                    );
+                }
+                other => panic!("{opts:?}: {other:?}"),
+            }
+        }
+        for _ in 0..20 {
+            let opts = SpheroidOptions {
+                equatorial: rng.range(0.2, 3.0),
+                polar: rng.range(0.2, 3.0),
+                level: rng.below(5),
+            };
+            let m = spheroid(&opts).unwrap();
+            let n = m.num_triangles();
+            assert_eq!(spheroid_within(&opts, &limit_of(n)).unwrap(), m);
+            assert!(
+                matches!(
+                    spheroid_within(&opts, &limit_of(n - 1)),
+                    Err(MeshError::TooLarge { triangles, .. }) if triangles == n as u64
+                ),
+                "{opts:?}"
+            );
+        }
+    }
+
+    /// The estimate of a local refinement bounds the refined count from above (and a limit of the
+    /// estimate lets the refinement through), over random centres on and off the surface, radii and
+    /// levels, on Janus spheres, icospheres and spheroids.
+    #[test]
+    fn the_refinement_estimate_bounds_the_refined_count() {
+        let mut rng = Lcg(2022);
+        for case in 0..48 {
+            let (mesh, shape) = match case % 3 {
+                0 => {
+                    let chi = rng.range(-0.9, 0.9);
+                    let level = 1 + rng.below(3);
+                    let m = janus_sphere(&JanusOptions::new(chi, level).with_grading(2.0)).unwrap();
+                    (m, Shape::JanusSphere { chi })
+                }
+                1 => {
+                    let level = rng.below(3);
+                    let m = sphere(&SphereOptions {
+                        kind: SphereKind::Icosahedron,
+                        level,
+                    })
+                    .unwrap();
+                    (m, Shape::Sphere)
+                }
+                _ => {
+                    let (a, c) = (rng.range(0.5, 2.0), rng.range(0.5, 2.0));
+                    let m = spheroid(&SpheroidOptions {
+                        equatorial: a,
+                        polar: c,
+                        level: 1 + rng.below(2),
+                    })
+                    .unwrap();
+                    let shape = Shape::Spheroid {
+                        equatorial: a,
+                        polar: c,
+                    };
+                    (m, shape)
+                }
+            };
+            let (t, p) = (rng.range(0.0, PI), rng.range(0.0, 2.0 * PI));
+            let dir = Point3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos());
+            let center = shape.project(&dir) * rng.range(0.9, 1.2);
+            let opts = RefineOptions {
+                center,
+                radius: 10f64.powf(rng.range(-2.0, 0.3)),
+                levels: rng.below(9),
+            };
+            let estimate = refined_triangle_estimate(&mesh, &opts);
+            let refined = refine_near_point(&mesh, &shape, &opts).unwrap();
+            let n = refined.num_triangles() as f64;
+            assert!(estimate >= n, "{case}: {opts:?}: estimate {estimate} < {n}");
+            assert!(estimate <= mesh.num_triangles() as f64 * 4f64.powi(opts.levels as i32));
+            let limit = limit_of(estimate.ceil() as usize);
+            assert_eq!(
+                refine_near_point_within(&mesh, &shape, &opts, &limit).unwrap(),
+                refined
+            );
+        }
+    }
+
+    /// The sizes that exhausted memory are refused at once with the default limit (8 GB), the error
+    /// naming the option, its value, the count and the bytes: a grading of 1e6 (inside its range
+    /// [1, 1e6]), twelve rounds of refinement over the whole level-8 sphere, a spheroid of semi-axes
+    /// 1e6.
+    #[test]
+    fn meshes_above_the_limit_are_refused_before_they_are_built() {
+        let e = janus_sphere(&JanusOptions::new(0.3, 3).with_grading(1e6)).unwrap_err();
+        let MeshError::TooLarge {
+            option,
+            value,
+            triangles,
+            bytes,
+            limit,
+        } = e.clone()
+        else {
+            panic!("{e:?}");
+        };
+        assert_eq!((option, value, limit), ("grading", 1e6, 8_000_000_000));
+        assert!(triangles > 20_000_000 && bytes == triangles * BYTES_PER_TRIANGLE);
+        let text = e.to_string();
+        assert!(
+            text.contains("grading = 1000000") && text.contains("8.000 GB"),
+            "{text}"
+        );
+        assert!(text.contains(&triangles.to_string()), "{text}");
+
+        let m = sphere(&SphereOptions {
+            kind: SphereKind::Icosahedron,
+            level: 8,
+        })
+        .unwrap();
+        let opts = RefineOptions {
+            center: Point3::new(0.0, 0.0, 1.0),
+            radius: 100.0,
+            levels: 12,
+        };
+        match refine_near_point(&m, &Shape::Sphere, &opts) {
+            Err(MeshError::TooLarge {
+                option: "levels",
+                value,
+                triangles,
+                ..
+            }) => {
+                assert_eq!(value, 12.0);
+                // Every triangle split in every round whose radius (halved each round) covers the
+                // sphere, seven rounds.
+                assert!(triangles >= 1_310_720 * 4u64.pow(7), "{triangles}");
+            }
+            other => panic!("{other:?}"),
+        }
+
+        let big = SpheroidOptions {
+            equatorial: 1e6,
+            polar: 1e5,
+            level: 8,
+        };
+        assert!(matches!(
+            spheroid(&big),
+            Err(MeshError::TooLarge {
+                option: "equatorial",
+                value,
+                ..
+            }) if value == 1e6
+        ));
+        // The level-8 uniform meshes stay far inside the default limit.
+        assert!(janus_sphere(&JanusOptions::new(0.3, 8)).is_ok());
+    }
+}
+
+/// Components of a mesh that overlap (`validate` with several components allowed).
+mod overlapping_components {
+    use super::*;
+
+    /// Two icospheres of level 3, radii `r1` and `r2`, centres `d` apart along a random direction.
+    fn two_spheres(r2: f64, d: f64, dir: [f64; 3]) -> TriMesh {
+        let s = sphere(&SphereOptions {
+            kind: SphereKind::Icosahedron,
+            level: 3,
+        })
+        .unwrap();
+        let n = s.num_vertices();
+        let mut v: Vec<_> = s.vertices().to_vec();
+        v.extend(s.vertices().iter().map(|p| {
+            nalgebra::Point3::new(
+                r2 * p.x + d * dir[0],
+                r2 * p.y + d * dir[1],
+                r2 * p.z + d * dir[2],
+            )
+        }));
+        let mut t = s.triangles().to_vec();
+        t.extend(s.triangles().iter().map(|tri| tri.map(|i| i + n)));
+        TriMesh::new(v, t).unwrap()
+    }
+
+    fn allowed() -> ValidateOptions {
+        ValidateOptions {
+            expect_single_component: false,
+            ..Default::default()
+        }
+    }
+
+    /// Interpenetrating (overlap at least 0.2) or nested spheres are an error naming both components;
+    /// separate ones (a gap of at least 0.05) pass, over random radii, distances and directions.
+    #[test]
+    fn interpenetrating_or_nested_spheres_are_refused() {
+        let mut rng = Lcg(15);
+        for case in 0..24 {
+            let r2 = rng.range(0.3, 1.0);
+            let (t, p) = (rng.range(0.0, PI), rng.range(0.0, 2.0 * PI));
+            let dir = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+            let overlap = case % 2 == 0;
+            let d = if overlap {
+                rng.range(0.0, 1.0 + r2 - 0.2)
+            } else {
+                rng.range(1.0 + r2 + 0.05, 5.0)
+            };
+            let m = two_spheres(r2, d, dir);
+            let report = validate(&m, &allowed());
+            assert_eq!(report.components, 2);
+            if overlap {
+                let [MeshError::OverlappingComponents {
+                    inner,
+                    outer,
+                    winding,
+                    ..
+                }] = report.errors.as_slice()
+                else {
+                    panic!("r2 {r2} d {d}: {:?}", report.errors);
+                };
+                let mut pair = [*inner, *outer];
+                pair.sort_unstable();
+                assert_eq!(pair, [0, 1280], "r2 {r2} d {d}");
+                assert!((winding - 1.0).abs() < 1e-9, "{winding}");
+                let text = report.errors[0].to_string();
+                assert!(text.contains("triangle 0") && text.contains("triangle 1280"));
+            } else {
+                assert!(report.is_valid(), "r2 {r2} d {d}: {:?}", report.errors);
+            }
+        }
+    }
+}

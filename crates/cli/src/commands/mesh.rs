@@ -2,18 +2,23 @@
 //!
 //! Conventions (those of `janus-mesh`): radius 1, Janus axis `+z`, rim `z = -chi`, normals point out of
 //! the body. Output files are written atomically and never over an existing file without `--force`.
+//! The generators count (or, for local refinement, estimate from above) the triangles before they
+//! build the mesh, and refuse one above `--max-memory` (`janus_mesh::budget`), naming the option.
+//! `info --allow-components` accepts separate bodies only: a component inside another (overlapping
+//! or nested) is an error, whose volume would count the shared part twice.
 //! `info` exits 0 for a valid closed outward mesh, 1 when the file has problems (one line per problem
 //! on stderr, or all of them in the `errors` array with `--json`), 2 on usage errors (a negative or NaN
 //! `--weld-tolerance`) and unreadable files. With `--fix-orientation` the status is that of the written
 //! file: 0 when the repaired mesh is valid, though the input's problems are still listed.
 
+use crate::args::MemoryLimit;
 use crate::output::OutputFile;
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use janus_mesh::{
-    fix_orientation, janus_sphere, msh_string, read_msh, read_stl, refine_near_point, sphere,
-    spheroid, stl_bytes, validate, JanusOptions, MeshError, QuadMesh, RefineOptions, Shape,
-    SphereKind, SphereOptions, SpheroidOptions, StlFormat, StlReadOptions, TriMesh,
+    fix_orientation, janus_sphere_within, msh_string, read_msh, read_stl, refine_near_point_within,
+    sphere, spheroid_within, stl_bytes, validate, JanusOptions, MeshError, QuadMesh, RefineOptions,
+    Shape, SphereKind, SphereOptions, SpheroidOptions, StlFormat, StlReadOptions, TriMesh,
     ValidateOptions,
 };
 use serde::Serialize;
@@ -55,9 +60,17 @@ pub struct OutputArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+    /// The memory the mesh may need (its triangle count is estimated first, about 400 bytes each).
+    #[command(flatten)]
+    pub memory: MemoryLimit,
 }
 
 impl OutputArgs {
+    /// The library's memory limit of `--max-memory`.
+    fn limit(&self) -> Result<janus_mesh::MemoryLimit> {
+        Ok(janus_mesh::MemoryLimit::from_bytes(self.memory.bytes()?))
+    }
+
     /// The checked output file, its format flags checked with it, before any mesh is generated.
     fn check(&self) -> Result<OutputFile> {
         if is_msh(&self.out) {
@@ -98,8 +111,31 @@ fn parse_point(s: &str) -> std::result::Result<[f64; 3], String> {
     }
 }
 
+/// A mesh refused for its size, in the options' command-line names.
+fn too_large(e: MeshError) -> anyhow::Error {
+    match &e {
+        MeshError::TooLarge { option, .. } => {
+            let flag = match *option {
+                "grading" => "--grading",
+                "levels" => "--refine-levels (with --refine-radius)",
+                "level" => "--level",
+                "equatorial" => "--equatorial",
+                "polar" => "--polar",
+                _ => "the mesh options",
+            };
+            anyhow::anyhow!("{flag}: {e}; pass --max-memory GB to raise the limit")
+        }
+        _ => e.into(),
+    }
+}
+
 impl RefineArgs {
-    fn apply(&self, mesh: TriMesh, shape: &Shape) -> Result<TriMesh> {
+    fn apply(
+        &self,
+        mesh: TriMesh,
+        shape: &Shape,
+        limit: &janus_mesh::MemoryLimit,
+    ) -> Result<TriMesh> {
         match self.refine_at {
             None => Ok(mesh),
             Some([x, y, z]) => {
@@ -109,7 +145,7 @@ impl RefineArgs {
                     ..RefineOptions::default()
                 };
                 (opts.center.x, opts.center.y, opts.center.z) = (x, y, z);
-                Ok(refine_near_point(&mesh, shape, &opts)?)
+                refine_near_point_within(&mesh, shape, &opts, limit).map_err(too_large)
             }
         }
     }
@@ -194,6 +230,7 @@ pub fn run(cmd: MeshCommand) -> Result<ExitCode> {
 
 fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
     let file = a.output.check()?;
+    let limit = a.output.limit()?;
     let (mesh, shape) = match a.janus_chi {
         Some(chi) => {
             if a.kind.is_some() {
@@ -205,7 +242,10 @@ fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
             if let Some(g) = a.grading {
                 opts = opts.with_grading(g);
             }
-            (janus_sphere(&opts)?, Shape::JanusSphere { chi })
+            (
+                janus_sphere_within(&opts, &limit).map_err(too_large)?,
+                Shape::JanusSphere { chi },
+            )
         }
         None => {
             if a.grading.is_some() {
@@ -224,22 +264,27 @@ fn run_sphere(a: &SphereArgs) -> Result<ExitCode> {
             )
         }
     };
-    let mesh = a.refine.apply(mesh, &shape)?;
+    let mesh = a.refine.apply(mesh, &shape, &limit)?;
     write_mesh(&mesh, &shape, &a.output, &file)
 }
 
 fn run_spheroid(a: &SpheroidArgs) -> Result<ExitCode> {
     let file = a.output.check()?;
-    let mesh = spheroid(&SpheroidOptions {
-        equatorial: a.equatorial,
-        polar: a.polar,
-        level: a.level,
-    })?;
+    let limit = a.output.limit()?;
+    let mesh = spheroid_within(
+        &SpheroidOptions {
+            equatorial: a.equatorial,
+            polar: a.polar,
+            level: a.level,
+        },
+        &limit,
+    )
+    .map_err(too_large)?;
     let shape = Shape::Spheroid {
         equatorial: a.equatorial,
         polar: a.polar,
     };
-    let mesh = a.refine.apply(mesh, &shape)?;
+    let mesh = a.refine.apply(mesh, &shape, &limit)?;
     write_mesh(&mesh, &shape, &a.output, &file)
 }
 
@@ -437,7 +482,7 @@ fn print_text(info: &InfoJson) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use janus_mesh::read_stl_bytes;
+    use janus_mesh::{janus_sphere, read_stl_bytes};
 
     fn output(out: PathBuf) -> OutputArgs {
         OutputArgs {
@@ -445,6 +490,7 @@ mod tests {
             ascii: false,
             out,
             force: false,
+            memory: MemoryLimit::default(),
         }
     }
 
@@ -542,5 +588,122 @@ mod tests {
         let mut a = info(PathBuf::from(mesh));
         a.weld_tolerance = 0.0;
         assert_eq!(run_info(&a).unwrap(), ExitCode::SUCCESS);
+    }
+
+    /// Two level-3 icospheres, the second shifted by `d` along x.
+    fn two_spheres(d: f64) -> TriMesh {
+        let s = sphere(&SphereOptions {
+            kind: SphereKind::Icosahedron,
+            level: 3,
+        })
+        .unwrap();
+        let n = s.num_vertices();
+        let mut v = s.vertices().to_vec();
+        v.extend(s.vertices().iter().map(|p| {
+            let mut q = *p;
+            q.x += d;
+            q
+        }));
+        let mut t = s.triangles().to_vec();
+        t.extend(s.triangles().iter().map(|tri| tri.map(|i| i + n)));
+        TriMesh::new(v, t).unwrap()
+    }
+
+    #[test]
+    fn info_refuses_overlapping_components_even_when_components_are_allowed() {
+        let dir = tempfile::tempdir().unwrap();
+        for (d, status) in [
+            (0.93, ExitCode::from(1)),
+            (0.37, ExitCode::from(1)),
+            (2.5, ExitCode::SUCCESS),
+        ] {
+            let file = dir.path().join(format!("two_{d}.stl"));
+            std::fs::write(
+                &file,
+                stl_bytes(&two_spheres(d), StlFormat::Binary).unwrap(),
+            )
+            .unwrap();
+            let mut a = info(file);
+            a.allow_components = true;
+            assert_eq!(run_info(&a).unwrap(), status, "d = {d}");
+            let mesh = read_stl(&a.file, &StlReadOptions::default()).unwrap();
+            let report = validate(
+                &mesh,
+                &ValidateOptions {
+                    expect_single_component: false,
+                    ..Default::default()
+                },
+            );
+            let overlaps = report
+                .errors
+                .iter()
+                .filter(|e| matches!(e, MeshError::OverlappingComponents { .. }))
+                .count();
+            assert_eq!(
+                overlaps,
+                usize::from(status != ExitCode::SUCCESS),
+                "d = {d}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_mesh_beyond_the_memory_limit_is_refused_naming_the_option() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("big.stl");
+        let janus = |grading: f64| SphereArgs {
+            level: 3,
+            kind: None,
+            janus_chi: Some(0.3),
+            grading: Some(grading),
+            refine: RefineArgs {
+                refine_at: None,
+                refine_radius: 0.5,
+                refine_levels: 3,
+            },
+            output: output(out.clone()),
+        };
+        // A grading inside its documented range [1, 1e6].
+        let e = run_sphere(&janus(1e6)).unwrap_err().to_string();
+        assert!(
+            e.contains("--grading")
+                && e.contains("grading = 1000000")
+                && e.contains("--max-memory"),
+            "{e}"
+        );
+        // The whole level-8 sphere refined twelve times.
+        let mut refined = janus(1.0);
+        refined.janus_chi = None;
+        refined.grading = None;
+        refined.level = 8;
+        refined.refine = RefineArgs {
+            refine_at: Some([0.0, 0.0, 1.0]),
+            refine_radius: 100.0,
+            refine_levels: 12,
+        };
+        let e = run_sphere(&refined).unwrap_err().to_string();
+        assert!(
+            e.contains("--refine-levels") && e.contains("levels = 12"),
+            "{e}"
+        );
+        // A spheroid of semi-axes 1e6 (inside their range).
+        let big = SpheroidArgs {
+            level: 8,
+            equatorial: 1e6,
+            polar: 2.0,
+            refine: refined.refine.clone(),
+            output: output(out.clone()),
+        };
+        let e = run_spheroid(&big).unwrap_err().to_string();
+        assert!(e.contains("--equatorial") && e.contains("1000000"), "{e}");
+        // --max-memory lowers the limit: the default level-3 Janus sphere (1,000 triangles) needs
+        // 0.4 MB.
+        let mut small = janus(1.0);
+        small.output.memory.max_memory_gb = 1e-4;
+        let e = run_sphere(&small).unwrap_err().to_string();
+        assert!(e.contains("--level") && e.contains("0.000 GB"), "{e}");
+        assert!(!out.exists());
+        small.output.memory.max_memory_gb = 1e-2;
+        assert_eq!(run_sphere(&small).unwrap(), ExitCode::SUCCESS);
     }
 }
