@@ -4,6 +4,12 @@
 //! the result's or 1). An argument of one element is kept as that number; the others are copied
 //! once, in C order, so that the work runs without the GIL on plain slices.
 //!
+//! Memory: before anything is copied or computed, the result's elements (a product that may
+//! overflow) times [`BYTES_PER_ELEMENT`] plus 8 bytes per copied argument is checked against
+//! [`memory_limit`], half the physical memory; a larger result raises `MemoryError` naming the shape
+//! (a broadcast of `(100000, 1)` against `(1, 100000)`: 1e10 elements, 5.3 TB), so the interpreter is
+//! never aborted by a failed allocation.
+//!
 //! Every array argument arrives through [`Aligned`] (or [`F64Arg`]): numpy may hand over an array
 //! whose data are not aligned to its item size (a view at an odd byte offset, a buffer received from
 //! another process by dask or multiprocessing), which an ndarray view refuses (it panics); such an
@@ -15,6 +21,7 @@ use numpy::{
     AllowTypeChange, Element, PyArray, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArray,
     PyUntypedArrayMethods,
 };
+use pyo3::exceptions::PyMemoryError;
 use pyo3::prelude::*;
 use pyo3::Borrowed;
 use std::ops::Deref;
@@ -125,11 +132,69 @@ pub fn broadcast_shape(names: &[&str], shapes: &[Vec<usize>]) -> PyResult<Vec<us
     Ok(out)
 }
 
-/// Broadcast the named arguments together: the shape and one [`Column`] per argument.
+/// Bytes a broadcasting function holds per result element besides its copied arguments: the
+/// element's `Result` (a value or the crates' error), the values gathered from it, and the output
+/// arrays (up to six), with room to spare.
+pub const BYTES_PER_ELEMENT: u64 = 512;
+
+/// The limit where the physical memory is unknown (not Linux): 8 GB.
+const FALLBACK_LIMIT: u64 = 8_000_000_000;
+
+/// The most bytes a broadcast result may need: half the physical memory (`MemTotal` of
+/// `/proc/meminfo`), or 8 GB where that cannot be read.
+pub fn memory_limit() -> u64 {
+    let total_kb = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find_map(|l| l.strip_prefix("MemTotal:"))
+                .and_then(|rest| {
+                    rest.trim()
+                        .trim_end_matches("kB")
+                        .trim()
+                        .parse::<u64>()
+                        .ok()
+                })
+        });
+    match total_kb {
+        Some(kb) if kb > 0 => kb.saturating_mul(1024) / 2,
+        _ => FALLBACK_LIMIT,
+    }
+}
+
+/// `MemoryError` unless the result of `shape`, with `copied` arguments copied per element, fits
+/// [`memory_limit`] (see the module doc).
+pub fn check_result_memory(shape: &[usize], copied: usize) -> PyResult<()> {
+    let elements = shape.iter().try_fold(1u64, |n, &k| n.checked_mul(k as u64));
+    let per_element = BYTES_PER_ELEMENT + 8 * copied as u64;
+    let bytes = elements.and_then(|n| n.checked_mul(per_element));
+    let limit = memory_limit();
+    match (elements, bytes) {
+        (Some(_), Some(b)) if b <= limit => Ok(()),
+        _ => {
+            let count = elements.map_or_else(|| "more than 2^64".to_string(), |n| format!("{n}"));
+            let need = bytes.map_or_else(
+                || "more than 1.8e10 GB".to_string(),
+                |b| format!("{:.3} GB", b as f64 / 1e9),
+            );
+            Err(PyMemoryError::new_err(format!(
+                "the broadcast result of shape {shape:?} has {count} elements and needs an \
+                 estimated {need}, above the limit of {:.3} GB (half the physical memory): \
+                 compute it in smaller blocks",
+                limit as f64 / 1e9
+            )))
+        }
+    }
+}
+
+/// Broadcast the named arguments together: the shape and one [`Column`] per argument, after
+/// [`check_result_memory`].
 pub fn broadcast(args: &[(&str, ArrayViewD<'_, f64>)]) -> PyResult<(Vec<usize>, Vec<Column>)> {
     let names: Vec<&str> = args.iter().map(|a| a.0).collect();
     let shapes: Vec<Vec<usize>> = args.iter().map(|a| a.1.shape().to_vec()).collect();
     let shape = broadcast_shape(&names, &shapes)?;
+    let copied = args.iter().filter(|a| a.1.len() != 1).count();
+    check_result_memory(&shape, copied)?;
     let mut cols = Vec::with_capacity(args.len());
     for (name, view) in args {
         if view.len() == 1 {
