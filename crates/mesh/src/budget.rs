@@ -19,10 +19,11 @@
 //!   rings is bounded by the limit before the rings are allocated: a closed ring mesh has at least 6
 //!   triangles per interior ring);
 //! - subdivided spheres ([`crate::sphere()`]): exact, `20 * 4^L` or `8 * 4^L`, at most 1,310,720;
-//! - local refinement ([`crate::refine_near_point`]): an upper estimate before the first round, from
-//!   the input triangles within each round's reach of the centre (each splits into at most `4^r`
-//!   triangles by round `r`), and the actual count after every round, so that a mesh the estimate
-//!   misjudged still stops within a factor 4 of the limit.
+//! - local refinement ([`crate::refine_near_point`]): an upper estimate before the first round
+//!   ([`crate::refined_triangle_estimate`]: the input triangles within each round's reach of the
+//!   centre, at most `4^r` descendants each and at most those in the reach's disc), and the actual
+//!   count after every round, so that a mesh the estimate misjudged still stops within a factor 4 of
+//!   the limit.
 //!
 //! Tested by: `crates/mesh/tests/lib.rs` (`memory_limit::ring_mesh_counts_are_exact`,
 //! `memory_limit::the_refinement_estimate_bounds_the_refined_count`,

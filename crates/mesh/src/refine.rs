@@ -157,19 +157,21 @@ pub fn refine_near_point_within(
 /// radius / 2^r`, plus its longest edge) of the centre, or next to one that does. It descends from an
 /// input triangle `t` (distance `d_t` from the centre, longest edge `l_t`, area `A_t`), whose round-`r`
 /// descendants have edges of about `l_t / 2^r` and areas of about `A_t / 4^r`; so `t` counts in round
-/// `r` when `d_t <= 2 rho_r + 2 l_t`, with at most `n_r(t) = min(4^r, 4 pi (2 rho_r + 2 l_t / 2^r)^2
-/// 4^r / A_t)` descendants split: all of them, or those in a disc of the reach plus two edges (four
-/// times the disc's area, for a centre off the surface and for curvature), which is
-/// `4 pi (2 radius + 2 l_t)^2 / A_t` in every round. Each split adds 3 triangles and at most 3 green
-/// halves around it, and a round at most quadruples the mesh:
-/// `T_{r+1} = min(4 T_r, T_r + 6 sum_t n_r(t))`. Tested against the refined counts over random centres,
-/// radii and levels (`crates/mesh/tests/lib.rs`,
+/// `r` when `d_t <= 2 rho_r + 2 l_t`. Of the `n_r` input triangles counted (largest edge `l`,
+/// smallest area `A` among them) at most `4^r n_r` descendants are split, and at most those in a disc
+/// of radius `2 rho_r + 2 l / 2^r` about the centre, `4 pi (2 radius + 2 l)^2 / A` in every round (four
+/// times the disc's area, for a centre off the surface and for curvature). Each split adds 3 triangles
+/// and at most 3 green halves around it, and a round at most quadruples the mesh:
+/// `T_{r+1} = min(4 T_r, T_r + 6 s_r)` with `s_r` the smaller of the two. Tested against the refined
+/// counts over random centres, radii and levels (`crates/mesh/tests/lib.rs`,
 /// `memory_limit::the_refinement_estimate_bounds_the_refined_count`).
 pub fn refined_triangle_estimate(mesh: &TriMesh, opts: &RefineOptions) -> f64 {
     const ROUNDS: usize = 13;
     let levels = (opts.levels as usize).min(ROUNDS);
-    // split[r]: the estimated triangles split in round r.
-    let mut split = [0f64; ROUNDS];
+    // Per round: the input triangles counted, their largest edge and their smallest area.
+    let mut counted = [0f64; ROUNDS];
+    let mut longest_edge = [0f64; ROUNDS];
+    let mut smallest_area = [f64::INFINITY; ROUNDS];
     for k in 0..mesh.num_triangles() {
         let Some([a, b, c]) = mesh.triangle_points(k) else {
             continue;
@@ -177,22 +179,22 @@ pub fn refined_triangle_estimate(mesh: &TriMesh, opts: &RefineOptions) -> f64 {
         let d = crate::winding::distance_to_triangle(&opts.center, &a, &b, &c);
         let longest = (a - b).norm().max((b - c).norm()).max((c - a).norm());
         let area = 0.5 * (b - a).cross(&(c - a)).norm();
-        let disc = QUALITY_REACH * opts.radius + 2.0 * longest;
-        let local = 4.0 * std::f64::consts::PI * disc * disc / area;
-        for (r, slot) in split.iter_mut().enumerate().take(levels) {
-            let scale = f64::from(1u32 << r);
-            if d > QUALITY_REACH * opts.radius / scale + 2.0 * longest {
+        for r in 0..levels {
+            if d > QUALITY_REACH * opts.radius / f64::from(1u32 << r) + 2.0 * longest {
                 break;
             }
-            // A degenerate triangle (area 0) counts all its descendants.
-            *slot += (scale * scale).min(local);
+            counted[r] += 1.0;
+            longest_edge[r] = longest_edge[r].max(longest);
+            smallest_area[r] = smallest_area[r].min(area);
         }
     }
-    split[..levels]
-        .iter()
-        .fold(mesh.num_triangles() as f64, |t, &n| {
-            (4.0 * t).min(t + 6.0 * n)
-        })
+    (0..levels).fold(mesh.num_triangles() as f64, |t, r| {
+        let disc = QUALITY_REACH * opts.radius + 2.0 * longest_edge[r];
+        // A degenerate triangle (area 0) leaves only the count of all descendants.
+        let in_disc = 4.0 * std::f64::consts::PI * disc * disc / smallest_area[r];
+        let split = (counted[r] * 4f64.powi(r as i32)).min(in_disc);
+        (4.0 * t).min(t + 6.0 * split)
+    })
 }
 
 fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {

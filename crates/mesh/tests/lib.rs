@@ -1322,12 +1322,14 @@ mod memory_limit {
     #[test]
     fn the_refinement_estimate_bounds_the_refined_count() {
         let mut rng = Lcg(2022);
-        for case in 0..48 {
+        for case in 0..60 {
             let (mesh, shape) = match case % 3 {
                 0 => {
                     let chi = rng.range(-0.9, 0.9);
-                    let level = 1 + rng.below(3);
-                    let m = janus_sphere(&JanusOptions::new(chi, level).with_grading(2.0)).unwrap();
+                    let level = 1 + rng.below(4);
+                    let grading = rng.range(1.0, 8.0);
+                    let m =
+                        janus_sphere(&JanusOptions::new(chi, level).with_grading(grading)).unwrap();
                     (m, Shape::JanusSphere { chi })
                 }
                 1 => {
@@ -1356,7 +1358,7 @@ mod memory_limit {
             };
             let (t, p) = (rng.range(0.0, PI), rng.range(0.0, 2.0 * PI));
             let dir = Point3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos());
-            let center = shape.project(&dir) * rng.range(0.9, 1.2);
+            let center = shape.project(&dir) * rng.range(0.8, 1.5);
             let opts = RefineOptions {
                 center,
                 radius: 10f64.powf(rng.range(-2.0, 0.3)),
