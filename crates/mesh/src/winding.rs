@@ -165,8 +165,8 @@ pub fn check_in_fluid(mesh: &TriMesh, p: &Point3<f64>) -> Result<(), MeshError> 
     })
 }
 
-/// Solid angles one overlap check of [`first_overlap`] may evaluate (about a second of work): past it
-/// only the vertices nearest the other component's centre are tested.
+/// Solid angles the overlap check of [`crate::validate()`] may evaluate per pair of components (about
+/// a second of work): past it only the vertices nearest the other component's centre are tested.
 pub const OVERLAP_WORK: usize = 200_000_000;
 
 /// A vertex of one component inside another ([`first_overlap`]).
