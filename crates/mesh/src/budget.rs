@@ -72,19 +72,27 @@ impl MemoryLimit {
         triangles: f64,
     ) -> Result<(), MeshError> {
         if triangles.is_nan() || triangles > self.max_triangles() as f64 {
-            return Err(self.refusal(option, value, triangles));
+            return Err(self.refusal(option, value, triangles, false));
         }
         Ok(())
     }
 
-    /// The [`MeshError::TooLarge`] of `triangles` (saturating at `u64::MAX`) made by `option = value`.
-    pub(crate) fn refusal(&self, option: &'static str, value: f64, triangles: f64) -> MeshError {
+    /// The [`MeshError::TooLarge`] of `triangles` (saturating at `u64::MAX`; a lower bound or an
+    /// estimate) made by `option = value`.
+    pub(crate) fn refusal(
+        &self,
+        option: &'static str,
+        value: f64,
+        triangles: f64,
+        lower_bound: bool,
+    ) -> MeshError {
         // `as` saturates: an estimate beyond u64 reports u64::MAX (NaN reports 0).
         let count = triangles as u64;
         MeshError::TooLarge {
             option,
             value,
             triangles: count,
+            lower_bound,
             bytes: count.saturating_mul(BYTES_PER_TRIANGLE),
             limit: self.max_bytes,
         }

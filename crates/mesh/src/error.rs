@@ -171,8 +171,8 @@ pub enum MeshError {
     /// A mesh whose estimated size needs more memory than the limit ([`crate::budget`]): refused
     /// before it is built.
     #[error(
-        "{option} = {}: the mesh would have about {triangles} triangles needing an estimated {:.3} GB, above the memory limit of {:.3} GB",
-        compact(*value), *bytes as f64 / 1e9, *limit as f64 / 1e9
+        "{option} = {}: the mesh would have {} {triangles} triangles needing an estimated {:.3} GB, above the memory limit of {:.3} GB",
+        compact(*value), if *lower_bound { "at least" } else { "about" }, *bytes as f64 / 1e9, *limit as f64 / 1e9
     )]
     TooLarge {
         /// The option that makes the mesh large.
@@ -181,6 +181,9 @@ pub enum MeshError {
         value: f64,
         /// The estimated (or counted) triangles.
         triangles: u64,
+        /// Whether `triangles` is only a lower bound (more rings than the limit allows were refused
+        /// before they were counted).
+        lower_bound: bool,
         /// The estimated bytes.
         bytes: u64,
         /// The limit in bytes.

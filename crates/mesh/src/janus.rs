@@ -14,7 +14,7 @@
 //! at `2 pi sqrt(1 - chi^2) / 6`, so a small cap is at least a six-triangle fan.
 //!
 //! Memory: the triangle count is counted exactly before the mesh is built ([`crate::budget`]); a mesh
-//! above the limit (a grading of 1e6 at any level asks for about 1e10 triangles) is refused.
+//! above the limit (a grading of 1e6 at level 3 asks for about 1.0e11 triangles) is refused.
 //!
 //! Tested by: `crates/mesh/tests/lib.rs` (`rim_is_exact_and_no_triangle_straddles_it`: rim z = -chi, caps;
 //! `janus_spheres_and_caps_converge_at_the_mesh_order`: cap areas 2 pi (1 +- chi);
@@ -60,7 +60,7 @@ pub(crate) fn bounded_layout(
         .unwrap_or(usize::MAX)
         .saturating_add(1);
     let layout = ring_layout(m, h, rim, max_steps)
-        .map_err(|e| limit.refusal(option, value, 6.0 * (e.steps - 1) as f64))?;
+        .map_err(|e| limit.refusal(option, value, 6.0 * (e.steps - 1) as f64, true))?;
     limit.check(option, value, layout.triangles() as f64)?;
     Ok(layout)
 }

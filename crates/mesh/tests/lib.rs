@@ -1390,11 +1390,14 @@ mod memory_limit {
             triangles,
             bytes,
             limit,
+            lower_bound,
         } = e.clone()
         else {
             panic!("{e:?}");
         };
         assert_eq!((option, value, limit), ("grading", 1e6, 8_000_000_000));
+        // Counted exactly: about 1.0e11 triangles.
+        assert!(!lower_bound && triangles > 100_000_000_000);
         assert!(triangles > 20_000_000 && bytes == triangles * BYTES_PER_TRIANGLE);
         let text = e.to_string();
         assert!(
@@ -1433,14 +1436,22 @@ mod memory_limit {
             polar: 1e5,
             level: 8,
         };
-        assert!(matches!(
-            spheroid(&big),
-            Err(MeshError::TooLarge {
-                option: "equatorial",
-                value,
-                ..
-            }) if value == 1e6
-        ));
+        // Refused at its ring count (4.3e8 rings: at least 2.6e9 triangles), before the rings exist.
+        let e = spheroid(&big).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                MeshError::TooLarge {
+                    option: "equatorial",
+                    value,
+                    lower_bound: true,
+                    triangles,
+                    ..
+                } if value == 1e6 && triangles > 2_000_000_000
+            ),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("at least"), "{e}");
         // The level-8 uniform meshes stay far inside the default limit.
         assert!(janus_sphere(&JanusOptions::new(0.3, 8)).is_ok());
     }
