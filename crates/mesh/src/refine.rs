@@ -17,11 +17,15 @@
 //! minimum angle, never move a rim vertex off the rim nor any vertex off the shape, and keep cap tags.
 //! Orientation (outward) and cap tags are inherited. Deterministic.
 //!
+//! Memory: before the first round the result's triangle count is estimated from above
+//! ([`refined_triangle_estimate`]), and after every round the count is checked, against the memory
+//! limit ([`crate::budget`]): a radius that covers the whole mesh at many levels is refused at once.
+//!
 //! Tested by: `crates/mesh/tests/lib.rs` (`local_refinement_keeps_a_valid_conforming_mesh`;
 //! `min_angle_above_20_degrees_on_janus_spheres_with_and_without_grading`;
 //! `refinement_is_deterministic_local_and_rejects_bad_options`).
 
-use crate::{Cap, MeshError, Shape, TriMesh};
+use crate::{Cap, MemoryLimit, MeshError, Shape, TriMesh};
 use nalgebra::Point3;
 use std::collections::{HashMap, HashSet};
 
@@ -65,11 +69,22 @@ fn key(i: usize, j: usize) -> (usize, usize) {
     (i.min(j), i.max(j))
 }
 
-/// Refine `mesh` around `opts.center` (see the module doc).
+/// Refine `mesh` around `opts.center` (see the module doc), within the default [`MemoryLimit`].
 pub fn refine_near_point(
     mesh: &TriMesh,
     shape: &Shape,
     opts: &RefineOptions,
+) -> Result<TriMesh, MeshError> {
+    refine_near_point_within(mesh, shape, opts, &MemoryLimit::default())
+}
+
+/// [`refine_near_point`] within `limit`: a refinement whose [`refined_triangle_estimate`], or whose
+/// triangle count after any round, is above the limit is [`MeshError::TooLarge`] naming the levels.
+pub fn refine_near_point_within(
+    mesh: &TriMesh,
+    shape: &Shape,
+    opts: &RefineOptions,
+    limit: &MemoryLimit,
 ) -> Result<TriMesh, MeshError> {
     if !(opts.radius.is_finite() && opts.radius > 0.0) {
         return Err(MeshError::InvalidOption {
@@ -92,6 +107,8 @@ pub fn refine_near_point(
             reason: "refinement centre must be finite",
         });
     }
+    let levels = f64::from(opts.levels);
+    limit.check("levels", levels, refined_triangle_estimate(mesh, opts))?;
     let (vertices, base, caps) = mesh.clone().into_parts();
     let n = vertices.len();
     if let Some((t, &index)) = base
@@ -119,6 +136,7 @@ pub fn refine_near_point(
             radius: QUALITY_REACH * radius,
         };
         s = refine_step(s, shape, &marks, &reach, 0)?;
+        limit.check("levels", levels, (s.base.len() + s.hanging.len()) as f64)?;
     }
     let (mut v, mut t, caps) = expand(s);
     if opts.levels > 0 {
@@ -130,6 +148,53 @@ pub fn refine_near_point(
         Some(c) => m.with_caps(c),
         None => Ok(m),
     }
+}
+
+/// An upper estimate of the triangles [`refine_near_point`] makes of `mesh` with `opts`, by one pass
+/// over the input triangles that allocates nothing per triangle.
+///
+/// A triangle of round `r` is split only if it lies within the quality reach (`2 rho_r`, `rho_r =
+/// radius / 2^r`, plus its longest edge) of the centre, or next to one that does. It descends from an
+/// input triangle `t` (distance `d_t` from the centre, longest edge `l_t`, area `A_t`), whose round-`r`
+/// descendants have edges of about `l_t / 2^r` and areas of about `A_t / 4^r`; so `t` counts in round
+/// `r` when `d_t <= 2 rho_r + 2 l_t`. Of the `n_r` input triangles counted (largest edge `l`,
+/// smallest area `A` among them) at most `4^r n_r` descendants are split, and at most those in a disc
+/// of radius `2 rho_r + 2 l / 2^r` about the centre, `4 pi (2 radius + 2 l)^2 / A` in every round (four
+/// times the disc's area, for a centre off the surface and for curvature). Each split adds 3 triangles
+/// and at most 3 green halves around it, and a round at most quadruples the mesh:
+/// `T_{r+1} = min(4 T_r, T_r + 6 s_r)` with `s_r` the smaller of the two. Tested against the refined
+/// counts over random centres, radii and levels (`crates/mesh/tests/lib.rs`,
+/// `memory_limit::the_refinement_estimate_bounds_the_refined_count`).
+pub fn refined_triangle_estimate(mesh: &TriMesh, opts: &RefineOptions) -> f64 {
+    const ROUNDS: usize = 13;
+    let levels = (opts.levels as usize).min(ROUNDS);
+    // Per round: the input triangles counted, their largest edge and their smallest area.
+    let mut counted = [0f64; ROUNDS];
+    let mut longest_edge = [0f64; ROUNDS];
+    let mut smallest_area = [f64::INFINITY; ROUNDS];
+    for k in 0..mesh.num_triangles() {
+        let Some([a, b, c]) = mesh.triangle_points(k) else {
+            continue;
+        };
+        let d = crate::winding::distance_to_triangle(&opts.center, &a, &b, &c);
+        let longest = (a - b).norm().max((b - c).norm()).max((c - a).norm());
+        let area = 0.5 * (b - a).cross(&(c - a)).norm();
+        for r in 0..levels {
+            if d > QUALITY_REACH * opts.radius / f64::from(1u32 << r) + 2.0 * longest {
+                break;
+            }
+            counted[r] += 1.0;
+            longest_edge[r] = longest_edge[r].max(longest);
+            smallest_area[r] = smallest_area[r].min(area);
+        }
+    }
+    (0..levels).fold(mesh.num_triangles() as f64, |t, r| {
+        let disc = QUALITY_REACH * opts.radius + 2.0 * longest_edge[r];
+        // A degenerate triangle (area 0) leaves only the count of all descendants.
+        let in_disc = 4.0 * std::f64::consts::PI * disc * disc / smallest_area[r];
+        let split = (counted[r] * 4f64.powi(r as i32)).min(in_disc);
+        (4.0 * t).min(t + 6.0 * split)
+    })
 }
 
 fn min_angle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> f64 {
