@@ -117,4 +117,17 @@ pub enum ParticleError {
         /// Elements of the Stokes mesh.
         elements: usize,
     },
+    /// A Laplace node of the surface output has no point on the Stokes mesh (the two meshes are not
+    /// of the same sphere).
+    #[error("surface output: Laplace node {node} not located on the Stokes mesh")]
+    NodeNotOnStokesMesh {
+        /// The Laplace node.
+        node: usize,
+    },
+    /// A field solver was asked for a field its set-up did not prepare.
+    #[error("the field solver cannot give the {what}")]
+    NotSetUp {
+        /// What was asked.
+        what: &'static str,
+    },
 }

@@ -38,9 +38,11 @@ pub mod frame;
 pub mod problem;
 pub mod reference;
 pub mod seam;
+pub mod sphere_fields;
 pub mod spheroid;
 pub mod spheroid_field;
 pub mod stokes_route;
+pub mod surface_field;
 pub mod velocity;
 
 pub use axisymmetric::{AxisymmetricJanus, AxisymmetricVelocity, CapFlux};
@@ -54,11 +56,14 @@ pub use problem::{
 };
 pub use reference::{exact_surface, velocity_error, SurfaceErrors};
 pub use seam::{
-    velocity_solver, Configuration, ErrorKind, Estimate, JanusShape, Route, SeriesSolver,
-    SolveInfo, Solved, Source, VelocitySolver,
+    velocity_solver, Configuration, ErrorKind, Estimate, FieldFrame, FieldInfo, FieldRequest,
+    FieldSetup, FieldSolver, FieldVelocities, JanusShape, PointValues, Route, SeriesSolver,
+    SolveInfo, Solved, Source, SpheroidFieldSolver, VelocitySolver,
 };
+pub use sphere_fields::{CapFluxSource, SphereBem, SphereFieldOptions, SphereFields};
 pub use spheroid::{SpheroidJanus, SpheroidVelocity};
-pub use spheroid_field::{FieldFrame, FieldValue, SpheroidFields};
+pub use spheroid_field::{FieldValue, SpheroidFields};
+pub use surface_field::SurfaceField;
 
 /// Richardson estimate of the error of `fine` from two levels with mesh ratio 2 and order `p`:
 /// `|fine - coarse| / (2^p - 1)`.

@@ -41,6 +41,7 @@
 use crate::axisymmetric_stokes::AxisymmetricStokesJanus;
 use crate::error::ParticleError;
 use crate::frame::Frame;
+use crate::seam::FieldFrame;
 use janus_bem::axisymmetric::{
     AxisymmetricData, AxisymmetricSolution, AxisymmetricStokes, ModeVelocity,
 };
@@ -51,16 +52,6 @@ use rayon::prelude::*;
 
 /// The largest `|sin Theta|` treated as on the axis.
 pub const ON_AXIS_TOLERANCE: f64 = 1e-12;
-
-/// The frame the flow is given in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum FieldFrame {
-    /// The fluid at rest at infinity.
-    #[default]
-    Lab,
-    /// The particle at rest: `u - (U + Omega x x)`.
-    CoMoving,
-}
 
 /// The fields at one exterior point (global frame).
 #[derive(Debug, Clone, Copy, PartialEq)]

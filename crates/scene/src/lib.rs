@@ -18,8 +18,11 @@
 
 pub mod compute;
 pub mod error;
+pub mod mask;
 pub mod output;
+pub mod result;
 pub mod scene;
+pub mod series_check;
 pub mod squirmer;
 pub mod surface;
 

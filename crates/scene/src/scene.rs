@@ -87,16 +87,9 @@ pub enum FlowStyle {
     Streamlines,
 }
 
-/// The frame the flow is reported in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum FlowFrame {
-    /// The fluid at rest at infinity.
-    #[default]
-    Lab,
-    /// The particle at rest: `u - (U + Omega x r)`.
-    CoMoving,
-}
+/// The frame the flow is reported in (`frame = "lab"` or `"co-moving"`): the field seam's
+/// [`janus_particle::FieldFrame`].
+pub use janus_particle::FieldFrame as FlowFrame;
 
 // The file as written; a key of type `Option` may be left out (serde reads a missing `Option` as `None`).
 #[derive(Debug, Deserialize)]

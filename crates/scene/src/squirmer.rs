@@ -8,15 +8,22 @@
 //! log-singular there, so `B_n` grows like `n^(1/2)` and the mode sum converges only off the surface:
 //! 500 modes give about 1e-3 at r = 1.02). The flow is in the lab frame, particle frame with d-hat = +z.
 //!
+//! [`flow_deviation`] bins the BEM flow's deviation from it over a scene's grid.
+//!
 //! Tested by: `tests/stokes/squirmer.rs` (the modes, speed and flow against `janus_exact::Squirmer` of
 //! the series slip built by hand, to 1e-14) and `crates/scene/tests/flow.rs` (the BEM flow field against
 //! this reference).
 
 use crate::error::SceneError;
+use crate::result::FlowDeviation;
 use janus_bem::quadrature::gauss_legendre;
 use janus_exact::Squirmer;
+use janus_particle::frame::Frame;
 use janus_series::concentration::{surface_field, Placement};
 use janus_series::{JanusBalance, SeriesError, Truncation};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+use std::time::Instant;
 
 /// The squirmer modes `B_0 = 0, B_1, ..., B_nmax` (units of `U0` times `u0`) of the series slip of the
 /// free particle `(chi, beta)` times `u0`, with `nq` Gauss points per cap (1500 and 3000 give the same
@@ -47,4 +54,56 @@ pub fn series_squirmer(
         nmax,
         &gauss_legendre(nq),
     )?)
+}
+
+/// The deviation of the BEM's lab-frame flow `lab` (global frame, NaN where not evaluated) at the grid
+/// points `pts` (global frame, the plane z = 0) from the exact squirmer field of the free particle
+/// `(chi, beta, u0)` oriented at `theta` ([`series_squirmer`], 500 modes), binned by the distance from
+/// the centre and from the rim ([`FlowDeviation`]), and the seconds it took.
+pub fn flow_deviation(
+    (chi, beta, u0, theta): (f64, f64, f64, f64),
+    pts: &[Vector3<f64>],
+    lab: &[[f64; 3]],
+) -> Result<(FlowDeviation, f64), SceneError> {
+    let t = Instant::now();
+    let frame = Frame::new(theta);
+    let sq = series_squirmer(chi, beta, u0, 500, 1500)?;
+    let exact: Vec<Vector3<f64>> = pts
+        .par_iter()
+        .map(|q| sq.velocity(&frame.to_mesh(q)))
+        .collect();
+    let rim_angle = (-chi).acos();
+    let rims = [theta + rim_angle, theta - rim_angle].map(|a| (a.cos(), a.sin()));
+    let scale = pts
+        .iter()
+        .zip(&exact)
+        .filter(|(q, _)| q.x.hypot(q.y) >= 1.2)
+        .map(|(_, v)| v.norm())
+        .fold(0.0f64, f64::max);
+    let mut d = FlowDeviation {
+        far: 0.0,
+        near: 0.0,
+        rim: 0.0,
+        scale,
+    };
+    for ((q, v), e) in pts.iter().zip(lab).zip(&exact) {
+        if v.iter().any(|c| c.is_nan()) {
+            continue;
+        }
+        let (x, y) = (q.x, q.y);
+        if x.hypot(y) < 1.02 {
+            continue;
+        }
+        let err = (frame.to_mesh(&Vector3::from(*v)) - e).norm() / scale;
+        let by_rim = rims.iter().any(|&(rx, ry)| (x - rx).hypot(y - ry) < 0.15);
+        let slot = if by_rim {
+            &mut d.rim
+        } else if x.hypot(y) < 1.2 {
+            &mut d.near
+        } else {
+            &mut d.far
+        };
+        *slot = slot.max(err);
+    }
+    Ok((d, t.elapsed().as_secs_f64()))
 }

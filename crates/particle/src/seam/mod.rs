@@ -7,19 +7,29 @@
 //! - [`Estimate`]: a value with its error and whether that error is a bound or an estimate, and
 //!   [`Solved`], the estimate with the solve's diagnostics ([`SolveInfo`]);
 //! - [`VelocitySolver`]: the trait every route implements ([`Route`]), set up once per shape and chi;
-//!   [`velocity_solver`] builds the one a route and a shape name.
+//!   [`velocity_solver`] builds the one a route and a shape name;
+//! - [`FieldSolver`]: the concentration, the flow (lab or co-moving, [`FieldFrame`]) and the surface
+//!   fields of one configuration, implemented by [`crate::SphereFields`] and
+//!   [`SpheroidFieldSolver`]; [`FieldSetup`] builds them.
 //!
 //! Tested by: `crates/particle/tests/seam.rs`.
 
 mod configuration;
 mod estimate;
+pub(crate) mod field_solver;
 pub mod routes;
 mod shape;
+mod spheroid_fields;
 mod velocity_solver;
 
 pub use configuration::{Configuration, Source};
 pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
+pub use field_solver::{
+    FieldFrame, FieldInfo, FieldRequest, FieldSetup, FieldSolver, FieldVelocities, PointValues,
+    FREE_DISTANCE,
+};
 pub use routes::{velocity_solver, SeriesSolver};
 pub use shape::{JanusShape, ASPECT_RANGE};
+pub use spheroid_fields::SpheroidFieldSolver;
 pub(crate) use velocity_solver::same_chi;
 pub use velocity_solver::{Route, VelocitySolver};

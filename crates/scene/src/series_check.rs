@@ -1,0 +1,83 @@
+//! The series check of a scene's concentration (`series_check`): the series concentration (Eq. A9,
+//! `janus_series::concentration`) at the fluid points where the BEM concentration was evaluated, and
+//! the deviation of the BEM values from it.
+//!
+//! Tested by: `crates/scene/tests/scene.rs` (`concentration_field_near_the_surface_matches_the_series`),
+//! `crates/scene/tests/points.rs` (`points_match_the_grid_and_the_series`).
+
+use crate::error::SceneError;
+use crate::result::SeriesDeviation;
+use janus_particle::frame::{angles, Frame};
+use janus_series::concentration::{concentration, Placement};
+use janus_series::{FieldPoint, JanusBalance, Truncation};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// The series concentration at the global points `pts` (from the particle centre, all outside the
+/// unit sphere) of the particle of balance `chi` oriented at `theta`, singularity `alpha` at `r`, and
+/// the seconds it took.
+pub fn series_concentration(
+    chi: f64,
+    (alpha, r): (f64, f64),
+    theta: f64,
+    pts: &[Vector3<f64>],
+) -> Result<(Vec<f64>, f64), SceneError> {
+    let frame = Frame::new(theta);
+    let sph: Vec<(f64, f64, f64)> = pts
+        .iter()
+        .map(|x| {
+            let m = frame.to_mesh(x);
+            let (ts, ps) = angles(&m);
+            (m.norm(), ts, ps)
+        })
+        .collect();
+    let balance = JanusBalance::new(chi)?;
+    let placement = Placement { alpha, r, theta };
+    let t = Instant::now();
+    let sv: Vec<f64> = sph
+        .par_iter()
+        .map(|&(r_p, theta_s, phi_s)| {
+            concentration(
+                balance,
+                placement,
+                FieldPoint {
+                    r_p,
+                    theta_s,
+                    phi_s,
+                },
+                Truncation::default(),
+            )
+            .map(|c| c.value)
+        })
+        .collect::<Result<_, _>>()?;
+    Ok((sv, t.elapsed().as_secs_f64()))
+}
+
+/// The deviation of the BEM concentration `bem` from the series `series` over the points `pts` where
+/// both are finite (`None` if there are none).
+pub fn series_deviation(
+    pts: &[Vector3<f64>],
+    bem: &[f64],
+    series: &[f64],
+) -> Option<SeriesDeviation> {
+    let mut d = SeriesDeviation {
+        max_abs: 0.0,
+        max_abs_near: 0.0,
+        max_series: 0.0,
+        points: 0,
+    };
+    for ((p, &b), &s) in pts.iter().zip(bem).zip(series) {
+        if !(b.is_finite() && s.is_finite()) {
+            continue;
+        }
+        let e = (b - s).abs();
+        d.points += 1;
+        d.max_abs = d.max_abs.max(e);
+        if p.norm() <= 1.2 {
+            d.max_abs_near = d.max_abs_near.max(e);
+        }
+        d.max_series = d.max_series.max(s.abs());
+    }
+    (d.points > 0).then_some(d)
+}
