@@ -20,7 +20,6 @@ const ALL: FieldRequest = FieldRequest {
     fields: true,
     flow: true,
     velocities: true,
-    surface: true,
 };
 
 /// The series concentration at the global point `x` (converged truncation).

@@ -136,7 +136,6 @@ pub fn run(scene: &Scene) -> Result<SceneResult, SceneError> {
         fields: (0..pts.len()).any(|k| ask(k).is_some_and(|a| a.concentration || a.flow)),
         flow: !u_idx.is_empty(),
         velocities: scene.velocities,
-        surface: scene.surface,
     };
     let solver = setup.solve(&config, &request)?;
     let info = solver.info();

@@ -34,7 +34,8 @@ pub enum FieldFrame {
 }
 
 /// What a caller will ask of the solver of one configuration, so that the set-up does only those
-/// solves (no Stokes problem without a flow, no field solve without a field point).
+/// solves (no Stokes problem without a flow, no field solve without a field point). The surface
+/// fields need no request: [`FieldSolver::surface`] computes them from the solved configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct FieldRequest {
     /// The concentration or the flow will be evaluated at some exterior point.
@@ -43,8 +44,6 @@ pub struct FieldRequest {
     pub flow: bool,
     /// The rigid-body velocities by every route the solver has.
     pub velocities: bool,
-    /// The surface fields.
-    pub surface: bool,
 }
 
 /// The rigid-body velocities `(U_R, U_phi, Omega_z)` (global frame, `U0`) by the routes a field
