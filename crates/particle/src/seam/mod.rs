@@ -8,24 +8,34 @@
 //!   [`Solved`], the estimate with the solve's diagnostics ([`SolveInfo`]);
 //! - [`VelocitySolver`]: the trait every route implements ([`Route`]), set up once per shape and chi;
 //!   [`velocity_solver`] builds the one a route and a shape name, [`shared_velocity_solver`] keeps
-//!   one set-up per (route, shape, chi) for the process.
+//!   one set-up per (route, shape, chi, mesh options) for the process;
+//! - [`FieldSolver`]: the concentration, the flow (lab or co-moving, [`FieldFrame`]) and the surface
+//!   fields of one configuration, implemented by [`crate::SphereFields`] and
+//!   [`SpheroidFieldSolver`]; [`FieldSetup`] builds them.
 //!
 //! Tested by: `crates/particle/tests/seam.rs`.
 
 mod cache;
 mod configuration;
 mod estimate;
+pub(crate) mod field_solver;
 pub mod routes;
 mod shape;
+mod spheroid_fields;
 mod velocity_solver;
 
 pub use cache::{shared_velocity_solver, shared_velocity_solver_with};
 pub use configuration::{Configuration, Source};
 pub use estimate::{ErrorKind, Estimate, SolveInfo, Solved};
+pub use field_solver::{
+    FieldFrame, FieldInfo, FieldRequest, FieldSetup, FieldSolver, FieldVelocities, PointValues,
+    FREE_DISTANCE,
+};
 pub use routes::{
     velocity_solver, velocity_solver_with, CapFluxSource, MeshRouteOptions, MeshSolver,
     SeriesSolver,
 };
 pub use shape::{JanusShape, ASPECT_RANGE};
+pub use spheroid_fields::SpheroidFieldSolver;
 pub(crate) use velocity_solver::same_chi;
 pub use velocity_solver::{Route, VelocitySolver};

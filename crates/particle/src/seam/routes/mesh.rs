@@ -45,14 +45,16 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-/// Where the 3D mesh routes take the cap-flux part of the concentration from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+/// Where a 3D mesh solver takes the cap-flux part of the concentration from. Each user states its
+/// default: [`MeshRouteOptions::default`] the meridian (as `janus bem velocity` runs its mesh
+/// routes), [`crate::SphereFieldOptions::new`] the mesh (the flow pipeline is tuned to it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CapFluxSource {
-    /// Solved on the meridian of the sphere and added exactly (the default, as `janus bem velocity`
-    /// runs its mesh routes).
-    #[default]
+    /// Solved on the meridian of the sphere, graded at the rim, and added exactly
+    /// ([`crate::MeshSpec::flux_on_meridian`]).
     Meridian,
-    /// Solved on the 3D mesh with the singular part: the triangulated method alone.
+    /// Solved on the 3D mesh with the singular part, as per-cap constants: the triangulated method
+    /// alone.
     Mesh,
 }
 
