@@ -58,7 +58,9 @@ fn particle_is_input(e: &ParticleError) -> bool {
         | ParticleError::StokesMeshNeedsSphere { .. }
         | ParticleError::SampledSlipNeedsSameMesh { .. } => true,
         // Numerical failures, not the input's fault (every variant named: a new one must be placed).
-        ParticleError::Recovery { .. } | ParticleError::SingularMomentGram { .. } => false,
+        ParticleError::Recovery { .. }
+        | ParticleError::SingularMomentGram { .. }
+        | ParticleError::SpheroidUnresolved { .. } => false,
     }
 }
 

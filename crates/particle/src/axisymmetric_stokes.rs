@@ -35,6 +35,22 @@
 //!    `U_y = U sin phi_s`, `Omega_x = -Omega sin phi_s`, `Omega_y = Omega cos phi_s`. Both routes of
 //!    [`janus_bem::axisymmetric::stokes`] on the same slip; then [`Frame::to_global`] and `U0`.
 //!
+//! 4. **Resistance route by adjoints** ([`AxisymmetricStokesJanus::resistance_velocity`]): the pairing
+//!    `b_k = int u_s . f^(k) dS` of a mode's slip with the rigid-body traction `f^(k)` is
+//!    `c_m int (A C_m' + B C_m) dt` with `A = -2 b rho f_t` (`f_t = f . t-hat`) and `B = 2 b m s f_phi`;
+//!    by parts on each cap (`rho = 0` at the poles) it is `int_S C W dS` with the surface density
+//!    `W = (B - A') / (rho s) cos(m phi)` on the cap and the rim ring density `A(t_rim) / rho_rim` of
+//!    the cap's side (`-2 f_t` emitting, `+2 f_t` absorbing, per unit mobility). The adjoint potential
+//!    `psi` (exterior harmonic, `dpsi/dn = W`) turns the point source's part into its value at the
+//!    singularity, as for the sphere ([`crate::axisymmetric`]): `int_S alpha (1/|x - x_s| + C'_src) W
+//!    dS = -4 pi alpha psi(x_s)`, evaluated by the representation formula, whose near field is
+//!    bisected toward the singularity's foot (the point of the meridian nearest it) until every piece
+//!    is as far from it as it is long ([`janus_bem::axisymmetric::neumann`]): the source's peak, of
+//!    width the gap, is never sampled on the panels, so the velocity keeps its accuracy at any gap down
+//!    to [`MIN_GAP`]. Eight adjoints per `(A, chi)` (modes 0 and 1, two rigid motions, two caps; `beta`
+//!    enters linearly) on the slip panels; the cap-flux part is the slip pairing, once per cap. The
+//!    direct pairing of the sampled slip is [`AxisymmetricStokesJanus::slip_resistance_velocity`].
+//!
 //! Panels ([`StokesJanusOptions`]): the slip panels (graded at the rim, ratio 0.3 over 16 layers: the
 //! Stokes full route's grading for a slip that jumps, and the interpolated derivative of the cap flux's
 //! `s ln s` needs it too: ratio 0.15 over 11 layers leaves 4e-8) carry the Stokes operators, the
@@ -53,8 +69,11 @@
 //! Set-up 3 to 9 s per chi (720 slip nodes, 512 source nodes; dev profile, 2 shared cores), 20 to 50 ms
 //! per configuration (4 ms of it the concentration, the rest the two full-route traction solves).
 //! Spheroids (aspect ratios 1/4 to 4, against the separable references of `janus-exact`, release):
-//! 1e-11 to 2e-9 relative for self-propulsion and near a source at gaps 0.2 to 2; set-up 2 to 3 s per
-//! `(A, chi)`, 4 ms per configuration on the resistance route alone (`docs/spheroids.md`).
+//! 1e-11 to 2e-9 relative for self-propulsion and near a source at gaps 0.2 to 2 on the slip route.
+//! The adjoint route (step 4) against the references at gaps 0.01 to 0.2 and against the order-20
+//! cut below: 1e-12 to 1.4e-9 relative at gaps 0.01 to 0.2, at most 3e-8 (`A = 4`, the singularity on
+//! the axis) down to gaps of 1e-9; the sphere at R = 1.0001 matches the series to 2e-11. Under a
+//! millisecond per configuration (two exterior rows), `docs/spheroids.md`.
 //!
 //! Tested by: the root `tests/stokes/axisymmetric.rs` (`point_source_modes_match_azimuthal_quadrature`,
 //! `source_concentration_matches_the_closed_form_image_and_errors_are_typed`,
@@ -65,11 +84,12 @@ use crate::error::ParticleError;
 use crate::frame::Frame;
 use janus_bem::axisymmetric::ring::{ring_kernels, RingPair};
 use janus_bem::axisymmetric::{
-    AxisymmetricData, AxisymmetricNeumann, AxisymmetricStokes, Meridian, ModeVelocity,
-    PanelOptions, Panels,
+    AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, AxisymmetricStokes, Meridian,
+    ModeVelocity, PanelOptions, Panels, RingSource,
 };
 use janus_core::{JanusParams, PlanarVelocity};
 use nalgebra::Vector3;
+use std::f64::consts::PI;
 use std::time::Instant;
 
 /// `4 pi` times the Fourier normalization: `c_0 = (1/2 pi) int`, `c_1 = (1/pi) int cos phi`.
@@ -185,6 +205,10 @@ pub struct StokesJanusTimings {
     pub laplace_s: f64,
 }
 
+/// The smallest gap (singularity to surface) of [`AxisymmetricStokesJanus::resistance_velocity`]: the
+/// validated range of `docs/spheroids.md` (nearer is a typed error).
+pub const MIN_GAP: f64 = 1e-10;
+
 /// Aspect ratios `c / b` accepted for the spheroid (the validated range of `docs/spheroids.md`).
 pub const ASPECT_RANGE: (f64, f64) = (0.25, 4.0);
 
@@ -205,7 +229,117 @@ pub struct AxisymmetricStokesJanus {
     stokes: [AxisymmetricStokes; 2],
     /// `C'_flux` and `dC'_flux/dt` at the nodes.
     flux: [Vec<f64>; 2],
+    /// The resistance route's source part by adjoints (module doc, step 4).
+    adjoint: SourceAdjoint,
     timings: StokesJanusTimings,
+}
+
+/// The adjoint potentials of the resistance route (module doc, step 4) on the slip panels.
+#[derive(Debug)]
+struct SourceAdjoint {
+    /// The mode-1 Laplace operator on the slip panels (mode 0's is the cap-flux operator).
+    mode1: AxisymmetricNeumann,
+    /// `psi` of mode `m`, cap (0 emitting, 1 absorbing) and rigid motion `k` at index `4 m + 2 cap + k`.
+    psi: Vec<AxisymmetricSolution>,
+    /// The cap-flux part's pairing `int u_s . f^(k) dS` of mode 0 per unit mobility, `[cap][k]`.
+    flux: [[f64; 2]; 2],
+    /// The largest cap-flux slip amplitude per unit mobility (the overflow guard).
+    flux_slip_max: f64,
+}
+
+impl SourceAdjoint {
+    /// Solve the eight adjoint problems (module doc, step 4) for the body's rigid-body tractions.
+    fn new(
+        meridian: Meridian,
+        t_rim: f64,
+        stokes: &[AxisymmetricStokes; 2],
+        flux_op: &AxisymmetricNeumann,
+        flux_derivative: &[f64],
+    ) -> Result<Self, ParticleError> {
+        let panels = stokes[0].panels();
+        let nodes = panels.nodes();
+        let n = nodes.len();
+        let order = panels.order();
+        let mode1 = AxisymmetricNeumann::new(meridian, 1, panels.clone())?;
+        let traction = |m: usize, k: usize| -> Result<&[[f64; 3]], ParticleError> {
+            match stokes[m].rigid_traction(k) {
+                Some(f) if f.len() == n => Ok(f),
+                other => Err(janus_bem::BemError::Length {
+                    what: "rigid-body traction",
+                    expected: n,
+                    actual: other.map_or(0, <[[f64; 3]]>::len),
+                }
+                .into()),
+            }
+        };
+        let on_cap = |cap: usize, t: f64| (t < t_rim) == (cap == 0);
+        let rho_rim = meridian.point(t_rim)[0];
+        let mut psi = Vec::with_capacity(8);
+        for m in 0..2 {
+            let op = if m == 0 { flux_op } else { &mode1 };
+            for cap in 0..2 {
+                for k in 0..2 {
+                    let f = traction(m, k)?;
+                    // rho f_t, its t-derivative on the panels, and the data (B - A') / (rho s).
+                    let g: Vec<f64> = nodes
+                        .iter()
+                        .zip(f)
+                        .map(|(&t, f)| {
+                            let [tr, tz] = meridian.tangent(t);
+                            meridian.point(t)[0] * (f[0] * tr + f[2] * tz)
+                        })
+                        .collect();
+                    let nodal: Vec<f64> = nodes
+                        .iter()
+                        .enumerate()
+                        .map(|(j, &t)| {
+                            if !on_cap(cap, t) {
+                                return 0.0;
+                            }
+                            let (_, dg) = panels.interpolate(j / order, &g, t);
+                            let (rho, speed) = (meridian.point(t)[0], meridian.speed(t));
+                            (2.0 * m as f64 * speed * f[j][1] + 2.0 * dg) / (rho * speed)
+                        })
+                        .collect();
+                    let (g_rim, _) = panels.interpolate(panels.panel_of(t_rim), &g, t_rim);
+                    let sign = if cap == 0 { -1.0 } else { 1.0 };
+                    psi.push(op.solve(&AxisymmetricData {
+                        nodal,
+                        rings: vec![RingSource {
+                            t: t_rim,
+                            density: sign * 2.0 * g_rim / rho_rim,
+                        }],
+                    })?);
+                }
+            }
+        }
+        let mut flux = [[0.0; 2]; 2];
+        let mut flux_slip_max: f64 = 0.0;
+        for (cap, row) in flux.iter_mut().enumerate() {
+            let slip: Vec<[f64; 3]> = nodes
+                .iter()
+                .zip(flux_derivative)
+                .map(|(&t, &dc)| {
+                    if !on_cap(cap, t) {
+                        return [0.0; 3];
+                    }
+                    let [tr, tz] = meridian.tangent(t);
+                    let ds = -2.0 * dc / meridian.speed(t);
+                    flux_slip_max = flux_slip_max.max(ds.abs());
+                    [ds * tr, 0.0, ds * tz]
+                })
+                .collect();
+            for (k, v) in row.iter_mut().enumerate() {
+                *v = stokes[0].pairing(&slip, traction(0, k)?);
+            }
+        }
+        Ok(Self {
+            mode1,
+            psi,
+            flux,
+            flux_slip_max,
+        })
+    }
 }
 
 impl AxisymmetricStokesJanus {
@@ -283,6 +417,7 @@ impl AxisymmetricStokesJanus {
             .iter()
             .map(|&t| flux_op.surface(&sol, t, false))
             .unzip();
+        let adjoint = SourceAdjoint::new(meridian, t_rim, &stokes, &flux_op, &derivative)?;
         let timings = StokesJanusTimings {
             stokes_s: (t1 - t0).as_secs_f64(),
             laplace_s: t1.elapsed().as_secs_f64(),
@@ -297,6 +432,7 @@ impl AxisymmetricStokesJanus {
             laplace,
             stokes,
             flux: [value, derivative],
+            adjoint,
             timings,
         })
     }
@@ -461,9 +597,95 @@ impl AxisymmetricStokesJanus {
         self.velocity_routes(params, alpha, r, theta, true)
     }
 
-    /// The resistance route's velocity alone ([`Self::velocity`] without the full route's two traction
-    /// solves: a few milliseconds per configuration).
+    /// The resistance route's velocity alone, in its adjoint form (module doc, step 4): the point
+    /// source's pairing as the adjoint potentials at the singularity, resolved at any gap; a millisecond
+    /// or so per configuration.
     pub fn resistance_velocity(
+        &self,
+        params: &JanusParams,
+        alpha: f64,
+        r: f64,
+        theta: f64,
+    ) -> Result<PlanarVelocity, ParticleError> {
+        if params.chi() != self.chi {
+            return Err(ParticleError::ChiMismatch {
+                params: params.chi(),
+                mesh: self.chi,
+            });
+        }
+        self.check(alpha, r, theta)?;
+        let gap = self.gap(r, theta);
+        if gap < MIN_GAP {
+            return Err(ParticleError::SingularityInsideSpheroid {
+                aspect: self.aspect,
+                r,
+                theta,
+                gap,
+                min_gap: MIN_GAP,
+            });
+        }
+        let beta = params.beta();
+        let adj = &self.adjoint;
+        // The slip overflows (the cap flux's times beta, the source's ~ 4 alpha / gap^2) before the
+        // pairing does: the same refusal as the slip route.
+        if !(beta.abs() * adj.flux_slip_max).is_finite() {
+            return Err(ParticleError::InvalidParameter {
+                name: "beta",
+                value: beta,
+                reason: "the slip overflows",
+            });
+        }
+        if !(4.0 * alpha.abs() / gap / gap).is_finite() {
+            return Err(ParticleError::InvalidParameter {
+                name: "alpha",
+                value: alpha,
+                reason: "the slip overflows",
+            });
+        }
+        let xs = Frame::new(theta).singularity(r);
+        let rho_s = xs.x.hypot(xs.y);
+        let azimuth = if rho_s > 0.0 { xs.y.atan2(xs.x) } else { 0.0 };
+        let mobility = [1.0, beta];
+        let mut v = [ModeVelocity::default(); 2];
+        for (m, vm) in v.iter_mut().enumerate() {
+            if m == 1 && alpha == 0.0 {
+                continue;
+            }
+            let mut b = [0.0; 2];
+            if m == 0 {
+                for (k, bk) in b.iter_mut().enumerate() {
+                    *bk = mobility[0] * adj.flux[0][k] + mobility[1] * adj.flux[1][k];
+                }
+            }
+            if alpha != 0.0 {
+                let op = if m == 0 { &self.flux_op } else { &adj.mode1 };
+                let row = op.exterior_row([rho_s, xs.z]);
+                for (k, bk) in b.iter_mut().enumerate() {
+                    let psi: f64 = (0..2)
+                        .map(|cap| {
+                            mobility[cap] * op.exterior_from(&adj.psi[4 * m + 2 * cap + k], &row)
+                        })
+                        .sum();
+                    *bk += -4.0 * PI * alpha * psi;
+                }
+            }
+            *vm = self.stokes[m].velocity_of_pairing(b);
+        }
+        let out = self.planar(&v, theta, azimuth, params.u0());
+        if !out.is_finite() {
+            return Err(ParticleError::InvalidParameter {
+                name: "alpha",
+                value: alpha,
+                reason: "the velocity overflows",
+            });
+        }
+        Ok(out)
+    }
+
+    /// The slip route's resistance velocity ([`Self::velocity`] without the full route's two traction
+    /// solves): the pairing of the sampled slip with the rigid-body tractions, resolved at gaps of
+    /// about 0.1 and more (module doc).
+    pub fn slip_resistance_velocity(
         &self,
         params: &JanusParams,
         alpha: f64,
@@ -473,6 +695,22 @@ impl AxisymmetricStokesJanus {
         Ok(self
             .velocity_routes(params, alpha, r, theta, false)?
             .resistance)
+    }
+
+    /// Mode velocities (mesh frame, the mode-1 profile at azimuth 0) to the global frame at the
+    /// singularity's azimuth, times `U0` (module doc, step 3).
+    fn planar(&self, v: &[ModeVelocity; 2], theta: f64, azimuth: f64, u0: f64) -> PlanarVelocity {
+        let frame = Frame::new(theta);
+        let (sp, cp) = azimuth.sin_cos();
+        let u = Vector3::new(
+            cp * v[1].translation,
+            sp * v[1].translation,
+            v[0].translation,
+        );
+        let w = Vector3::new(-sp * v[1].rotation, cp * v[1].rotation, v[0].rotation);
+        let u = frame.to_global(&u) * u0;
+        let w = frame.to_global(&w) * u0;
+        PlanarVelocity::new(u.x, u.y, w.z)
     }
 
     fn velocity_routes(
@@ -530,20 +768,7 @@ impl AxisymmetricStokesJanus {
                 resistance[m]
             };
         }
-        let frame = Frame::new(theta);
-        let (sp, cp) = modes.azimuth.sin_cos();
-        let u0 = params.u0();
-        let global = |v: &[ModeVelocity; 2]| -> PlanarVelocity {
-            let u = Vector3::new(
-                cp * v[1].translation,
-                sp * v[1].translation,
-                v[0].translation,
-            );
-            let w = Vector3::new(-sp * v[1].rotation, cp * v[1].rotation, v[0].rotation);
-            let u = frame.to_global(&u) * u0;
-            let w = frame.to_global(&w) * u0;
-            PlanarVelocity::new(u.x, u.y, w.z)
-        };
+        let global = |v: &[ModeVelocity; 2]| self.planar(v, theta, modes.azimuth, params.u0());
         let out = StokesJanusVelocity {
             full: global(&full),
             resistance: global(&resistance),

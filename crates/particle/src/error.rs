@@ -26,7 +26,7 @@ pub enum ParticleError {
     /// The singularity is inside or on a spheroidal particle (or closer to its surface than the
     /// solver resolves).
     #[error(
-        "singularity inside or on the spheroid of aspect ratio {aspect}: R = {r}, Theta = {theta} puts it at a gap {gap} from the surface (need a gap of at least {min_gap})"
+        "singularity inside or on the spheroid of aspect ratio {aspect}, or nearer its surface than the solver resolves: R = {r}, Theta = {theta} puts it at a gap {gap} from the surface (need a gap of at least {min_gap})"
     )]
     SingularityInsideSpheroid {
         /// The aspect ratio `c / b`.
@@ -39,6 +39,21 @@ pub enum ParticleError {
         gap: f64,
         /// The smallest accepted gap.
         min_gap: f64,
+    },
+    /// The spheroid BEM's error estimate misses its accuracy target (`janus_particle::SpheroidJanus`):
+    /// the velocity is refused rather than returned.
+    #[error(
+        "the spheroid BEM (aspect ratio {aspect}) misses its accuracy target {tolerance:e} for the singularity at gap {gap} from the surface: estimated error {err_est:e} of the velocity scale"
+    )]
+    SpheroidUnresolved {
+        /// The aspect ratio `c / b`.
+        aspect: f64,
+        /// The distance from the singularity to the surface.
+        gap: f64,
+        /// The error estimate relative to the velocity scale `max(|U_R|, |U_phi|, |Omega_z|, |U0|)`.
+        err_est: f64,
+        /// The relative accuracy target.
+        tolerance: f64,
     },
     /// A non-finite or out-of-range scene parameter.
     #[error("invalid {name} = {value}: {reason}")]

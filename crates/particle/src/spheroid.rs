@@ -10,23 +10,30 @@
 //! particle's centre, and the singularity must lie outside the body (`gap > 0`, the distance to the
 //! surface).
 //!
-//! Method: the concentration's azimuthal modes 0 and 1 (the only ones a rigid-body velocity of a body of
-//! revolution sees) on the meridian, their slip, and the Stokes resistance route with the body's own
-//! rigid-body tractions (the BEM's, not a closed form): [`AxisymmetricStokesJanus::resistance_velocity`].
-//! Nothing from the separable references of `janus-exact` enters.
+//! Method: the Stokes resistance route with the body's own rigid-body tractions (the BEM's, not a
+//! closed form) in adjoint form: the cap flux's slip paired with the tractions, and the point source's
+//! part as the adjoint potentials at the singularity, whose near-singular integrals are bisected toward
+//! the singularity's foot, so the velocity is resolved at any gap down to
+//! [`crate::axisymmetric_stokes::MIN_GAP`] (nearer: `ParticleError::SingularityInsideSpheroid` naming
+//! the gap and the limit): [`AxisymmetricStokesJanus::resistance_velocity`]. Nothing from the
+//! separable references of `janus-exact` enters.
 //!
-//! Error estimate: the same velocity on a second, coarser cut (order 12 instead of 16, panels 1.5x
+//! Error estimate: the same velocity on a second, coarser cut (order 14 instead of 16, panels 1.2x
 //! longer, 12 rim layers instead of 16); the coarse error dominates the difference, which therefore
-//! bounds the fine one's, plus a rounding floor `1e-10 (1 + |alpha| / gap^2) |U0|` (the fine cut's
-//! measured error against the references is at most 4e-11 of that scale over the box of the tests).
+//! bounds the fine one's (by 10 to 20 times, measured), plus a rounding floor `1e-10 (1 + |alpha|)
+//! |U0|`. A velocity whose estimate exceeds [`TOLERANCE`] of its scale `max(|U_R|, |U_phi|, |Omega_z|,
+//! |U0|)` is refused (`ParticleError::SpheroidUnresolved`), never returned.
 //!
-//! Accuracy and cost (release, 2 cores; `janus study spheroid`, docs/spheroids.md): against the
-//! separable references, self-propulsion and near-source velocities to about 1e-10 relative for aspect
-//! ratios 1/4 to 4 at gaps down to 0.2; set-up 5 to 11 s per `(A, chi)` for both cuts, 5 to 8 ms per
-//! configuration.
+//! Accuracy and cost (docs/spheroids.md): against the separable references, self-propulsion to about
+//! 1e-10 relative for aspect ratios 1/4 to 4; near a source 1e-12 to 1.4e-9 relative at gaps 0.01 to
+//! 0.2 and at most 3e-8 down to gaps of 1e-9 (against the order-20 cut; the sphere at R = 1.0001
+//! against the series: 2e-11). Set-up 5 to 11 s per `(A, chi)` for both cuts at low load, about a
+//! millisecond per configuration.
 //!
 //! Tested by: the root `tests/spheroid/bem.rs` (`random_box_matches_the_references_and_the_estimate_
-//! bounds_the_error`, `sphere_limit_matches_the_series`, `bad_inputs_are_typed_errors`).
+//! bounds_the_error`, `near_contact_random_box_matches_the_references_and_the_estimate_bounds_the_
+//! error`, `near_contact_rows_match_the_series_and_the_refined_cut`, `sphere_limit_matches_the_series`,
+//! `bad_inputs_are_typed_errors`).
 
 use crate::axisymmetric_stokes::{AxisymmetricStokesJanus, StokesJanusOptions};
 use crate::error::ParticleError;
@@ -37,13 +44,17 @@ use std::time::Instant;
 /// Relative rounding floor of [`SpheroidJanus::velocity`]'s estimate (module doc).
 pub const ROUNDING_FLOOR: f64 = 1e-10;
 
+/// The accuracy target of [`SpheroidJanus::velocity`]: a velocity whose estimate exceeds this fraction
+/// of its scale `max(|U_R|, |U_phi|, |Omega_z|, |U0|)` is refused ([`ParticleError::SpheroidUnresolved`]).
+pub const TOLERANCE: f64 = 1e-6;
+
 /// The coarse cut of the error estimate (module doc).
 pub fn coarse_options() -> StokesJanusOptions {
     let fine = StokesJanusOptions::default();
     StokesJanusOptions {
         slip: PanelOptions {
-            order: 12,
-            max_length: 1.5 * fine.slip.max_length,
+            order: 14,
+            max_length: 1.2 * fine.slip.max_length,
             layers: 12,
             ..fine.slip
         },
@@ -128,11 +139,21 @@ impl SpheroidJanus {
     ) -> Result<SpheroidVelocity, ParticleError> {
         let fine = self.fine.resistance_velocity(params, alpha, r, theta)?;
         let coarse = self.coarse.resistance_velocity(params, alpha, r, theta)?;
-        let gap = self.fine.gap(r, theta);
-        let floor = ROUNDING_FLOOR * (1.0 + alpha.abs() / (gap * gap)) * params.u0().abs();
+        let u0 = params.u0().abs();
+        let floor = ROUNDING_FLOOR * (1.0 + alpha.abs()) * u0;
+        let err_est = fine.max_abs_diff(&coarse) + floor;
+        let scale = fine.max_abs().max(u0);
+        if err_est.is_nan() || err_est > TOLERANCE * scale {
+            return Err(ParticleError::SpheroidUnresolved {
+                aspect: self.aspect(),
+                gap: self.fine.gap(r, theta),
+                err_est: err_est / scale,
+                tolerance: TOLERANCE,
+            });
+        }
         Ok(SpheroidVelocity {
             velocity: fine,
-            err_est: fine.max_abs_diff(&coarse) + floor,
+            err_est,
         })
     }
 }

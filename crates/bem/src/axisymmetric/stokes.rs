@@ -342,6 +342,13 @@ impl AxisymmetricStokes {
         out
     }
 
+    /// The velocity `[U; Omega] = R^-1 b` of the generalized force pairing `b_k = int u_s . f^(k) dS`
+    /// (the resistance route's last step, for callers that form the pairing themselves, e.g. by an
+    /// adjoint).
+    pub fn velocity_of_pairing(&self, b: [f64; 2]) -> ModeVelocity {
+        self.velocity_from(b)
+    }
+
     fn velocity_from(&self, b: [f64; 2]) -> ModeVelocity {
         let r = &self.resistance_inv;
         ModeVelocity {
