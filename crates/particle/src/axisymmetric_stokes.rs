@@ -71,8 +71,8 @@
 //! Spheroids (aspect ratios 1/4 to 4, against the separable references of `janus-exact`, release):
 //! 1e-11 to 2e-9 relative for self-propulsion and near a source at gaps 0.2 to 2 on the slip route.
 //! The adjoint route (step 4) against the references at gaps 0.01 to 0.2 and against the order-20
-//! cut below: 1e-12 to 1.4e-9 relative at gaps 0.01 to 0.2, at most 3e-8 (`A = 4`, the singularity on
-//! the axis) down to gaps of 1e-9; the sphere at R = 1.0001 matches the series to 2e-11. Under a
+//! cut below: 1e-11 to 2e-9 relative at gaps 0.01 to 2, at most 3e-8 (`A = 4`, the singularity on
+//! the axis) down to gaps of 1e-10; the sphere at R = 1.0001 matches the series to 2e-11. Under a
 //! millisecond per configuration (two exterior rows), `docs/spheroids.md`.
 //!
 //! Tested by: the root `tests/stokes/axisymmetric.rs` (`point_source_modes_match_azimuthal_quadrature`,

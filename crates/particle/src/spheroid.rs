@@ -25,10 +25,10 @@
 //! |U0|)` is refused (`ParticleError::SpheroidUnresolved`), never returned.
 //!
 //! Accuracy and cost (docs/spheroids.md): against the separable references, self-propulsion to about
-//! 1e-10 relative for aspect ratios 1/4 to 4; near a source 1e-12 to 1.4e-9 relative at gaps 0.01 to
-//! 0.2 and at most 3e-8 down to gaps of 1e-9 (against the order-20 cut; the sphere at R = 1.0001
-//! against the series: 2e-11). Set-up 5 to 11 s per `(A, chi)` for both cuts at low load, about a
-//! millisecond per configuration.
+//! 1e-10 relative for aspect ratios 1/4 to 4; near a source 1e-11 to 2e-9 relative at gaps 0.01 to 2
+//! and at most 3e-8 down to gaps of 1e-10 (against the order-20 cut; the sphere at R = 1.0001
+//! against the series: 2e-11). Set-up 7 to 34 s per `(A, chi)` for both cuts on two cores under a
+//! load of about 15, 0.6 to 1 ms per configuration.
 //!
 //! Tested by: the root `tests/spheroid/bem.rs` (`random_box_matches_the_references_and_the_estimate_
 //! bounds_the_error`, `near_contact_random_box_matches_the_references_and_the_estimate_bounds_the_
