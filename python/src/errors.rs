@@ -59,7 +59,9 @@ fn particle_is_input(e: &ParticleError) -> bool {
         | ParticleError::RouteShape { .. }
         | ParticleError::SampledSlipNeedsSameMesh { .. } => true,
         // Numerical failures, not the input's fault (every variant named: a new one must be placed).
-        ParticleError::Recovery { .. } | ParticleError::SingularMomentGram { .. } => false,
+        ParticleError::Recovery { .. }
+        | ParticleError::SingularMomentGram { .. }
+        | ParticleError::SpheroidUnresolved { .. } => false,
     }
 }
 
