@@ -23,12 +23,13 @@
 
 pub mod error;
 pub mod frame;
+pub mod input;
 pub mod message;
 pub mod params;
 pub mod table;
 pub mod velocity;
 
-pub use error::ParamError;
+pub use error::{ParamError, U0_NONZERO};
 pub use frame::{OrientationFrame, Vec3};
 pub use params::JanusParams;
 pub use table::MarkdownTable;
