@@ -5,6 +5,7 @@
 //! plot) raises `janus_bem.JanusError`, a `RuntimeError`.
 
 use janus_bem_core::BemError;
+use janus_core::message::compact_long_numbers;
 use janus_dynamics::DynamicsError;
 use janus_particle::ParticleError;
 use janus_scene::SceneError;
@@ -19,14 +20,15 @@ pyo3::create_exception!(
     "A failure of the janus-bem library that is not about its input (solver, assembly, plot)."
 );
 
-/// `ValueError(message)`.
+/// `ValueError(message)`, its long numbers in exponent form
+/// ([`janus_core::message::compact_long_numbers`]: alpha = 1e308 reads `1e308`, not 309 digits).
 pub fn value_error(message: impl Into<String>) -> PyErr {
-    PyValueError::new_err(message.into())
+    PyValueError::new_err(compact_long_numbers(&message.into()))
 }
 
-/// `JanusError(message)`.
+/// `JanusError(message)`, its long numbers in exponent form.
 pub fn janus_error(message: impl Into<String>) -> PyErr {
-    JanusError::new_err(message.into())
+    JanusError::new_err(compact_long_numbers(&message.into()))
 }
 
 /// Every series error is about the input (parameters, points, tolerance, overflow of the result for
@@ -102,6 +104,8 @@ pub fn dynamics(e: &DynamicsError) -> PyErr {
         | DynamicsError::NonFinite { .. }
         | DynamicsError::OutOfRange { .. }
         | DynamicsError::EmptyRange { .. }
+        | DynamicsError::SpanOverflow { .. }
+        | DynamicsError::StepDoesNotAdvance { .. }
         | DynamicsError::GridTooSmall { .. } => value_error(e.to_string()),
         DynamicsError::Bem(p) => by_kind(particle_is_input(p), format!("{e}: {p}")),
         _ => janus_error(e.to_string()),

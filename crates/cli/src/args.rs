@@ -147,28 +147,42 @@ impl Shard {
             .collect()
     }
 
-    /// This shard's data rows of the CSV `text`: the header (the first non-blank line) is kept, every
-    /// other non-blank line is a data row, and the rows of the other shards are blanked, so that line
-    /// numbers (in error messages) stay those of the file.
+    /// This shard's data rows of the CSV `text` (its records, [`crate::table::records`]): the header
+    /// (the first non-blank record) is kept, every other non-blank record is a data row, and the rows
+    /// of the other shards are blanked (only their line breaks kept), so that line numbers (in error
+    /// messages) stay those of the file.
     pub fn select_csv(&self, text: &str) -> CsvShard {
+        // Record k spans text[starts[k]..starts[k + 1]] (its line breaks and the blank lines after it).
+        let mut starts = Vec::new();
+        let mut record_lines = Vec::new();
+        for rec in crate::table::records(text) {
+            match rec {
+                Ok(r) => {
+                    starts.push(r.byte);
+                    record_lines.push(r.line);
+                }
+                // Unparsable rest: kept as one last row, for the parser to report.
+                Err(_) => break,
+            }
+        }
         let mut out = String::with_capacity(text.len() / self.n + 64);
         let mut lines = Vec::new();
-        let mut header = false;
         let mut total = 0;
-        for (i, line) in text.lines().enumerate() {
-            if !line.trim().is_empty() {
-                if !header {
-                    header = true;
-                    out.push_str(line);
-                } else {
-                    if self.takes(total) {
-                        out.push_str(line);
-                        lines.push(i + 1);
-                    }
-                    total += 1;
-                }
+        out.push_str(&text[..starts.first().copied().unwrap_or(text.len())]);
+        for (k, &start) in starts.iter().enumerate() {
+            let end = starts.get(k + 1).copied().unwrap_or(text.len());
+            let part = &text[start..end];
+            if k == 0 {
+                out.push_str(part);
+                continue;
             }
-            out.push('\n');
+            if self.takes(total) {
+                out.push_str(part);
+                lines.push(record_lines[k]);
+            } else {
+                out.extend(part.chars().filter(|&c| c == '\n'));
+            }
+            total += 1;
         }
         CsvShard {
             text: out,
@@ -376,13 +390,26 @@ mod tests {
     }
 
     #[test]
+    fn a_csv_shard_keeps_quoted_records_whole() {
+        // A quoted header and a quoted field across a line break are one record each.
+        let text = "\"a\",b\n\"x\ny\",1\n2,3\n4,5\n";
+        let s = Shard::new(1, 2).unwrap().select_csv(text);
+        assert_eq!(s.total, 3);
+        assert_eq!(s.text, "\"a\",b\n\"x\ny\",1\n\n4,5\n");
+        assert_eq!((s.row_of(2), s.row_of(5)), (Some(0), Some(2)));
+        let (rows, errors) = crate::table::parse_rows(&s.text, &["b"]).unwrap();
+        assert_eq!((rows.len(), errors.len()), (2, 0));
+        assert_eq!((rows[0].line, rows[1].line), (2, 5));
+    }
+
+    #[test]
     fn a_csv_shard_keeps_the_header_and_the_line_numbers() {
         // A byte-order mark, blank lines, CRLF endings and a row that does not parse: every non-blank
         // line after the header is a row.
         let text = "\n\u{feff}a,b\r\n1,2\r\n\r\nx\r\n3,4\r\n5,6\r\n";
         let s = Shard::new(2, 2).unwrap().select_csv(text);
         assert_eq!(s.total, 4);
-        assert_eq!(s.text, "\n\u{feff}a,b\n\n\nx\n\n5,6\n");
+        assert_eq!(s.text, "\n\u{feff}a,b\r\n\n\nx\r\n\n5,6\r\n");
         // Rows 1 (`x`, line 5) and 3 (`5,6`, line 7) are shard 2's.
         assert_eq!((s.row_of(5), s.row_of(7)), (Some(1), Some(3)));
         assert_eq!(s.row_of(3), None);

@@ -72,8 +72,14 @@ mod tests {
         for u0 in [1.0, -1.0, 1e-300, -1e300] {
             assert_eq!(velocity_unit(u0), Ok(u0));
         }
-        assert!(matches!(velocity_unit(f64::NAN), Err(ParamError::NonFinite { name: "u0", .. })));
+        assert!(matches!(
+            velocity_unit(f64::NAN),
+            Err(ParamError::NonFinite { name: "u0", .. })
+        ));
         let e = janus_balance(1e308).unwrap_err();
-        assert_eq!(e.to_string(), "Janus balance chi must lie in (-1, 1), got 1e308");
+        assert_eq!(
+            e.to_string(),
+            "Janus balance chi must lie in (-1, 1), got 1e308"
+        );
     }
 }

@@ -204,10 +204,26 @@ mod tests {
     fn a_line_or_a_text_over_its_limit_is_refused() {
         let p = Path::new("t.csv");
         // Exactly at the line limit (newline included) is read; one byte more is refused.
-        assert_eq!(read_text_from(&b"abc\n"[..], p, &small(100, 4)).unwrap(), "abc\n");
+        assert_eq!(
+            read_text_from(&b"abc\n"[..], p, &small(100, 4)).unwrap(),
+            "abc\n"
+        );
         let e = read_text_from(&b"ab\nabcd\n"[..], p, &small(100, 4)).unwrap_err();
-        assert!(matches!(e, InputError::LineTooLong { line: 2, limit: 4, .. }), "{e}");
-        assert!(e.to_string().contains("line 2 is longer than 4 bytes"), "{e}");
+        assert!(
+            matches!(
+                e,
+                InputError::LineTooLong {
+                    line: 2,
+                    limit: 4,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(
+            e.to_string().contains("line 2 is longer than 4 bytes"),
+            "{e}"
+        );
         // An endless line without a newline is cut at the limit, not read to its end.
         let endless = std::io::repeat(0u8);
         let e = read_text_from(endless, p, &small(u64::MAX, 1000)).unwrap_err();
@@ -215,8 +231,14 @@ mod tests {
         // Endless short lines stop at the total limit.
         let lines = std::io::repeat(b'\n');
         let e = read_text_from(lines, p, &small(10_000, 1000)).unwrap_err();
-        assert!(matches!(e, InputError::TooLarge { limit: 10_000, .. }), "{e}");
-        assert_eq!(read_text_from(&b"12\n34\n"[..], p, &small(6, 3)).unwrap(), "12\n34\n");
+        assert!(
+            matches!(e, InputError::TooLarge { limit: 10_000, .. }),
+            "{e}"
+        );
+        assert_eq!(
+            read_text_from(&b"12\n34\n"[..], p, &small(6, 3)).unwrap(),
+            "12\n34\n"
+        );
         assert!(read_text_from(&b"12\n34\n5"[..], p, &small(6, 3)).is_err());
     }
 
@@ -225,13 +247,34 @@ mod tests {
     fn devices_and_directories_are_refused_and_a_fifo_is_read() {
         let limits = InputLimits::default();
         let e = read_text(Path::new("/dev/zero"), &limits).unwrap_err();
-        assert!(matches!(e, InputError::NotAFile { kind: "a character device", .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                InputError::NotAFile {
+                    kind: "a character device",
+                    ..
+                }
+            ),
+            "{e}"
+        );
         assert!(e.to_string().contains("/dev/zero"), "{e}");
         let dir = std::env::temp_dir();
         let e = read_text(&dir, &limits).unwrap_err();
-        assert!(matches!(e, InputError::NotAFile { kind: "a directory", .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                InputError::NotAFile {
+                    kind: "a directory",
+                    ..
+                }
+            ),
+            "{e}"
+        );
         let missing = dir.join("janus-core-input-test-no-such-file.csv");
-        assert!(matches!(read_text(&missing, &limits), Err(InputError::Io { .. })));
+        assert!(matches!(
+            read_text(&missing, &limits),
+            Err(InputError::Io { .. })
+        ));
         // A named pipe is read to its end.
         let fifo = dir.join(format!("janus-core-input-test-{}.fifo", std::process::id()));
         let _ = std::fs::remove_file(&fifo);

@@ -1,8 +1,13 @@
 //! The fixed-point state diagram over (alpha, beta) (paper Fig. 3): for each grid point, which fixed
 //! points exist in each orientation class (Theta = 0, Theta = pi, 0 < Theta < pi) and of which
 //! stability. Grid points run in parallel (rayon); B(chi) is computed once per beta.
+//! [`DiagramOptions::uniform`] checks every argument and [`diagram_memory_bytes`] sizes a grid before
+//! anything is computed.
+//!
+//! Tested by: `crates/dynamics/src/diagram.rs` (`uniform_checks_every_argument_first`); the diagram by
+//! `crates/dynamics/tests/lib.rs`.
 
-use crate::error::{finite, DynamicsError};
+use crate::error::{checked_range, finite, DynamicsError};
 use crate::field::SeriesField;
 use crate::fixed_points::{
     find_fixed_points, FixedPoint, FixedPointKind, SearchOptions, StabilityType,
@@ -212,7 +217,10 @@ pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 
 impl DiagramOptions {
     /// An `n` x `n` grid over `alpha` x `beta` (both ends included) with the search used by
-    /// `janus dynamics diagram`: R in `r`, 200 radial points, a 60 x 36 orbiting-state grid.
+    /// `janus dynamics diagram`: R in `r`, 200 radial points, a 60 x 36 orbiting-state grid. Every
+    /// argument is checked here, before anything is computed: chi and U0 as for the particle
+    /// (`janus_core::JanusParams`), each range finite with lo < hi and a finite span, the search's R
+    /// range.
     pub fn uniform(
         chi: f64,
         u0: f64,
@@ -228,21 +236,40 @@ impl DiagramOptions {
                 min: 2,
             });
         }
+        janus_core::JanusParams::new(chi, 0.0, u0).map_err(janus_series::SeriesError::from)?;
+        let alpha = checked_range("alpha", alpha.0, alpha.1)?;
+        let beta = checked_range("beta", beta.0, beta.1)?;
+        let search = SearchOptions {
+            r_min: r.0,
+            r_max: r.1,
+            n_radial: 200,
+            orbit_n_r: 60,
+            orbit_n_theta: 36,
+            orbiting: true,
+        };
+        search.validate()?;
         Ok(Self {
             chi,
             u0,
             alphas: linspace(alpha.0, alpha.1, n),
             betas: linspace(beta.0, beta.1, n),
-            search: SearchOptions {
-                r_min: r.0,
-                r_max: r.1,
-                n_radial: 200,
-                orbit_n_r: 60,
-                orbit_n_theta: 36,
-                orbiting: true,
-            },
+            search,
         })
     }
+}
+
+/// Fixed points per cell counted by [`diagram_memory_bytes`]: more than any cell of the documented
+/// diagrams holds (at most 6 measured over Fig. 3's grid).
+pub const DIAGRAM_POINTS_PER_CELL: u64 = 16;
+
+/// Estimated bytes of a state diagram of `cells` cells, its CSV and its figures, to check against a
+/// memory limit before anything is allocated: per cell its job (16), its [`DiagramCell`], its CSV line
+/// (120), its three markers (48) and [`DIAGRAM_POINTS_PER_CELL`] fixed points with their CSV (60 bytes
+/// each).
+pub fn diagram_memory_bytes(cells: u64) -> u64 {
+    let point = std::mem::size_of::<FixedPoint>() as u64 + 60;
+    let cell = 16 + std::mem::size_of::<DiagramCell>() as u64 + 120 + 48;
+    cells.saturating_mul(cell + DIAGRAM_POINTS_PER_CELL * point)
 }
 
 /// CSV of a diagram with header `alpha,beta,theta_0,theta_pi,theta_between,n_points,points`; the
@@ -276,4 +303,69 @@ pub fn diagram_csv(cells: &[DiagramCell]) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn uniform(
+        alpha: (f64, f64),
+        beta: (f64, f64),
+        u0: f64,
+    ) -> Result<DiagramOptions, DynamicsError> {
+        DiagramOptions::uniform(0.0, u0, alpha, beta, 3, (1.01, 100.0))
+    }
+
+    #[test]
+    fn uniform_checks_every_argument_first() {
+        let ok = uniform((-5.0, 5.0), (-2.0, 2.0), 1.0).unwrap();
+        assert_eq!(ok.alphas, vec![-5.0, 0.0, 5.0]);
+        let e = uniform((5.0, -5.0), (-2.0, 2.0), 1.0).unwrap_err();
+        assert!(
+            matches!(e, DynamicsError::EmptyRange { name: "alpha", lo, hi } if lo == 5.0 && hi == -5.0),
+            "{e}"
+        );
+        assert_eq!(
+            e.to_string(),
+            "range `alpha` must satisfy lo < hi, got [5, -5]"
+        );
+        let e = uniform((-1.0, 1.0), (3.0, 3.0), 1.0).unwrap_err();
+        assert!(
+            matches!(e, DynamicsError::EmptyRange { name: "beta", .. }),
+            "{e}"
+        );
+        // A span beyond f64 is named, not turned into NaN grid values.
+        let e = uniform((-1e308, 1e308), (-2.0, 2.0), 1.0).unwrap_err();
+        assert!(
+            matches!(e, DynamicsError::SpanOverflow { name: "alpha", .. }),
+            "{e}"
+        );
+        assert_eq!(
+            e.to_string(),
+            "range `alpha` = [-1e308, 1e308] is too wide: its span hi - lo overflows f64"
+        );
+        let e = uniform((f64::NAN, 1.0), (-2.0, 2.0), 1.0).unwrap_err();
+        assert!(
+            matches!(e, DynamicsError::NonFinite { name: "alpha", .. }),
+            "{e}"
+        );
+        let e = uniform((-1.0, 1.0), (-2.0, 2.0), 0.0).unwrap_err();
+        assert!(e.to_string().contains("velocity unit"), "{e}");
+        let e = DiagramOptions::uniform(0.0, 1.0, (-1.0, 1.0), (-1.0, 1.0), 3, (0.5, 10.0));
+        assert!(matches!(
+            e,
+            Err(DynamicsError::OutOfRange { name: "r_min", .. })
+        ));
+    }
+
+    #[test]
+    fn memory_estimate_counts_every_cell() {
+        let one = diagram_memory_bytes(1);
+        assert!(one > std::mem::size_of::<DiagramCell>() as u64 + 16);
+        assert_eq!(diagram_memory_bytes(441), 441 * one);
+        assert_eq!(diagram_memory_bytes(u64::MAX), u64::MAX);
+        // The 100000 x 100000 grid is far above any memory.
+        assert!(diagram_memory_bytes(10_000_000_000) > 10_000_000_000_000);
+    }
 }

@@ -1,5 +1,6 @@
 //! Typed errors of the dynamics crate. Every variant carries the offending value.
 
+use janus_core::message::compact;
 use janus_particle::ParticleError;
 use janus_series::SeriesError;
 use thiserror::Error;
@@ -11,7 +12,7 @@ pub enum DynamicsError {
     #[error(transparent)]
     Series(#[from] SeriesError),
     /// A parameter or initial value is NaN or infinite.
-    #[error("`{name}` must be finite, got {value}")]
+    #[error("`{name}` must be finite, got {}", compact(*value))]
     NonFinite {
         /// Name of the parameter, as in the CLI.
         name: &'static str,
@@ -19,7 +20,7 @@ pub enum DynamicsError {
         value: f64,
     },
     /// A parameter is outside its allowed range.
-    #[error("`{name}` = {value} is not allowed: {requirement}")]
+    #[error("`{name}` = {} is not allowed: {requirement}", compact(*value))]
     OutOfRange {
         /// Name of the parameter, as in the CLI.
         name: &'static str,
@@ -29,8 +30,22 @@ pub enum DynamicsError {
         requirement: &'static str,
     },
     /// A range whose lower end is not below its upper end.
-    #[error("range `{name}` must satisfy lo < hi, got [{lo}, {hi}]")]
+    #[error("range `{name}` must satisfy lo < hi, got [{}, {}]", compact(*lo), compact(*hi))]
     EmptyRange {
+        /// Name of the range.
+        name: &'static str,
+        /// Lower end.
+        lo: f64,
+        /// Upper end.
+        hi: f64,
+    },
+    /// A range whose span hi - lo overflows f64 (points spaced over it would not be finite).
+    #[error(
+        "range `{name}` = [{}, {}] is too wide: its span hi - lo overflows f64",
+        compact(*lo),
+        compact(*hi)
+    )]
+    SpanOverflow {
         /// Name of the range.
         name: &'static str,
         /// Lower end.
@@ -67,6 +82,20 @@ pub enum DynamicsError {
         r: f64,
         /// Orientation.
         theta: f64,
+    },
+    /// A step that does not advance time: t + h == t in f64 (a fixed step below the resolution of the
+    /// time axis), which would repeat the same state until the step budget is spent.
+    #[error(
+        "the time step h = {} does not advance time at t = {} (t + h == t in f64): take h above {}",
+        compact(*h),
+        compact(*t),
+        compact(t.abs() * f64::EPSILON)
+    )]
+    StepDoesNotAdvance {
+        /// Time at which the step was tried.
+        t: f64,
+        /// The step.
+        h: f64,
     },
     /// The adaptive step size fell below the resolvable limit.
     #[error("step size underflow at t = {t} (h = {h}, R = {r})")]
@@ -113,6 +142,20 @@ pub(crate) fn radial_range(
         });
     }
     Ok(())
+}
+
+/// Check a range `[lo, hi]` named `name`: both ends finite, `lo < hi`, and its span `hi - lo` finite
+/// (an f64, so that points spaced over it are finite: `[-1e308, 1e308]` is refused).
+pub fn checked_range(name: &'static str, lo: f64, hi: f64) -> Result<(f64, f64), DynamicsError> {
+    finite(name, lo)?;
+    finite(name, hi)?;
+    if lo >= hi {
+        return Err(DynamicsError::EmptyRange { name, lo, hi });
+    }
+    if !(hi - lo).is_finite() {
+        return Err(DynamicsError::SpanOverflow { name, lo, hi });
+    }
+    Ok((lo, hi))
 }
 
 /// Check that `value` is finite and strictly positive.

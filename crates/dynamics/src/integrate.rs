@@ -21,7 +21,9 @@
 //! [`VelocityField::gap`] reaches the margin: R = 1 + margin for the sphere; for a spheroid the contact
 //! distance depends on Theta), escape (R reaches
 //! the escape radius), a fixed point reached (|dR/dt| and |dTheta/dt| below a tolerance; stationary if
-//! also |U_phi| is), or the time / step budget. Contact and escape are located on the last step by
+//! also |U_phi| is), or the time / step budget. A step that does not advance time (t + h == t in f64;
+//! a fixed step is checked against t_max before the first step) is an error
+//! ([`DynamicsError::StepDoesNotAdvance`]), never a run of repeated states. Contact and escape are located on the last step by
 //! safeguarded regula falsi (Illinois) on the step length (on gap - margin, or R - r_escape): each
 //! trial re-takes the step from its start
 //! with the shorter length, so the located point is as accurate as the method itself.
@@ -29,7 +31,8 @@
 //! Tested by: `crates/dynamics/tests/lib.rs` (`straight_line_free_particle`; `radial_motion_closed_form`:
 //! Eq. 1; `observed_orders_euler_1_dp45_5`; `contact_event_located`; `escape_event_located`),
 //! `crates/dynamics/tests/spheroid/mod.rs` (`trajectory_contact_on_a_spheroid_is_at_the_gap_margin`:
-//! contact at the gap margin of a spheroid).
+//! contact at the gap margin of a spheroid); `crates/dynamics/src/integrate.rs`
+//! (`a_step_that_does_not_advance_time_is_an_error`).
 
 use crate::error::{finite, positive, DynamicsError};
 use crate::field::VelocityField;
@@ -170,6 +173,14 @@ impl TrajectoryOptions {
         match self.method {
             Method::Euler { dt } | Method::Rk45Fixed { dt } => {
                 positive("dt", dt)?;
+                // A fixed step below the resolution of the time axis would stop advancing time
+                // before t_max (t + dt == t): refused before any step.
+                if self.t_max.is_finite() && self.t_max + dt == self.t_max {
+                    return Err(DynamicsError::StepDoesNotAdvance {
+                        t: self.t_max,
+                        h: dt,
+                    });
+                }
             }
             Method::Rk45 { rtol, atol, h_max } => {
                 positive("rtol", rtol)?;
@@ -552,6 +563,9 @@ pub fn integrate(
             break EndReason::MaxTime;
         }
         let h_try = h.min(opts.t_max - t);
+        if t + h_try == t {
+            return Err(DynamicsError::StepDoesNotAdvance { t, h: h_try });
+        }
         // Take one step of length s from (y, k); None if it left the domain.
         let (y_new, k_new, accepted_h) = match opts.method {
             Method::Euler { .. } => {
@@ -674,4 +688,56 @@ pub fn integrate(
         rejected,
         evaluations: evals,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus_core::PlanarVelocity;
+
+    /// Uniform radial motion U_R = 1 (a field that needs no set-up).
+    struct Radial;
+    impl VelocityField for Radial {
+        fn velocity(&self, _r: f64, _theta: f64) -> Result<PlanarVelocity, DynamicsError> {
+            Ok(PlanarVelocity::new(1.0, 0.0, 0.0))
+        }
+        fn speed_scale(&self) -> f64 {
+            1.0
+        }
+        fn describe(&self) -> String {
+            "U_R = 1".into()
+        }
+    }
+
+    #[test]
+    fn a_step_that_does_not_advance_time_is_an_error() {
+        let start = State::from_r_phi_theta(2.0, 0.0, 0.0);
+        for method in [
+            Method::Euler { dt: 1e-300 },
+            Method::Rk45Fixed { dt: 1e-17 },
+        ] {
+            let opts = TrajectoryOptions {
+                method,
+                t_max: 200.0,
+                ..TrajectoryOptions::default()
+            };
+            let e = integrate(&Radial, start, &opts).unwrap_err();
+            assert!(
+                matches!(e, DynamicsError::StepDoesNotAdvance { t, .. } if t == 200.0),
+                "{e}"
+            );
+            assert!(e.to_string().contains("does not advance time"), "{e}");
+        }
+        // The smallest step that advances t_max is taken, and the run ends on the step budget.
+        let dt = 200.0 * f64::EPSILON;
+        let opts = TrajectoryOptions {
+            method: Method::Euler { dt },
+            t_max: 200.0,
+            max_steps: 10,
+            ..TrajectoryOptions::default()
+        };
+        let tr = integrate(&Radial, start, &opts).unwrap();
+        assert_eq!((tr.end, tr.steps), (EndReason::MaxSteps, 10));
+        assert_eq!(tr.last().unwrap().t, 10.0 * dt);
+    }
 }

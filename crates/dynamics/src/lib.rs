@@ -44,7 +44,8 @@ pub mod tables;
 pub use bem_field::{confirm_fixed_point, BemField, Confirmation};
 pub use claims::{dynamics_report, Claim, DynamicsReport, ReportFigure, ReportOptions, Verdict};
 pub use diagram::{
-    diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass, StabilityFlags,
+    diagram_csv, diagram_memory_bytes, state_diagram, DiagramCell, DiagramOptions,
+    OrientationClass, StabilityFlags,
 };
 pub use error::DynamicsError;
 pub use field::{SeriesField, VelocityField, VelocitySource};
@@ -53,7 +54,7 @@ pub use fixed_points::{
 };
 pub use integrate::{integrate, EndReason, Method, Sample, State, Trajectory, TrajectoryOptions};
 pub use portrait::{direction_field, phase_portrait, FieldSample, Portrait, PortraitGrid};
-pub use spheroid_field::{spheroid_solver, SpheroidField};
+pub use spheroid_field::{spheroid_contact_radius, spheroid_solver, SpheroidField};
 pub use spheroid_states::{
     branches, spheroid_search, spheroid_states, states_csv, states_diagram_table,
     states_points_table, states_summary, Branch, CaseStates, StatesOptions, STUDY_ASPECTS,

@@ -1,8 +1,13 @@
 //! The (R, Theta) phase portrait: the direction field of F = (dR/dt, dTheta/dt) (paper Eq. 1 with
 //! Theta = gamma - phi; tops of Figs. 4-6) on a regular grid, and [`phase_portrait`]: that field with
 //! the fixed points near it and a few trajectories across it (what `janus dynamics portrait` draws).
+//! [`PortraitGrid::validate`] and [`PortraitGrid::memory_bytes`] check a grid before anything is
+//! allocated.
+//!
+//! Tested by: `crates/dynamics/src/portrait.rs` (`grid_checks_and_memory_estimate`); the portrait by
+//! `crates/dynamics/tests/lib.rs`.
 
-use crate::error::{finite, radial_range, DynamicsError};
+use crate::error::{checked_range, radial_range, DynamicsError};
 use crate::field::VelocityField;
 use crate::fixed_points::{find_fixed_points, FixedPoint, SearchOptions};
 use crate::integrate::{integrate, State, Trajectory, TrajectoryOptions};
@@ -50,36 +55,50 @@ pub struct FieldSample {
     pub u_phi: f64,
 }
 
+/// Bytes held per grid point by [`phase_portrait`], its CSV and its figure: the point (16), its
+/// [`FieldSample`] (40), its CSV line (five 17-character numbers, 90), the heat-map value (8) and the
+/// arrow (32) of the figure, rounded up to 200.
+pub const PORTRAIT_BYTES_PER_POINT: u64 = 200;
+
+impl PortraitGrid {
+    /// Points of the grid, n_r x n_theta (saturating).
+    pub fn points(&self) -> u64 {
+        (self.n_r as u64).saturating_mul(self.n_theta as u64)
+    }
+
+    /// Estimated bytes of the portrait of this grid ([`PORTRAIT_BYTES_PER_POINT`] per point), to check
+    /// against a memory limit before anything is allocated.
+    pub fn memory_bytes(&self) -> u64 {
+        self.points().saturating_mul(PORTRAIT_BYTES_PER_POINT)
+    }
+
+    /// Check the grid as [`direction_field`] does (finite ranges, lo < hi with a finite span, R > 1,
+    /// at least 2 points per axis), without computing anything.
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        let (r0, r1) = checked_range("r", self.r_range.0, self.r_range.1)?;
+        radial_range(r0, r1, "r", "must exceed 1")?;
+        checked_range("theta", self.theta_range.0, self.theta_range.1)?;
+        for (name, v) in [("n_r", self.n_r), ("n_theta", self.n_theta)] {
+            if v < 2 {
+                return Err(DynamicsError::GridTooSmall {
+                    name,
+                    value: v,
+                    min: 2,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// F on the grid (cell-centred: point k of n lies at lo + (k + 1/2)(hi - lo)/n), Theta fastest.
 pub fn direction_field(
     field: &dyn VelocityField,
     grid: &PortraitGrid,
 ) -> Result<Vec<FieldSample>, DynamicsError> {
-    let (r0, r1) = (
-        finite("r_min", grid.r_range.0)?,
-        finite("r_max", grid.r_range.1)?,
-    );
-    let (t0, t1) = (
-        finite("theta_min", grid.theta_range.0)?,
-        finite("theta_max", grid.theta_range.1)?,
-    );
-    radial_range(r0, r1, "r", "must exceed 1")?;
-    if t0 >= t1 {
-        return Err(DynamicsError::EmptyRange {
-            name: "theta",
-            lo: t0,
-            hi: t1,
-        });
-    }
-    for (name, v) in [("n_r", grid.n_r), ("n_theta", grid.n_theta)] {
-        if v < 2 {
-            return Err(DynamicsError::GridTooSmall {
-                name,
-                value: v,
-                min: 2,
-            });
-        }
-    }
+    grid.validate()?;
+    let (r0, r1) = grid.r_range;
+    let (t0, t1) = grid.theta_range;
     let pts: Vec<(f64, f64)> = (0..grid.n_r)
         .flat_map(|i| {
             let r = r0 + (r1 - r0) * (i as f64 + 0.5) / grid.n_r as f64;
@@ -168,5 +187,85 @@ impl Portrait {
             );
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_checks_and_memory_estimate() {
+        let g = PortraitGrid::default();
+        assert!(g.validate().is_ok());
+        // The estimate covers what one point holds: its sample and its CSV line.
+        let one = std::mem::size_of::<FieldSample>() + std::mem::size_of::<(f64, f64)>();
+        let line = "-1.0000000000e+00,".len() * 5;
+        assert!(PORTRAIT_BYTES_PER_POINT as usize >= one + line + 8 + 32);
+        assert_eq!(g.memory_bytes(), 40 * 48 * PORTRAIT_BYTES_PER_POINT);
+        let huge = PortraitGrid {
+            n_r: 100_000,
+            n_theta: 100_000,
+            ..g
+        };
+        assert_eq!(huge.memory_bytes(), 1e10 as u64 * PORTRAIT_BYTES_PER_POINT);
+        let most = PortraitGrid {
+            n_r: usize::MAX,
+            n_theta: usize::MAX,
+            ..g
+        };
+        assert_eq!(most.memory_bytes(), u64::MAX);
+        for (bad, name) in [
+            (
+                PortraitGrid {
+                    r_range: (5.0, 2.0),
+                    ..g
+                },
+                "r",
+            ),
+            (
+                PortraitGrid {
+                    theta_range: (1.0, -1.0),
+                    ..g
+                },
+                "theta",
+            ),
+            (
+                PortraitGrid {
+                    theta_range: (-1e308, 1e308),
+                    ..g
+                },
+                "theta",
+            ),
+            (
+                PortraitGrid {
+                    r_range: (2.0, f64::INFINITY),
+                    ..g
+                },
+                "r",
+            ),
+            (PortraitGrid { n_theta: 1, ..g }, "n_theta"),
+        ] {
+            let e = bad.validate().unwrap_err();
+            let named = match &e {
+                DynamicsError::EmptyRange { name, .. }
+                | DynamicsError::OutOfRange { name, .. }
+                | DynamicsError::SpanOverflow { name, .. }
+                | DynamicsError::NonFinite { name, .. }
+                | DynamicsError::GridTooSmall { name, .. } => *name,
+                other => panic!("{other}"),
+            };
+            assert_eq!(named, name, "{e}");
+        }
+        let e = PortraitGrid {
+            r_range: (1.0, 2.0),
+            ..g
+        }
+        .validate()
+        .unwrap_err();
+        assert!(
+            matches!(e, DynamicsError::OutOfRange { name: "r_min", .. }),
+            "{e}"
+        );
     }
 }

@@ -34,7 +34,8 @@
 //! Tested by: `crates/dynamics/tests/spheroid/mod.rs` (`sphere_limit_matches_the_series`,
 //! `sphere_limit_fixed_points_match_the_series`, `contact_radius_and_gap_of_a_prolate_spheroid`,
 //! `spheroid_field_mirror_symmetry`, `trajectory_contact_on_a_spheroid_is_at_the_gap_margin`,
-//! `bad_inputs_are_typed_errors`).
+//! `bad_inputs_are_typed_errors`), `crates/dynamics/src/spheroid_field.rs`
+//! (`contact_radius_without_the_solver_is_on_the_ellipse`).
 
 use crate::error::{finite, DynamicsError};
 use crate::field::VelocityField;
@@ -72,6 +73,28 @@ pub fn spheroid_solver(
     let solver = Arc::new(AxisymmetricStokesJanus::spheroid(aspect, chi)?);
     *guard = Some(solver.clone());
     Ok(solver)
+}
+
+/// R_c(Theta) of the equal-volume spheroid of aspect ratio `aspect` (semi-axes b = A^(-1/3) across,
+/// c = A^(2/3) along d-hat, so b^2 c = 1): the centre distance at which a singularity on the ray at
+/// orientation `theta` lies on the surface, (sin^2 Theta / b^2 + cos^2 Theta / c^2)^(-1/2). Geometry
+/// only, without the solver's set-up (seconds), so that a start inside the particle is refused first.
+pub fn spheroid_contact_radius(aspect: f64, theta: f64) -> Result<f64, DynamicsError> {
+    let a = finite("aspect", aspect)?;
+    if a <= 0.0 {
+        return Err(DynamicsError::OutOfRange {
+            name: "aspect",
+            value: a,
+            requirement: "must be > 0",
+        });
+    }
+    let theta = finite("theta", theta)?;
+    if a == 1.0 {
+        return Ok(1.0);
+    }
+    let (b, c) = (a.powf(-1.0 / 3.0), a.powf(2.0 / 3.0));
+    let (s, co) = theta.sin_cos();
+    Ok(1.0 / ((s / b).powi(2) + (co / c).powi(2)).sqrt())
 }
 
 /// The BEM velocity field of one Janus spheroid (aspect, chi, beta, U0) and singularity strength
@@ -211,5 +234,34 @@ impl VelocityField for SpheroidField {
         } else {
             self.solver.gap(r, theta)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn contact_radius_without_the_solver_is_on_the_ellipse() {
+        for aspect in [0.25f64, 0.5, 1.0, 2.0, 3.7, 4.0] {
+            let (b, c) = (aspect.powf(-1.0 / 3.0), aspect.powf(2.0 / 3.0));
+            assert!((b * b * c - 1.0).abs() < 1e-15);
+            assert!((spheroid_contact_radius(aspect, 0.0).unwrap() - c).abs() < 1e-15 * c);
+            let side = spheroid_contact_radius(aspect, std::f64::consts::FRAC_PI_2).unwrap();
+            assert!((side - b).abs() < 1e-15 * b);
+            for k in 0..32 {
+                let theta = -3.0 + 0.2 * f64::from(k);
+                let r = spheroid_contact_radius(aspect, theta).unwrap();
+                // The point at R_c along the ray is on the meridian ellipse (z/c)^2 + (x/b)^2 = 1.
+                let (z, x) = (r * theta.cos(), r * theta.sin());
+                assert!(
+                    ((z / c).powi(2) + (x / b).powi(2) - 1.0).abs() < 1e-14,
+                    "{aspect} {theta}"
+                );
+            }
+        }
+        assert!(spheroid_contact_radius(0.0, 0.0).is_err());
+        assert!(spheroid_contact_radius(f64::NAN, 0.0).is_err());
+        assert!(spheroid_contact_radius(2.0, f64::INFINITY).is_err());
     }
 }

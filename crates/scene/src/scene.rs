@@ -49,6 +49,7 @@
 //! (`spheroid_keys_parse_and_errors_name_the_key`).
 
 use crate::error::SceneError;
+use janus_core::input::{read_text, InputError, InputLimits};
 use janus_core::message::{compact, compact_long_numbers};
 use janus_mesh::winding::{check_in_fluid, containment, Containment, SURFACE_TOLERANCE};
 use nalgebra::Point3;
@@ -293,6 +294,21 @@ fn regular_file(path: &Path) -> Result<(), String> {
     }
 }
 
+/// The text of a scene or points file: a regular file or a pipe, within the input limits of
+/// [`janus_core::input`] (a device such as `/dev/zero` or an endless line is refused).
+fn read_input(path: &Path) -> Result<String, SceneError> {
+    read_text(path, &InputLimits::default()).map_err(|e| SceneError::Io {
+        path: path.to_path_buf(),
+        message: match e {
+            InputError::Io { message, .. } => message,
+            InputError::NotAFile { kind, .. } => {
+                format!("it is {kind}, not a regular file or a pipe")
+            }
+            other => other.to_string(),
+        },
+    })
+}
+
 /// The point singularity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SingularitySpec {
@@ -377,14 +393,7 @@ impl PointsSpec {
 
 /// Read a points CSV file ([`parse_points_csv`]).
 pub fn read_points_file(path: &Path) -> Result<Vec<[f64; 3]>, SceneError> {
-    regular_file(path).map_err(|message| SceneError::Io {
-        path: path.to_path_buf(),
-        message,
-    })?;
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let text = read_input(path)?;
     parse_points_csv(&text, path)
 }
 
@@ -549,10 +558,7 @@ impl Scene {
     /// Read, parse and check a scene file; files it names (`outputs.points.file`) are relative to the
     /// scene file's folder.
     pub fn from_file(path: &Path) -> Result<Self, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        let text = read_input(path)?;
         Self::parse_in(&text, path.parent().unwrap_or(Path::new("")))
     }
 
@@ -583,7 +589,7 @@ impl Scene {
             Some(v) => {
                 let u = c.finite("particle.u0", v)?;
                 if u == 0.0 {
-                    return c.err("particle.u0", v.span(), "must be non-zero".into());
+                    return c.err("particle.u0", v.span(), janus_core::U0_NONZERO.into());
                 }
                 u
             }

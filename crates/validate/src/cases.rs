@@ -1,11 +1,12 @@
 //! The case matrix: one scene per line, `name,chi,beta,alpha,u0,r,theta`.
 //!
-//! Lines starting with `#` are comments; a leading byte-order mark is skipped. Angles are radians and may be written with pi: `pi`, `pi/2`,
+//! Lines starting with `#` are comments; a leading byte-order mark is skipped; fields may be quoted
+//! (the `csv` crate reads the file). Angles are radians and may be written with pi: `pi`, `pi/2`,
 //! `0.3pi`, `2pi/3`.
 //!
 //! Tested by: `crates/validate/src/cases.rs` (`angles_with_pi`;
 //! `malformed_lines_are_reported_with_their_number`; `default_matrix_parses_and_covers_the_axes`;
-//! `a_byte_order_mark_before_the_header_is_skipped`).
+//! `a_byte_order_mark_before_the_header_is_skipped`; `errors_name_the_column_and_quoted_fields_are_read`).
 
 use crate::error::ValidateError;
 use serde::Serialize;
@@ -56,46 +57,113 @@ pub fn parse_angle(text: &str) -> Option<f64> {
     }
 }
 
-/// Parse a case matrix.
+/// The columns of a case matrix, in order.
+pub const COLUMNS: [&str; 7] = ["name", "chi", "beta", "alpha", "u0", "r", "theta"];
+
+/// Parse a case matrix (read with the `csv` crate: fields may be quoted, spaces around them are
+/// trimmed). Errors name the line and the column; a number beyond the range of f64 (`1e400`) is
+/// refused as overflowing.
 pub fn parse_cases(text: &str) -> Result<Vec<Case>, ValidateError> {
-    const HEADER: &str = "name,chi,beta,alpha,u0,r,theta";
-    let mut cases = Vec::new();
-    let mut seen_header = false;
+    let header = COLUMNS.join(",");
     // A byte-order mark is not part of the header.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
-        let l = raw.trim();
-        if l.is_empty() || l.starts_with('#') {
+    // Comment lines are blanked (their line breaks kept, so that line numbers stay the file's).
+    let uncommented: String = text
+        .split_inclusive('\n')
+        .map(|l| {
+            if l.trim_start().starts_with('#') {
+                &l[l.trim_end_matches(['\r', '\n']).len()..]
+            } else {
+                l
+            }
+        })
+        .collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(uncommented.as_bytes());
+    let mut cases = Vec::new();
+    let mut seen_header = false;
+    let mut record = csv::StringRecord::new();
+    // The 1-based line of a byte offset (the reader's own line count skips blank lines).
+    // A record's position is where the reader started, before the blank lines it skipped.
+    let line_of = |byte: u64| {
+        let from = (byte as usize).min(uncommented.len());
+        let end = from
+            + uncommented.as_bytes()[from..]
+                .iter()
+                .take_while(|&&b| b == b'\n' || b == b'\r')
+                .count();
+        1 + uncommented.as_bytes()[..end]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    };
+    loop {
+        let at = reader.position().byte();
+        let more = reader
+            .read_record(&mut record)
+            .map_err(|e| ValidateError::BadLine {
+                line: line_of(e.position().map_or(at, |p| p.byte())),
+                reason: format!("not valid CSV: {e}"),
+            })?;
+        if !more {
+            break;
+        }
+        let line = line_of(record.position().map_or(at, |p| p.byte()));
+        if record.len() == 1 && record[0].is_empty() {
             continue;
         }
         if !seen_header {
-            let h: String = l.chars().filter(|c| !c.is_whitespace()).collect();
-            if h != HEADER {
+            let h: String = record
+                .iter()
+                .collect::<Vec<_>>()
+                .join(",")
+                .chars()
+                .filter(|c| !c.is_whitespace())
+                .collect();
+            if h != header {
                 return Err(ValidateError::BadLine {
                     line,
-                    reason: format!("expected the header `{HEADER}`, found `{l}`"),
+                    reason: format!(
+                        "expected the header `{header}`, found `{}`",
+                        record.iter().collect::<Vec<_>>().join(",")
+                    ),
                 });
             }
             seen_header = true;
             continue;
         }
-        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
-        if cells.len() != 7 {
+        if record.len() != COLUMNS.len() {
             return Err(ValidateError::BadLine {
                 line,
-                reason: format!("expected 7 cells, found {}", cells.len()),
+                reason: format!("expected 7 cells, found {}", record.len()),
             });
         }
         let mut v = [0.0; 6];
-        for (k, cell) in cells[1..].iter().enumerate() {
-            v[k] = parse_angle(cell).ok_or_else(|| ValidateError::BadLine {
-                line,
-                reason: format!("cell {} is not a number: `{cell}`", k + 2),
-            })?;
+        for (k, cell) in record.iter().skip(1).enumerate() {
+            let column = COLUMNS[k + 1];
+            v[k] = match parse_angle(cell) {
+                Some(x) if x.is_infinite() && !cell.to_ascii_lowercase().contains("inf") => {
+                    return Err(ValidateError::BadLine {
+                        line,
+                        reason: format!(
+                            "column `{column}` overflows f64 (|x| > 1.8e308): `{cell}`"
+                        ),
+                    })
+                }
+                Some(x) => x,
+                None => {
+                    return Err(ValidateError::BadLine {
+                        line,
+                        reason: format!("column `{column}` is not a number: `{cell}`"),
+                    })
+                }
+            };
         }
         cases.push(Case {
-            name: cells[0].to_string(),
+            name: record[0].to_string(),
             chi: v[0],
             beta: v[1],
             alpha: v[2],
@@ -157,6 +225,31 @@ mod tests {
         let text = "name,chi,beta,alpha,u0,r,theta\na,0,1,2,1,3,pi/2\n";
         let plain = parse_cases(text).unwrap();
         assert_eq!(parse_cases(&format!("\u{feff}{text}")).unwrap(), plain);
+    }
+
+    #[test]
+    fn errors_name_the_column_and_quoted_fields_are_read() {
+        let head = "name,chi,beta,alpha,u0,r,theta\n";
+        let e = parse_cases(&format!("{head}a,0,1,x,1,3,0\n")).unwrap_err();
+        match e {
+            ValidateError::BadLine { line, reason } => {
+                assert_eq!(line, 2);
+                assert_eq!(reason, "column `alpha` is not a number: `x`");
+            }
+            other => panic!("{other}"),
+        }
+        match parse_cases(&format!("{head}a,0,1,2,1,1e400,0\n")).unwrap_err() {
+            ValidateError::BadLine { line: 2, reason } => {
+                assert!(reason.starts_with("column `r` overflows f64"), "{reason}");
+            }
+            other => panic!("{other}"),
+        }
+        let quoted = "\"name\",\"chi\",beta,alpha,u0,r,theta\n\"a, b\",\"0.5\",1,2,1,3,pi/2\n";
+        let c = parse_cases(quoted).unwrap();
+        assert_eq!(
+            (c[0].name.as_str(), c[0].chi, c[0].theta),
+            ("a, b", 0.5, PI / 2.0)
+        );
     }
 
     #[test]

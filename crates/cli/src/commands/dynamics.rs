@@ -14,11 +14,12 @@
 //! `diagram.png` from the merged cells, [`super::merge`]). Each cell is the same computation as in the
 //! whole grid, so the merged files equal the unsharded ones byte for byte.
 
-use crate::args::{help, OutputFolder, ShardArg, TimeLimit};
+use crate::args::{help, MemoryLimit, OutputFolder, ShardArg, TimeLimit};
 use crate::commands::merge::{settings, Input, ShardRun, MANIFEST};
 use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
+use janus_core::message::compact;
 use janus_dynamics::claims::cases::{PaperCase, PAPER_CASES};
 use janus_dynamics::figures::{diagram_figures, portrait_figure, trajectory_figure};
 use janus_dynamics::*;
@@ -230,6 +231,8 @@ pub struct PortraitArgs {
     #[command(flatten)]
     time: TimeLimit,
     #[command(flatten)]
+    memory: MemoryLimit,
+    #[command(flatten)]
     out: OutputFolder,
 }
 
@@ -257,6 +260,8 @@ pub struct DiagramArgs {
     r_max: f64,
     #[command(flatten)]
     time: TimeLimit,
+    #[command(flatten)]
+    memory: MemoryLimit,
     #[command(flatten)]
     out: OutputFolder,
     #[command(flatten)]
@@ -318,10 +323,9 @@ pub fn run(cmd: DynamicsCommand) -> Result<ExitCode> {
 }
 
 fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
-    let field = a.p.field()?;
     for (name, v) in [("r0", a.r0), ("theta0", a.theta0), ("phi0", a.phi0)] {
         if !v.is_finite() {
-            bail!("--{name} must be finite, got {v}");
+            bail!("--{name} must be finite, got {}", compact(v));
         }
     }
     let method = match a.method {
@@ -333,7 +337,7 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
         },
     };
     if a.dt.is_nan() || a.dt <= 0.0 {
-        bail!("--dt must be > 0, got {}", a.dt);
+        bail!("--dt must be > 0, got {}", compact(a.dt));
     }
     let opts = TrajectoryOptions {
         method,
@@ -344,6 +348,55 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
         record_every: a.every,
         ..TrajectoryOptions::default()
     };
+    opts.validate()?;
+    // The start against the surface, from the geometry alone: before the velocity source's set-up
+    // (seconds and hundreds of MB for the spheroid and the 3-D BEM).
+    let contact = match a.p.aspect()? {
+        Some(aspect) => spheroid_contact_radius(aspect, a.theta0)?,
+        None => 1.0,
+    };
+    let gap = a.r0 - contact;
+    if gap <= a.contact_margin {
+        let shape = match a.p.aspect()? {
+            Some(aspect) => format!("the spheroid of aspect {}", compact(aspect)),
+            None => "the unit sphere".to_string(),
+        };
+        bail!(
+            "--r0 {} at --theta0 {}: the surface of {shape} is at R_c = {:.6} on that ray, so the gap \
+             R0 - R_c = {} {}; give R0 > R_c + --contact-margin = {:.6}",
+            compact(a.r0),
+            compact(a.theta0),
+            contact,
+            compact(gap),
+            if gap <= 0.0 {
+                "puts the start inside the particle".to_string()
+            } else {
+                format!("is not above --contact-margin {}", compact(a.contact_margin))
+            },
+            contact + a.contact_margin
+        );
+    }
+    let field = a.p.field()?;
+    // The start as the integrator checks it (the spheroid's gap is the distance to the surface, at
+    // most R0 - R_c), before the output folder is made.
+    let gap0 = field.gap(a.r0, a.theta0);
+    if !(gap0 > a.contact_margin) {
+        bail!(
+            "--r0 {} at --theta0 {}: the gap from the singularity to the surface is {}, not above \
+             --contact-margin {}",
+            compact(a.r0),
+            compact(a.theta0),
+            compact(gap0),
+            compact(a.contact_margin)
+        );
+    }
+    if a.r0 >= a.r_escape {
+        bail!(
+            "--r0 {} must be below --r-escape {}",
+            compact(a.r0),
+            compact(a.r_escape)
+        );
+    }
     let [csv, png_file] = a.out.files(["trajectory.csv", "trajectory.png"])?;
     let tr = integrate(
         field.as_ref(),
@@ -415,18 +468,19 @@ fn fixed_points_cmd(a: FixedPointArgs) -> Result<ExitCode> {
 }
 
 fn portrait(a: PortraitArgs) -> Result<ExitCode> {
-    a.time.check(
-        &format!("portrait grid {} x {}", a.n_r, a.n_theta),
-        a.n_r as f64 * a.n_theta as f64,
-        a.p.seconds_per_point(),
-    )?;
-    let field = a.p.field()?;
     let grid = PortraitGrid {
         r_range: (a.r_min, a.r_max),
         n_r: a.n_r,
         n_theta: a.n_theta,
         ..PortraitGrid::default()
     };
+    grid.validate()?;
+    let what = format!("portrait grid --n-r {} x --n-theta {}", a.n_r, a.n_theta);
+    // Two independent limits: a generous time limit does not lift the memory one.
+    a.time
+        .check(&what, grid.points() as f64, a.p.seconds_per_point())?;
+    a.memory.check(&what, grid.memory_bytes())?;
+    let field = a.p.field()?;
     let [csv, png_file] = a.out.files(["portrait.csv", "portrait.png"])?;
     let d = phase_portrait(field.as_ref(), &grid)?;
     csv.write(d.to_csv().as_bytes())?;
@@ -538,17 +592,19 @@ fn diagram(a: DiagramArgs) -> Result<ExitCode> {
     }
     let total = a.n.saturating_mul(a.n);
     let shard = a.shard.shard;
-    let count = shard.map_or(total, |s| s.rows(total).count());
-    a.time.check(
-        &format!(
-            "state diagram {} x {}{}",
-            a.n,
-            a.n,
-            shard.map_or(String::new(), |s| format!(" (shard {s}: {count} cells)"))
-        ),
-        count as f64,
-        SECONDS_PER_DIAGRAM_CELL,
-    )?;
+    // This shard's cells, counted without listing them.
+    let count = shard.map_or(total, |s| total / s.n + usize::from(total % s.n >= s.k));
+    let what = format!(
+        "state diagram --n {}: {} x {}{}",
+        a.n,
+        a.n,
+        a.n,
+        shard.map_or(String::new(), |s| format!(" (shard {s}: {count} cells)"))
+    );
+    // Two independent limits: a generous time limit does not lift the memory one.
+    a.time
+        .check(&what, count as f64, SECONDS_PER_DIAGRAM_CELL)?;
+    a.memory.check(&what, diagram_memory_bytes(count as u64))?;
     let opts = DiagramOptions::uniform(
         a.chi,
         a.u0,

@@ -278,8 +278,7 @@ impl BatchInput {
         command: &'static str,
         settings: BTreeMap<String, String>,
     ) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
+        let text = crate::table::read_input(path)?;
         let shard = shard.map(|s| {
             let csv = s.select_csv(&text);
             let run = ShardRun {

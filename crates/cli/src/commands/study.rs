@@ -5,7 +5,7 @@
 //! `laplace-convergence` (docs/bem-laplace.md), `stokes-convergence|janus-stokes-target`
 //! (docs/bem-stokes.md) one markdown file each; `rim-convergence` (docs/bem-laplace.md) markdown and CSV; `spheroid` (docs/spheroids.md) markdown.
 
-use crate::args::OutputFolder;
+use crate::args::{MemoryLimit, OutputFolder};
 use crate::output::OutputFile;
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
@@ -274,6 +274,8 @@ pub struct MeshArgs {
     /// Finest mesh level of the ladder 1..=max-level (each level halves the edge).
     #[arg(long, default_value_t = 3)]
     pub max_level: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
 }
 
 /// `speed` arguments.
@@ -284,6 +286,49 @@ pub struct SpeedArgs {
     /// Finest BEM mesh level (each level halves the edge; level 4 is about 9000 DOF).
     #[arg(long, default_value_t = 3)]
     pub max_level: u32,
+    #[command(flatten)]
+    pub memory: MemoryLimit,
+}
+
+/// Most refinement rounds of `refine-scan`: the local refinement's limit (`janus_mesh::refine`).
+const MAX_REFINE_ROUNDS: u32 = 12;
+
+/// `value` of the option `name` if it lies in `lo..=hi` (`why`: what bounds it), else an error naming
+/// the option and the value given.
+fn level_option(name: &str, value: u32, lo: u32, hi: u32, why: &str) -> Result<u32> {
+    if (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        bail!("{name} must lie in {lo}..={hi} ({why}), got {value}")
+    }
+}
+
+/// Refuse a BEM ladder up to `level` whose finest dense Laplace operator exceeds the memory limit: its
+/// unknowns are counted on the flat Janus mesh of level min(level, 3) and multiplied by 4 per further
+/// level (each halves the edge).
+fn check_ladder_memory(level: u32, memory: &MemoryLimit) -> Result<()> {
+    use janus_particle::batch::{laplace_bytes, p2_dofs};
+    let base = level.min(3);
+    let dofs = p2_dofs(0.0, &janus_particle::MeshSpec::new(base))?
+        .saturating_mul(1usize << (2 * (level - base)));
+    memory.check(
+        &format!("--max-level {level} (the dense BEM matrices of about {dofs} unknowns)"),
+        laplace_bytes(dofs),
+    )
+}
+
+/// `--max-level` of the BEM ladders (`speed`, `mesh`): 1..=8 (the finest Janus mesh), checked against
+/// the memory limit.
+fn ladder_level(level: u32, memory: &MemoryLimit) -> Result<u32> {
+    let level = level_option(
+        "--max-level",
+        level,
+        1,
+        janus_mesh::janus::MAX_RING_LEVEL,
+        "the finest Janus-conforming mesh",
+    )?;
+    check_ladder_memory(level, memory)?;
+    Ok(level)
 }
 
 /// Where a study writes: `--out DIR [--force]`.
@@ -311,7 +356,12 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
-        StudyCommand::Speed(SpeedArgs { out: a, max_level }) => {
+        StudyCommand::Speed(SpeedArgs {
+            out: a,
+            max_level,
+            memory,
+        }) => {
+            let max_level = ladder_level(max_level, &memory)?;
             let [csv, md_file, png_file] = a.files(["speed.csv", "speed.md", "speed.png"])?;
             let (ladders, b_time) = speed::run(max_level)?;
             let md = speed::markdown(&ladders, b_time);
@@ -322,7 +372,12 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
             out!("{md}");
             Ok(ExitCode::SUCCESS)
         }
-        StudyCommand::Mesh(MeshArgs { out: a, max_level }) => {
+        StudyCommand::Mesh(MeshArgs {
+            out: a,
+            max_level,
+            memory,
+        }) => {
+            let max_level = ladder_level(max_level, &memory)?;
             let [csv, md_file, png_file] = a.files(["mesh.csv", "mesh.md", "mesh.png"])?;
             let rows = mesh::run(max_level)?;
             let md = mesh::markdown(&rows);
@@ -336,11 +391,25 @@ pub fn run(cmd: StudyCommand) -> Result<ExitCode> {
         StudyCommand::FlowRim(a) => flow_rim_study(&a),
         StudyCommand::SeriesBatch(a) => series_batch_study(&a),
         StudyCommand::MeshTable(MeshTableArgs { out: a, max_level }) => {
+            let max_level = level_option(
+                "--max-level",
+                max_level,
+                0,
+                janus_mesh::sphere::MAX_SPHERE_LEVEL.min(janus_mesh::janus::MAX_RING_LEVEL),
+                "the finest sphere mesh",
+            )?;
             let [md_file] = a.files(["mesh_table.md"])?;
             let md = sections::markdown(&mesh_table::run(max_level)?);
             write_markdown(md_file, &md)
         }
         StudyCommand::RefineScan(RefineScanArgs { out: a, max_rounds }) => {
+            let max_rounds = level_option(
+                "--max-rounds",
+                max_rounds,
+                1,
+                MAX_REFINE_ROUNDS,
+                "the local refinement's limit",
+            )?;
             let [md_file] = a.files(["refine_scan.md"])?;
             let scan = refine_scan::run(max_rounds)?;
             let md = format!(

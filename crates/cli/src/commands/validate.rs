@@ -107,21 +107,21 @@ pub fn run(args: ValidateArgs) -> Result<ExitCode> {
     if !args.no_bem && method == BemMethod::Mesh {
         check_bem_memory(bem_level, &args.memory)?;
     }
-    let outputs = args
-        .out
-        .as_deref()
-        .map(|dir| output_files(dir, args.force, args.shard.shard.is_some()))
-        .transpose()?;
     let (cases, input) = match &args.cases {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
+            let text = crate::table::read_input(path)?;
             let cases = parse_cases(&text).with_context(|| format!("in {}", path.display()))?;
             (cases, Input::file(path, text.as_bytes()))
         }
         None if args.full => (full_cases(), Input::matrix("full")),
         None => (default_cases(), Input::matrix("default")),
     };
+    // The folder is made once every argument and the input are checked.
+    let outputs = args
+        .out
+        .as_deref()
+        .map(|dir| output_files(dir, args.force, args.shard.shard.is_some()))
+        .transpose()?;
     let shard = args.shard.shard.map(|shard| ShardRun {
         shard,
         command: "validate",

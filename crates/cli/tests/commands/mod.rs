@@ -1,5 +1,7 @@
 //! Subcommands run end to end.
 
+mod checks_first;
+mod inputs;
 mod interrupt;
 mod limits;
 mod messages;
