@@ -234,6 +234,27 @@ def test_errors_are_value_errors_with_the_rust_message():
     assert issubclass(janus_bem.JanusError, RuntimeError)
 
 
+def test_zero_u0_is_refused_as_the_velocity_unit_and_huge_values_read_compactly():
+    from janus_bem import dynamics
+
+    # One rule and one message for U0 = 0: the CLI's, the scene files' (janus_core::U0_NONZERO).
+    why = r"`u0` must be non-zero: U0 is the velocity unit"
+    with pytest.raises(ValueError, match=why):
+        series.velocity(0.3, -2, 1, 2.5, 0.5, u0=0.0)
+    with pytest.raises(ValueError, match=why):
+        series.velocity(0.3, -2, 1, 2.5, [0.5, 0.7], u0=[1.0, 0.0])
+    with pytest.raises(ValueError, match=why):
+        dynamics.trajectory(0.0, -2, 5, 3.0, 1.0, u0=0.0)
+    # A value of 1e308 in a message reads 1e308, not as its 309 digits.
+    with pytest.raises(ValueError) as e:
+        series.velocity(0.0, 0, 1e308, 1.5, 0.3)
+    longest = max(len(run) for run in "".join(c if c.isdigit() else " " for c in str(e.value)).split())
+    assert "1e308" in str(e.value) and longest <= 20, str(e.value)
+    with pytest.raises(ValueError) as e:
+        series.velocity(1e308, 0, 1, 2, 0)
+    assert "got 1e308" in str(e.value), str(e.value)
+
+
 def box_cases(n: int, seed: int):
     """The parameter box of `janus study series-batch` (R in [2, 8], every row its own chi)."""
     rng = np.random.default_rng(seed)

@@ -204,3 +204,35 @@ fn shipped_scenes_parse() {
     }
     assert_eq!(n, 12);
 }
+
+/// A points file is read as a bounded input: a named pipe is read, a device is refused before a byte
+/// is read (naming what it is), a line over the limit is refused.
+#[cfg(unix)]
+#[test]
+fn points_files_are_bounded_inputs_and_a_pipe_is_read() {
+    use janus_scene::scene::read_points_file;
+    let dir = std::env::temp_dir().join(format!("janus-scene-points-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("p.fifo");
+    let _ = std::fs::remove_file(&fifo);
+    assert!(std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let path = fifo.clone();
+    let writer = std::thread::spawn(move || std::fs::write(&path, "x,y,z\n2,0,0\n0,3,0.5\n"));
+    let pts = read_points_file(&fifo);
+    writer.join().unwrap().unwrap();
+    assert_eq!(pts.unwrap(), vec![[2.0, 0.0, 0.0], [0.0, 3.0, 0.5]]);
+    let e = read_points_file(Path::new("/dev/zero")).unwrap_err();
+    assert!(
+        e.to_string().contains("it is a character device"),
+        "{e}"
+    );
+    let long = dir.join("long.csv");
+    std::fs::write(&long, format!("x,y,z\n{}\n", "1".repeat(2 << 20))).unwrap();
+    let e = read_points_file(&long).unwrap_err();
+    assert!(e.to_string().contains("line 2 is longer than"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
