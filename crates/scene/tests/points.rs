@@ -226,10 +226,7 @@ fn points_files_are_bounded_inputs_and_a_pipe_is_read() {
     writer.join().unwrap().unwrap();
     assert_eq!(pts.unwrap(), vec![[2.0, 0.0, 0.0], [0.0, 3.0, 0.5]]);
     let e = read_points_file(Path::new("/dev/zero")).unwrap_err();
-    assert!(
-        e.to_string().contains("it is a character device"),
-        "{e}"
-    );
+    assert!(e.to_string().contains("it is a character device"), "{e}");
     let long = dir.join("long.csv");
     std::fs::write(&long, format!("x,y,z\n{}\n", "1".repeat(2 << 20))).unwrap();
     let e = read_points_file(&long).unwrap_err();

@@ -380,7 +380,7 @@ fn trajectory(a: TrajectoryArgs) -> Result<ExitCode> {
     // The start as the integrator checks it (the spheroid's gap is the distance to the surface, at
     // most R0 - R_c), before the output folder is made.
     let gap0 = field.gap(a.r0, a.theta0);
-    if !(gap0 > a.contact_margin) {
+    if gap0.is_nan() || gap0 <= a.contact_margin {
         bail!(
             "--r0 {} at --theta0 {}: the gap from the singularity to the surface is {}, not above \
              --contact-margin {}",
