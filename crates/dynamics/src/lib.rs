@@ -46,7 +46,8 @@ pub mod tables;
 pub use claims::{dynamics_report, Claim, DynamicsReport, ReportFigure, ReportOptions, Verdict};
 pub use confirmation::{confirm_fixed_point, Confirmation};
 pub use diagram::{
-    diagram_csv, state_diagram, DiagramCell, DiagramOptions, OrientationClass, StabilityFlags,
+    diagram_csv, diagram_memory_bytes, state_diagram, DiagramCell, DiagramOptions,
+    OrientationClass, StabilityFlags,
 };
 pub use error::DynamicsError;
 pub use field::{SeriesField, VelocityField};

@@ -1,6 +1,8 @@
 //! Subcommands run end to end.
 
+mod checks_first;
 mod concurrent;
+mod inputs;
 mod interrupt;
 mod limits;
 mod messages;
