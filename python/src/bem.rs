@@ -24,8 +24,8 @@ use janus_mesh::winding::{containment, Containment, SURFACE_TOLERANCE};
 use janus_mesh::{Cap, TriMesh};
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
+use janus_particle::surface_field::surface_field;
 use janus_particle::{caps_by_centroid, JanusBem, MeshSpec, ParticleError, Singularity};
-use janus_scene::surface::surface_field;
 use nalgebra::{Point3, Vector3};
 use numpy::ndarray::{Axis, Ix1, Ix2};
 use pyo3::prelude::*;
@@ -438,7 +438,7 @@ impl Particle {
                 .solve(Singularity { alpha, r, theta })
                 .map_err(|e| crate::errors::particle(&e))?;
             surface_field(&sol, self.bem.operator().space(), &frame, beta, u0)
-                .map_err(|e| crate::errors::scene(&e))
+                .map_err(|e| crate::errors::particle(&e))
         })?;
         let d = PyDict::new(py);
         let n = field.nodes.len();

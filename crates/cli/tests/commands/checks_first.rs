@@ -3,31 +3,7 @@
 //! it), the study ladders' levels, the diagram's ranges, a trajectory's start and step, and U0 = 0
 //! (refused with one message on the command line and in scene files).
 
-use std::path::Path;
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
-
-/// Run `janus args` in `dir`, killed after 120 s (a run that computes instead of refusing fails the
-/// test instead of running on).
-fn janus(dir: &Path, args: &[&str]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_janus"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > Duration::from_secs(120) {
-            child.kill().unwrap();
-            panic!("{args:?} still running after 120 s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.wait_with_output().unwrap()
-}
+use super::janus;
 
 /// `janus args` with `--out out` is refused with status 2, a message containing every one of `want`,
 /// and no `out` folder.

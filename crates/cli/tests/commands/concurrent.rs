@@ -2,31 +2,10 @@
 //! other fails with "exists; pass --force" (the final move never replaces); into one folder with
 //! `--force` each swaps its whole set in and the folder ends as one run's set, never a mix.
 
+use super::{contents, entries};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
-
-fn contents(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| {
-            let e = e.unwrap();
-            (
-                e.file_name().to_string_lossy().into_owned(),
-                std::fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect()
-}
 
 /// A `series velocity` case matrix of `rows` seeded random rows inside the documented box.
 fn write_cases(path: &Path, rows: usize, seed: u64) {

@@ -2,39 +2,9 @@
 //! pipe is read, a line over the limit is refused without reading the rest; quoted fields are read; a
 //! number beyond f64 is named as overflowing; errors name the column.
 
-use std::path::Path;
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
-
-/// Run `janus args` in `dir`, killed after `limit` (so that an input read without end fails the test
-/// instead of filling the memory).
-fn janus_within(dir: &Path, args: &[&str], limit: Duration) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_janus"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > limit {
-            child.kill().unwrap();
-            let o = child.wait_with_output().unwrap();
-            panic!(
-                "{args:?} still running after {limit:?}: {}",
-                String::from_utf8_lossy(&o.stderr)
-            );
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.wait_with_output().unwrap()
-}
-
-fn janus(dir: &Path, args: &[&str]) -> Output {
-    janus_within(dir, args, Duration::from_secs(120))
-}
+use super::{janus, janus_within};
+use std::process::{Command, Output};
+use std::time::Duration;
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

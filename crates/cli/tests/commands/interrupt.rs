@@ -4,7 +4,7 @@
 //! writes); the failed writes come from a file-size limit (`ulimit -f`, a full disk as the writer
 //! sees it).
 
-use std::collections::BTreeMap;
+use super::{contents, entries};
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -21,29 +21,6 @@ const SIGNALS: [(&str, i32); 3] = [("INT", 130), ("TERM", 143), ("HUP", 129)];
 fn send(child: &std::process::Child, status: i32) -> bool {
     let signal = rustix::process::Signal::from_named_raw(status - 128).unwrap();
     rustix::process::kill_process(rustix::process::Pid::from_child(child), signal).is_ok()
-}
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
-
-/// Every file of `dir` (name and bytes).
-fn contents(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| {
-            let e = e.unwrap();
-            (
-                e.file_name().to_string_lossy().into_owned(),
-                std::fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect()
 }
 
 fn janus() -> Command {
