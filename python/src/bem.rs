@@ -604,8 +604,8 @@ impl Spheroid {
         ])?;
         let n: usize = shape.iter().product();
         let chi = self.inner.chi();
-        let results: Vec<Result<janus_particle::SpheroidVelocity, ParticleError>> =
-            py.detach(|| {
+        let results: Vec<Result<janus_particle::Estimate<PlanarVelocity>, ParticleError>> = py
+            .detach(|| {
                 (0..n)
                     .into_par_iter()
                     .map(|i| {
@@ -621,15 +621,16 @@ impl Spheroid {
                 res.map_err(|e| particle_with_message(&e, format!("{e}{}", at_index(&shape, i))))?,
             );
         }
-        let comp =
-            |f: fn(&janus_particle::SpheroidVelocity) -> f64| v.iter().map(f).collect::<Vec<f64>>();
+        let comp = |f: fn(&janus_particle::Estimate<PlanarVelocity>) -> f64| {
+            v.iter().map(f).collect::<Vec<f64>>()
+        };
         PyTuple::new(
             py,
             [
-                to_array(py, &shape, comp(|s| s.velocity.u_r))?.into_any(),
-                to_array(py, &shape, comp(|s| s.velocity.u_phi))?.into_any(),
-                to_array(py, &shape, comp(|s| s.velocity.omega_z))?.into_any(),
-                to_array(py, &shape, comp(|s| s.err_est))?.into_any(),
+                to_array(py, &shape, comp(|s| s.value.u_r))?.into_any(),
+                to_array(py, &shape, comp(|s| s.value.u_phi))?.into_any(),
+                to_array(py, &shape, comp(|s| s.value.omega_z))?.into_any(),
+                to_array(py, &shape, comp(|s| s.error))?.into_any(),
             ],
         )
     }

@@ -59,11 +59,13 @@ fn particle_is_input(e: &ParticleError) -> bool {
         | ParticleError::Eq3NeedsSphere { .. }
         | ParticleError::StokesMeshNeedsSphere { .. }
         | ParticleError::RouteShape { .. }
+        | ParticleError::NotSetUp { .. }
         | ParticleError::SampledSlipNeedsSameMesh { .. } => true,
         // Numerical failures, not the input's fault (every variant named: a new one must be placed).
         ParticleError::Recovery { .. }
         | ParticleError::SingularMomentGram { .. }
-        | ParticleError::SpheroidUnresolved { .. } => false,
+        | ParticleError::SpheroidUnresolved { .. }
+        | ParticleError::NodeNotOnStokesMesh { .. } => false,
     }
 }
 

@@ -33,9 +33,9 @@ fn compare(
     let s = JanusParticle::from_params(params)
         .velocity(alpha, r, theta, &SeriesOptions::default())
         .unwrap();
-    let err = v.velocity.max_abs_diff(&s.velocity);
+    let err = v.value.max_abs_diff(&s.velocity);
     // The series' own truncation bound is part of the comparison's uncertainty.
-    (err / s.velocity.max_abs(), err <= v.err_est + s.err_bound)
+    (err / s.velocity.max_abs(), err <= v.error + s.err_bound)
 }
 
 #[test]
@@ -100,7 +100,7 @@ fn adjoint_and_direct_flux_velocities_agree() {
         let flux = janus_particle::CapFlux::new(chi).unwrap();
         for beta in [-4.0, 0.0, 1.0, 7.0] {
             let p = JanusParams::new(chi, beta, 1.0).unwrap();
-            let adjoint = axi.velocity(&p, 0.0, 3.0, 0.0).unwrap().velocity.u_r;
+            let adjoint = axi.velocity(&p, 0.0, 3.0, 0.0).unwrap().value.u_r;
             let direct = flux.velocity(beta).z;
             assert!(
                 (adjoint - direct).abs() < 1e-10,
@@ -115,18 +115,15 @@ fn exact_zeros_and_typed_errors() {
     let axi = AxisymmetricJanus::new(0.3).unwrap();
     // No singularity: the free particle moves along d-hat without rotating (exact zero).
     let p = JanusParams::new(0.3, -2.0, 1.0).unwrap();
-    let v = axi.velocity(&p, 0.0, 3.0, 0.7).unwrap().velocity;
+    let v = axi.velocity(&p, 0.0, 3.0, 0.7).unwrap().value;
     assert_eq!(v.omega_z, 0.0);
     assert!((v.u_phi / v.u_r - 0.7f64.tan()).abs() < 1e-13);
     // Equal mobilities: no rotation (exact zero), U0 = -1 reverses the velocity.
     let p1 = JanusParams::new(0.3, 1.0, 1.0).unwrap();
-    assert_eq!(
-        axi.velocity(&p1, 4.0, 2.0, 1.1).unwrap().velocity.omega_z,
-        0.0
-    );
+    assert_eq!(axi.velocity(&p1, 4.0, 2.0, 1.1).unwrap().value.omega_z, 0.0);
     let pm = JanusParams::new(0.3, -2.0, -1.0).unwrap();
-    let a = axi.velocity(&p, 4.0, 2.0, 1.1).unwrap().velocity;
-    let b = axi.velocity(&pm, 4.0, 2.0, 1.1).unwrap().velocity;
+    let a = axi.velocity(&p, 4.0, 2.0, 1.1).unwrap().value;
+    let b = axi.velocity(&pm, 4.0, 2.0, 1.1).unwrap().value;
     assert_eq!(a.scaled(-1.0), b);
     assert!(AxisymmetricJanus::new(1.0).is_err());
     assert!(AxisymmetricJanus::new(f64::NAN).is_err());

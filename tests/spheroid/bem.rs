@@ -50,20 +50,20 @@ fn random_box_matches_the_references_and_the_estimate_bounds_the_error() {
             let want = planar_velocity(aspect, chi, beta, alpha, r, theta, 1e-12).unwrap();
             let want = PlanarVelocity::new(want.velocity[0], want.velocity[1], want.velocity[2])
                 .scaled(u0);
-            let err = v.velocity.max_abs_diff(&want);
+            let err = v.value.max_abs_diff(&want);
             let rel = err / want.max_abs();
             assert!(
                 rel < 1e-8,
                 "A {aspect} chi {chi} beta {beta} alpha {alpha} gap {gap} theta {theta}: rel {rel:e} ({:?} vs {want:?})",
-                v.velocity
+                v.value
             );
             assert!(
-                err <= v.err_est,
+                err <= v.error,
                 "A {aspect} chi {chi} gap {gap}: estimate {:e} below the error {err:e}",
-                v.err_est
+                v.error
             );
             // The estimate is informative, not a blanket.
-            assert!(v.err_est < 1e-6 * want.max_abs().max(1e-3));
+            assert!(v.error < 1e-6 * want.max_abs().max(1e-3));
         }
     }
 }
@@ -83,13 +83,13 @@ fn sphere_limit_matches_the_series() {
         let s = JanusParticle::from_params(params)
             .velocity(alpha, r, theta, &SeriesOptions::default())
             .unwrap();
-        let err = v.velocity.max_abs_diff(&s.velocity);
+        let err = v.value.max_abs_diff(&s.velocity);
         // Measured 8.4e-11 of the largest component at most.
         assert!(
             err < 1e-9 * s.velocity.max_abs(),
             "beta {beta} R {r}: {err:e}"
         );
-        assert!(err <= v.err_est + s.err_bound);
+        assert!(err <= v.error + s.err_bound);
     }
 }
 
@@ -202,20 +202,20 @@ fn near_contact_random_box_matches_the_references_and_the_estimate_bounds_the_er
                     .resistance_velocity(&params, alpha, r, theta)
                     .unwrap()
             };
-            let err = v.velocity.max_abs_diff(&want);
+            let err = v.value.max_abs_diff(&want);
             let scale = want.max_abs().max(u0.abs());
             assert!(
                 err < 1e-6 * scale,
                 "A {aspect} chi {chi} beta {beta} alpha {alpha} gap {gap} theta {theta}: rel {:e} ({:?} vs {want:?})",
                 err / scale,
-                v.velocity
+                v.value
             );
             assert!(
-                err <= v.err_est,
+                err <= v.error,
                 "A {aspect} chi {chi} gap {gap}: estimate {:e} below the error {err:e}",
-                v.err_est
+                v.error
             );
-            assert!(v.err_est < 1e-6 * scale);
+            assert!(v.error < 1e-6 * scale);
         }
     }
 }
@@ -233,14 +233,10 @@ fn near_contact_rows_match_the_series_and_the_refined_cut() {
     let s = JanusParticle::from_params(params)
         .velocity(10.0, 1.0001, 0.0, &SeriesOptions::default())
         .unwrap();
-    let err = v.velocity.max_abs_diff(&s.velocity);
+    let err = v.value.max_abs_diff(&s.velocity);
     // Measured 2.2e-11 (the series' own bound here is loose: 1e-2).
     assert!(err < 1e-8 * s.velocity.max_abs(), "sphere: {err:e}");
-    assert!(
-        err <= v.err_est,
-        "sphere: estimate {:e} < {err:e}",
-        v.err_est
-    );
+    assert!(err <= v.error, "sphere: estimate {:e} < {err:e}", v.error);
 
     let prolate = SpheroidJanus::new(4.0, 0.3).unwrap();
     let reference = refined_cut(4.0, 0.3);
@@ -250,15 +246,15 @@ fn near_contact_rows_match_the_series_and_the_refined_cut() {
         let want = reference
             .resistance_velocity(&params, 10.0, r, 0.0)
             .unwrap();
-        let err = v.velocity.max_abs_diff(&want);
+        let err = v.value.max_abs_diff(&want);
         // Measured 1.2e-6 and 2.8e-6 absolute (U_R = 96.03, 97.29), estimates 2.2e-5 and 4.3e-5.
         assert!(err < 1e-6 * want.max_abs(), "gap {gap}: {err:e}");
         assert!(
-            err <= v.err_est,
+            err <= v.error,
             "gap {gap}: estimate {:e} < {err:e}",
-            v.err_est
+            v.error
         );
-        assert!(v.err_est < 1e-6 * want.max_abs());
+        assert!(v.error < 1e-6 * want.max_abs());
     }
     let r = prolate.distance_for_gap(1e-11, 0.0).unwrap();
     match prolate.velocity(&params, 10.0, r, 0.0) {

@@ -38,6 +38,7 @@
 
 use crate::error::ParticleError;
 use crate::frame::Frame;
+use crate::seam::Estimate;
 use janus_bem::axisymmetric::{
     AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, Meridian, PanelOptions, Panels,
     RingSource,
@@ -173,16 +174,6 @@ fn flux_data(nodes: &[f64], t_rim: f64, chi: f64) -> Vec<f64> {
         .collect()
 }
 
-/// A velocity with its error estimate.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxisymmetricVelocity {
-    /// The velocity (fine cut).
-    pub velocity: PlanarVelocity,
-    /// Estimated bound of `max_i |v_i - v_exact_i|` (U0 units for the velocities, per `a` for Omega):
-    /// `max_i |fine_i - coarse_i|` plus the rounding floor.
-    pub err_est: f64,
-}
-
 /// The Janus sphere of one balance chi on the axisymmetric solver (module doc).
 #[derive(Debug)]
 pub struct AxisymmetricJanus {
@@ -263,7 +254,7 @@ impl AxisymmetricJanus {
         alpha: f64,
         r: f64,
         theta: f64,
-    ) -> Result<AxisymmetricVelocity, ParticleError> {
+    ) -> Result<Estimate<PlanarVelocity>, ParticleError> {
         if params.chi() != self.chi {
             return Err(ParticleError::ChiMismatch {
                 params: params.chi(),
@@ -292,10 +283,9 @@ impl AxisymmetricJanus {
                 reason: "the velocity overflows",
             });
         }
-        Ok(AxisymmetricVelocity {
-            velocity: fine,
-            err_est,
-        })
+        // The estimate: max_i |fine_i - coarse_i| plus the rounding floor, an estimated bound of
+        // max_i |v_i - v_exact_i| (U0 units for the velocities, per a for Omega).
+        Ok(Estimate::estimated(fine, err_est))
     }
 
     /// The velocity on the coarse and the fine cut with their unknowns (both modes), for callers that

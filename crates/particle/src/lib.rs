@@ -45,7 +45,7 @@ pub mod stokes_route;
 pub mod surface_field;
 pub mod velocity;
 
-pub use axisymmetric::{AxisymmetricJanus, AxisymmetricVelocity, CapFlux};
+pub use axisymmetric::{AxisymmetricJanus, CapFlux};
 pub use axisymmetric_stokes::{AxisymmetricStokesJanus, StokesJanusOptions, StokesJanusVelocity};
 pub use error::ParticleError;
 pub use flow::{FlowSolution, JanusFlow};
@@ -63,7 +63,7 @@ pub use seam::{
     SpheroidFieldSolver, VelocitySolver,
 };
 pub use sphere_fields::{SphereBem, SphereFieldOptions, SphereFields};
-pub use spheroid::{SpheroidJanus, SpheroidVelocity};
+pub use spheroid::SpheroidJanus;
 pub use spheroid_field::{FieldValue, SpheroidFields};
 pub use surface_field::SurfaceField;
 

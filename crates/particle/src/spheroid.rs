@@ -37,6 +37,7 @@
 
 use crate::axisymmetric_stokes::{AxisymmetricStokesJanus, StokesJanusOptions};
 use crate::error::ParticleError;
+use crate::seam::Estimate;
 use janus_bem::axisymmetric::PanelOptions;
 use janus_core::{JanusParams, PlanarVelocity};
 use std::time::Instant;
@@ -64,15 +65,6 @@ pub fn coarse_options() -> StokesJanusOptions {
             ..fine.source
         },
     }
-}
-
-/// A velocity with its error estimate.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpheroidVelocity {
-    /// `(U_R, U_phi, Omega_z)`, units of `U0`.
-    pub velocity: PlanarVelocity,
-    /// Estimated absolute error, the largest over the three components.
-    pub err_est: f64,
 }
 
 /// The Janus spheroid of one `(aspect, chi)` on two cuts (module doc).
@@ -136,7 +128,7 @@ impl SpheroidJanus {
         alpha: f64,
         r: f64,
         theta: f64,
-    ) -> Result<SpheroidVelocity, ParticleError> {
+    ) -> Result<Estimate<PlanarVelocity>, ParticleError> {
         let fine = self.fine.resistance_velocity(params, alpha, r, theta)?;
         let coarse = self.coarse.resistance_velocity(params, alpha, r, theta)?;
         let u0 = params.u0().abs();
@@ -151,9 +143,6 @@ impl SpheroidJanus {
                 tolerance: TOLERANCE,
             });
         }
-        Ok(SpheroidVelocity {
-            velocity: fine,
-            err_est,
-        })
+        Ok(Estimate::estimated(fine, err_est))
     }
 }

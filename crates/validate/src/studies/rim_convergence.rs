@@ -592,7 +592,7 @@ pub fn run(o: &RimConvergenceOptions) -> Result<RimConvergence, ParticleError> {
             let dt = t1.elapsed().as_secs_f64();
             methods[3]
                 .results
-                .push((i, result(a.velocity, s, a.err_est, dt)));
+                .push((i, result(a.value, s, a.error, dt)));
             // A near-contact mesh serves one configuration only.
             engine.retain(|k| k.2.is_none());
         }
@@ -823,7 +823,7 @@ fn panel_row(
             let t0 = Instant::now();
             let a = axi.velocity(&c.params()?, c.alpha, c.r, c.theta)?;
             per.push(t0.elapsed().as_secs_f64());
-            let r = result(a.velocity, &refs[i], a.err_est, 0.0);
+            let r = result(a.value, &refs[i], a.error, 0.0);
             worst_rel = worst_rel.max(r.rel);
             if exceeds(r.abs, r.err_est + refs[i].err_bound) {
                 under += 1;
@@ -1023,7 +1023,7 @@ fn old_ladder_section(
         let t1 = Instant::now();
         let a = axi.velocity(&c.params()?, c.alpha, c.r, c.theta)?;
         per.push(t1.elapsed().as_secs_f64());
-        errs.push(relative_error(&a.velocity, &refs[i].v));
+        errs.push(relative_error(&a.value, &refs[i].v));
     }
     let af = axi.velocity(&free.params()?, 0.0, free.r, free.theta)?;
     t.row([
@@ -1034,7 +1034,7 @@ fn old_ladder_section(
         e2(worst(&errs).map_or(f64::NAN, |w| w.0)),
         e2(median(&errs).unwrap_or(f64::NAN)),
         "-".into(),
-        e2(relative_error(&af.velocity, &free_ref.v)),
+        e2(relative_error(&af.value, &free_ref.v)),
         "-".into(),
     ]);
     Ok(Section {

@@ -63,10 +63,10 @@ fn compare(
     let row_s = t0.elapsed().as_secs_f64();
     let want = planar_velocity(p.aspect(), p.chi(), beta, alpha, r, theta, 1e-12)?;
     let want = PlanarVelocity::new(want.velocity[0], want.velocity[1], want.velocity[2]);
-    let err = v.velocity.max_abs_diff(&want);
+    let err = v.value.max_abs_diff(&want);
     Ok(Compared {
         rel: err / want.max_abs().max(0.01),
-        bounded: err <= v.err_est,
+        bounded: err <= v.error,
         row_s,
     })
 }

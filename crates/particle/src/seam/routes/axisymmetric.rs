@@ -2,9 +2,7 @@
 //! graded meridian panels) behind the seam; the error is the fine cut against a coarser one.
 
 use crate::error::ParticleError;
-use crate::seam::{
-    Configuration, Estimate, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
-};
+use crate::seam::{Configuration, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver};
 use crate::AxisymmetricJanus;
 use janus_core::PlanarVelocity;
 use std::time::Instant;
@@ -35,7 +33,7 @@ impl VelocitySolver for AxisymmetricJanus {
         };
         let v = AxisymmetricJanus::velocity(self, config.params(), alpha, r, config.theta())?;
         Ok(Solved {
-            estimate: Estimate::estimated(v.velocity, v.err_est),
+            estimate: v,
             info: SolveInfo {
                 dof: 2 * self.unknowns(),
                 terms: 0,

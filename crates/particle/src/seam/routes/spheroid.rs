@@ -4,7 +4,7 @@
 
 use crate::error::ParticleError;
 use crate::seam::{
-    same_chi, Configuration, Estimate, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
+    same_chi, Configuration, JanusShape, Route, SolveInfo, Solved, Source, VelocitySolver,
 };
 use crate::SpheroidJanus;
 use janus_core::PlanarVelocity;
@@ -35,7 +35,7 @@ impl VelocitySolver for SpheroidJanus {
         let (alpha, r) = singularity(config);
         let v = SpheroidJanus::velocity(self, config.params(), alpha, r, config.theta())?;
         Ok(Solved {
-            estimate: Estimate::estimated(v.velocity, v.err_est),
+            estimate: v,
             info: SolveInfo {
                 dof: self.unknowns(),
                 terms: 0,
