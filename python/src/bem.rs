@@ -25,7 +25,7 @@ use janus_mesh::{Cap, TriMesh};
 use janus_particle::frame::{angles, Frame};
 use janus_particle::stokes_route::{StokesMesh, StokesRoute};
 use janus_particle::surface_field::surface_field;
-use janus_particle::{caps_by_centroid, JanusBem, MeshSpec, ParticleError, Singularity};
+use janus_particle::{caps_by_centroid, JanusBem, MeshSpec, ParticleError, Route, Singularity};
 use nalgebra::{Point3, Vector3};
 use numpy::ndarray::{Axis, Ix1, Ix2};
 use pyo3::prelude::*;
@@ -46,15 +46,8 @@ enum Source {
     },
 }
 
-/// Which velocity formula `velocity` uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Route {
-    /// The sphere's reciprocal-theorem formulas (paper Eq. 3), `janus bem velocity --route eq3`.
-    Eq3,
-    /// The Stokes BEM resistance route, `janus bem velocity --route resistance` (any body).
-    Resistance,
-}
-
+/// The route `velocity` takes, by the CLI's name (`janus bem velocity --route`): Eq. 3 or the Stokes
+/// resistance route (any body) on this particle's one mesh.
 fn route(name: &str) -> PyResult<Route> {
     match name {
         "eq3" => Ok(Route::Eq3),
@@ -125,8 +118,9 @@ impl Particle {
         let params = JanusParams::new(self.bem.chi(), beta, u0)?;
         let sol = self.bem.solve(sing)?;
         match route {
-            Route::Eq3 => sol.velocity(&params),
             Route::Resistance => self.stokes()?.velocity(&sol, &params),
+            // `route` gives Eq3 or Resistance only.
+            _ => sol.velocity(&params),
         }
     }
 }

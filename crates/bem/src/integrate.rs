@@ -359,7 +359,7 @@ mod tests {
     }
 
     /// A target whose distance is not a number (beyond f64's range, or NaN) takes the far rule: the
-    /// adaptive subdivision used to run to its full depth (4^24 children) for it.
+    /// adaptive subdivision must not run to its full depth (4^24 children) for it.
     #[test]
     fn a_target_beyond_range_takes_the_far_rule() {
         let opts = QuadratureOptions::default();

@@ -362,6 +362,16 @@ pub mod help {
     pub const THETA: &str = "Orientation Theta (radians) from R-hat to d-hat";
 }
 
+/// The particle's shape (`--shape`, with `--aspect` for the spheroid), shared by `bem velocity` and the
+/// `dynamics` commands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShapeArg {
+    /// The unit sphere.
+    Sphere,
+    /// The equal-volume Janus spheroid b^2 c = 1 of aspect ratio --aspect (axisymmetric BEM).
+    Spheroid,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -49,7 +49,7 @@ pub fn fixed_point_table(pts: &[FixedPoint]) -> String {
     }
     let mut s = t.to_string();
     if pts.is_empty() {
-        // The `(none)` row keeps its one-space empty cells (the CLI's output since issue 8), which
+        // The `(none)` row keeps its one-space empty cells (the CLI's established output), which
         // `MarkdownTable`'s padding (two spaces) would change.
         s.push_str("| (none) | | | | | | |\n");
     }

@@ -40,7 +40,7 @@ pub struct StlReadOptions {
 
 impl StlReadOptions {
     /// The weld tolerance must be a finite number `>= 0` ([`MeshError::InvalidOption`] otherwise: a
-    /// negative or NaN tolerance used to be read as 0 silently).
+    /// negative or NaN tolerance is never read as 0).
     pub fn check(&self) -> Result<(), MeshError> {
         let w = self.weld_tolerance;
         if w.is_finite() && w >= 0.0 {

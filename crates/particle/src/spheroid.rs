@@ -1,7 +1,7 @@
 //! The Janus spheroid's velocities near a point singularity, with an error estimate: the axisymmetric
 //! chain of [`crate::axisymmetric_stokes`] on two cuts of the meridian.
 //!
-//! The particle (issue 17, `docs/spheroids.md`): the equal-volume spheroid `b^2 c = 1` of aspect ratio
+//! The particle (`docs/spheroids.md`): the equal-volume spheroid `b^2 c = 1` of aspect ratio
 //! `A = c / b` in `[1/4, 4]` (`A = 1` the unit sphere), symmetry axis d-hat, emitting cap above the
 //! plane at `-chi c` along d-hat with flux `-dC/dn = 1`, absorbing cap with `-dC/dn = -A_e / A_a` (zero
 //! net flux), slip `u_s = -2 b grad_s C` (`b = 1` emitting, `beta` absorbing). The axis lies in the plane

@@ -1,4 +1,4 @@
-//! The Janus particle's rigid-body velocities through the Stokes BEM (issue 5): the Laplace BEM slip
+//! The Janus particle's rigid-body velocities through the Stokes BEM: the Laplace BEM slip
 //! `u_s = -2 (b/b_e) grad_s C` fed to the resistance (reciprocal-theorem) route of
 //! [`janus_bem::stokes::StokesProblem`] on the particle's own Janus-conforming mesh.
 //!

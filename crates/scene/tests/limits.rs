@@ -110,7 +110,7 @@ fn small_sphere_stl() -> PathBuf {
 }
 
 /// A particle smaller than the unit sphere: grid points between it and the unit sphere are in the
-/// fluid, where the series (the unit sphere's) is undefined. The default series check used to fail
+/// fluid, where the series (the unit sphere's) is undefined. The default series check must not fail
 /// in the run with the series' message twice and no key or file.
 #[test]
 fn series_check_inside_the_unit_sphere_around_a_mesh_particle_names_the_key_and_the_file() {

@@ -42,7 +42,7 @@
 //! column keeping each shard's values ([`super::merge`]). A row's values do not depend on which other
 //! rows ran (the mesh cache only saves time).
 
-use crate::args::{BatchFiles, MemoryLimit, ShardArg};
+use crate::args::{BatchFiles, MemoryLimit, ShapeArg, ShardArg};
 use crate::shard::{settings, BatchInput, TableOutput};
 use crate::table::{has_column, num, parse_rows, report};
 use anyhow::{Context, Result};
@@ -96,15 +96,6 @@ pub struct BatchArgs {
     pub aspect: Option<f64>,
     #[command(flatten)]
     pub shard: ShardArg,
-}
-
-/// The particle's shape.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum ShapeArg {
-    /// The unit sphere.
-    Sphere,
-    /// The equal-volume Janus spheroid of `--aspect`.
-    Spheroid,
 }
 
 /// How the velocities are obtained from the Laplace solution.

@@ -1,5 +1,5 @@
 //! `janus bem flow --scene SCENE.toml --out DIR [--points IN.csv]`: the flow and the concentration of a
-//! scene (issue 5's CLI) on the scene's plane grid and at a set of points.
+//! scene on the scene's plane grid and at a set of points.
 //!
 //! The scene machinery of `janus field` (`janus_scene::run`) with the flow and the concentration turned
 //! on for the scene's `[outputs.grid]` (if any) and its points: `--points IN.csv` (columns `x,y,z` in the

@@ -15,7 +15,7 @@
 //! `diagram.png` from the merged cells, [`super::merge`]). Each cell is the same computation as in the
 //! whole grid, so the merged files equal the unsharded ones byte for byte.
 
-use crate::args::{help, MemoryLimit, OutputFolder, ShardArg, TimeLimit};
+use crate::args::{help, MemoryLimit, OutputFolder, ShapeArg, ShardArg, TimeLimit};
 use crate::output::OutputFile;
 use crate::shard::{settings, Input, ShardRun, RECORD_FILE};
 use anyhow::{bail, Context, Result};
@@ -47,15 +47,6 @@ pub enum DynamicsCommand {
     /// The paper's Fig. 4-7 cases on the Janus spheroid against aspect ratio: where each trapped or
     /// orbiting state moves, appears or vanishes (prints tables; --out FILE.csv for every point).
     SpheroidStates(SpheroidStatesArgs),
-}
-
-/// Particle shape.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ShapeArg {
-    /// The unit sphere (series or 3-D BEM, see --velocity).
-    Sphere,
-    /// The equal-volume Janus spheroid b^2 c = 1 of aspect ratio --aspect (axisymmetric BEM).
-    Spheroid,
 }
 
 /// Velocity source.

@@ -1,4 +1,4 @@
-//! `janus field SCENE.toml --out DIR`: flow and concentration fields around the particle (issue 7).
+//! `janus field SCENE.toml --out DIR`: flow and concentration fields around the particle.
 //!
 //! Writes into DIR, named after the scene file's stem: `STEM.csv` (grid), `STEM.vtk` (VTK legacy
 //! structured points), `STEM.png` (the figure; beside its free-space counterpart when the scene sets

@@ -1,4 +1,4 @@
-//! The rim singularity, old and new Laplace methods side by side: `janus study rim-convergence`, the
+//! The rim singularity, the 3D mesh and the axisymmetric Laplace methods side by side: `janus study rim-convergence`, the
 //! tables of `docs/bem-laplace.md` "The axisymmetric method".
 //!
 //! Regenerate: `cargo run --release -p janus-cli -- study rim-convergence --out DIR` (writes
@@ -33,7 +33,7 @@
 //! Times are wall-clock seconds on whatever machine runs it (the documented ones: 2 shared cores).
 //!
 //! Tested by: this module's tests (the fit recovers known coefficients, the median / count / worst
-//! logic, the configuration set, the old-route engine equals `BemBatch`); the root
+//! logic, the configuration set, the 3D routes' engine equals `BemBatch`); the root
 //! `tests/bem/axisymmetric.rs` (`rim_log_coefficient_matches_the_flux_jump`).
 
 use super::mesh::observed_order;
@@ -277,7 +277,7 @@ type MeshKey = (u64, u32, Option<(u64, u64)>);
 
 /// The 3D BEM's three routes on shared meshes, with the cost of every step.
 #[derive(Debug)]
-struct OldEngine {
+struct MeshEngine {
     laplace: HashMap<MeshKey, JanusBem>,
     stokes: HashMap<MeshKey, StokesRoute>,
     /// The cap flux in the 3D mesh's own solve (`MeshSpec::flux_on_mesh`): the 3D method without the
@@ -285,7 +285,7 @@ struct OldEngine {
     flux_on_mesh: bool,
 }
 
-impl Default for OldEngine {
+impl Default for MeshEngine {
     fn default() -> Self {
         Self {
             laplace: HashMap::new(),
@@ -298,7 +298,7 @@ impl Default for OldEngine {
 /// One route's velocity on the fine level, its Richardson estimate, and the seconds of its solves and
 /// evaluations.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct OldValue {
+struct MeshValue {
     v: PlanarVelocity,
     err_est: f64,
     eval_s: f64,
@@ -306,10 +306,10 @@ struct OldValue {
 
 /// All routes of one configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct OldRow {
-    eq3: OldValue,
-    resistance: OldValue,
-    full: Option<OldValue>,
+struct MeshRow {
+    eq3: MeshValue,
+    resistance: MeshValue,
+    full: Option<MeshValue>,
     /// Seconds building the meshes this configuration was the first to need: Laplace, Stokes.
     built: [f64; 2],
     /// Laplace DOF of the fine mesh.
@@ -326,7 +326,7 @@ fn richardson(f: &PlanarVelocity, c: &PlanarVelocity) -> f64 {
         .fold(0.0, f64::max)
 }
 
-impl OldEngine {
+impl MeshEngine {
     /// Keep only the meshes (and Stokes problems) whose key passes `keep`.
     fn retain(&mut self, keep: impl Fn(&MeshKey) -> bool) {
         self.laplace.retain(|k, _| keep(k));
@@ -341,7 +341,7 @@ impl OldEngine {
         level: u32,
         grading: f64,
         full: bool,
-    ) -> Result<OldRow, ParticleError> {
+    ) -> Result<MeshRow, ParticleError> {
         let params = cfg.params()?;
         let sing = cfg.singularity();
         let levels: Vec<u32> = if level > 1 {
@@ -410,7 +410,7 @@ impl OldEngine {
             let full_s = t5.elapsed().as_secs_f64() + solve_s;
             vals.push([(eq3, eq3_s), (res, res_s), (fr, full_s)]);
         }
-        let value = |k: usize| -> OldValue {
+        let value = |k: usize| -> MeshValue {
             let (v, mut eval_s) = vals[0][k];
             let err_est = match vals.get(1) {
                 Some(c) => {
@@ -419,7 +419,7 @@ impl OldEngine {
                 }
                 None => f64::NAN,
             };
-            OldValue { v, err_est, eval_s }
+            MeshValue { v, err_est, eval_s }
         };
         if vals.is_empty() {
             return Err(ParticleError::InvalidParameter {
@@ -428,7 +428,7 @@ impl OldEngine {
                 reason: "no mesh was built",
             });
         }
-        Ok(OldRow {
+        Ok(MeshRow {
             eq3: value(0),
             resistance: value(1),
             full: full.then(|| value(2)),
@@ -535,7 +535,7 @@ pub fn run(o: &RimConvergenceOptions) -> Result<RimConvergence, ParticleError> {
     let grading = defaults.grading;
 
     // 1. The comparison.
-    let mut engine = OldEngine::default();
+    let mut engine = MeshEngine::default();
     let mut methods = [
         format!("3D BEM `eq3` (level {level}, grading {grading})"),
         format!("3D BEM `resistance` (level {level}, grading {grading})"),
@@ -552,7 +552,7 @@ pub fn run(o: &RimConvergenceOptions) -> Result<RimConvergence, ParticleError> {
         own_near_meshes: true,
     });
     methods[3].own_near_meshes = false;
-    let mut old_dofs: HashMap<u64, usize> = HashMap::new();
+    let mut mesh_dofs: HashMap<u64, usize> = HashMap::new();
     for &chi in &CHIS {
         let mut plain = [0.0; 2];
         let t0 = Instant::now();
@@ -565,7 +565,7 @@ pub fn run(o: &RimConvergenceOptions) -> Result<RimConvergence, ParticleError> {
             if !row.near {
                 plain[0] += row.built[0];
                 plain[1] += row.built[1];
-                old_dofs.insert(chi.to_bits(), row.dofs);
+                mesh_dofs.insert(chi.to_bits(), row.dofs);
             }
             let lap = own[0];
             let both = own[0] + own[1];
@@ -603,14 +603,14 @@ pub fn run(o: &RimConvergenceOptions) -> Result<RimConvergence, ParticleError> {
         methods[1].setup.push(plain[0] + plain[1]);
         methods[2].setup.push(plain[0] + plain[1]);
     }
-    let mut sections = vec![comparison_section(&cfgs, &refs, &methods, &old_dofs)];
+    let mut sections = vec![comparison_section(&cfgs, &refs, &methods, &mesh_dofs)];
     sections.push(by_chi_section(&cfgs, &methods));
 
     // 2. Convergence of the axisymmetric method.
     sections.push(panel_section(&cfgs, &refs, &sub, o.quick)?);
 
     // 3. The 3D BEM at chi = 0.8.
-    sections.push(old_ladder_section(
+    sections.push(mesh_ladder_section(
         &cfgs,
         &refs,
         &mut engine,
@@ -640,7 +640,7 @@ fn comparison_section(
     cfgs: &[Config],
     refs: &[Reference],
     methods: &[Method],
-    old_dofs: &HashMap<u64, usize>,
+    mesh_dofs: &HashMap<u64, usize>,
 ) -> Section {
     let mut t = MarkdownTable::new([
         "method",
@@ -700,7 +700,7 @@ fn comparison_section(
     let dofs: Vec<String> = CHIS
         .iter()
         .map(|c| {
-            old_dofs
+            mesh_dofs
                 .get(&c.to_bits())
                 .map_or("-".into(), |d| format!("{d} (chi {c})"))
         })
@@ -730,7 +730,7 @@ fn comparison_section(
         String::new(),
     ];
     Section {
-        heading: Some("Old and new method over the 62 configurations".into()),
+        heading: Some("The 3D mesh and the axisymmetric method over the 62 configurations".into()),
         text,
         table: t,
     }
@@ -924,10 +924,10 @@ fn panel_section(
     })
 }
 
-fn old_ladder_section(
+fn mesh_ladder_section(
     cfgs: &[Config],
     refs: &[Reference],
-    engine: &mut OldEngine,
+    engine: &mut MeshEngine,
     level: u32,
     cli_grading: f64,
     quick: bool,
@@ -1266,12 +1266,12 @@ mod tests {
     }
 
     #[test]
-    fn the_old_routes_are_the_batch_engines() {
+    fn the_mesh_routes_are_the_batch_engines() {
         // The engine of the comparison gives what `janus bem velocity` gives (BemBatch), value and
         // estimate, for a far and a near-contact row (level 2 to keep it short).
-        let mut engine = OldEngine {
+        let mut engine = MeshEngine {
             flux_on_mesh: false,
-            ..OldEngine::default()
+            ..MeshEngine::default()
         };
         for cfg in [
             Config {
