@@ -76,6 +76,8 @@ struct Image {
 }
 
 fn image(r: f64, r_p: f64, u: f64, u_err: f64) -> Image {
+    // u = 1 + cos(gamma) >= 0; a caller's x = R-hat . n may pass -1 by rounding.
+    let u = u.max(0.0);
     let (tau, omt, tau_rel, omt_rel) = contact_terms(r, r_p);
     let scale = (2.0 * tau).sqrt();
     let p = scale * u.sqrt();
@@ -119,7 +121,7 @@ fn sqrt_err(v: f64, e: f64) -> f64 {
 /// particle centre; `x` = R-hat . n. [`concentration_bounded`] is the form accurate next to the
 /// singularity and next to contact.
 pub fn concentration(r: f64, r_p: f64, x: f64) -> f64 {
-    let u = 1.0 + x;
+    let u = (1.0 + x).max(0.0);
     let dist = (r_p - r).hypot((2.0 * r * r_p * u).sqrt());
     1.0 / dist + image(r, r_p, u, 0.0).value
 }

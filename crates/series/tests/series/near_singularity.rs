@@ -415,3 +415,26 @@ fn point_within_rounding_of_the_singularity_is_refused() {
     };
     assert!(concentration(b, pl, off, TOL).is_ok());
 }
+
+/// A cosine `x = R-hat . n` one rounding past -1 (as a dot product of unit vectors gives at the foot of
+/// the singularity, and as the reference quadrature of `janus validate`'s near-contact case met) is the
+/// foot itself: the surface value and its derivative equal those at x = -1 and are finite, for the
+/// whole range of distances (not a NaN from the square root of 1 + x < 0).
+#[test]
+fn a_cosine_rounded_past_minus_one_is_the_foot() {
+    let below = -1.0 - f64::EPSILON;
+    for r in [1.0 + 1e-9, 1.05, 1.5, 4.0, 1e3] {
+        let at = janus_series::singular_field::surface(r, -1.0);
+        let past = janus_series::singular_field::surface(r, below);
+        assert!(
+            past.0.is_finite() && past.1.is_finite(),
+            "r = {r}: {past:?}"
+        );
+        assert_eq!(at, past, "r = {r}");
+        let field = janus_series::singular_field::concentration(r, r + 0.5, below);
+        assert_eq!(
+            field,
+            janus_series::singular_field::concentration(r, r + 0.5, -1.0)
+        );
+    }
+}
