@@ -16,6 +16,10 @@
 //!   solve + reciprocal-theorem velocities;
 //! - **BEM, further configurations**: on an already factored mesh, one solve and the velocities (the
 //!   cost of each step of a trajectory or sweep).
+//! - **axisymmetric, first and further configurations**: the adjoint route on the meridian solver
+//!   ([`AxisymmetricJanus`]) at a ladder of panel cuts (Gauss order, rim layers, longest panel) ending
+//!   at its default; the first configuration's time is the set-up of both cuts the route's estimate
+//!   needs plus one velocity, a further one a velocity on the set-up solver.
 //!
 //! Times are the median of repeated runs for anything under 0.1 s.
 //!
@@ -23,9 +27,10 @@
 
 use crate::bem_check::near_spec;
 use crate::cases::Case;
+use janus_bem::axisymmetric::PanelOptions;
 use janus_core::csv_table::{records_to_string, Exp, Shortest};
 use janus_core::MarkdownTable;
-use janus_particle::{JanusBem, MeshSpec, ParticleError, Singularity};
+use janus_particle::{AxisymmetricJanus, JanusBem, MeshSpec, ParticleError, Singularity};
 use janus_series::{JanusParticle, SeriesError, SeriesOptions, Truncation};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -70,6 +75,17 @@ const CHI: f64 = 0.3;
 const BETA: f64 = -2.0;
 const ALPHA: f64 = 10.0;
 const THETA: f64 = 0.3 * PI;
+
+/// The axisymmetric route's ladder of panel cuts: (Gauss order, rim layers, longest panel), coarsest
+/// first, the last the route's default.
+const AXISYMMETRIC_CUTS: [(usize, usize, f64); 6] = [
+    (4, 3, 0.5),
+    (6, 4, 0.5),
+    (8, 6, 0.35),
+    (10, 8, 0.3),
+    (12, 9, 0.25),
+    (16, 11, 0.25),
+];
 
 /// Median wall time of `f`, repeated until about 0.2 s have passed (at least 3 runs).
 fn timed<T, F: FnMut() -> T>(mut f: F) -> (T, f64) {
@@ -196,6 +212,50 @@ pub fn run(max_level: u32) -> Result<(Vec<Ladder>, f64), SpeedError> {
             method: "BEM (further configuration)",
             points: further,
         });
+        let params = *case.configuration()?.params();
+        let (mut first, mut further) = (Vec::new(), Vec::new());
+        for (order, layers, max_length) in AXISYMMETRIC_CUTS {
+            let opts = PanelOptions {
+                order,
+                layers,
+                max_length,
+                ..PanelOptions::default()
+            };
+            let t = Instant::now();
+            let solver = AxisymmetricJanus::with_options(CHI, &opts)?;
+            let solve = || -> Result<[f64; 3], SpeedError> {
+                let v = solver.velocity(&params, ALPHA, r, THETA)?.value;
+                Ok([v.u_r, v.u_phi, v.omega_z])
+            };
+            let v = solve()?;
+            let total = t.elapsed().as_secs_f64();
+            let (_, per) = timed(solve);
+            let error = rel_err(v, exact);
+            let setting = format!(
+                "order {order}, {layers} layers ({} unknowns per mode)",
+                solver.unknowns()
+            );
+            first.push(CostPoint {
+                setting: setting.clone(),
+                time_s: total,
+                error,
+            });
+            further.push(CostPoint {
+                setting,
+                time_s: per,
+                error,
+            });
+        }
+        out.push(Ladder {
+            r,
+            method: "axisymmetric (first configuration)",
+            points: first,
+        });
+        out.push(Ladder {
+            r,
+            method: "axisymmetric (further configuration)",
+            points: further,
+        });
     }
     Ok((out, b_time))
 }
@@ -258,6 +318,8 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
             "cheapest series",
             "cheapest BEM (first)",
             "cheapest BEM (further)",
+            "cheapest axisymmetric (first)",
+            "cheapest axisymmetric (further)",
         ]);
         for tol in [1e-3, 1e-5, 1e-8, 1e-12] {
             let best = |pred: &dyn Fn(&str) -> bool| {
@@ -275,6 +337,8 @@ pub fn markdown(ladders: &[Ladder], b_time: f64) -> String {
                 best(&|m| m.starts_with("series")),
                 best(&|m| m == "BEM (first configuration)"),
                 best(&|m| m == "BEM (further configuration)"),
+                best(&|m| m == "axisymmetric (first configuration)"),
+                best(&|m| m == "axisymmetric (further configuration)"),
             ]);
         }
         s.push_str(&t.to_string());
