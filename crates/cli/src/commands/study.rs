@@ -74,6 +74,10 @@ pub enum StudyCommand {
     /// The Laplace BEM's concentration on lines approaching the surface against the series, level 2
     /// (--quick: 1) (docs/fields.md).
     ConcentrationLines(QuickArgs),
+    /// The 3D mesh routes alone (the cap flux in the 3D mesh's own solve) on a random box of 200
+    /// configurations (--quick: 6, Eq. 3 at level 2) against the axisymmetric route
+    /// (docs/bem-laplace.md).
+    MeshBox(MeshBoxArgs),
     /// The random-box batch benchmark of `series velocity --cases`: distinct random rows over the
     /// documented box at the default tolerance, parse + compute + format and the file write timed
     /// (docs/series.md).
@@ -205,6 +209,18 @@ fn validate_study(cmd: &StudyCommand) -> Result<(&OutputFolder, Study)> {
                 level: 2 - u32::from(a.quick),
             },
         ),
+        C::MeshBox(a) => {
+            use janus_validate::studies::mesh_box::MeshBoxOptions;
+            let mut opts = if a.out.quick {
+                MeshBoxOptions::quick()
+            } else {
+                MeshBoxOptions::full()
+            };
+            if let Some(routes) = &a.routes {
+                opts.routes = routes.iter().map(|&r| r.into()).collect();
+            }
+            (&a.out.out, Study::MeshBox(opts))
+        }
         C::FreeRimGrading(a) => {
             let levels = if a.quick { vec![2] } else { vec![2, 3] };
             (&a.out, Study::FreeRimGrading { levels })

@@ -131,7 +131,7 @@ fn study_all_quick_writes_each_study_into_its_folder() {
     // The cheap studies through `all` (the whole `all --quick` takes minutes: docs/README.md).
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("all");
-    let only = "truncation,mesh-table,series-tables,laplace-convergence,series-batch,free-rim-grading,refine-spot-checks,concentration-lines";
+    let only = "truncation,mesh-table,series-tables,laplace-convergence,series-batch,free-rim-grading,refine-spot-checks,concentration-lines,mesh-box";
     let args = ["study", "all", "--quick", "--only", only, "--out"];
     let o = janus(&[&args[..], &[out.to_str().unwrap()]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -147,6 +147,7 @@ fn study_all_quick_writes_each_study_into_its_folder() {
         ("free-rim-grading", &["free_rim_grading.md"]),
         ("refine-spot-checks", &["refine_spot_checks.md"]),
         ("concentration-lines", &["concentration_lines.md"]),
+        ("mesh-box", &["mesh_box.csv", "mesh_box.md"]),
     ] {
         for f in files {
             let bytes = std::fs::read(out.join(study).join(f)).unwrap();

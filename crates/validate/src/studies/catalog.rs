@@ -10,8 +10,8 @@
 
 use super::{
     concentration_lines, errata, flow_rim, free_rim_grading, hard_cases, janus_stokes_target,
-    laplace_convergence, mesh, mesh_table, refine_scan, refine_spot_checks, rim_convergence,
-    sections, series_tables, speed, spheroid, stokes_convergence, truncation,
+    laplace_convergence, mesh, mesh_box, mesh_table, refine_scan, refine_spot_checks,
+    rim_convergence, sections, series_tables, speed, spheroid, stokes_convergence, truncation,
 };
 use crate::{report, Verdict};
 use janus_core::study::StudyOutput;
@@ -92,6 +92,8 @@ pub enum Study {
         /// The ring level of the Laplace mesh.
         level: u32,
     },
+    /// The 3D mesh routes alone on a random box against the axisymmetric route (docs/bem-laplace.md).
+    MeshBox(mesh_box::MeshBoxOptions),
     /// Local refinement at and near the rim outside the sweep (docs/mesh.md).
     RefineSpotChecks {
         /// The coarser base level and fewest rounds of each group only.
@@ -163,6 +165,10 @@ impl Study {
                 "concentration-lines",
                 Study::ConcentrationLines { level: 1 },
             ),
+            (
+                "mesh-box",
+                Study::MeshBox(mesh_box::MeshBoxOptions::quick()),
+            ),
         ]
     }
 
@@ -221,6 +227,7 @@ impl Study {
                 "concentration-lines",
                 Study::ConcentrationLines { level: 2 },
             ),
+            ("mesh-box", Study::MeshBox(mesh_box::MeshBoxOptions::full())),
         ]
     }
 
@@ -244,6 +251,7 @@ impl Study {
             Study::FreeRimGrading { .. } => "free-rim-grading",
             Study::RefineSpotChecks { .. } => "refine-spot-checks",
             Study::ConcentrationLines { .. } => "concentration-lines",
+            Study::MeshBox(_) => "mesh-box",
         }
     }
 
@@ -267,6 +275,7 @@ impl Study {
             Study::FreeRimGrading { .. } => &["free_rim_grading.md"],
             Study::RefineSpotChecks { .. } => &["refine_spot_checks.md"],
             Study::ConcentrationLines { .. } => &["concentration_lines.md"],
+            Study::MeshBox(_) => &["mesh_box.csv", "mesh_box.md"],
         }
     }
 
@@ -358,6 +367,9 @@ impl Study {
             Study::ConcentrationLines { level } => md(sections::markdown(
                 &concentration_lines::run(*level).map_err(fail(name))?,
             )),
+            Study::MeshBox(opts) => {
+                mesh_box::output(opts, &mesh_box::run(opts).map_err(fail(name))?)
+            }
             Study::HardCases => hard_cases_output(files),
         })
     }

@@ -11,6 +11,7 @@ pub mod hard_cases;
 pub mod janus_stokes_target;
 pub mod laplace_convergence;
 pub mod mesh;
+pub mod mesh_box;
 pub mod mesh_table;
 pub mod refine_scan;
 pub mod refine_spot_checks;

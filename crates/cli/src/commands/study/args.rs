@@ -233,3 +233,34 @@ pub(super) fn ladder_level(value: u32, memory: &MemoryLimit) -> Result<u32> {
     memory.check(&what, laplace_bytes(dofs))?;
     Ok(value)
 }
+
+/// `mesh-box` arguments.
+#[derive(Debug, Args)]
+pub struct MeshBoxArgs {
+    #[command(flatten)]
+    pub out: QuickArgs,
+    /// The mesh routes, comma-separated (default: eq3,resistance,full; --quick: eq3).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub routes: Option<Vec<MeshBoxRoute>>,
+}
+
+/// A 3D mesh route of `mesh-box`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MeshBoxRoute {
+    /// The sphere's reciprocal-theorem formulas (paper Eq. 3) on the 3D Laplace BEM.
+    Eq3,
+    /// The Stokes BEM resistance route.
+    Resistance,
+    /// The Stokes BEM full route.
+    Full,
+}
+
+impl From<MeshBoxRoute> for janus_particle::Route {
+    fn from(r: MeshBoxRoute) -> Self {
+        match r {
+            MeshBoxRoute::Eq3 => Self::Eq3,
+            MeshBoxRoute::Resistance => Self::Resistance,
+            MeshBoxRoute::Full => Self::Full,
+        }
+    }
+}
