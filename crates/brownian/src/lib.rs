@@ -7,3 +7,6 @@
 //! pair `(R, Theta)` is itself a Markov process; its backward Kolmogorov and Fokker-Planck equations
 //! give the mean first-passage time and the stationary density that the Langevin ensembles are
 //! checked against. The model, its generator and its accuracy are stated in `docs/brownian.md`.
+
+pub mod kolmogorov;
+pub mod stationary;
