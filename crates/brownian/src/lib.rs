@@ -10,3 +10,4 @@
 
 pub mod kolmogorov;
 pub mod stationary;
+pub mod velocity_table;
