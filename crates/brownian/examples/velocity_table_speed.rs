@@ -21,11 +21,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let table = VelocityTable::build(chi, beta, alpha, 1.0, TableOptions::default())?;
     let build = start.elapsed().as_secs_f64();
     println!(
-        "chi {chi} beta {beta} alpha {alpha}: build {build:.2} s ({} threads), {} panels, {} series calls, {:.2} MB, certified {:.2e} of the row scale",
+        "chi {chi} beta {beta} alpha {alpha}: build {build:.2} s ({} threads), {} panels, {} series calls, {:.2} MB, {:.0} coefficients kept per component and panel on average, certified {:.2e} of the row scale",
         rayon::current_num_threads(),
         table.panel_count(),
         table.series_calls(),
         table.memory_bytes() as f64 / 1e6,
+        table.mean_kept(),
         table.relative_bound()
     );
     let particle = JanusParticle::new(chi, beta, 1.0)?;
@@ -41,6 +42,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             sink += table.velocity(r, th)?.velocity[0];
         }
         let per_table = t.elapsed().as_secs_f64() / points.len() as f64;
+        // The same points in (R, Theta) order: consecutive look-ups in one panel (as a walker's
+        // consecutive steps are), the coefficients in cache.
+        let mut sorted = points.clone();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let t = Instant::now();
+        for &(r, th) in &sorted {
+            sink += table.velocity(r, th)?.velocity[0];
+        }
+        let per_sorted = t.elapsed().as_secs_f64() / points.len() as f64;
         let few = &points[..2000];
         let t = Instant::now();
         for &(r, th) in few {
@@ -48,8 +58,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let per_series = t.elapsed().as_secs_f64() / few.len() as f64;
         println!(
-            "R in [{lo}, {hi}]: table {:.0} ns, series (1e-12) {:.0} ns per evaluation (checksum {sink:.3e})",
+            "R in [{lo}, {hi}]: table {:.0} ns (random order), {:.0} ns (sorted), series (1e-12) {:.0} ns per evaluation (checksum {sink:.3e})",
             per_table * 1e9,
+            per_sorted * 1e9,
             per_series * 1e9
         );
     }

@@ -16,10 +16,12 @@
 //! `k = 1, 2, ...`, the last one ending at `s_min = 1 - 1/r_min`. In the radial panel with smallest `s = s_lo`, Theta panels are
 //! geometric on each side of `theta_c`: widths `w0, 2 w0, 4 w0, ...` with `w0 = s_lo`, the last one
 //! on each side ending at 0 or pi. On every panel each component is a tensor Chebyshev series of
-//! degree `degree - 1` in both local variables, its coefficients from the values at the
+//! degree `degree - 1` (default 24 points) in both local variables, its coefficients from the values at the
 //! `degree x degree` Chebyshev points of the first kind (the series summed to its rounding floor, `janus_series`).
-//! Evaluation: a panel look-up by `log2` in each direction and `2 degree` Chebyshev polynomials, then
-//! `3 degree^2` multiply-adds.
+//! Trailing rows and columns whose coefficients sum (in magnitude) below `2e-11` of the panel's
+//! smallest row scale are dropped and their sum added to the bound (134 of the 576 coefficients of a
+//! panel kept on average for the Fig. 7a particle). Evaluation: a panel look-up by `log2` in each
+//! direction, the Chebyshev polynomials, and three `kept_s x kept_theta` contractions.
 //!
 //! # Error bound
 //! Per panel and component: `2 x` the sum of the magnitudes of the coefficients in the last two rows
@@ -31,9 +33,11 @@
 //! is reported relative to the row scale `max(|U_R|, |U_phi|, |Omega_z|, 0.01 |U0|)` (its smallest
 //! value over the panel's nodes): [`VelocityTable::relative_bound`].
 //!
-//! Speed and size (`cargo run --release -p janus-brownian --example velocity_table_speed`): see
-//! `docs/brownian.md`, "Fokker-Planck" (build a few seconds on 2 cores, about 0.5 MB, 0.1-0.3 us an
-//! evaluation).
+//! Speed and size (rerun: `cargo run --release -p janus-brownian --example velocity_table_speed
+//! [chi beta alpha]`): for the Fig. 7a particle, 80 panels of degree 24, 46 080 series calls, build
+//! 11 s on 2 busy cores, 1.1 MB; an evaluation 0.8-1.1 us on a machine loaded 7x (load 14 on 2 cores,
+//! where the series takes 185 us at R 1.01-1.1), against the series' 185 us near contact and 0.5 us
+//! at R > 10; `docs/brownian.md`, "Fokker-Planck".
 //!
 //! Tested by: `crates/brownian/tests/velocity_table.rs` (`table_agrees_with_the_series_over_the_box`:
 //! the certified bound holds at every random sample, the error is below 1e-10 of the row scale;
@@ -107,6 +111,8 @@ struct Panel {
     scale_min: f64,
     /// The largest series bound at the nodes.
     node_err: f64,
+    /// Degrees kept in s and in Theta (the rest dropped, their magnitudes added to `bound`).
+    keep: (usize, usize),
 }
 
 /// The Theta panels of one radial panel.
@@ -359,11 +365,44 @@ impl VelocityTable {
                         + lebesgue * lebesgue * (node_err - err_b).max(0.0)
                         + 64.0 * f64::EPSILON * total;
                 }
+                // Drop the trailing rows and columns whose coefficients (all components) sum to
+                // at most 2e-11 of the smallest row scale, and add what is dropped to the bound.
+                let budget = 2e-11 * scale_min;
+                let dropped = |ms: usize, mt: usize| -> [f64; 3] {
+                    let mut d = [0.0; 3];
+                    for (comp, dc) in d.iter_mut().enumerate() {
+                        for i in 0..n {
+                            for j in 0..n {
+                                if i >= ms || j >= mt {
+                                    *dc += coef[comp][i * n + j].abs();
+                                }
+                            }
+                        }
+                    }
+                    d
+                };
+                let worst = |d: [f64; 3]| d.iter().fold(0.0_f64, |m, x| m.max(*x));
+                let (mut ms, mut mt) = (n, n);
+                loop {
+                    let shrink_s = (ms > 2).then(|| worst(dropped(ms - 1, mt)));
+                    let shrink_t = (mt > 2).then(|| worst(dropped(ms, mt - 1)));
+                    match (shrink_s, shrink_t) {
+                        (Some(a), Some(b)) if a <= b && a <= budget => ms -= 1,
+                        (_, Some(b)) if b <= budget => mt -= 1,
+                        (Some(a), _) if a <= budget => ms -= 1,
+                        _ => break,
+                    }
+                }
+                let d = dropped(ms, mt);
+                for comp in 0..3 {
+                    bound[comp] += d[comp];
+                }
                 Ok((
                     b,
                     side,
                     k,
                     Panel {
+                        keep: (ms, mt),
                         t_lo,
                         t_hi,
                         coef,
@@ -438,18 +477,27 @@ impl VelocityTable {
         let n = self.options.degree;
         let mut ts = [0.0; 40];
         let mut tt = [0.0; 40];
-        cheb_basis(local(s, rp.s_lo, rp.s_hi), &mut ts[..n]);
-        cheb_basis(local(t, panel.t_lo, panel.t_hi), &mut tt[..n]);
-        let mut out = [0.0; 3];
-        for (comp, o) in out.iter_mut().enumerate() {
-            let c = &panel.coef[comp];
-            let mut acc = 0.0;
-            for i in 0..n {
-                let row = &c[i * n..(i + 1) * n];
-                let inner: f64 = row.iter().zip(&tt[..n]).map(|(a, b)| a * b).sum();
-                acc += ts[i] * inner;
+        cheb_basis(local(s, rp.s_lo, rp.s_hi), &mut ts[..panel.keep.0]);
+        cheb_basis(local(t, panel.t_lo, panel.t_hi), &mut tt[..panel.keep.1]);
+        // v_j = sum_i T_i(s) c_ij for every j at once (independent lanes, vectorized), then one
+        // short dot product with T_j(Theta) in four partial sums.
+        let (ms, mt) = panel.keep;
+        let mut v = [[0.0_f64; 40]; 3];
+        for (i, &a) in ts[..ms].iter().enumerate() {
+            for (vc, c) in v.iter_mut().zip(&panel.coef) {
+                let row = &c[i * n..i * n + mt];
+                for (x, y) in vc[..mt].iter_mut().zip(row) {
+                    *x += a * y;
+                }
             }
-            *o = acc;
+        }
+        let mut out = [0.0; 3];
+        for (o, vc) in out.iter_mut().zip(&v) {
+            let mut part = [0.0_f64; 4];
+            for (k, (x, y)) in vc[..mt].iter().zip(&tt[..mt]).enumerate() {
+                part[k % 4] += x * y;
+            }
+            *o = (part[0] + part[1]) + (part[2] + part[3]);
         }
         Ok(TabulatedVelocity {
             velocity: [out[0], sign * out[1], sign * out[2]],
@@ -490,6 +538,14 @@ impl VelocityTable {
                 })
             })
             .collect()
+    }
+
+    /// The mean number of coefficients an evaluation multiplies (per component).
+    pub fn mean_kept(&self) -> f64 {
+        let (sum, count) = self.panels().fold((0usize, 0usize), |(s, c), p| {
+            (s + p.keep.0 * p.keep.1, c + 1)
+        });
+        sum as f64 / count.max(1) as f64
     }
 
     /// Number of panels.
