@@ -51,8 +51,8 @@ fn check_particle(chi: f64, beta: f64, alpha: f64, u0: f64, rng: &mut ChaCha8Rng
 #[test]
 fn table_agrees_with_the_series_over_the_box() {
     let mut rng = ChaCha8Rng::seed_from_u64(2025);
-    // The Fig. 7a trap (chi = 0, beta = -2, alpha = 10) and random particles.
-    check_particle(0.0, -2.0, 10.0, 1.0, &mut rng);
+    // The Fig. 5c/7a trap (chi = 0, beta = 10, alpha = -10) and a random particle.
+    check_particle(0.0, 10.0, -10.0, 1.0, &mut rng);
     for _ in 0..1 {
         let chi = rng.random_range(-0.8..0.8);
         let beta = rng.random_range(-3.0..3.0);
