@@ -49,12 +49,14 @@
 pub mod gauss;
 pub mod janus_spheroid;
 pub mod janus_spheroid_near_source;
+pub mod lamb;
 pub mod laplace_sphere;
 pub mod legendre;
 pub mod point_source;
 pub mod point_source_spheroid;
 pub mod prolate_spheroid;
 pub mod rigid_sphere;
+pub mod spherical_harmonics;
 pub mod spheroid_resistance;
 pub mod spheroidal;
 pub mod squirmer;
