@@ -67,7 +67,7 @@ use crate::spherical_harmonics::{
     full, normalized_legendre_with_derivatives, packed, ExteriorHarmonic, HarmonicSums,
     LegendreRecurrence,
 };
-use nalgebra::{Complex, Matrix3, Vector3};
+use nalgebra::{Complex, Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
 
 /// The largest degree accepted (the coefficient tables and the 35-row evaluation matrix of degree 400 take
@@ -102,6 +102,14 @@ pub enum LambError {
         phi: usize,
         /// The degree.
         degree: usize,
+    },
+    /// The grid's axis is zero or not finite, or the breaks are not increasing inside `(-1, 1)`.
+    #[error("quadrature grid: axis {axis:?}, breaks {breaks:?} (need a non-zero axis, breaks increasing in (-1, 1))")]
+    Grid {
+        /// The axis.
+        axis: [f64; 3],
+        /// The breaks.
+        breaks: Vec<f64>,
     },
     /// The surface velocity is not finite at a node.
     #[error("surface velocity not finite at theta = {theta}, phi = {phi}: {value:?}")]
@@ -139,14 +147,27 @@ pub enum LambError {
 }
 
 /// Quadrature and truncation of the projection.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// The quadrature grid has its pole on `axis` (the expansion's own `z`; the lab's by default). Without
+/// `breaks` it is `theta_nodes` Gauss-Legendre nodes in `cos(theta)` times `phi_nodes` azimuths, exact
+/// for spherical polynomials of degree `min(2 theta_nodes - 1, phi_nodes - 1)`. With `breaks` (values of
+/// `cos(theta)` about `axis` where the velocity is not smooth, such as a Janus rim), `[-1, 1]` is cut there
+/// and every piece gets `theta_nodes` Gauss nodes graded cubically toward its break ends
+/// (`x = x_b +- len t^3`), which integrates a log or jump singularity on that circle to full accuracy;
+/// a piece with a break at both ends is halved.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ProjectionOptions {
     /// The expansion degree `L`.
     pub degree: usize,
-    /// Gauss-Legendre nodes in `cos(theta)` (default `L + 2`).
+    /// Gauss-Legendre nodes in `cos(theta)` (default `L + 2`), per piece with `breaks` (default
+    /// `2 (L + 2)`).
     pub theta_nodes: usize,
     /// Trapezoid nodes in `phi` (default `2L + 4`).
     pub phi_nodes: usize,
+    /// The pole of the quadrature grid and of the expansion (any non-zero vector; default `+z`).
+    pub axis: Vector3<f64>,
+    /// `cos(theta)` about `axis` of the circles where the velocity is not smooth, increasing, in `(-1, 1)`.
+    pub breaks: Vec<f64>,
 }
 
 impl ProjectionOptions {
@@ -156,6 +177,8 @@ impl ProjectionOptions {
             degree,
             theta_nodes: degree + 2,
             phi_nodes: 2 * degree + 4,
+            axis: Vector3::z(),
+            breaks: Vec::new(),
         }
     }
 
@@ -164,9 +187,20 @@ impl ProjectionOptions {
     pub fn oversampled(degree: usize, factor: usize) -> Self {
         let f = factor.max(1);
         Self {
-            degree,
             theta_nodes: f * (degree + 2),
             phi_nodes: f * (2 * degree + 4),
+            ..Self::new(degree)
+        }
+    }
+
+    /// Degree `degree` on a grid with its pole on `axis` and graded toward the circles `breaks`
+    /// (`cos(theta)` about `axis`), `2 (degree + 2)` Gauss nodes per piece.
+    pub fn with_breaks(degree: usize, axis: Vector3<f64>, breaks: &[f64]) -> Self {
+        Self {
+            theta_nodes: 2 * (degree + 2),
+            axis,
+            breaks: breaks.to_vec(),
+            ..Self::new(degree)
         }
     }
 
@@ -177,9 +211,11 @@ impl ProjectionOptions {
                 max: MAX_DEGREE,
             });
         }
+        let pieces = 2 * self.breaks.len() + 1;
         let too_many = self
             .theta_nodes
             .checked_mul(self.phi_nodes)
+            .and_then(|n| n.checked_mul(pieces))
             .is_none_or(|n| n > MAX_NODES);
         if self.theta_nodes < self.degree + 1 || self.phi_nodes < 2 * self.degree + 2 || too_many {
             return Err(LambError::Nodes {
@@ -188,7 +224,67 @@ impl ProjectionOptions {
                 degree: self.degree,
             });
         }
+        let n = self.axis.norm();
+        let increasing = self.breaks.windows(2).all(|w| w[0] < w[1]);
+        let inside = self.breaks.iter().all(|b| b.abs() < 1.0);
+        if !(n.is_finite() && n > 0.0 && increasing && inside) {
+            return Err(LambError::Grid {
+                axis: [self.axis.x, self.axis.y, self.axis.z],
+                breaks: self.breaks.clone(),
+            });
+        }
         Ok(())
+    }
+
+    /// The Gauss nodes in `cos(theta)` and their weights (summing to 2).
+    fn theta_rule(&self) -> (Vec<f64>, Vec<f64>) {
+        let (t, wt) = gauss_legendre(self.theta_nodes);
+        if self.breaks.is_empty() {
+            return (t, wt);
+        }
+        // Nodes on [0, 1] graded toward 0: s = u^3, ds = 3 u^2 du.
+        let graded: Vec<(f64, f64)> = t
+            .iter()
+            .zip(&wt)
+            .map(|(t, w)| {
+                let u = 0.5 * (t + 1.0);
+                (u * u * u, 1.5 * u * u * w)
+            })
+            .collect();
+        let mut ends = vec![-1.0];
+        ends.extend(&self.breaks);
+        ends.push(1.0);
+        let (mut x, mut w) = (Vec::new(), Vec::new());
+        let mut push_graded = |from: f64, to: f64| {
+            // Graded toward `from`.
+            let len = to - from;
+            for &(s, ws) in &graded {
+                x.push(from + len * s);
+                w.push(len.abs() * ws);
+            }
+        };
+        let k = ends.len() - 1;
+        for i in 0..k {
+            let (lo, hi) = (ends[i], ends[i + 1]);
+            match (i > 0, i + 1 < k) {
+                (true, true) => {
+                    let mid = 0.5 * (lo + hi);
+                    push_graded(lo, mid);
+                    push_graded(hi, mid);
+                }
+                (true, false) => push_graded(lo, hi),
+                (false, true) => push_graded(hi, lo),
+                (false, false) => {}
+            }
+        }
+        (x, w)
+    }
+
+    /// The rotation taking `+z` to `axis`.
+    fn frame(&self) -> Rotation3<f64> {
+        let a = self.axis.normalize();
+        Rotation3::rotation_between(&Vector3::z(), &a)
+            .unwrap_or_else(|| Rotation3::from_axis_angle(&Vector3::x_axis(), PI))
     }
 }
 
@@ -218,7 +314,9 @@ pub struct SurfaceExpansion {
     gradient: ExteriorHarmonic,
     /// `c_lm` (`Phi`, the toroidal part).
     toroidal: ExteriorHarmonic,
-    /// `int u_s dS` and `int n x u_s dS` (by the quadrature, or from the coefficients).
+    /// The rotation from the expansion's frame (its `+z` the grid's axis) to the lab.
+    frame: Rotation3<f64>,
+    /// `int u_s dS` and `int n x u_s dS` in the lab (by the quadrature, or from the coefficients).
     moments: (Vector3<f64>, Vector3<f64>),
     truncation: Truncation,
 }
@@ -283,7 +381,9 @@ impl SurfaceExpansion {
     ) -> Result<Self, E> {
         options.check()?;
         let lmax = options.degree;
-        let (x, w) = gauss_legendre(options.theta_nodes);
+        let (x, w) = options.theta_rule();
+        let frame = options.frame();
+        let rotated = frame != Rotation3::identity();
         let nphi = options.phi_nodes;
         let dphi = 2.0 * PI / nphi as f64;
         // e^(-i m phi_k), m = 0..=L.
@@ -315,16 +415,27 @@ impl SurfaceExpansion {
             for (k, tw) in twiddle.iter().enumerate() {
                 let phi = k as f64 * dphi;
                 let (sp, cp) = phi.sin_cos();
-                let u = u_s(theta, phi)?;
+                let n = Vector3::new(st * cp, st * sp, ct);
+                let (theta_lab, phi_lab) = if rotated {
+                    let nl = frame * n;
+                    let p = nl.y.atan2(nl.x);
+                    (
+                        nl.z.clamp(-1.0, 1.0).acos(),
+                        if p < 0.0 { p + 2.0 * PI } else { p },
+                    )
+                } else {
+                    (theta, phi)
+                };
+                let u = u_s(theta_lab, phi_lab)?;
                 if !u.iter().all(|v| v.is_finite()) {
                     return Err(LambError::NonFiniteVelocity {
-                        theta,
-                        phi,
+                        theta: theta_lab,
+                        phi: phi_lab,
                         value: [u.x, u.y, u.z],
                     }
                     .into());
                 }
-                let n = Vector3::new(st * cp, st * sp, ct);
+                let u = frame.inverse() * u;
                 let et = Vector3::new(ct * cp, ct * sp, -st);
                 let ep = Vector3::new(-sp, cp, 0.0);
                 let (ur, ut, up) = (u.dot(&n), u.dot(&et), u.dot(&ep));
@@ -361,7 +472,8 @@ impl SurfaceExpansion {
             normal,
             gradient,
             toroidal,
-            moments: (sum_u, sum_nxu),
+            frame,
+            moments: (frame * sum_u, frame * sum_nxu),
             truncation: Truncation {
                 spectrum: Vec::new(),
                 norm: sum_u2.sqrt(),
@@ -428,6 +540,7 @@ impl SurfaceExpansion {
             normal,
             gradient,
             toroidal,
+            frame: Rotation3::identity(),
             moments: (Vector3::zeros(), Vector3::zeros()),
             truncation: Truncation {
                 spectrum: Vec::new(),
@@ -493,7 +606,10 @@ impl SurfaceExpansion {
         let k = 4.0 * PI / 3.0;
         // Psi of g . n is g - (g . n) n: int = 4 pi g - 4 pi g / 3 = 8 pi g / 3; n x Psi = Phi, and
         // int n x Phi = int n x (n x g) = -8 pi g / 3.
-        ((ga + gb * 2.0) * k, gc * (-2.0 * k))
+        (
+            self.frame * (ga + gb * 2.0) * k,
+            self.frame * gc * (-2.0 * k),
+        )
     }
 
     /// The degree `L`.
@@ -501,7 +617,7 @@ impl SurfaceExpansion {
         self.degree
     }
 
-    /// `a_lm`, `b_lm`, `c_lm` (zero for `l > L` or `|m| > l`).
+    /// `a_lm`, `b_lm`, `c_lm` in the expansion's frame ([`Self::frame`]; zero for `l > L` or `|m| > l`).
     pub fn coefficient(&self, l: usize, m: i64) -> [Complex<f64>; 3] {
         [
             self.normal.get(l, m),
@@ -535,7 +651,10 @@ impl SurfaceExpansion {
 
     /// The expansion plus the rigid motion `U + Omega x n` (exact at `l = 1`).
     pub fn with_rigid_motion(&self, motion: &RigidMotion) -> Self {
-        let (u, w) = (motion.velocity, motion.angular_velocity);
+        let (u, w) = (
+            self.frame.inverse() * motion.velocity,
+            self.frame.inverse() * motion.angular_velocity,
+        );
         // U = sum_k U_k e_k and e_k = (Y n + Psi) of (n . e_k); Omega x n = -n x Omega = -Phi of
         // (n . Omega). The l = 1 coefficients of g . n: f_1m = int (g . n) conj(Y_1m) dS.
         let coeffs = |g: Vector3<f64>| -> [Complex<f64>; 3] {
@@ -564,8 +683,8 @@ impl SurfaceExpansion {
             e.toroidal.coef[full(1, m)] -= cw[mi];
         }
         e.moments = (
-            self.moments.0 + u * (4.0 * PI),
-            self.moments.1 + w * (8.0 * PI / 3.0),
+            self.moments.0 + motion.velocity * (4.0 * PI),
+            self.moments.1 + motion.angular_velocity * (8.0 * PI / 3.0),
         );
         // The rigid motion is of degree 1: what the truncation discards is unchanged.
         let discarded = self.truncation.discarded_l2;
@@ -577,7 +696,7 @@ impl SurfaceExpansion {
     /// The expansion's surface velocity at the direction of `n` (`n != 0`), from the solid harmonics'
     /// gradients (independent of the projection's `theta` derivatives).
     pub fn surface_velocity(&self, n: &Vector3<f64>) -> Vector3<f64> {
-        let n = n.normalize();
+        let n = self.frame.inverse() * n.normalize();
         let mut shifted = ExteriorHarmonic::zeros(self.degree);
         for l in 0..=self.degree {
             let li = l as i64;
@@ -591,7 +710,13 @@ impl SurfaceExpansion {
         let v = sums.values(&n, 8);
         let grad_b = Vector3::new(v[2], v[3], v[4]);
         let grad_c = Vector3::new(v[5], v[6], v[7]);
-        n * (v[0] + v[1]) + grad_b + n.cross(&grad_c)
+        self.frame * (n * (v[0] + v[1]) + grad_b + n.cross(&grad_c))
+    }
+
+    /// The rotation from the expansion's frame (in which [`Self::coefficient`] is given; its `+z` is the
+    /// projection grid's axis) to the lab.
+    pub fn frame(&self) -> &Rotation3<f64> {
+        &self.frame
     }
 }
 
@@ -612,6 +737,7 @@ pub struct FlowPoint {
 #[derive(Debug, Clone)]
 pub struct LambFlow {
     mu: f64,
+    frame: Rotation3<f64>,
     degree: usize,
     sums: HarmonicSums,
     force: Vector3<f64>,
@@ -688,10 +814,12 @@ impl LambFlow {
         rows.extend(hphi.iter());
         rows.extend(hpa.iter());
         let sums = HarmonicSums::new(&rows);
-        let force = -l1_vector(&p) * (4.0 * PI * mu);
-        let torque = -l1_vector(&chi) * (8.0 * PI * mu);
+        let frame = expansion.frame;
+        let force = frame * -l1_vector(&p) * (4.0 * PI * mu);
+        let torque = frame * -l1_vector(&chi) * (8.0 * PI * mu);
         Ok(Self {
             mu,
+            frame,
             degree: lmax,
             sums,
             force,
@@ -747,12 +875,13 @@ impl LambFlow {
         x: &Vector3<f64>,
     ) -> Result<(Vector3<f64>, f64), LambError> {
         let r = Self::check(x)?;
+        let x = &(self.frame.inverse() * x);
         let v = self.sums.values(x, VELOCITY_ROWS);
         let gchi = Vector3::new(v[0], v[1], v[2]);
         let gphi = Vector3::new(v[3], v[4], v[5]);
         let gpa = Vector3::new(v[6], v[7], v[8]);
         let u = gchi.cross(x) + gphi + gpa * (r * r) + x * v[9];
-        Ok((u, self.mu * v[10]))
+        Ok((self.frame * u, self.mu * v[10]))
     }
 
     /// The velocity at `x` (`|x| >= 1`).
@@ -763,6 +892,7 @@ impl LambFlow {
     /// The velocity, its gradient, the pressure and its gradient at `x` (`|x| >= 1`).
     pub fn evaluate(&self, x: &Vector3<f64>) -> Result<FlowPoint, LambError> {
         let r = Self::check(x)?;
+        let x = &(self.frame.inverse() * x);
         let v = self.sums.values(x, ALL_ROWS);
         let vec3 = |i: usize| Vector3::new(v[i], v[i + 1], v[i + 2]);
         let sym = |i: usize| {
@@ -798,11 +928,12 @@ impl LambFlow {
             + gpa * x.transpose() * 2.0
             + Matrix3::identity() * pb
             + x * gpb.transpose();
+        let rot = self.frame.matrix();
         Ok(FlowPoint {
-            velocity: u,
-            velocity_gradient: g,
+            velocity: self.frame * u,
+            velocity_gradient: rot * g * rot.transpose(),
             pressure: self.mu * p,
-            pressure_gradient: gp * self.mu,
+            pressure_gradient: self.frame * gp * self.mu,
         })
     }
 }

@@ -241,6 +241,25 @@ fn random_surface_velocity_is_met_on_the_surface() {
         assert!(worst < 1e-12 * scale, "{worst} of {scale}");
         // Degree 8 polynomials are vector harmonics of degree <= 9.
         assert!(e.truncation().spectrum[10] < 1e-13 * scale);
+        // The same on a grid with a random pole and a break, enough nodes to stay exact (the cubic
+        // grading triples the degree in cos(theta)).
+        let mut options = ProjectionOptions::with_breaks(10, random_vector(&mut rng), &[0.3]);
+        options.theta_nodes = 3 * 12 + 2;
+        let er = project(|n| poly_value(&terms, n), &options);
+        let fr = LambFlow::new(&er, 1.0).unwrap();
+        for _ in 0..50 {
+            let x = random_unit(&mut rng) * rng.random_range(1.0..3.0);
+            let d = (fr.velocity(&x).unwrap() - flow.velocity(&x).unwrap()).norm();
+            assert!(d < 1e-12 * scale, "{d} of {scale}");
+            let (a, b) = (fr.evaluate(&x).unwrap(), flow.evaluate(&x).unwrap());
+            let g = (a.velocity_gradient - b.velocity_gradient).norm()
+                + (a.pressure_gradient - b.pressure_gradient).norm()
+                + (a.pressure - b.pressure).abs();
+            assert!(g < 1e-11 * scale, "{g} of {scale}");
+        }
+        assert!((fr.force() - flow.force()).norm() < 1e-12 * scale * 4.0 * PI);
+        assert!((fr.torque() - flow.torque()).norm() < 1e-12 * scale * 4.0 * PI);
+        assert!((er.integral() - e.integral()).norm() < 1e-12 * scale * 4.0 * PI);
     }
 }
 
@@ -398,30 +417,56 @@ fn tilted_janus_rim_converges_with_degree() {
     };
     let mut rng = ChaCha8Rng::seed_from_u64(10);
     let points: Vec<Vector3<f64>> = (0..40).map(|_| random_unit(&mut rng)).collect();
-    let mut errors = Vec::new();
+    let axis = rot * Vector3::z();
+    // Rows: [L, aligned?, |dU|, max |du| at r = 1.02, 1.1, 1.5, 3].
+    let mut rows = Vec::new();
     for l in [10usize, 20, 40, 80] {
-        let e = project(slip, &ProjectionOptions::new(l));
-        let (flow, motion) = LambFlow::swimmer(&e, 1.0).unwrap();
-        let du = (motion.velocity - rot * Vector3::z() * reference.speed()).norm();
-        let mut row = vec![du];
-        for r in [1.1, 1.5, 3.0] {
-            let worst = points
-                .iter()
-                .map(|n| {
-                    let x = n * r;
-                    (flow.velocity(&x).unwrap() - rot * reference.velocity(&(rot.inverse() * x)))
-                        .norm()
-                })
-                .fold(0.0, f64::max);
-            row.push(worst);
+        for aligned in [false, true] {
+            let options = if aligned {
+                ProjectionOptions::with_breaks(l, axis, &[x_rim])
+            } else {
+                ProjectionOptions::new(l)
+            };
+            let e = project(slip, &options);
+            let (flow, motion) = LambFlow::swimmer(&e, 1.0).unwrap();
+            let mut row = vec![(motion.velocity - axis * reference.speed()).norm()];
+            for r in [1.02, 1.1, 1.5, 3.0] {
+                let worst = points
+                    .iter()
+                    .map(|n| {
+                        let x = n * r;
+                        let want = rot * reference.velocity(&(rot.inverse() * x));
+                        (flow.velocity(&x).unwrap() - want).norm()
+                    })
+                    .fold(0.0, f64::max);
+                row.push(worst);
+            }
+            let t = e.truncation();
+            eprintln!(
+                "L {l} aligned {aligned}: |dU| {:.2e}, max |du| at r = 1.02, 1.1, 1.5, 3: {:.2e} {:.2e} {:.2e} {:.2e}; E_L {:.2e} q {:.2} tail {:.2e} discarded {:.2e}",
+                row[0], row[1], row[2], row[3], row[4], t.spectrum[l], t.decay_exponent, t.tail_l2, t.discarded_l2
+            );
+            rows.push(row);
         }
-        eprintln!("L {l}: |dU| {:.2e}, max |du| at r = 1.1, 1.5, 3: {:.2e} {:.2e} {:.2e}; q {:.2} tail {:.2e} discarded {:.2e}",
-            row[0], row[1], row[2], row[3], e.truncation().decay_exponent, e.truncation().tail_l2, e.truncation().discarded_l2);
-        errors.push(row);
     }
-    // On the plain grid the rim's log singularity limits the projection to about 1e-3 at L = 80.
-    assert!(errors[3].iter().all(|&e| e < 0.1), "{errors:?}");
-    assert!(errors[3][3] < errors[0][3], "{errors:?}");
+    // Aligned and graded to the rim: the swimming velocity to 1e-9 from L = 20, and the flow's error
+    // falls like r^-L (measured: r = 1.5, L = 20 -> 40 by 3.5e3 = 1.5^20; r = 1.1, L = 40 -> 80 by 40,
+    // 1.1^40 = 45) down to the reference's 1e-11.
+    let at = |l: usize, aligned: bool| {
+        let k = [10, 20, 40, 80].iter().position(|&v| v == l).unwrap_or(0);
+        &rows[2 * k + usize::from(aligned)]
+    };
+    for l in [20, 40, 80] {
+        assert!(at(l, true)[0] < 1e-9, "{:?}", at(l, true));
+    }
+    assert!(at(40, true)[4] < 1e-10 && at(80, true)[4] < 1e-10);
+    assert!(at(80, true)[3] < 1e-9 && at(40, true)[3] < 1e-6);
+    assert!(at(20, true)[3] > 1e3 * at(40, true)[3]);
+    assert!(at(40, true)[2] > 10.0 * at(80, true)[2] && at(80, true)[2] < 1e-3);
+    // The plain grid (not aligned with the rim) stops near 1e-3 at every r: the log singularity's
+    // quadrature error, not the truncation.
+    assert!(at(80, false)[4] > 1e-4 && at(80, false)[4] < 1e-2);
+    assert!(at(80, false)[0] > 1e-4 && at(80, false)[0] < 1e-2);
 }
 
 #[test]
@@ -439,11 +484,24 @@ fn bad_input_is_an_error() {
         degree: 10,
         theta_nodes: 5,
         phi_nodes: 40,
+        ..ProjectionOptions::new(10)
     };
     assert!(matches!(
         SurfaceExpansion::project(ok, &few),
         Err(LambError::Nodes { theta: 5, .. })
     ));
+    for (axis, breaks) in [
+        (Vector3::zeros(), vec![]),
+        (Vector3::z(), vec![0.5, 0.2]),
+        (Vector3::z(), vec![1.0]),
+        (Vector3::new(f64::NAN, 0.0, 1.0), vec![0.0]),
+    ] {
+        let bad = ProjectionOptions::with_breaks(4, axis, &breaks);
+        assert!(matches!(
+            SurfaceExpansion::project(ok, &bad),
+            Err(LambError::Grid { .. })
+        ));
+    }
     let nan = |theta: f64, _: f64| {
         Ok::<_, LambError>(if theta > 1.0 {
             Vector3::new(f64::NAN, 0.0, 0.0)
