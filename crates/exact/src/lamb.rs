@@ -744,10 +744,11 @@ pub struct LambFlow {
     torque: Vector3<f64>,
 }
 
-/// Rows of [`LambFlow::sums`]: grad chi (0..3), grad Phi (3..6), grad P_alpha (6..9), P_beta (9), P (10);
-/// then grad P_beta (11..14), grad P (14..17), Hessians of chi (17..23), Phi (23..29), P_alpha (29..35).
+/// Rows of [`LambFlow::sums`]: the velocity block, grad chi (0..3), grad Phi (3..6), grad P_alpha (6..9),
+/// P_beta (9), P (10); the gradient block, grad P_beta (0..3), grad P (3..6), Hessians of chi (6..12),
+/// Phi (12..18), P_alpha (18..24).
 const VELOCITY_ROWS: usize = 11;
-const ALL_ROWS: usize = 35;
+const GRADIENT_ROWS: usize = 24;
 
 fn l1_vector(f: &ExteriorHarmonic) -> Vector3<f64> {
     let mut f1 = ExteriorHarmonic::zeros(1);
@@ -802,18 +803,19 @@ impl LambFlow {
         let hchi = chi.hessian();
         let hphi = phi.hessian();
         let hpa = pa.hessian();
-        let mut rows: Vec<&ExteriorHarmonic> = Vec::with_capacity(ALL_ROWS);
+        let mut rows: Vec<&ExteriorHarmonic> = Vec::with_capacity(VELOCITY_ROWS);
         rows.extend(gchi.iter());
         rows.extend(gphi.iter());
         rows.extend(gpa.iter());
         rows.push(&pb);
         rows.push(&p);
-        rows.extend(gpb.iter());
-        rows.extend(gp.iter());
-        rows.extend(hchi.iter());
-        rows.extend(hphi.iter());
-        rows.extend(hpa.iter());
-        let sums = HarmonicSums::new(&rows);
+        let mut more: Vec<&ExteriorHarmonic> = Vec::with_capacity(GRADIENT_ROWS);
+        more.extend(gpb.iter());
+        more.extend(gp.iter());
+        more.extend(hchi.iter());
+        more.extend(hphi.iter());
+        more.extend(hpa.iter());
+        let sums = HarmonicSums::with_blocks(&[&rows, &more]);
         let frame = expansion.frame;
         let force = frame * -l1_vector(&p) * (4.0 * PI * mu);
         let torque = frame * -l1_vector(&chi) * (8.0 * PI * mu);
@@ -893,7 +895,8 @@ impl LambFlow {
     pub fn evaluate(&self, x: &Vector3<f64>) -> Result<FlowPoint, LambError> {
         let r = Self::check(x)?;
         let x = &(self.frame.inverse() * x);
-        let v = self.sums.values(x, ALL_ROWS);
+        let blocks = self.sums.block_values(x, 2);
+        let v: Vec<f64> = blocks.iter().flat_map(|b| b.iter().copied()).collect();
         let vec3 = |i: usize| Vector3::new(v[i], v[i + 1], v[i + 2]);
         let sym = |i: usize| {
             Matrix3::new(

@@ -367,49 +367,64 @@ impl ExteriorHarmonic {
 }
 
 /// Several real exterior harmonics evaluated together at a point: one table of `I_lm` to the largest
-/// degree and one matrix-vector product (`rows x 2 packed_len(lmax)`; cost per point
-/// `O(rows lmax^2 / 2)`).
+/// degree and one matrix-vector product per block of functions (`2 packed_len(lmax) x rows`; cost per
+/// point `O(rows lmax^2 / 2)` for the blocks asked for).
 #[derive(Debug, Clone)]
 pub struct HarmonicSums {
     rec: LegendreRecurrence,
-    rows: DMatrix<f64>,
+    blocks: Vec<DMatrix<f64>>,
 }
 
 impl HarmonicSums {
     /// The sums of the real functions `fs` (each with `f_(l,-m) = (-1)^m conj(f_lm)`; only `m >= 0` is
-    /// read).
+    /// read), one block.
     pub fn new(fs: &[&ExteriorHarmonic]) -> Self {
-        let lmax = fs.iter().map(|f| f.lmax).max().unwrap_or(0);
+        Self::with_blocks(&[fs])
+    }
+
+    /// The sums in blocks that can be evaluated apart ([`Self::block_values`]).
+    pub fn with_blocks(blocks: &[&[&ExteriorHarmonic]]) -> Self {
+        let lmax = blocks
+            .iter()
+            .flat_map(|b| b.iter().map(|f| f.lmax))
+            .max()
+            .unwrap_or(0);
         let n = packed_len(lmax);
-        let mut rows = DMatrix::zeros(fs.len(), 2 * n);
-        for (k, f) in fs.iter().enumerate() {
-            for l in 0..=f.lmax {
-                for m in 0..=l {
-                    let w = if m == 0 { 1.0 } else { 2.0 };
-                    let c = f.coef[full(l, m as i64)] * w;
-                    rows[(k, packed(l, m))] = c.re;
-                    rows[(k, n + packed(l, m))] = -c.im;
+        let blocks = blocks
+            .iter()
+            .map(|fs| {
+                // One column per function: each value is a contiguous dot product with the table.
+                let mut rows = DMatrix::zeros(2 * n, fs.len());
+                for (k, f) in fs.iter().enumerate() {
+                    for l in 0..=f.lmax {
+                        for m in 0..=l {
+                            let w = if m == 0 { 1.0 } else { 2.0 };
+                            let c = f.coef[full(l, m as i64)] * w;
+                            rows[(packed(l, m), k)] = c.re;
+                            rows[(n + packed(l, m), k)] = -c.im;
+                        }
+                    }
                 }
-            }
-        }
+                rows
+            })
+            .collect();
         Self {
             rec: LegendreRecurrence::new(lmax),
-            rows,
+            blocks,
         }
     }
 
-    /// The number of functions.
+    /// The number of functions in the first block.
     pub fn len(&self) -> usize {
-        self.rows.nrows()
+        self.blocks.first().map_or(0, |b| b.ncols())
     }
 
-    /// Whether there are no functions.
+    /// Whether the first block is empty.
     pub fn is_empty(&self) -> bool {
-        self.rows.nrows() == 0
+        self.len() == 0
     }
 
-    /// The first `count` functions at `x` (`x != 0`; `count <= len()`).
-    pub fn values(&self, x: &Vector3<f64>, count: usize) -> DVector<f64> {
+    fn table(&self, x: &Vector3<f64>) -> DVector<f64> {
         let n = packed_len(self.rec.lmax());
         let mut v = DVector::zeros(2 * n);
         let mut scratch = Vec::new();
@@ -417,7 +432,25 @@ impl HarmonicSums {
             let (re, im) = v.as_mut_slice().split_at_mut(n);
             self.rec.irregular_solid(x, &mut scratch, re, im);
         }
-        self.rows.rows(0, count.min(self.len())) * v
+        v
+    }
+
+    /// The first `count` functions of the first block at `x` (`x != 0`).
+    pub fn values(&self, x: &Vector3<f64>, count: usize) -> DVector<f64> {
+        match self.blocks.first() {
+            Some(b) => b.columns(0, count.min(b.ncols())).tr_mul(&self.table(x)),
+            None => DVector::zeros(0),
+        }
+    }
+
+    /// The functions of the first `blocks` blocks at `x` (`x != 0`), one table for all.
+    pub fn block_values(&self, x: &Vector3<f64>, blocks: usize) -> Vec<DVector<f64>> {
+        let t = self.table(x);
+        self.blocks
+            .iter()
+            .take(blocks)
+            .map(|b| b.tr_mul(&t))
+            .collect()
     }
 }
 
