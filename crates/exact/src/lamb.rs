@@ -13,7 +13,10 @@
 //! in `phi` ([`SurfaceExpansion::project`]); the `phi` sums are done first, one Fourier sum per Gauss node.
 //! `N_theta` Gauss nodes and `N_phi` azimuths integrate a spherical polynomial of degree
 //! `min(2 N_theta - 1, N_phi - 1)` exactly, so the defaults `N_theta = L + 2`, `N_phi = 2L + 4` recover
-//! every coefficient of a slip of degree `<= L + 1` exactly (up to rounding).
+//! every coefficient of a slip of degree `<= L + 1` exactly (up to rounding). A slip that is not smooth on
+//! a circle (a Janus rim, `log |x - x_rim|` in the slip) is projected on a grid whose pole is the circle's
+//! axis, cut at the circle and graded toward it ([`ProjectionOptions::with_breaks`]); the expansion then
+//! lives in that rotated frame ([`SurfaceExpansion::frame`]) and the flow rotates back to the lab.
 //!
 //! **Lamb's solution.** With `I_lm = r^(-l-1) Y_lm` (irregular solid harmonics),
 //! `u = grad(chi) x x + grad(Phi) + sum_l [alpha_l r^2 grad(p_l) + beta_l x p_l]`, `p = mu sum_l p_l`,
@@ -52,12 +55,27 @@
 //! `e_theta = (cos(theta) cos(phi), cos(theta) sin(phi), -sin(theta))`, `e_phi = (-sin(phi), cos(phi), 0)`,
 //! the fluid at rest at infinity, viscosity `mu`; `grad u` as the matrix `(i, j) = d u_i / d x_j`.
 //!
-//! Cost: the projection at degree `L` calls `u_s` `(L + 2)(2L + 4)` times; one point of the flow with its
-//! gradients is one table of `I_lm` to degree `L + 2` and a `35 x (L + 3)(L + 4)` matrix-vector product
-//! (velocity and pressure alone: 11 rows).
+//! **Accuracy** (measured in the tests below). Band-limited surface velocities (degree `<= L + 1`): the
+//! flow meets `u_s` on the surface to 1e-12 of its scale, the rigid sphere and the squirmer (also rotated
+//! to any axis) to 1e-13, force and torque equal the traction integrals to 1e-12. A log-singular slip on a
+//! tilted circle (`u_theta' = sin(theta') ln |cos(theta') - 0.2|` about a tilted axis), on the aligned
+//! graded grid: `U` to 2e-11 from `L = 20`; the flow's error is about `E_L r^(-L)`: at `L = 20, 40, 80`,
+//! 1.5e-4, 4.3e-8, 2.1e-11 at `r = 1.5`; 9.5e-2, 1.7e-2, 4.1e-4 at `r = 1.1`; 1.0e-10, 3.0e-12,
+//! 4.5e-12 at `r = 3`; on the surface itself the truncation does not converge pointwise near the rim
+//! (the slip is unbounded there). On the plain grid (pole not on the rim's axis) the quadrature of the
+//! singular slip stops everything near 1e-3.
+//!
+//! **Cost** (`cargo run --release -p janus-exact --example lamb_cost`, 2 cores shared, loaded): the
+//! projection at degree `L` calls `u_s` `N_theta N_phi` times (`(L + 2)(2L + 4)`; aligned and graded,
+//! `4 (L + 2)(2L + 4)`): 0.02 s at `L = 40`, 0.1 s at 80, 0.8 s at 160 for a cheap `u_s`. One point is
+//! one table of `I_lm` to degree `L + 2` and a dot product of length `(L + 3)(L + 4)` per function
+//! (11 for the velocity and the pressure, 24 more for the gradients): velocity and pressure 26, 91,
+//! 431 us per point at `L = 40, 80, 160`; with the gradients 49, 227, 1159 us. Memory: the tables of
+//! degree 400 ([`MAX_DEGREE`]) take about 45 MB and three times that while they are built.
 //!
 //! Tested by: `crates/exact/tests/exact/lamb.rs` (`rigid_motions_are_the_translating_and_rotating_sphere`,
-//! `axisymmetric_slip_is_the_squirmer`, `band_limited_coefficients_are_recovered`,
+//! `axisymmetric_slip_is_the_squirmer`, `rotated_squirmer_off_the_axis`,
+//! `band_limited_coefficients_are_recovered`,
 //! `random_surface_velocity_is_met_on_the_surface`, `flow_solves_stokes_by_finite_differences`,
 //! `force_and_torque_equal_the_traction_integrals`, `far_field_is_the_stokeslet_and_the_swimmers_decays_faster`,
 //! `swimmer_is_force_and_torque_free`, `tilted_janus_rim_converges_with_degree`, `bad_input_is_an_error`).
@@ -70,8 +88,8 @@ use crate::spherical_harmonics::{
 use nalgebra::{Complex, Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
 
-/// The largest degree accepted (the coefficient tables and the 35-row evaluation matrix of degree 400 take
-/// about 75 MB).
+/// The largest degree accepted (the evaluation tables of degree 400 take about 45 MB, three times that
+/// while they are built).
 pub const MAX_DEGREE: usize = 400;
 
 /// The largest quadrature grid accepted (`N_theta N_phi`).

@@ -24,6 +24,13 @@
 //!   torque, the resistance matrix about any reference point.
 //! - [`squirmer`]: Lamb's solution for an axisymmetric tangential slip (the squirmer of Lighthill 1952 and
 //!   Blake 1971), its modes from a given slip, and the two-mode Blake field.
+//! - [`spherical_harmonics`]: orthonormal complex spherical harmonics by the stable normalized
+//!   recurrences, irregular solid harmonics with their Cartesian gradients and Hessians by ladder
+//!   relations, vector spherical harmonics (stable to degree several hundred).
+//! - [`lamb`]: Lamb's general solution for the exterior Stokes flow of the unit sphere with any surface
+//!   velocity (normal and tangential, every azimuthal mode): the projection onto vector harmonics with its
+//!   truncation reported, flow, pressure and their gradients, force and torque, and the force- and
+//!   torque-free swimmer with a given slip.
 //! - [`prolate_spheroid`]: the translational resistance of a prolate spheroid (Oberbeck 1876; Chwang and
 //!   Wu 1975).
 //! - [`spheroidal`]: the equal-volume spheroid (axis `+z`, `b^2 c = 1`, aspect `A = c / b`), prolate and
