@@ -73,11 +73,27 @@
 //! 431 us per point at `L = 40, 80, 160`; with the gradients 49, 227, 1159 us. Memory: the tables of
 //! degree 400 ([`MAX_DEGREE`]) take about 45 MB and three times that while they are built.
 //!
+//! ```
+//! use janus_exact::lamb::{LambError, LambFlow, ProjectionOptions, SurfaceExpansion};
+//! use nalgebra::Vector3;
+//! // The sphere translating along x: u_s = x-hat on the surface.
+//! let e = SurfaceExpansion::project(
+//!     |_theta, _phi| Ok::<_, LambError>(Vector3::x()),
+//!     &ProjectionOptions::new(4),
+//! )?;
+//! let flow = LambFlow::new(&e, 1.0)?;
+//! let drag = flow.force();
+//! assert!((drag.x + 6.0 * std::f64::consts::PI).abs() < 1e-12);
+//! let u = flow.velocity(&Vector3::new(0.0, 2.0, 0.0))?;
+//! assert!((u.x - (3.0 / 8.0 + 1.0 / 32.0)).abs() < 1e-14);
+//! # Ok::<(), LambError>(())
+//! ```
+//!
 //! Tested by: `crates/exact/tests/exact/lamb.rs` (`rigid_motions_are_the_translating_and_rotating_sphere`,
 //! `axisymmetric_slip_is_the_squirmer`, `rotated_squirmer_off_the_axis`,
 //! `band_limited_coefficients_are_recovered`,
 //! `random_surface_velocity_is_met_on_the_surface`, `flow_solves_stokes_by_finite_differences`,
-//! `force_and_torque_equal_the_traction_integrals`, `far_field_is_the_stokeslet_and_the_swimmers_decays_faster`,
+//! `force_and_torque_equal_the_traction_integrals`, `high_degree_expansion_is_stable`, `far_field_is_the_stokeslet_and_the_swimmers_decays_faster`,
 //! `swimmer_is_force_and_torque_free`, `tilted_janus_rim_converges_with_degree`, `bad_input_is_an_error`).
 
 use crate::gauss::gauss_legendre;
@@ -87,6 +103,7 @@ use crate::spherical_harmonics::{
 };
 use nalgebra::{Complex, Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// The largest degree accepted (the evaluation tables of degree 400 take about 45 MB, three times that
 /// while they are built).
@@ -337,6 +354,8 @@ pub struct SurfaceExpansion {
     /// `int u_s dS` and `int n x u_s dS` in the lab (by the quadrature, or from the coefficients).
     moments: (Vector3<f64>, Vector3<f64>),
     truncation: Truncation,
+    /// The sums [`Self::surface_velocity`] evaluates, built at its first call.
+    reconstruction: OnceLock<HarmonicSums>,
 }
 
 /// The rigid-body motion of the force- and torque-free swimmer.
@@ -499,6 +518,7 @@ impl SurfaceExpansion {
                 decay_exponent: 0.0,
                 tail_l2: 0.0,
             },
+            reconstruction: OnceLock::new(),
         };
         out.set_truncation(sum_u2);
         Ok(out)
@@ -567,6 +587,7 @@ impl SurfaceExpansion {
                 decay_exponent: 0.0,
                 tail_l2: 0.0,
             },
+            reconstruction: OnceLock::new(),
         };
         out.moments = out.moments_from_coefficients();
         let total: f64 = out.spectrum().iter().map(|e| e * e).sum();
@@ -693,6 +714,7 @@ impl SurfaceExpansion {
             out
         };
         let mut e = self.clone();
+        e.reconstruction = OnceLock::new();
         let cu = coeffs(u);
         let cw = coeffs(w);
         for (mi, m) in (-1..=1).enumerate() {
@@ -715,16 +737,18 @@ impl SurfaceExpansion {
     /// gradients (independent of the projection's `theta` derivatives).
     pub fn surface_velocity(&self, n: &Vector3<f64>) -> Vector3<f64> {
         let n = self.frame.inverse() * n.normalize();
-        let mut shifted = ExteriorHarmonic::zeros(self.degree);
-        for l in 0..=self.degree {
-            let li = l as i64;
-            for m in -li..=li {
-                shifted.coef[full(l, m)] = self.gradient.coef[full(l, m)] * (l as f64 + 1.0);
+        let sums = self.reconstruction.get_or_init(|| {
+            let mut shifted = ExteriorHarmonic::zeros(self.degree);
+            for l in 0..=self.degree {
+                let li = l as i64;
+                for m in -li..=li {
+                    shifted.coef[full(l, m)] = self.gradient.coef[full(l, m)] * (l as f64 + 1.0);
+                }
             }
-        }
-        let [bx, by, bz] = self.gradient.gradient();
-        let [cx, cy, cz] = self.toroidal.gradient();
-        let sums = HarmonicSums::new(&[&self.normal, &shifted, &bx, &by, &bz, &cx, &cy, &cz]);
+            let [bx, by, bz] = self.gradient.gradient();
+            let [cx, cy, cz] = self.toroidal.gradient();
+            HarmonicSums::new(&[&self.normal, &shifted, &bx, &by, &bz, &cx, &cy, &cz])
+        });
         let v = sums.values(&n, 8);
         let grad_b = Vector3::new(v[2], v[3], v[4]);
         let grad_c = Vector3::new(v[5], v[6], v[7]);

@@ -224,6 +224,43 @@ fn band_limited_coefficients_are_recovered() {
 }
 
 #[test]
+fn high_degree_expansion_is_stable() {
+    // Random coefficients to degree 100 (amplitude (l+1)^-1): recovered by the projection at degree
+    // 102 and met on the surface by the flow.
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    let deg = 100;
+    let mut t = random_coefficients(&mut rng, deg);
+    for table in t.iter_mut() {
+        for l in 0..=deg {
+            for m in -(l as i64)..=l as i64 {
+                table[full(l, m)] /= (l + 1) as f64;
+            }
+        }
+    }
+    let given = SurfaceExpansion::from_coefficients(deg, &t[0], &t[1], &t[2]).unwrap();
+    let e = project(
+        |n| given.surface_velocity(n),
+        &ProjectionOptions::new(deg + 2),
+    );
+    let mut worst: f64 = 0.0;
+    for l in 1..=deg {
+        for m in -(l as i64)..=l as i64 {
+            let (got, want) = (e.coefficient(l, m), given.coefficient(l, m));
+            for k in 0..3 {
+                worst = worst.max((got[k] - want[k]).norm());
+            }
+        }
+    }
+    assert!(worst < 1e-12, "{worst}");
+    let flow = LambFlow::new(&given, 1.0).unwrap();
+    for _ in 0..20 {
+        let n = random_unit(&mut rng);
+        let want = given.surface_velocity(&n);
+        assert!((flow.velocity(&n).unwrap() - want).norm() < 1e-11 * (1.0 + want.norm()));
+    }
+}
+
+#[test]
 fn random_surface_velocity_is_met_on_the_surface() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..3 {
