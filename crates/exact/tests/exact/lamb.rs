@@ -504,6 +504,16 @@ fn tilted_janus_rim_converges_with_degree() {
     // quadrature error, not the truncation.
     assert!(at(80, false)[4] > 1e-4 && at(80, false)[4] < 1e-2);
     assert!(at(80, false)[0] > 1e-4 && at(80, false)[0] < 1e-2);
+    // Oversampling the plain grid helps only slowly (measured at L = 40, |dU|: 1.5e-3 plain, 4.1e-4,
+    // 9.4e-5, 6.2e-5 at 2, 4, 8 times the nodes): a log singularity on a grid that does not follow it.
+    let mut last = at(40, false)[0];
+    for (f, most) in [(2usize, 1e-3), (8, 1e-4)] {
+        let e = project(slip, &ProjectionOptions::oversampled(40, f));
+        let (_, motion) = LambFlow::swimmer(&e, 1.0).unwrap();
+        let du = (motion.velocity - axis * reference.speed()).norm();
+        assert!(du < most && du < last && du > 1e-6, "x{f}: {du}");
+        last = du;
+    }
 }
 
 #[test]
