@@ -524,8 +524,9 @@ impl SurfaceExpansion {
         Ok(out)
     }
 
-    /// The expansion with the given coefficients (full tables to degree `degree`, [`full`] order; the
-    /// `m < 0` entries are set from `m > 0` for a real velocity); `b_00` and `c_00` are ignored.
+    /// The expansion with the given coefficients (full tables to degree `degree`, [`full`] order; for a
+    /// real velocity the `m < 0` entries are set from `m > 0` and the `m = 0` entries' imaginary parts are
+    /// dropped); `b_00` and `c_00` are ignored.
     pub fn from_coefficients(
         degree: usize,
         normal: &[Complex<f64>],
@@ -539,12 +540,7 @@ impl SurfaceExpansion {
             });
         }
         let want = crate::spherical_harmonics::full_len(degree);
-        let mut tables = Vec::new();
-        for (name, t) in [
-            ("normal", normal),
-            ("gradient", gradient),
-            ("toroidal", toroidal),
-        ] {
+        let table = |name: &'static str, t: &[Complex<f64>], from: usize| {
             if t.len() != want || !t.iter().all(|c| c.re.is_finite() && c.im.is_finite()) {
                 return Err(LambError::Coefficients {
                     name,
@@ -557,22 +553,20 @@ impl SurfaceExpansion {
                 lmax: degree,
                 coef: t.to_vec(),
             };
-            f.coef[0].im = 0.0;
+            for l in 0..=degree {
+                let i = full(l, 0);
+                f.coef[i] = if l < from {
+                    Complex::new(0.0, 0.0)
+                } else {
+                    Complex::new(f.coef[i].re, 0.0)
+                };
+            }
             fill_negative_orders(&mut f);
-            tables.push(f);
-        }
-        let toroidal = tables
-            .pop()
-            .unwrap_or_else(|| ExteriorHarmonic::zeros(degree));
-        let mut gradient = tables
-            .pop()
-            .unwrap_or_else(|| ExteriorHarmonic::zeros(degree));
-        let normal = tables
-            .pop()
-            .unwrap_or_else(|| ExteriorHarmonic::zeros(degree));
-        gradient.coef[0] = Complex::new(0.0, 0.0);
-        let mut toroidal = toroidal;
-        toroidal.coef[0] = Complex::new(0.0, 0.0);
+            Ok(f)
+        };
+        let normal = table("normal", normal, 0)?;
+        let gradient = table("gradient", gradient, 1)?;
+        let toroidal = table("toroidal", toroidal, 1)?;
         let mut out = Self {
             degree,
             normal,
