@@ -479,6 +479,7 @@ fn tilted_janus_rim_converges_with_degree() {
                 row.push(worst);
             }
             let t = e.truncation();
+            row.extend([t.tail_l2, t.discarded_l2]);
             eprintln!(
                 "L {l} aligned {aligned}: |dU| {:.2e}, max |du| at r = 1.02, 1.1, 1.5, 3: {:.2e} {:.2e} {:.2e} {:.2e}; E_L {:.2e} q {:.2} tail {:.2e} discarded {:.2e}",
                 row[0], row[1], row[2], row[3], row[4], t.spectrum[l], t.decay_exponent, t.tail_l2, t.discarded_l2
@@ -496,6 +497,9 @@ fn tilted_janus_rim_converges_with_degree() {
     for l in [20, 40, 80] {
         assert!(at(l, true)[0] < 1e-9, "{:?}", at(l, true));
     }
+    // The fitted tail matches the discarded norm Parseval measures (0.53 and 0.48 at L = 80).
+    let r = at(80, true)[5] / at(80, true)[6];
+    assert!(r > 0.5 && r < 2.0, "{:?}", at(80, true));
     assert!(at(40, true)[4] < 1e-10 && at(80, true)[4] < 1e-10);
     assert!(at(80, true)[3] < 1e-9 && at(40, true)[3] < 1e-6);
     assert!(at(20, true)[3] > 1e3 * at(40, true)[3]);
