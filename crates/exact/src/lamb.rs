@@ -60,9 +60,9 @@
 //! to any axis) to 1e-13, force and torque equal the traction integrals to 1e-12. A log-singular slip on a
 //! tilted circle (`u_theta' = sin(theta') ln |cos(theta') - 0.2|` about a tilted axis), on the aligned
 //! graded grid: `U` to 3e-10 at `L = 20` and 2e-11 from `L = 40`; the flow's error is about
-//! `E_L r^(-L)`: at `L = 20, 40, 80`, 1.5e-4, 4.3e-8, 2.1e-11 at `r = 1.5`; 9.5e-2, 1.7e-2, 4.1e-4 at `r = 1.1`; 1.0e-10, 3.0e-12,
-//! 4.5e-12 at `r = 3`; on the surface itself the truncation does not converge pointwise near the rim
-//! (the slip is unbounded there). On the plain grid (pole not on the rim's axis) the quadrature of the
+//! `E_L r^(-L)`: at `L = 20, 40, 80`, 1.5e-4, 4.3e-8, 2.1e-11 at `r = 1.5`; 9.5e-2, 1.7e-2, 4.1e-4
+//! at `r = 1.1`; 1.0e-10, 3.0e-12, 4.5e-12 at `r = 3`; on the surface itself the truncation does not
+//! converge pointwise near the rim (the slip is unbounded there). On the plain grid (pole not on the rim's axis) the quadrature of the
 //! singular slip stops everything near 1e-3.
 //!
 //! **Cost** (`cargo run --release -p janus-exact --example lamb_cost`, 2 cores shared, loaded): the
