@@ -93,10 +93,12 @@
 //! `axisymmetric_slip_is_the_squirmer`, `rotated_squirmer_off_the_axis`,
 //! `band_limited_coefficients_are_recovered`,
 //! `random_surface_velocity_is_met_on_the_surface`, `flow_solves_stokes_by_finite_differences`,
-//! `force_and_torque_equal_the_traction_integrals`, `high_degree_expansion_is_stable`, `far_field_is_the_stokeslet_and_the_swimmers_decays_faster`,
+//! `force_and_torque_equal_the_traction_integrals`, `high_degree_expansion_is_stable`,
+//! `axisymmetric_part_reaches_the_near_band`, `far_field_is_the_stokeslet_and_the_swimmers_decays_faster`,
 //! `swimmer_is_force_and_torque_free`, `tilted_janus_rim_converges_with_degree`, `bad_input_is_an_error`).
 
 use crate::gauss::gauss_legendre;
+use crate::legendre::legendre_p_and_sin_dp;
 use crate::spherical_harmonics::{
     full, normalized_legendre_with_derivatives, packed, ExteriorHarmonic, HarmonicSums,
     LegendreRecurrence,
@@ -108,6 +110,9 @@ use std::sync::OnceLock;
 /// The largest degree accepted (the evaluation tables of degree 400 take about 45 MB, three times that
 /// while they are built).
 pub const MAX_DEGREE: usize = 400;
+
+/// The largest degree of the axisymmetric part accepted.
+pub const MAX_AXISYMMETRIC_DEGREE: usize = 20_000;
 
 /// The largest quadrature grid accepted (`N_theta N_phi`).
 pub const MAX_NODES: usize = 4_000_000;
@@ -137,6 +142,24 @@ pub enum LambError {
         phi: usize,
         /// The degree.
         degree: usize,
+    },
+    /// The axisymmetric degree is below the degree or too large.
+    #[error("axisymmetric degree {degree} outside {min}..={max}")]
+    AxisymmetricDegree {
+        /// The degree asked for.
+        degree: usize,
+        /// The expansion degree.
+        min: usize,
+        /// [`MAX_AXISYMMETRIC_DEGREE`].
+        max: usize,
+    },
+    /// Gradients asked of a flow with an axisymmetric part above the degree.
+    #[error("gradients are summed to degree {degree} only; the flow has an axisymmetric part to {axisymmetric}")]
+    GradientsOfAxisymmetricPart {
+        /// The expansion degree.
+        degree: usize,
+        /// The axisymmetric degree.
+        axisymmetric: usize,
     },
     /// The grid's axis is zero or not finite, or the breaks are not increasing inside `(-1, 1)`.
     #[error("quadrature grid: axis {axis:?}, breaks {breaks:?} (need a non-zero axis, breaks increasing in (-1, 1))")]
@@ -189,7 +212,8 @@ pub enum LambError {
 /// `cos(theta)` about `axis` where the velocity is not smooth, such as a Janus rim), `[-1, 1]` is cut there
 /// and every piece gets `theta_nodes` Gauss nodes graded cubically toward its break ends
 /// (`x = x_b +- len t^3`), which integrates a log or jump singularity on that circle to full accuracy;
-/// a piece with a break at both ends is halved.
+/// a piece with a break at both ends is halved; nodes within 1e-14 of a break are left out (the
+/// velocity is never asked for on the break itself).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProjectionOptions {
     /// The expansion degree `L`.
@@ -203,6 +227,12 @@ pub struct ProjectionOptions {
     pub axis: Vector3<f64>,
     /// `cos(theta)` about `axis` of the circles where the velocity is not smooth, increasing, in `(-1, 1)`.
     pub breaks: Vec<f64>,
+    /// The degree of the axisymmetric part (`m = 0` about `axis`), `degree..=MAX_AXISYMMETRIC_DEGREE`
+    /// (default `degree`). Above `degree` only `m = 0` is kept: projected on a finer `theta` rule
+    /// (`axisymmetric_degree + 2` nodes, per piece `2 (axisymmetric_degree + 2)` with breaks, the same
+    /// azimuths) and summed at `O(axisymmetric_degree)` per point, for a slip whose singular part is
+    /// axisymmetric about `axis` (a Janus rim). Velocity and pressure only ([`LambFlow::evaluate`] refuses).
+    pub axisymmetric_degree: usize,
 }
 
 impl ProjectionOptions {
@@ -214,6 +244,7 @@ impl ProjectionOptions {
             phi_nodes: 2 * degree + 4,
             axis: Vector3::z(),
             breaks: Vec::new(),
+            axisymmetric_degree: degree,
         }
     }
 
@@ -247,11 +278,20 @@ impl ProjectionOptions {
             });
         }
         let pieces = 2 * self.breaks.len() + 1;
-        let too_many = self
-            .theta_nodes
-            .checked_mul(self.phi_nodes)
-            .and_then(|n| n.checked_mul(pieces))
-            .is_none_or(|n| n > MAX_NODES);
+        let too_many = [self.theta_nodes, self.fine_nodes()].iter().any(|t| {
+            t.checked_mul(self.phi_nodes)
+                .and_then(|n| n.checked_mul(pieces))
+                .is_none_or(|n| n > MAX_NODES)
+        });
+        if self.axisymmetric_degree < self.degree
+            || self.axisymmetric_degree > MAX_AXISYMMETRIC_DEGREE
+        {
+            return Err(LambError::AxisymmetricDegree {
+                degree: self.axisymmetric_degree,
+                min: self.degree,
+                max: MAX_AXISYMMETRIC_DEGREE,
+            });
+        }
         if self.theta_nodes < self.degree + 1 || self.phi_nodes < 2 * self.degree + 2 || too_many {
             return Err(LambError::Nodes {
                 theta: self.theta_nodes,
@@ -271,9 +311,21 @@ impl ProjectionOptions {
         Ok(())
     }
 
-    /// The Gauss nodes in `cos(theta)` and their weights (summing to 2).
-    fn theta_rule(&self) -> (Vec<f64>, Vec<f64>) {
-        let (t, wt) = gauss_legendre(self.theta_nodes);
+    /// The `theta` nodes of the axisymmetric part above `degree` (0 without one).
+    fn fine_nodes(&self) -> usize {
+        match (
+            self.axisymmetric_degree > self.degree,
+            self.breaks.is_empty(),
+        ) {
+            (false, _) => 0,
+            (true, true) => self.axisymmetric_degree + 2,
+            (true, false) => 2 * (self.axisymmetric_degree + 2),
+        }
+    }
+
+    /// The Gauss nodes in `cos(theta)` and their weights (summing to 2), `nodes` per piece.
+    fn theta_rule(&self, nodes: usize) -> (Vec<f64>, Vec<f64>) {
+        let (t, wt) = gauss_legendre(nodes);
         if self.breaks.is_empty() {
             return (t, wt);
         }
@@ -294,6 +346,10 @@ impl ProjectionOptions {
             // Graded toward `from`.
             let len = to - from;
             for &(s, ws) in &graded {
+                // Nodes within 1e-14 of the break (weight below 1e-28) would round onto it.
+                if s * len.abs() < 1e-14 {
+                    continue;
+                }
                 x.push(from + len * s);
                 w.push(len.abs() * ws);
             }
@@ -328,6 +384,8 @@ impl ProjectionOptions {
 pub struct Truncation {
     /// `E_l`, `l = 0..=L`: the surface L2 norm of the degree-`l` part.
     pub spectrum: Vec<f64>,
+    /// The same for the axisymmetric part above `L`, `l = L + 1..=axisymmetric_degree`.
+    pub axisymmetric_spectrum: Vec<f64>,
     /// `(int |u_s|^2 dS)^(1/2)` by the quadrature.
     pub norm: f64,
     /// `(int |u_s|^2 dS - sum E_l^2)^(1/2)`: the discarded part's surface L2 norm as the quadrature sees
@@ -349,6 +407,8 @@ pub struct SurfaceExpansion {
     gradient: ExteriorHarmonic,
     /// `c_lm` (`Phi`, the toroidal part).
     toroidal: ExteriorHarmonic,
+    /// `(a_l0, b_l0, c_l0)` for `l = L + 1..=axisymmetric_degree` (real).
+    axisymmetric: Vec<[f64; 3]>,
     /// The rotation from the expansion's frame (its `+z` the grid's axis) to the lab.
     frame: Rotation3<f64>,
     /// `int u_s dS` and `int n x u_s dS` in the lab (by the quadrature, or from the coefficients).
@@ -409,6 +469,45 @@ fn algebraic_fit(spectrum: &[f64]) -> (f64, f64) {
     (q, tail2.sqrt())
 }
 
+/// The axisymmetric part's sums at `x` (expansion frame) for `l = start..`, from `(k_r, k_t, k_p, k_q)`
+/// per degree: `u_r = sum k_r(l, r) Y_l0`, `u_theta = sum k_t(l, r) d_theta Y_l0`,
+/// `u_phi = sum k_p(l, r) d_theta Y_l0`, `q = sum k_q(l, r) Y_l0`.
+fn axisymmetric_sums(
+    x: &Vector3<f64>,
+    start: usize,
+    count: usize,
+    mut radial: impl FnMut(usize, f64) -> [f64; 4],
+) -> (Vector3<f64>, f64) {
+    if count == 0 {
+        return (Vector3::zeros(), 0.0);
+    }
+    let lmax = start + count - 1;
+    let r = x.norm();
+    let rho = (x.x * x.x + x.y * x.y).sqrt();
+    let (ct, st) = (x.z / r, rho / r);
+    let (cp, sp) = if rho > 0.0 {
+        (x.x / rho, x.y / rho)
+    } else {
+        (1.0, 0.0)
+    };
+    let (p, sdp) = legendre_p_and_sin_dp(ct, st.max(f64::MIN_POSITIVE), lmax);
+    let (mut ur, mut ut, mut up, mut q) = (0.0, 0.0, 0.0, 0.0);
+    for l in start..=lmax {
+        let lf = l as f64;
+        let norm = ((2.0 * lf + 1.0) / (4.0 * PI)).sqrt();
+        let (y, dy) = (norm * p[l], -norm * sdp[l]);
+        let [kr, kt, kp, kq] = radial(l, r);
+        ur += kr * y;
+        ut += kt * dy;
+        up += kp * dy;
+        q += kq * y;
+    }
+    let er = x / r;
+    let et = Vector3::new(ct * cp, ct * sp, -st);
+    let ep = Vector3::new(-sp, cp, 0.0);
+    (er * ur + et * ut + ep * up, q)
+}
+
 impl SurfaceExpansion {
     /// Expands the surface velocity `u_s(theta, phi)` (Cartesian components; any direction) to the
     /// options' degree. `u_s` may fail; its error (or a [`LambError`] converted into it) is returned.
@@ -418,7 +517,7 @@ impl SurfaceExpansion {
     ) -> Result<Self, E> {
         options.check()?;
         let lmax = options.degree;
-        let (x, w) = options.theta_rule();
+        let (x, w) = options.theta_rule(options.theta_nodes);
         let frame = options.frame();
         let rotated = frame != Rotation3::identity();
         let nphi = options.phi_nodes;
@@ -504,8 +603,53 @@ impl SurfaceExpansion {
         for f in [&mut normal, &mut gradient, &mut toroidal] {
             fill_negative_orders(f);
         }
+        // The axisymmetric part above L on the finer theta rule: phi averages, then P_l and sin P_l'.
+        let l0 = options.axisymmetric_degree;
+        let mut axisymmetric = vec![[0.0; 3]; l0 - lmax];
+        if l0 > lmax {
+            let (xf, wf) = options.theta_rule(options.fine_nodes());
+            for (&ct, &wj) in xf.iter().zip(&wf) {
+                let st = (1.0 - ct * ct).max(0.0).sqrt();
+                let mut f = Vector3::zeros();
+                for k in 0..nphi {
+                    let phi = k as f64 * dphi;
+                    let (sp, cp) = phi.sin_cos();
+                    let n = Vector3::new(st * cp, st * sp, ct);
+                    let nl = frame * n;
+                    let pl = nl.y.atan2(nl.x);
+                    let (theta_lab, phi_lab) = (
+                        nl.z.clamp(-1.0, 1.0).acos(),
+                        if pl < 0.0 { pl + 2.0 * PI } else { pl },
+                    );
+                    let u = u_s(theta_lab, phi_lab)?;
+                    if !u.iter().all(|v| v.is_finite()) {
+                        return Err(LambError::NonFiniteVelocity {
+                            theta: theta_lab,
+                            phi: phi_lab,
+                            value: [u.x, u.y, u.z],
+                        }
+                        .into());
+                    }
+                    let u = frame.inverse() * u;
+                    let et = Vector3::new(ct * cp, ct * sp, -st);
+                    let ep = Vector3::new(-sp, cp, 0.0);
+                    f += Vector3::new(u.dot(&n), u.dot(&et), u.dot(&ep)) * dphi;
+                }
+                let (p, sdp) = legendre_p_and_sin_dp(ct, st.max(f64::MIN_POSITIVE), l0);
+                for l in lmax + 1..=l0 {
+                    let lf = l as f64;
+                    let norm = ((2.0 * lf + 1.0) / (4.0 * PI)).sqrt();
+                    let dy = -norm * sdp[l] * wj / (lf * (lf + 1.0));
+                    let c = &mut axisymmetric[l - lmax - 1];
+                    c[0] += wj * norm * p[l] * f.x;
+                    c[1] += dy * f.y;
+                    c[2] += dy * f.z;
+                }
+            }
+        }
         let mut out = Self {
             degree: lmax,
+            axisymmetric,
             normal,
             gradient,
             toroidal,
@@ -513,6 +657,7 @@ impl SurfaceExpansion {
             moments: (frame * sum_u, frame * sum_nxu),
             truncation: Truncation {
                 spectrum: Vec::new(),
+                axisymmetric_spectrum: Vec::new(),
                 norm: sum_u2.sqrt(),
                 discarded_l2: 0.0,
                 decay_exponent: 0.0,
@@ -572,10 +717,12 @@ impl SurfaceExpansion {
             normal,
             gradient,
             toroidal,
+            axisymmetric: Vec::new(),
             frame: Rotation3::identity(),
             moments: (Vector3::zeros(), Vector3::zeros()),
             truncation: Truncation {
                 spectrum: Vec::new(),
+                axisymmetric_spectrum: Vec::new(),
                 norm: 0.0,
                 discarded_l2: 0.0,
                 decay_exponent: 0.0,
@@ -609,9 +756,23 @@ impl SurfaceExpansion {
 
     fn set_truncation(&mut self, norm2: f64) {
         let spectrum = self.spectrum();
-        let kept: f64 = spectrum.iter().map(|e| e * e).sum();
+        let axisymmetric_spectrum: Vec<f64> = self
+            .axisymmetric
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                let l = (self.degree + 1 + k) as f64;
+                (c[0] * c[0] + l * (l + 1.0) * (c[1] * c[1] + c[2] * c[2])).sqrt()
+            })
+            .collect();
+        let kept: f64 = spectrum
+            .iter()
+            .chain(&axisymmetric_spectrum)
+            .map(|e| e * e)
+            .sum();
         let (q, tail) = algebraic_fit(&spectrum);
         self.truncation = Truncation {
+            axisymmetric_spectrum,
             spectrum,
             norm: norm2.sqrt(),
             discarded_l2: (norm2 - kept).max(0.0).sqrt(),
@@ -746,7 +907,11 @@ impl SurfaceExpansion {
         let v = sums.values(&n, 8);
         let grad_b = Vector3::new(v[2], v[3], v[4]);
         let grad_c = Vector3::new(v[5], v[6], v[7]);
-        self.frame * (n * (v[0] + v[1]) + grad_b + n.cross(&grad_c))
+        let (tail, _) = axisymmetric_sums(&n, self.degree + 1, self.axisymmetric.len(), |l, _| {
+            let c = self.axisymmetric[l - self.degree - 1];
+            [c[0], c[1], c[2], 0.0]
+        });
+        self.frame * (n * (v[0] + v[1]) + grad_b + n.cross(&grad_c) + tail)
     }
 
     /// The rotation from the expansion's frame (in which [`Self::coefficient`] is given; its `+z` is the
@@ -774,6 +939,8 @@ pub struct FlowPoint {
 pub struct LambFlow {
     mu: f64,
     frame: Rotation3<f64>,
+    /// `(A_l, B_l, C_l)` of the axisymmetric part for `l = degree + 1..`.
+    axisymmetric: Vec<[f64; 3]>,
     degree: usize,
     sums: HarmonicSums,
     force: Vector3<f64>,
@@ -852,12 +1019,25 @@ impl LambFlow {
         more.extend(hphi.iter());
         more.extend(hpa.iter());
         let sums = HarmonicSums::with_blocks(&[&rows, &more]);
+        let axisymmetric = expansion
+            .axisymmetric
+            .iter()
+            .enumerate()
+            .map(|(k, &[a, b, c])| {
+                let lf = (lmax + 1 + k) as f64;
+                let d = lf * (2.0 * lf - 1.0);
+                let alpha = -(lf - 2.0) / (2.0 * d);
+                let bb = d * (a / (lf + 1.0) + b);
+                [b - alpha * bb, bb, c]
+            })
+            .collect();
         let frame = expansion.frame;
         let force = frame * -l1_vector(&p) * (4.0 * PI * mu);
         let torque = frame * -l1_vector(&chi) * (8.0 * PI * mu);
         Ok(Self {
             mu,
             frame,
+            axisymmetric,
             degree: lmax,
             sums,
             force,
@@ -884,6 +1064,11 @@ impl LambFlow {
     /// The expansion degree.
     pub fn degree(&self) -> usize {
         self.degree
+    }
+
+    /// The degree of the axisymmetric part (the expansion degree without one).
+    pub fn axisymmetric_degree(&self) -> usize {
+        self.degree + self.axisymmetric.len()
     }
 
     /// The force the fluid exerts on the sphere, `-4 pi mu g`.
@@ -918,8 +1103,22 @@ impl LambFlow {
         let gchi = Vector3::new(v[0], v[1], v[2]);
         let gphi = Vector3::new(v[3], v[4], v[5]);
         let gpa = Vector3::new(v[6], v[7], v[8]);
-        let u = gchi.cross(x) + gphi + gpa * (r * r) + x * v[9];
-        Ok((self.frame * u, self.mu * v[10]))
+        let start = self.degree + 1;
+        let (tail, q) = axisymmetric_sums(x, start, self.axisymmetric.len(), |l, r| {
+            let [a, b, c] = self.axisymmetric[l - start];
+            let lf = l as f64;
+            let alpha = -(lf - 2.0) / (2.0 * lf * (2.0 * lf - 1.0));
+            let rl = r.powi(-(l as i32));
+            let (rl1, rl2) = (rl / r, rl / (r * r));
+            [
+                -(lf + 1.0) * a * rl2 + b * (lf + 1.0) / (2.0 * (2.0 * lf - 1.0)) * rl,
+                a * rl2 + b * alpha * rl,
+                c * rl1,
+                b * rl1,
+            ]
+        });
+        let u = gchi.cross(x) + gphi + gpa * (r * r) + x * v[9] + tail;
+        Ok((self.frame * u, self.mu * (v[10] + q)))
     }
 
     /// The velocity at `x` (`|x| >= 1`).
@@ -930,6 +1129,12 @@ impl LambFlow {
     /// The velocity, its gradient, the pressure and its gradient at `x` (`|x| >= 1`).
     pub fn evaluate(&self, x: &Vector3<f64>) -> Result<FlowPoint, LambError> {
         let r = Self::check(x)?;
+        if !self.axisymmetric.is_empty() {
+            return Err(LambError::GradientsOfAxisymmetricPart {
+                degree: self.degree,
+                axisymmetric: self.degree + self.axisymmetric.len(),
+            });
+        }
         let x = &(self.frame.inverse() * x);
         let blocks = self.sums.block_values(x, 2);
         let v: Vec<f64> = blocks.iter().flat_map(|b| b.iter().copied()).collect();

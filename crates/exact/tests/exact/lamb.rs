@@ -3,7 +3,9 @@
 //! traction), the far field, the swimmer, and a Janus-like slip on a tilted rim.
 
 use janus_exact::gauss::gauss_legendre;
-use janus_exact::lamb::{LambError, LambFlow, ProjectionOptions, SurfaceExpansion, MAX_DEGREE};
+use janus_exact::lamb::{
+    LambError, LambFlow, ProjectionOptions, SurfaceExpansion, MAX_AXISYMMETRIC_DEGREE, MAX_DEGREE,
+};
 use janus_exact::rigid_sphere::{rotating_flow, translating_flow};
 use janus_exact::spherical_harmonics::{full, full_len};
 use janus_exact::Squirmer;
@@ -521,6 +523,79 @@ fn tilted_janus_rim_converges_with_degree() {
 }
 
 #[test]
+fn axisymmetric_part_reaches_the_near_band() {
+    // The tilted log-singular rim plus a non-axisymmetric polynomial part: degree 24 for every mode
+    // and 2500 for the axisymmetric one about the rim's axis. Reference: the rim's squirmer (rotated)
+    // plus the polynomial part's own swimmer (band-limited, exact).
+    let x_rim: f64 = -0.3;
+    let rot = Rotation3::from_scaled_axis(Vector3::new(-0.5, 0.2, 0.9));
+    let axis = rot * Vector3::z();
+    let rule: Vec<(f64, f64)> = {
+        let (x, w) = gauss_legendre(4000);
+        x.iter()
+            .zip(&w)
+            .map(|(x, w)| (0.5 * (1.0 + x), 0.5 * w))
+            .collect()
+    };
+    let squirmer = Squirmer::from_slip_graded_to_rim(
+        |t| Ok::<f64, ()>(tilted_rim_slip(t, x_rim)),
+        x_rim.acos(),
+        2500,
+        &rule,
+    )
+    .unwrap();
+    let rim = |n: &Vector3<f64>| {
+        let m = rot.inverse() * n;
+        let ct = m.z.clamp(-1.0, 1.0);
+        let st = (1.0 - ct * ct).sqrt();
+        let phi = m.y.atan2(m.x);
+        let et = Vector3::new(ct * phi.cos(), ct * phi.sin(), -st);
+        rot * (et * tilted_rim_slip(ct.acos(), x_rim))
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(16);
+    let terms: Vec<_> = random_polynomial_field(&mut rng, 4)
+        .into_iter()
+        .map(|(i, j, k, c)| (i, j, k, c * 0.2))
+        .collect();
+    let (poly_flow, poly_motion) = LambFlow::swimmer(
+        &project(|n| poly_value(&terms, n), &ProjectionOptions::new(6)),
+        1.0,
+    )
+    .unwrap();
+    let mut options = ProjectionOptions::with_breaks(24, axis, &[x_rim]);
+    options.axisymmetric_degree = 2500;
+    let e = project(|n| rim(n) + poly_value(&terms, n), &options);
+    let (flow, motion) = LambFlow::swimmer(&e, 1.0).unwrap();
+    assert_eq!(flow.axisymmetric_degree(), 2500);
+    let u_want = axis * squirmer.speed() + poly_motion.velocity;
+    // U from the degree-24 grid (52 graded nodes per piece): 1.0e-10.
+    assert!(
+        (motion.velocity - u_want).norm() < 5e-10,
+        "{}",
+        (motion.velocity - u_want).norm()
+    );
+    for r in [1.02, 1.05, 1.1, 1.2, 2.0] {
+        let mut worst: f64 = 0.0;
+        for _ in 0..20 {
+            let x = random_unit(&mut rng) * r;
+            let want =
+                rot * squirmer.velocity(&(rot.inverse() * x)) + poly_flow.velocity(&x).unwrap();
+            worst = worst.max((flow.velocity(&x).unwrap() - want).norm());
+        }
+        // Measured 2.0e-10, 1.7e-10, 4.5e-10, 2.6e-10, 5.6e-11 at r = 1.02, 1.05, 1.1, 1.2, 2 (the
+        // swimming velocity's 1e-10 included): the near band as accurate as the far field.
+        assert!(worst < 1e-9, "r {r}: {worst}");
+    }
+    assert!(matches!(
+        flow.evaluate(&Vector3::new(2.0, 0.0, 0.0)),
+        Err(LambError::GradientsOfAxisymmetricPart {
+            degree: 24,
+            axisymmetric: 2500
+        })
+    ));
+}
+
+#[test]
 fn bad_input_is_an_error() {
     let ok = |_: f64, _: f64| Ok::<_, LambError>(Vector3::x());
     assert!(matches!(
@@ -551,6 +626,14 @@ fn bad_input_is_an_error() {
         assert!(matches!(
             SurfaceExpansion::project(ok, &bad),
             Err(LambError::Grid { .. })
+        ));
+    }
+    for l0 in [3, MAX_AXISYMMETRIC_DEGREE + 1] {
+        let mut bad = ProjectionOptions::new(4);
+        bad.axisymmetric_degree = l0;
+        assert!(matches!(
+            SurfaceExpansion::project(ok, &bad),
+            Err(LambError::AxisymmetricDegree { .. })
         ));
     }
     let nan = |theta: f64, _: f64| {
