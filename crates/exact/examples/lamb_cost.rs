@@ -1,5 +1,6 @@
-//! The cost of Lamb's solution at degrees 40, 80, 160: projection of a Janus-like tilted rim slip
-//! (grid aligned with the rim), set-up, and the flow per point (velocity and pressure; with gradients).
+//! The cost of Lamb's solution at degrees 40, 80, 160 (and 40 with the axisymmetric part to 2500):
+//! projection of a Janus-like tilted rim slip (grid aligned with the rim), set-up, and the flow per point
+//! (velocity and pressure; with gradients, not offered with an axisymmetric part).
 //!
 //!     cargo run --release -p janus-exact --example lamb_cost
 
@@ -39,11 +40,13 @@ fn main() {
             ) * (1.02 + (i % 7) as f64 * 0.3)
         })
         .collect();
-    println!("| L | slip calls | projection s | set-up s | velocity+pressure us/point | with gradients us/point |");
-    println!("|---|---|---|---|---|---|");
-    for l in [40usize, 80, 160] {
-        let options = ProjectionOptions::with_breaks(l, axis, &[x_rim]);
-        let calls = options.theta_nodes * 2 * options.phi_nodes;
+    println!("| L | L0 (m = 0) | slip calls | projection s | set-up s | velocity+pressure us/point | with gradients us/point |");
+    println!("|---|---|---|---|---|---|---|");
+    for (l, l0) in [(40usize, 40usize), (80, 80), (160, 160), (40, 2500)] {
+        let mut options = ProjectionOptions::with_breaks(l, axis, &[x_rim]);
+        options.axisymmetric_degree = l0;
+        let fine = if l0 > l { 2 * (l0 + 2) } else { 0 };
+        let calls = (options.theta_nodes + fine) * 2 * options.phi_nodes;
         let t0 = Instant::now();
         let e = SurfaceExpansion::project(slip, &options).unwrap();
         let t1 = Instant::now();
@@ -54,12 +57,14 @@ fn main() {
         }
         let t3 = Instant::now();
         for x in &points {
-            black_box(flow.evaluate(x).unwrap());
+            if l0 == l {
+                black_box(flow.evaluate(x).unwrap());
+            }
         }
         let t4 = Instant::now();
         let per = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e6 / points.len() as f64;
         println!(
-            "| {l} | {calls} | {:.3} | {:.3} | {:.0} | {:.0} |",
+            "| {l} | {l0} | {calls} | {:.3} | {:.3} | {:.0} | {:.0} |",
             (t1 - t0).as_secs_f64(),
             (t2 - t1).as_secs_f64(),
             per(t2, t3),

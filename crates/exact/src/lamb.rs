@@ -470,13 +470,13 @@ fn algebraic_fit(spectrum: &[f64]) -> (f64, f64) {
 }
 
 /// The axisymmetric part's sums at `x` (expansion frame) for `l = start..`, from `(k_r, k_t, k_p, k_q)`
-/// per degree: `u_r = sum k_r(l, r) Y_l0`, `u_theta = sum k_t(l, r) d_theta Y_l0`,
+/// per degree (given `l`, `r` and `r^-l`): `u_r = sum k_r(l, r) Y_l0`, `u_theta = sum k_t(l, r) d_theta Y_l0`,
 /// `u_phi = sum k_p(l, r) d_theta Y_l0`, `q = sum k_q(l, r) Y_l0`.
 fn axisymmetric_sums(
     x: &Vector3<f64>,
     start: usize,
     count: usize,
-    mut radial: impl FnMut(usize, f64) -> [f64; 4],
+    mut radial: impl FnMut(usize, f64, f64) -> [f64; 4],
 ) -> (Vector3<f64>, f64) {
     if count == 0 {
         return (Vector3::zeros(), 0.0);
@@ -492,11 +492,13 @@ fn axisymmetric_sums(
     };
     let (p, sdp) = legendre_p_and_sin_dp(ct, st.max(f64::MIN_POSITIVE), lmax);
     let (mut ur, mut ut, mut up, mut q) = (0.0, 0.0, 0.0, 0.0);
+    let mut rl = r.powi(-(start as i32));
     for l in start..=lmax {
         let lf = l as f64;
         let norm = ((2.0 * lf + 1.0) / (4.0 * PI)).sqrt();
         let (y, dy) = (norm * p[l], -norm * sdp[l]);
-        let [kr, kt, kp, kq] = radial(l, r);
+        let [kr, kt, kp, kq] = radial(l, r, rl);
+        rl /= r;
         ur += kr * y;
         ut += kt * dy;
         up += kp * dy;
@@ -907,10 +909,11 @@ impl SurfaceExpansion {
         let v = sums.values(&n, 8);
         let grad_b = Vector3::new(v[2], v[3], v[4]);
         let grad_c = Vector3::new(v[5], v[6], v[7]);
-        let (tail, _) = axisymmetric_sums(&n, self.degree + 1, self.axisymmetric.len(), |l, _| {
-            let c = self.axisymmetric[l - self.degree - 1];
-            [c[0], c[1], c[2], 0.0]
-        });
+        let (tail, _) =
+            axisymmetric_sums(&n, self.degree + 1, self.axisymmetric.len(), |l, _, _| {
+                let c = self.axisymmetric[l - self.degree - 1];
+                [c[0], c[1], c[2], 0.0]
+            });
         self.frame * (n * (v[0] + v[1]) + grad_b + n.cross(&grad_c) + tail)
     }
 
@@ -1104,17 +1107,17 @@ impl LambFlow {
         let gphi = Vector3::new(v[3], v[4], v[5]);
         let gpa = Vector3::new(v[6], v[7], v[8]);
         let start = self.degree + 1;
-        let (tail, q) = axisymmetric_sums(x, start, self.axisymmetric.len(), |l, r| {
-            let [a, b, c] = self.axisymmetric[l - start];
+        // Per degree: the potential (A), pressure (B) and toroidal (C) terms' radial factors.
+        let (tail, q) = axisymmetric_sums(x, start, self.axisymmetric.len(), |l, r, rl| {
+            let [ka, kb, kc] = self.axisymmetric[l - start];
             let lf = l as f64;
             let alpha = -(lf - 2.0) / (2.0 * lf * (2.0 * lf - 1.0));
-            let rl = r.powi(-(l as i32));
             let (rl1, rl2) = (rl / r, rl / (r * r));
             [
-                -(lf + 1.0) * a * rl2 + b * (lf + 1.0) / (2.0 * (2.0 * lf - 1.0)) * rl,
-                a * rl2 + b * alpha * rl,
-                c * rl1,
-                b * rl1,
+                -(lf + 1.0) * ka * rl2 + kb * (lf + 1.0) / (2.0 * (2.0 * lf - 1.0)) * rl,
+                ka * rl2 + kb * alpha * rl,
+                kc * rl1,
+                kb * rl1,
             ]
         });
         let u = gchi.cross(x) + gphi + gpa * (r * r) + x * v[9] + tail;
