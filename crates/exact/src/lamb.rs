@@ -51,6 +51,16 @@
 //! `1e-8 |u_s|` from rounding) and a tail bound from an algebraic fit `E_l ~ C l^q` to the upper half of the
 //! spectrum (conservative for geometric decay).
 //!
+//! **Axisymmetric part.** A Janus rim's log singularity is axisymmetric about the particle axis; its
+//! slowly decaying coefficients are all `m = 0` about that axis. With the grid's pole on the axis,
+//! [`ProjectionOptions::axisymmetric_degree`] `L0 > L` keeps `m = 0` to degree `L0` (projected with
+//! `Y_l0 = sqrt((2l+1) / 4 pi) P_l`, `d_theta Y_l0 = -sqrt((2l+1) / 4 pi) sin(theta) P_l'` on a finer
+//! graded rule) and every other order to `L`; the `m = 0` terms above `L` are summed in spherical
+//! components, `u_r = sum (-(l+1) A_l r^(-l-2) + (l+1) B_l r^(-l) / (2 (2l-1))) Y_l0`,
+//! `u_theta = sum (A_l r^(-l-2) - (l-2) B_l r^(-l) / (2l (2l-1))) d_theta Y_l0`,
+//! `u_phi = sum c_l0 r^(-l-1) d_theta Y_l0`, `p = mu sum B_l r^(-l-1) Y_l0`, at `O(L0)` per point (the
+//! same formulas as above, restricted to `m = 0`; velocity and pressure only).
+//!
 //! Conventions (the crate's): the unit sphere at the origin, `n` outward into the fluid,
 //! `e_theta = (cos(theta) cos(phi), cos(theta) sin(phi), -sin(theta))`, `e_phi = (-sin(phi), cos(phi), 0)`,
 //! the fluid at rest at infinity, viscosity `mu`; `grad u` as the matrix `(i, j) = d u_i / d x_j`.
@@ -63,15 +73,20 @@
 //! `E_L r^(-L)`: at `L = 20, 40, 80`, 1.5e-4, 4.3e-8, 2.1e-11 at `r = 1.5`; 9.5e-2, 1.7e-2, 4.1e-4
 //! at `r = 1.1`; 1.0e-10, 3.0e-12, 4.5e-12 at `r = 3`; on the surface itself the truncation does not
 //! converge pointwise near the rim (the slip is unbounded there). On the plain grid (pole not on the rim's axis) the quadrature of the
-//! singular slip stops everything near 1e-3.
+//! singular slip stops everything near 1e-3. With the axisymmetric part (`L = 24`, `L0 = 2500`), the
+//! tilted rim plus a non-axisymmetric polynomial part: within 2.0e-10, 1.7e-10, 4.5e-10, 2.6e-10,
+//! 5.6e-11 of the exact flow at `r = 1.02, 1.05, 1.1, 1.2, 2` (the near band as accurate as the far
+//! field; the swimming velocity's 1e-10 from the degree-24 grid included).
 //!
 //! **Cost** (`cargo run --release -p janus-exact --example lamb_cost`, 2 cores shared, loaded): the
 //! projection at degree `L` calls `u_s` `N_theta N_phi` times (`(L + 2)(2L + 4)`; aligned and graded,
 //! `4 (L + 2)(2L + 4)`): 0.02 s at `L = 40`, 0.1 s at 80, 0.8 s at 160 for a cheap `u_s`. One point is
 //! one table of `I_lm` to degree `L + 2` and a dot product of length `(L + 3)(L + 4)` per function
 //! (11 for the velocity and the pressure, 24 more for the gradients): velocity and pressure 26, 91,
-//! 431 us per point at `L = 40, 80, 160`; with the gradients 49, 227, 1159 us. Memory: the tables of
-//! degree 400 ([`MAX_DEGREE`]) take about 45 MB and three times that while they are built.
+//! 431 us per point at `L = 40, 80, 160`; with the gradients 49, 227, 1159 us. The axisymmetric part to
+//! `L0 = 2500` adds `4 (L0 + 2)(2L + 4)` slip calls (2.5 s for a cheap slip at `L = 40`) and about
+//! 250 us per point. Memory: the tables of degree 400 ([`MAX_DEGREE`]) take about 45 MB and three times
+//! that while they are built; the axisymmetric part `O(L0)`.
 //!
 //! ```
 //! use janus_exact::lamb::{LambError, LambFlow, ProjectionOptions, SurfaceExpansion};
