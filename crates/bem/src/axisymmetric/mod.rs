@@ -10,6 +10,7 @@ pub mod meridian;
 pub mod neumann;
 pub mod panels;
 pub mod ring;
+pub mod ring_modes;
 pub mod stokes;
 pub mod stokes_field;
 pub mod stokes_ring;
