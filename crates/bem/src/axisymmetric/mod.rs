@@ -7,6 +7,7 @@
 //! surface field, so these two modes carry every reciprocal-theorem velocity; a rim where the data jump
 //! is a panel breakpoint with geometric grading, so its `s ln s` singularity costs a few dozen panels.
 pub mod meridian;
+pub mod modes;
 pub mod neumann;
 pub mod panels;
 pub mod ring;
@@ -16,6 +17,7 @@ pub mod stokes_field;
 pub mod stokes_ring;
 
 pub use meridian::Meridian;
+pub use modes::{AllModesNeumann, ModeSolutions, ModeSum, ModesTimings};
 pub use neumann::{
     AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, AxisymmetricTimings, ExteriorRow,
     RingSource,

@@ -46,7 +46,15 @@ const FORWARD_LIMIT: f64 = 1.5;
 
 /// The toroidal functions and the derivative combinations `(q_m, e_m)`, `m = 0..=max_mode`, of the
 /// module doc for `x = zeta - 1 > 0` and the elliptic integrals `K(k)`, `E(k)` with `k^2 = 2 / (2 + x)`.
-fn toroidal(max_mode: usize, x: f64, kk: f64, ee: f64, q: &mut [f64], e: &mut [f64]) {
+fn toroidal(
+    max_mode: usize,
+    x: f64,
+    kk: f64,
+    ee: f64,
+    q: &mut [f64],
+    e: &mut [f64],
+    ratios: &mut Vec<f64>,
+) {
     let zeta = 1.0 + x;
     let k = (2.0 / (2.0 + x)).sqrt();
     let q0 = k * kk;
@@ -72,7 +80,8 @@ fn toroidal(max_mode: usize, x: f64, kk: f64, ee: f64, q: &mut [f64], e: &mut [f
         let top = max_mode + 1 + (20.0 / eta).ceil().min(1e7) as usize;
         let mut h = (-eta).exp();
         // h_m for m = top..=1, keeping those up to max_mode + 1 (e_0 needs h_1).
-        let mut ratios = vec![0.0; max_mode + 2];
+        ratios.clear();
+        ratios.resize(max_mode + 2, 0.0);
         for m in (1..=top).rev() {
             let mf = m as f64;
             h = (mf - 0.5) / (2.0 * mf * zeta - (mf + 0.5) * h);
@@ -93,6 +102,25 @@ fn toroidal(max_mode: usize, x: f64, kk: f64, ee: f64, q: &mut [f64], e: &mut [f
 /// `max_mode` at most [`MAX_ORDER`] (larger orders are clamped; the slices' extra entries are left
 /// untouched).
 pub fn ring_kernels_all(max_mode: usize, pair: &RingPair, g: &mut [f64], k: &mut [f64]) {
+    ring_kernels_all_in(max_mode, pair, g, k, &mut RingScratch::default());
+}
+
+/// Work space of [`ring_kernels_all_in`] (reused across calls to avoid allocation).
+#[derive(Debug, Clone, Default)]
+pub struct RingScratch {
+    q: Vec<f64>,
+    e: Vec<f64>,
+    ratios: Vec<f64>,
+}
+
+/// [`ring_kernels_all`] with caller-held work space.
+pub fn ring_kernels_all_in(
+    max_mode: usize,
+    pair: &RingPair,
+    g: &mut [f64],
+    k: &mut [f64],
+    scratch: &mut RingScratch,
+) {
     let max_mode = max_mode
         .min(MAX_ORDER)
         .min(g.len().max(1) - 1)
@@ -116,9 +144,12 @@ pub fn ring_kernels_all(max_mode: usize, pair: &RingPair, g: &mut [f64], k: &mut
     let x = d2 / b;
     let dd2 = a + b;
     let (kk, ee) = elliptic_ke(d2 / dd2);
-    let mut q = vec![0.0; max_mode + 1];
-    let mut e = vec![0.0; max_mode + 1];
-    toroidal(max_mode, x, kk, ee, &mut q, &mut e);
+    let RingScratch { q, e, ratios } = scratch;
+    q.clear();
+    q.resize(max_mode + 1, 0.0);
+    e.clear();
+    e.resize(max_mode + 1, 0.0);
+    toroidal(max_mode, x, kk, ee, q, e, ratios);
     let sb = b.sqrt();
     let c1 = 2.0 * 2f64.sqrt() / sb;
     let c3 = -4.0 * 2f64.sqrt() / (sb * (2.0 + x)); // d^2 S3_m = c3 (m - 1/2) e_m
