@@ -17,7 +17,7 @@ pub mod stokes_field;
 pub mod stokes_ring;
 
 pub use meridian::Meridian;
-pub use modes::{AllModesNeumann, ModeSolutions, ModeSum, ModesTimings};
+pub use modes::{AllModesNeumann, ModeSolutions, ModeSum, ModesTimings, NearRule};
 pub use neumann::{
     AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, AxisymmetricTimings, ExteriorRow,
     RingSource,

@@ -14,9 +14,14 @@
 //! cosine coefficients of the ring integral), and `u(t, psi) = sum_m u_m(t) cos(m psi)`.
 //!
 //! Quadrature: a panel seen from a target farther than its own length is integrated with its Gauss
-//! points; nearer ones (the target's own panel split at the target) by bisection toward the target down
-//! to `2^-44` of the panel with 16-point Gauss on the pieces and the panel's Lagrange basis (product
-//! integration), as [`super::neumann`] does for modes 0 and 1.
+//! points; nearer ones (the target's own panel split at the target) by bisection toward the target
+//! with 16-point Gauss on the pieces and the panel's Lagrange basis (product integration). The piece
+//! touching the target ([`NearRule`]): by default bisected only until it is shorter than `rho / (M +
+//! 1)` (where every kernel of order up to `M` is smooth apart from its logarithm) and an eighth of the
+//! panel (where the Lagrange basis is nearly linear), then integrated by
+//! the graded rule `t' = t + w u^6`, 24-point Gauss in `u`, which turns `ln |t - t'|` into the
+//! integrable-to-rounding `u^5 ln u`; the reference [`NearRule::Bisection`] bisects down to `2^-44` of
+//! the panel as [`super::neumann`] does for modes 0 and 1 (about 5x the kernel evaluations).
 //!
 //! Cost and size: `(M + 1) n^2` matrix entries (refused above [`MAX_ENTRIES`]), `M + 1` LU
 //! factorizations of order `n`; the near field's `~3000 n` kernel evaluations of `O(M)` each dominate
@@ -24,7 +29,7 @@
 //!
 //! Tested by: `crates/bem/tests/bem/axisymmetric_modes.rs` (`sphere_harmonics_of_every_order`: data
 //! `P_l^m` give `-P_l^m / (l + 1)` for m up to 12; `point_source_matches_the_neumann_image_off_the_axis`:
-//! against the closed form of `janus_exact::point_source`; `modes_zero_and_one_match_the_mode_solver`).
+//! against the closed form of `janus_exact::point_source`; `graded_rule_matches_the_bisection_reference`).
 
 use super::meridian::Meridian;
 use super::panels::Panels;
@@ -42,6 +47,25 @@ pub const MAX_ENTRIES: usize = 1 << 28;
 
 /// Bisection depth limit of the near-field integration (pieces of `2^-44` of a panel).
 const MAX_DEPTH: u32 = 44;
+
+/// Exponent `p` of the graded rule `t' = t + w u^p` at the target.
+const GRADING_POWER: i32 = 6;
+
+/// Gauss points of the graded rule.
+const GRADED_POINTS: usize = 24;
+
+/// How the piece of a panel next to its own target is integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NearRule {
+    /// Bisection toward the target down to `2^-44` of the panel (16-point Gauss on every piece): the
+    /// slow reference.
+    Bisection,
+    /// Bisection only until the piece touching the target is short against the highest mode's
+    /// length scale (`w (M + 1) <= rho`) and an eighth of its panel, then the graded rule `t' = t + w u^6` with 24-point Gauss in
+    /// `u` (the kernels' `ln |t - t'|` becomes `u^5 ln u` times a smooth function).
+    #[default]
+    Graded,
+}
 
 /// Set-up times of [`AllModesNeumann`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -61,6 +85,7 @@ pub struct AllModesNeumann {
     points: Vec<[f64; 2]>,
     lu: Vec<DenseLu>,
     timings: ModesTimings,
+    rule: NearRule,
 }
 
 /// Solutions of every mode: `u_m` at the nodes of the panels.
@@ -79,7 +104,7 @@ pub struct ModeSum {
     pub d_t: f64,
     /// `d/dpsi`.
     pub d_psi: f64,
-    /// `|u_M cos(M psi)| + |u_(M-1) cos((M - 1) psi)|`: the size of the last two terms.
+    /// `|u_M(t)| + |u_(M-1)(t)|`: the amplitudes of the last two modes at `t`.
     pub last_terms: f64,
 }
 
@@ -96,6 +121,16 @@ struct Row {
 impl AllModesNeumann {
     /// Assemble and factor modes `0..=max_mode` on `panels` of `meridian`.
     pub fn new(meridian: Meridian, panels: Panels, max_mode: usize) -> Result<Self, BemError> {
+        Self::with_rule(meridian, panels, max_mode, NearRule::default())
+    }
+
+    /// [`Self::new`] with a chosen near-field rule.
+    pub fn with_rule(
+        meridian: Meridian,
+        panels: Panels,
+        max_mode: usize,
+        rule: NearRule,
+    ) -> Result<Self, BemError> {
         let n = panels.len();
         let entries = (max_mode + 1).saturating_mul(n).saturating_mul(n);
         if max_mode > MAX_ORDER || entries > MAX_ENTRIES {
@@ -115,6 +150,7 @@ impl AllModesNeumann {
             points,
             lu: Vec::new(),
             timings: ModesTimings::default(),
+            rule,
         };
         let leaf = gauss_legendre_unit(16);
         let modes = max_mode + 1;
@@ -245,6 +281,16 @@ impl AllModesNeumann {
         row: &mut Row,
     ) {
         let x = self.meridian.point(tx);
+        let touching = t0 == tx || t1 == tx;
+        let [p0, p1] = self.panels.bounds()[p];
+        if touching
+            && self.rule == NearRule::Graded
+            && 8.0 * (t1 - t0) <= p1 - p0
+            && (t1 - t0) * self.meridian.speed(tx) * (self.max_mode + 1) as f64 <= x[0]
+        {
+            self.graded(tx, p, if t0 == tx { t1 } else { t0 }, row);
+            return;
+        }
         if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(tx, p, t0, tm, depth + 1, leaf, row);
@@ -268,6 +314,40 @@ impl AllModesNeumann {
                 &mut row.scratch,
             );
             let jw = w * (t1 - t0) * pair.rho_s * self.meridian.speed(t);
+            self.panels.basis_values(p, t, &mut row.val);
+            for (jl, l) in row.val.iter().enumerate() {
+                let j = p * np + jl;
+                let f = jw * l;
+                for m in 0..modes {
+                    row.k[m * n + j] += row.gk[m] * f;
+                }
+            }
+        }
+    }
+
+    /// The graded rule on the piece from the target `tx` to `end` of panel `p` (`t' = tx + (end - tx)
+    /// u^6`, [`NearRule::Graded`]).
+    fn graded(&self, tx: f64, p: usize, end: f64, row: &mut Row) {
+        let n = self.panels.len();
+        let np = self.panels.order();
+        let modes = self.max_mode + 1;
+        let w = end - tx;
+        let pw = GRADING_POWER;
+        for (u, wu) in gauss_legendre_unit(GRADED_POINTS) {
+            let t = tx + w * u.powi(pw);
+            let pair = self.pair(tx, t);
+            if pair.diff == [0.0, 0.0] {
+                continue;
+            }
+            ring_kernels_all_in(
+                self.max_mode,
+                &pair,
+                &mut row.g,
+                &mut row.gk,
+                &mut row.scratch,
+            );
+            let dt = (w * f64::from(pw) * u.powi(pw - 1)).abs();
+            let jw = wu * dt * pair.rho_s * self.meridian.speed(t);
             self.panels.basis_values(p, t, &mut row.val);
             for (jl, l) in row.val.iter().enumerate() {
                 let j = p * np + jl;
@@ -365,7 +445,7 @@ impl AllModesNeumann {
             out.d_t += d * c;
             out.d_psi -= m as f64 * v * s;
             if m >= last && m > 0 {
-                out.last_terms += (v * c).abs();
+                out.last_terms += v.abs();
             }
         }
         out

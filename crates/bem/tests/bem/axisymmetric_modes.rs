@@ -105,3 +105,36 @@ fn point_source_matches_the_neumann_image_off_the_axis() {
         assert!(worst < 1e-12, "R = {r}, Theta = {th}: {worst:e}");
     }
 }
+
+#[test]
+fn graded_rule_matches_the_bisection_reference() {
+    // The default near-field rule against bisection to 2^-44 of a panel: the point-source solutions of
+    // every mode agree to 1e-13 of the largest value (a spheroid, panels graded toward a breakpoint).
+    use janus_bem::axisymmetric::NearRule;
+    let meridian = Meridian::spheroid(0.7, 1.6).unwrap();
+    let opts = PanelOptions {
+        ratio: 0.5,
+        layers: 3,
+        ..PanelOptions::default()
+    };
+    let source = [1.1, 0.9];
+    let max_mode = 24;
+    let solve = |rule| {
+        let panels = Panels::new(&[0.9], &opts).unwrap();
+        let op = AllModesNeumann::with_rule(meridian, panels, max_mode, rule).unwrap();
+        println!("{rule:?}: {:?}", op.timings());
+        op.point_source(source).unwrap()
+    };
+    let fast = solve(NearRule::Graded);
+    let slow = solve(NearRule::Bisection);
+    let scale = slow.u[0].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let worst = fast
+        .u
+        .iter()
+        .flatten()
+        .zip(slow.u.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    println!("graded vs bisection: {:.2e} of {scale:.3}", worst / scale);
+    assert!(worst <= 1e-13 * scale, "{:e}", worst / scale);
+}
