@@ -29,6 +29,7 @@
 //! (the Stokes route against the series), `crates/scene/tests/flow.rs` (the flow against the exact
 //! squirmer field).
 
+pub mod all_modes;
 pub mod axisymmetric;
 pub mod axisymmetric_stokes;
 pub mod batch;

@@ -378,6 +378,21 @@ impl AxisymmetricNeumann {
         self.panels.interpolate(p, &sol.u, t)
     }
 
+    /// `u` of `sol` at the surface point `t` by the integral equation itself (Nystrom interpolation):
+    /// `u(t) = 2 [(K u)(t) - (V g)(t) - rings]`, as accurate as the nodal values anywhere on a panel
+    /// (the panel interpolant of [`Self::surface`] loses digits inside panels next to a data jump).
+    pub fn surface_nystrom(&self, sol: &AxisymmetricSolution, t: f64) -> f64 {
+        let t = t.clamp(0.0, std::f64::consts::PI);
+        let x = self.meridian.point(t);
+        let n = self.panels.len();
+        let mut k = vec![0.0; n];
+        let mut g = vec![0.0; n];
+        self.row(x, Some(t), &mut k, &mut g);
+        let ku: f64 = k.iter().zip(&sol.u).map(|(a, b)| a * b).sum();
+        let vg: f64 = g.iter().zip(&sol.data.nodal).map(|(a, b)| a * b).sum();
+        2.0 * (ku - vg - self.rings_single_layer(x, &sol.data.rings))
+    }
+
     /// The representation formula's weights at the exterior point `x = (rho, z)` (azimuth 0). Points on
     /// or inside the surface are not checked here: the caller knows its geometry (for a spheroid,
     /// `(rho / b)^2 + (z / c)^2 > 1`).

@@ -1,0 +1,496 @@
+//! The surface concentration of a Janus sphere or spheroid with the point singularity anywhere (any
+//! Theta), every azimuthal mode about the particle axis on the meridian.
+//!
+//! Mesh frame of [`crate::frame`] (`d-hat = +z`, particle centre at the origin): the singularity sits at
+//! `x_s = -R (|sin Theta|, 0, cos Theta)`, so in the meridian half-plane at `(rho_s, z_s) = (R |sin
+//! Theta|, -R cos Theta)` and azimuth `pi`. The concentration is
+//!
+//!   `C(t, phi) = alpha C_src(t, phi) + C'_flux(t)`,
+//!
+//! - `C_src = 1/|x - x_s| + C'_src`, impermeable (`dC_src/dn = 0`), every mode:
+//!   `C_src = sum_(m=0)^M u_m(t) cos(m (phi - pi))` from [`AllModesNeumann::point_source`] on panels
+//!   graded toward the singularity's foot (the nearest surface point: smallest panel half the gap);
+//!   no rim breakpoint (the source part is smooth there);
+//! - `C'_flux`: mode 0 only, data `dC'/dn = -1` on the emitting cap (`t < t_rim`, `t_rim = acos(-chi)`)
+//!   and the zero-net-flux constant on the absorbing one (`(1 + chi)/(1 - chi)` on the sphere), on
+//!   panels graded toward the rim ([`AxisymmetricNeumann`], the `s ln s` there resolved); its value at
+//!   any `t` by the integral equation ([`AxisymmetricNeumann::surface_nystrom`]), its `t`-derivative
+//!   from the panel interpolant.
+//!
+//! `t` is the meridian parameter of [`Meridian`] (the polar angle `theta_s` on the sphere; the point
+//! `(b sin t cos phi, b sin t sin phi, c cos t)` on the spheroid), `phi` the azimuth `phi_s` about d-hat
+//! from the half-plane of R-hat (the series' convention). The surface gradient is
+//! `grad_s C = e_t (dC/dt) / |x_t| + e_phi (dC/dphi) / rho`, returned in the global frame.
+//!
+//! Mode count: on the surface the source's modes decay like `e^(-m eta)`, `cosh eta = 1 + d^2 / (2 rho
+//! rho_s)` (`d` the meridian distance to the singularity), slowest at `eta_min` near the foot (about the
+//! gap over `rho_s`). `M` is the first order whose incident term at that point, times the geometric tail
+//! `q / (1 - q)`, `q = e^(-eta_min)`, is below `tolerance` of the incident field there. The truncation
+//! reported at a point is `|alpha| (|u_M(t)| + |u_(M-1)(t)|) q / (1 - q)`.
+//!
+//! Discretization error: every part is solved on a second, coarser cut (order 12 instead of 16, one
+//! grading layer fewer toward the foot, three fewer toward the rim, panels 1.5x longer); three times
+//! their difference is the estimate of the fine one's error (the coarse error dominates the
+//! difference by 10-100x away from the rim; within 0.1 of it the two cuts' errors are comparable, the
+//! fine one measured at up to 1.7 times the difference).
+//!
+//! Accuracy and cost: docs/fields.md, "Every azimuthal mode".
+//!
+//! Tested by: `crates/particle/tests/all_modes/mod.rs` (`surface_concentration_matches_the_series_
+//! over_a_random_box`: against SI Eq. A9, with too few modes failing; `spheroid_point_source_matches_
+//! the_separable_image`; `bad_inputs_are_typed_errors`), `crates/bem/tests/bem/axisymmetric_modes.rs`
+//! (the solver against the sphere's closed forms).
+
+use crate::error::ParticleError;
+use crate::frame::Frame;
+use crate::seam::Estimate;
+use janus_bem::axisymmetric::ring::RingPair;
+use janus_bem::axisymmetric::ring_modes::ring_kernels_all;
+use janus_bem::axisymmetric::{
+    AllModesNeumann, AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, Meridian,
+    ModeSolutions, PanelOptions, Panels,
+};
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+/// How the modes are chosen and cut.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AllModesOptions {
+    /// Relative truncation of the mode sum at the singularity's foot (default `1e-12`).
+    pub tolerance: f64,
+    /// Largest mode count accepted (default 1500); a singularity needing more is refused.
+    pub max_modes: usize,
+    /// Gauss points per panel of the fine cut (default 16; the coarse cut has 3/4 of them).
+    pub order: usize,
+}
+
+impl Default for AllModesOptions {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-12,
+            max_modes: 1500,
+            order: 16,
+        }
+    }
+}
+
+/// The cap-flux part on one cut.
+#[derive(Debug)]
+struct FluxCut {
+    op: AxisymmetricNeumann,
+    sol: AxisymmetricSolution,
+}
+
+/// A Janus sphere or spheroid of one balance, its cap-flux part solved (module doc).
+#[derive(Debug)]
+pub struct AllModesJanus {
+    meridian: Meridian,
+    chi: f64,
+    t_rim: f64,
+    /// Coarse, fine.
+    flux: [FluxCut; 2],
+    setup_s: f64,
+}
+
+fn check_chi(chi: f64) -> Result<f64, ParticleError> {
+    if chi > -1.0 && chi < 1.0 {
+        Ok(chi)
+    } else {
+        Err(ParticleError::InvalidParameter {
+            name: "chi",
+            value: chi,
+            reason: "must lie in (-1, 1)",
+        })
+    }
+}
+
+impl AllModesJanus {
+    /// The unit Janus sphere of balance `chi`.
+    pub fn sphere(chi: f64) -> Result<Self, ParticleError> {
+        Self::new(Meridian::sphere(), check_chi(chi)?)
+    }
+
+    /// The equal-volume Janus spheroid (`b^2 c = 1`) of aspect ratio `aspect = c / b` in `[1/4, 4]`.
+    pub fn spheroid(aspect: f64, chi: f64) -> Result<Self, ParticleError> {
+        if !(0.25..=4.0).contains(&aspect) {
+            return Err(ParticleError::InvalidParameter {
+                name: "aspect",
+                value: aspect,
+                reason: "the aspect ratio c / b must lie in [1/4, 4]",
+            });
+        }
+        let b = aspect.powf(-1.0 / 3.0);
+        Self::new(Meridian::spheroid(b, aspect * b)?, check_chi(chi)?)
+    }
+
+    fn new(meridian: Meridian, chi: f64) -> Result<Self, ParticleError> {
+        let t0 = Instant::now();
+        let t_rim = meridian.parameter_at_height(-chi * meridian.c());
+        let absorbing = meridian.zone_area(0.0, t_rim) / meridian.zone_area(t_rim, PI);
+        let fine = PanelOptions::default();
+        let coarse = PanelOptions {
+            order: 12,
+            layers: fine.layers - 3,
+            max_length: 1.5 * fine.max_length,
+            ..fine
+        };
+        let cut = |opts: &PanelOptions| -> Result<FluxCut, ParticleError> {
+            let op = AxisymmetricNeumann::new(meridian, 0, Panels::new(&[t_rim], opts)?)?;
+            let nodal = op
+                .panels()
+                .nodes()
+                .iter()
+                .map(|&t| if t < t_rim { -1.0 } else { absorbing })
+                .collect();
+            let sol = op.solve(&AxisymmetricData {
+                nodal,
+                rings: vec![],
+            })?;
+            Ok(FluxCut { op, sol })
+        };
+        let flux = [cut(&coarse)?, cut(&fine)?];
+        Ok(Self {
+            meridian,
+            chi,
+            t_rim,
+            flux,
+            setup_s: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The balance.
+    pub fn chi(&self) -> f64 {
+        self.chi
+    }
+    /// The generating curve.
+    pub fn meridian(&self) -> &Meridian {
+        &self.meridian
+    }
+    /// The rim's meridian parameter.
+    pub fn rim(&self) -> f64 {
+        self.t_rim
+    }
+    /// Seconds to solve the cap-flux part on both cuts.
+    pub fn setup_s(&self) -> f64 {
+        self.setup_s
+    }
+
+    /// `C'_flux` and `dC'_flux/dt` at `t` on both cuts (coarse, fine); `emitting` picks the side at
+    /// the rim.
+    fn flux_at(&self, t: f64, emitting: bool) -> [(f64, f64); 2] {
+        let t = if emitting {
+            t.clamp(0.0, self.t_rim)
+        } else {
+            t.clamp(self.t_rim, PI)
+        };
+        [0, 1].map(|k| {
+            let cut = &self.flux[k];
+            let (_, d) = cut.op.surface(&cut.sol, t, !emitting);
+            (cut.op.surface_nystrom(&cut.sol, t), d)
+        })
+    }
+
+    /// The distance from `(rho_s, z_s)` to the surface (negative inside) and the foot's parameter.
+    fn foot(&self, s: [f64; 2]) -> (f64, f64) {
+        let dist2 = |t: f64| {
+            let p = self.meridian.point(t);
+            (p[0] - s[0]).powi(2) + (p[1] - s[1]).powi(2)
+        };
+        let n = 512;
+        let mut best = (0, f64::INFINITY);
+        for i in 0..=n {
+            let d = dist2(PI * i as f64 / n as f64);
+            if d < best.1 {
+                best = (i, d);
+            }
+        }
+        let h = PI / n as f64;
+        let (mut lo, mut hi) = (
+            (best.0 as f64 * h - h).max(0.0),
+            (best.0 as f64 * h + h).min(PI),
+        );
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..100 {
+            let a = hi - g * (hi - lo);
+            let b = lo + g * (hi - lo);
+            if dist2(a) < dist2(b) {
+                hi = b;
+            } else {
+                lo = a;
+            }
+        }
+        let t = 0.5 * (lo + hi);
+        let (b, c) = (self.meridian.b(), self.meridian.c());
+        let inside = (s[0] / b).powi(2) + (s[1] / c).powi(2) <= 1.0;
+        let d = dist2(t).sqrt();
+        (if inside { -d } else { d }, t)
+    }
+
+    /// Solve the configuration: singularity of strength `alpha` at distance `r` from the centre and
+    /// orientation `theta` (module doc), the modes chosen by `opts`.
+    pub fn solve(
+        &self,
+        alpha: f64,
+        r: f64,
+        theta: f64,
+        opts: &AllModesOptions,
+    ) -> Result<AllModesField<'_>, ParticleError> {
+        for (name, value) in [("alpha", alpha), ("r", r), ("theta", theta)] {
+            if !value.is_finite() {
+                return Err(ParticleError::InvalidParameter {
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
+            }
+        }
+        if !(opts.tolerance.is_finite() && opts.tolerance >= 1e-15 && opts.tolerance < 1.0) {
+            return Err(ParticleError::InvalidParameter {
+                name: "tolerance",
+                value: opts.tolerance,
+                reason: "must lie in [1e-15, 1)",
+            });
+        }
+        if !(8..=40).contains(&opts.order) {
+            return Err(ParticleError::InvalidParameter {
+                name: "order",
+                value: opts.order as f64,
+                reason: "Gauss points per panel must lie in 8..=40",
+            });
+        }
+        let source = [r * theta.sin().abs(), -r * theta.cos()];
+        let (gap, t_foot) = self.foot(source);
+        if gap <= 1e-6 {
+            return Err(ParticleError::InvalidParameter {
+                name: "r",
+                value: r,
+                reason:
+                    "the singularity must lie outside the particle, at least 1e-6 from its surface",
+            });
+        }
+        let t0 = Instant::now();
+        let (modes, eta_min) = if alpha == 0.0 {
+            (0, f64::INFINITY)
+        } else {
+            self.mode_count(source, opts)?
+        };
+        // Grading toward the foot: the smallest panel about half the gap (in t).
+        let gap_t = gap / self.meridian.speed(t_foot);
+        let layers = ((0.6 / gap_t).log2().ceil().max(0.0) as usize).min(30);
+        let t_break = t_foot.clamp(1e-3, PI - 1e-3);
+        let fine = PanelOptions {
+            order: opts.order,
+            max_length: 0.25,
+            layer_width: 0.3,
+            ratio: 0.5,
+            layers,
+        };
+        let coarse = PanelOptions {
+            order: opts.order * 3 / 4,
+            max_length: 0.375,
+            layers: layers.saturating_sub(1),
+            ..fine
+        };
+        let mut cuts = Vec::with_capacity(2);
+        if alpha != 0.0 {
+            for o in [coarse, fine] {
+                let op = AllModesNeumann::new(self.meridian, Panels::new(&[t_break], &o)?, modes)?;
+                let sol = op.point_source(source)?;
+                cuts.push((op, sol));
+            }
+        }
+        Ok(AllModesField {
+            janus: self,
+            frame: Frame::new(theta),
+            alpha,
+            modes,
+            eta_min,
+            gap,
+            cuts,
+            solve_s: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The mode count of the module doc and `eta_min`.
+    fn mode_count(
+        &self,
+        source: [f64; 2],
+        opts: &AllModesOptions,
+    ) -> Result<(usize, f64), ParticleError> {
+        if source[0] == 0.0 {
+            return Ok((0, f64::INFINITY));
+        }
+        // eta(t) on a grid, refined about its minimum.
+        let eta = |t: f64| {
+            let p = self.meridian.point(t);
+            let d2 = (p[0] - source[0]).powi(2) + (p[1] - source[1]).powi(2);
+            let x = d2 / (2.0 * p[0] * source[0]);
+            (x + (x * (2.0 + x)).sqrt()).ln_1p()
+        };
+        let n = 2048;
+        let (mut t_min, mut e_min) = (PI / 2.0, f64::INFINITY);
+        for i in 1..n {
+            let t = PI * i as f64 / n as f64;
+            let e = eta(t);
+            if e < e_min {
+                (t_min, e_min) = (t, e);
+            }
+        }
+        let h = PI / n as f64;
+        for k in 1..=60 {
+            let step = h * 0.5f64.powi(k / 2);
+            for t in [t_min - step, t_min + step] {
+                if t > 0.0 && t < PI && eta(t) < e_min {
+                    (t_min, e_min) = (t, eta(t));
+                }
+            }
+        }
+        let q = (-e_min).exp();
+        let tail = q / (1.0 - q);
+        let trial = ((40.0 / e_min).ceil() as usize + 2).min(opts.max_modes + 1);
+        let mut g = vec![0.0; trial + 1];
+        let mut k = vec![0.0; trial + 1];
+        let pair = RingPair::new(self.meridian.point(t_min), source, [1.0, 0.0]);
+        ring_kernels_all(trial, &pair, &mut g, &mut k);
+        let mut sum = 0.0;
+        for (m, gm) in g.iter().enumerate() {
+            let a = if m == 0 { 2.0 } else { 4.0 } * gm.abs();
+            sum += a;
+            if m >= 2 && a * tail <= opts.tolerance * sum {
+                if m > opts.max_modes {
+                    break;
+                }
+                return Ok((m, e_min));
+            }
+        }
+        Err(ParticleError::InvalidParameter {
+            name: "max_modes",
+            value: opts.max_modes as f64,
+            reason: "the singularity is too near the surface for this many azimuthal modes at the requested tolerance",
+        })
+    }
+}
+
+/// One configuration solved for every mode (module doc).
+#[derive(Debug)]
+pub struct AllModesField<'a> {
+    janus: &'a AllModesJanus,
+    frame: Frame,
+    alpha: f64,
+    modes: usize,
+    eta_min: f64,
+    gap: f64,
+    /// Coarse, fine (empty for `alpha = 0`).
+    cuts: Vec<(AllModesNeumann, ModeSolutions)>,
+    solve_s: f64,
+}
+
+/// The surface concentration and its gradient at one point, with their errors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AllModesSurface {
+    /// `C` (in `C0`), its error three times the discretization below plus the truncation and a rounding
+    /// floor `1e-14 |C|`.
+    pub c: Estimate<f64>,
+    /// `grad_s C` in the global frame (in `C0 / a`), its error alike.
+    pub grad: Estimate<Vector3<f64>>,
+    /// Estimated truncation of the mode sum (module doc).
+    pub truncation: f64,
+    /// `|fine - coarse|` of `C` (both parts).
+    pub discretization: f64,
+}
+
+impl AllModesField<'_> {
+    /// The highest mode `M` summed.
+    pub fn modes(&self) -> usize {
+        self.modes
+    }
+    /// The slowest decay rate `eta_min` of the source's modes on the surface.
+    pub fn decay_rate(&self) -> f64 {
+        self.eta_min
+    }
+    /// The singularity's distance to the surface.
+    pub fn gap(&self) -> f64 {
+        self.gap
+    }
+    /// Seconds to assemble, factor and solve every mode on both cuts.
+    pub fn solve_s(&self) -> f64 {
+        self.solve_s
+    }
+    /// Unknowns per mode of the fine cut (0 without a singularity).
+    pub fn unknowns(&self) -> usize {
+        self.cuts.last().map_or(0, |(op, _)| op.panels().len())
+    }
+
+    /// `C` and `grad_s C` at the surface point `(t, phi)` (module doc: `t = theta_s` on the sphere)
+    /// with their errors; exactly at the rim the emitting side.
+    pub fn surface(&self, t: f64, phi: f64) -> Result<AllModesSurface, ParticleError> {
+        for (name, value) in [("theta_s", t), ("phi_s", phi)] {
+            if !value.is_finite() {
+                return Err(ParticleError::InvalidParameter {
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
+            }
+        }
+        if !(0.0..=PI).contains(&t) {
+            return Err(ParticleError::InvalidParameter {
+                name: "theta_s",
+                value: t,
+                reason: "must lie in [0, pi]",
+            });
+        }
+        let j = self.janus;
+        let tc = t.clamp(1e-9, PI - 1e-9);
+        let emitting = t <= j.t_rim;
+        let flux = j.flux_at(tc, emitting);
+        let psi = phi - PI;
+        let q = (-self.eta_min).exp();
+        let tail = if self.eta_min.is_finite() {
+            q / (1.0 - q)
+        } else {
+            0.0
+        };
+        let mut vals = [(0.0, 0.0, 0.0); 2];
+        let mut truncation = 0.0;
+        for (k, v) in vals.iter_mut().enumerate() {
+            let (mut c, mut dt, mut dphi) = (flux[k].0, flux[k].1, 0.0);
+            if let Some((op, sol)) = self.cuts.get(k) {
+                let s = op.sum(sol, tc, psi);
+                c += self.alpha * s.value;
+                dt += self.alpha * s.d_t;
+                dphi += self.alpha * s.d_psi;
+                truncation = self.alpha.abs() * s.last_terms * tail;
+            }
+            *v = (c, dt, dphi);
+        }
+        let m = &j.meridian;
+        let [tr, tz] = m.tangent(tc);
+        let (sp, cp) = phi.sin_cos();
+        let rho = m.point(tc)[0];
+        let speed = m.speed(tc);
+        let grad_of = |(_, dt, dphi): (f64, f64, f64)| {
+            let e_t = Vector3::new(tr * cp, tr * sp, tz);
+            let e_phi = Vector3::new(-sp, cp, 0.0);
+            self.frame
+                .to_global(&(e_t * (dt / speed) + e_phi * (dphi / rho)))
+        };
+        let (gc, gf) = (grad_of(vals[0]), grad_of(vals[1]));
+        let c = vals[1].0;
+        let discretization = (vals[1].0 - vals[0].0).abs();
+        let grad_disc = (gf - gc).amax();
+        let floor = 1e-14;
+        Ok(AllModesSurface {
+            c: Estimate::estimated(c, 3.0 * discretization + truncation + floor * c.abs()),
+            grad: Estimate::estimated(
+                gf,
+                3.0 * grad_disc
+                    + truncation * (self.modes as f64 / rho.max(1e-3) + 1.0 / self.gap)
+                    + floor * gf.amax(),
+            ),
+            truncation,
+            discretization,
+        })
+    }
+}
