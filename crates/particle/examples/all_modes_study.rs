@@ -69,7 +69,9 @@ fn main() {
         "set-up of chi = {chi} (cap flux, mode 0, two cuts): {:.2} s wall",
         janus.setup_s()
     );
-    println!("| R/a | M | unknowns per mode | solve, both cuts (wall) | C error | grad_s C error |");
+    println!(
+        "| R/a | M | unknowns per mode | solve, both cuts (wall) | C error | grad_s C error |"
+    );
     println!("|---|---|---|---|---|---|");
     for r in [1.05, 1.1, 1.2, 1.5, 2.0, 4.0, 8.0] {
         let theta = PI / 2.0;

@@ -13,7 +13,8 @@
 //!   no rim breakpoint (the source part is smooth there);
 //! - `C'_flux`: mode 0 only, data `dC'/dn = -1` on the emitting cap (`t < t_rim`, `t_rim = acos(-chi)`)
 //!   and the zero-net-flux constant on the absorbing one (`(1 + chi)/(1 - chi)` on the sphere), on
-//!   panels graded toward the rim ([`AxisymmetricNeumann`], the `s ln s` there resolved); its value at
+//!   panels graded toward the rim ([`AxisymmetricNeumann`] with the graded near rule
+//!   [`NearRule::Graded`], the `s ln s` there resolved); its value at
 //!   any `t` by the integral equation ([`AxisymmetricNeumann::surface_nystrom`]), its `t`-derivative
 //!   from the panel interpolant.
 //!
@@ -48,7 +49,7 @@ use janus_bem::axisymmetric::ring::RingPair;
 use janus_bem::axisymmetric::ring_modes::ring_kernels_all;
 use janus_bem::axisymmetric::{
     AllModesNeumann, AxisymmetricData, AxisymmetricNeumann, AxisymmetricSolution, Meridian,
-    ModeSolutions, PanelOptions, Panels,
+    ModeSolutions, NearRule, PanelOptions, Panels,
 };
 use nalgebra::Vector3;
 use std::f64::consts::PI;
@@ -136,7 +137,8 @@ impl AllModesJanus {
             ..fine
         };
         let cut = |opts: &PanelOptions| -> Result<FluxCut, ParticleError> {
-            let op = AxisymmetricNeumann::new(meridian, 0, Panels::new(&[t_rim], opts)?)?;
+            let panels = Panels::new(&[t_rim], opts)?;
+            let op = AxisymmetricNeumann::with_rule(meridian, 0, panels, NearRule::Graded)?;
             let nodal = op
                 .panels()
                 .nodes()

@@ -26,6 +26,7 @@
 //! a Janus flux jump against their Legendre series off the surface; `K 1 = -1/2` on spheroids).
 
 use super::meridian::Meridian;
+use super::modes::NearRule;
 use super::panels::Panels;
 use super::ring::{ring_kernels, RingPair, MAX_MODE};
 use crate::error::BemError;
@@ -78,6 +79,7 @@ pub struct AxisymmetricNeumann {
     lu: DenseLu,
     timings: AxisymmetricTimings,
     leaf: Vec<(f64, f64)>,
+    rule: NearRule,
 }
 
 /// Bisection depth limit of the near-field integration (pieces of `2^-44` of a panel).
@@ -86,6 +88,19 @@ const MAX_DEPTH: u32 = 44;
 impl AxisymmetricNeumann {
     /// Assemble and factor mode `m` (0 or 1) on `panels` of `meridian`.
     pub fn new(meridian: Meridian, mode: u32, panels: Panels) -> Result<Self, BemError> {
+        Self::with_rule(meridian, mode, panels, NearRule::Bisection)
+    }
+
+    /// [`Self::new`] with a chosen rule for the piece of a panel touching its own (surface) target:
+    /// [`NearRule::Graded`] stops the bisection once the piece is below an eighth of its panel and
+    /// `rho / 2` long and integrates it by `t' = t + w u^6` with 24-point Gauss (about 5x fewer kernel
+    /// evaluations; [`Self::new`] keeps the bisection to `2^-44`).
+    pub fn with_rule(
+        meridian: Meridian,
+        mode: u32,
+        panels: Panels,
+        rule: NearRule,
+    ) -> Result<Self, BemError> {
         if mode > MAX_MODE {
             return Err(BemError::InvalidOption {
                 name: "mode",
@@ -112,6 +127,7 @@ impl AxisymmetricNeumann {
             lu: DenseLu::new(&Mat::<f64>::identity(1, 1))?,
             timings: AxisymmetricTimings::default(),
             leaf: gauss_legendre_unit(16),
+            rule,
         };
         let n = op.panels.len();
         let rows: Vec<(Vec<f64>, Vec<f64>)> = (0..n)
@@ -246,6 +262,17 @@ impl AxisymmetricNeumann {
         g: &mut [f64],
         val: &mut [f64],
     ) {
+        if let Some(tx) = on_surface.filter(|&tx| tx == t0 || tx == t1) {
+            let [p0, p1] = self.panels.bounds()[p];
+            if self.rule == NearRule::Graded
+                && 8.0 * (t1 - t0) <= p1 - p0
+                && 2.0 * (t1 - t0) * self.meridian.speed(tx) <= x[0]
+            {
+                let end = if tx == t0 { t1 } else { t0 };
+                self.graded(x, tx, p, end, k, g, val);
+                return;
+            }
+        }
         if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(x, on_surface, p, t0, tm, depth + 1, k, g, val);
@@ -263,6 +290,38 @@ impl AxisymmetricNeumann {
             };
             let y = [pair.rho_s, 0.0];
             let jw = w * (t1 - t0) * y[0] * self.meridian.speed(t);
+            self.panels.basis_values(p, t, val);
+            for (j, l) in val.iter().enumerate() {
+                k[j] += kv * jw * l;
+                g[j] += gv * jw * l;
+            }
+        }
+    }
+
+    /// The graded rule `t' = tx + (end - tx) u^6` (24-point Gauss) on the piece of panel `p` from the
+    /// surface target `tx` to `end` ([`NearRule::Graded`]).
+    #[allow(clippy::too_many_arguments)]
+    fn graded(
+        &self,
+        x: [f64; 2],
+        tx: f64,
+        p: usize,
+        end: f64,
+        k: &mut [f64],
+        g: &mut [f64],
+        val: &mut [f64],
+    ) {
+        let w = end - tx;
+        for (u, wu) in gauss_legendre_unit(24) {
+            let t = tx + w * u.powi(6);
+            let pair = self.pair(x, Some(tx), t);
+            if pair.diff == [0.0, 0.0] {
+                continue;
+            }
+            let Some((gv, kv)) = ring_kernels(self.mode, &pair) else {
+                continue;
+            };
+            let jw = wu * (6.0 * w * u.powi(5)).abs() * pair.rho_s * self.meridian.speed(t);
             self.panels.basis_values(p, t, val);
             for (j, l) in val.iter().enumerate() {
                 k[j] += kv * jw * l;

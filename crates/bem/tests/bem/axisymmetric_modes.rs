@@ -138,3 +138,50 @@ fn graded_rule_matches_the_bisection_reference() {
     println!("graded vs bisection: {:.2e} of {scale:.3}", worst / scale);
     assert!(worst <= 1e-13 * scale, "{:e}", worst / scale);
 }
+
+#[test]
+fn graded_rule_of_modes_zero_and_one_matches_the_bisection() {
+    // AxisymmetricNeumann with the graded near rule against its default bisection to 2^-44: the system
+    // matrices `(1/2) I - K_m` agree to 1e-14 (entrywise, on a spheroid with a rim breakpoint) and a
+    // Janus flux jump's solution to 1e-13.
+    use janus_bem::axisymmetric::{AxisymmetricData, AxisymmetricNeumann, NearRule};
+    let meridian = Meridian::spheroid(0.8, 1.5).unwrap();
+    for mode in 0..=1u32 {
+        let build = |rule| {
+            let panels = Panels::new(&[2.1], &PanelOptions::default()).unwrap();
+            AxisymmetricNeumann::with_rule(meridian, mode, panels, rule).unwrap()
+        };
+        let fast = build(NearRule::Graded);
+        let slow = build(NearRule::Bisection);
+        println!(
+            "mode {mode}: graded {:?}, bisection {:?}",
+            fast.timings(),
+            slow.timings()
+        );
+        let (a, b) = (fast.system_matrix(), slow.system_matrix());
+        let mut worst = 0.0f64;
+        for i in 0..a.nrows() {
+            for j in 0..a.ncols() {
+                worst = worst.max((a[(i, j)] - b[(i, j)]).abs());
+            }
+        }
+        assert!(worst < 1e-14, "mode {mode}: matrices differ by {worst:e}");
+        let data = AxisymmetricData {
+            nodal: fast
+                .panels()
+                .nodes()
+                .iter()
+                .map(|&t| if t < 2.1 { -1.0 } else { 0.7 })
+                .collect(),
+            rings: vec![],
+        };
+        let (uf, us) = (fast.solve(&data).unwrap(), slow.solve(&data).unwrap());
+        let du =
+            uf.u.iter()
+                .zip(&us.u)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+        println!("mode {mode}: matrices {worst:.1e}, solutions {du:.1e}");
+        assert!(du < 1e-13, "mode {mode}: solutions differ by {du:e}");
+    }
+}
