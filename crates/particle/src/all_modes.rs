@@ -13,7 +13,8 @@
 //!   no rim breakpoint (the source part is smooth there);
 //! - `C'_flux`: mode 0 only, data `dC'/dn = -1` on the emitting cap (`t < t_rim`, `t_rim = acos(-chi)`)
 //!   and the zero-net-flux constant on the absorbing one (`(1 + chi)/(1 - chi)` on the sphere), on
-//!   panels graded toward the rim ([`AxisymmetricNeumann`] with the graded near rule
+//!   panels graded toward the rim (ratio 0.25, 16 layers: the interpolant's derivative to ~1e-9 at 0.01
+//!   from the rim, against ~1e-6 with the default 0.15) ([`AxisymmetricNeumann`] with the graded near rule
 //!   [`NearRule::Graded`], the `s ln s` there resolved); its value at
 //!   any `t` by the integral equation ([`AxisymmetricNeumann::surface_nystrom`]), its `t`-derivative
 //!   from the panel interpolant.
@@ -129,7 +130,13 @@ impl AllModesJanus {
         let t0 = Instant::now();
         let t_rim = meridian.parameter_at_height(-chi * meridian.c());
         let absorbing = meridian.zone_area(0.0, t_rim) / meridian.zone_area(t_rim, PI);
-        let fine = PanelOptions::default();
+        // Rim grading 0.25 (not the default 0.15): the derivative of the panel interpolant next to the
+        // rim's `s ln s` converges with the panels' relative distance from it.
+        let fine = PanelOptions {
+            ratio: 0.25,
+            layers: 16,
+            ..PanelOptions::default()
+        };
         let coarse = PanelOptions {
             order: 12,
             layers: fine.layers - 3,
