@@ -12,22 +12,23 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
 
-/// The series' surface concentration (tolerance mode: closed forms, error below 1e-13 of |C|).
-fn series_c(chi: f64, alpha: f64, r: f64, theta: f64, ts: f64, ps: f64) -> f64 {
-    janus_series::concentration::surface_field(
+/// The series' surface concentration and gradient (tolerance mode: closed forms, error below 1e-13 of
+/// |C|).
+fn series_c(chi: f64, alpha: f64, r: f64, theta: f64, ts: f64, ps: f64) -> (f64, [f64; 3]) {
+    let f = janus_series::concentration::surface_field(
         JanusBalance::new(chi).unwrap(),
         Singularity { alpha, r, theta },
         ts,
         ps,
         Truncation::default(),
     )
-    .unwrap()
-    .c
-    .value
+    .unwrap();
+    (f.c.value, f.grad)
 }
 
-/// One configuration: the worst relative error over its surface points (relative to `max(|C|, 1)`)
-/// and whether every estimate covered its error (plus the series' 1e-13).
+/// One configuration: the worst relative error over its surface points (relative to `max(|C|, 1)`),
+/// whether every estimate covered its error (plus the series' 1e-13), the mode count, the solve time
+/// and the worst gradient error relative to the largest gradient.
 fn worst_error(
     janus: &AllModesJanus,
     alpha: f64,
@@ -35,13 +36,17 @@ fn worst_error(
     theta: f64,
     opts: &AllModesOptions,
     points: &[(f64, f64)],
-) -> (f64, bool, usize, f64) {
+) -> (f64, bool, usize, f64, f64) {
     let field = janus.solve(alpha, r, theta, opts).unwrap();
     let mut worst = 0.0f64;
     let mut covered = true;
+    let (mut gerr, mut gscale) = (0.0f64, 0.0f64);
     for &(ts, ps) in points {
         let got = field.surface(ts, ps).unwrap();
-        let exact = series_c(janus.chi(), alpha, r, theta, ts, ps);
+        let (exact, grad) = series_c(janus.chi(), alpha, r, theta, ts, ps);
+        let g = Vector3::from(grad);
+        gerr = gerr.max((got.grad.value - g).norm());
+        gscale = gscale.max(g.norm());
         let err = (got.c.value - exact).abs();
         worst = worst.max(err / exact.abs().max(1.0));
         let ok = err <= got.c.error + 1e-13 * exact.abs().max(1.0);
@@ -53,14 +58,21 @@ fn worst_error(
         }
         covered &= ok;
     }
-    (worst, covered, field.modes(), field.solve_s())
+    (
+        worst,
+        covered,
+        field.modes(),
+        field.solve_s(),
+        gerr / gscale,
+    )
 }
 
 #[test]
 fn surface_concentration_matches_the_series_over_a_random_box() {
     // Random chi in (-0.9, 0.9), alpha in [-2, 2], R/a in [1.05, 8] (two cases at 1.05, two at 1.2,
     // the rest log-uniform), Theta in [0, pi]; per case six random surface points and two 0.01 from the rim. Target
-    // 1e-10 relative (to max(|C|, 1)); the same cases with the modes cut at tolerance 1e-3 miss it.
+    // 1e-10 relative (to max(|C|, 1)), the surface gradient 1e-7 of its largest value (the rim's
+    // logarithm); the same cases with the modes cut at tolerance 1e-3 miss the target.
     let mut rng = ChaCha8Rng::seed_from_u64(24_2024);
     let mut janus: Option<AllModesJanus> = None;
     let mut worst_all = 0.0f64;
@@ -88,17 +100,19 @@ fn surface_concentration_matches_the_series_over_a_random_box() {
             .collect();
         points.push((rim - 0.01, 2.0 * PI * rng.random::<f64>()));
         points.push((rim + 0.01, 2.0 * PI * rng.random::<f64>()));
-        let (worst, covered, modes, time) =
+        let (worst, covered, modes, time, grad) =
             worst_error(j, alpha, r, theta, &AllModesOptions::default(), &points);
         let cut = AllModesOptions {
             tolerance: 1e-3,
             ..AllModesOptions::default()
         };
-        let (worst_few, _, few, _) = worst_error(j, alpha, r, theta, &cut, &points);
+        let (worst_few, _, few, _, _) = worst_error(j, alpha, r, theta, &cut, &points);
         println!(
             "chi {chi:+.3} alpha {alpha:+.3} R {r:.4} Theta {theta:.3}: M = {modes} ({time:.2} s) \
-             error {worst:.2e} (estimate covers: {covered}); M = {few}: {worst_few:.2e}"
+             error {worst:.2e} (estimate covers: {covered}), gradient {grad:.2e}; M = {few}: \
+             {worst_few:.2e}"
         );
+        assert!(grad < 1e-7, "R = {r}, Theta = {theta}: gradient {grad:e}");
         assert!(worst < 1e-10, "R = {r}, Theta = {theta}: {worst:e}");
         assert!(
             covered,
