@@ -1,11 +1,7 @@
 //! Typed errors of the plotting crate.
 
-use plotters::backend::{BitMapBackend, DrawingBackend};
 use plotters::drawing::DrawingAreaErrorKind;
 use thiserror::Error;
-
-/// The error of a drawing operation on plotters' bitmap backend.
-pub type DrawError = DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>;
 
 /// What can go wrong when plotting.
 #[derive(Debug, Error)]
@@ -41,9 +37,17 @@ pub enum PlotError {
         /// Cells along y.
         ny: usize,
     },
-    /// The plotters backend failed.
+    /// The plotters backend (bitmap or SVG) failed; its message.
     #[error("drawing failed: {0}")]
-    Draw(#[from] DrawError),
+    Draw(String),
+    /// The SVG backend wrote another number of `<image>` elements than rasters were drawn.
+    #[error("the SVG holds {found} images but {drawn} rasters were drawn")]
+    SvgImages {
+        /// `<image>` elements in the document.
+        found: usize,
+        /// Rasters drawn.
+        drawn: usize,
+    },
     /// PNG encoding failed.
     #[error("PNG encoding failed: {0}")]
     Encode(#[from] png::EncodingError),
@@ -56,4 +60,10 @@ pub enum PlotError {
         #[source]
         source: std::io::Error,
     },
+}
+
+impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for PlotError {
+    fn from(e: DrawingAreaErrorKind<E>) -> Self {
+        PlotError::Draw(e.to_string())
+    }
 }

@@ -132,7 +132,8 @@ pub struct Figure {
     pub y: Axis,
     /// What to draw, in order.
     pub layers: Vec<Layer>,
-    /// Widen one range so that one data unit has the same length on both axes (linear axes only).
+    /// Shrink the plot (centred, the ranges kept) so that one data unit has the same length on both
+    /// axes (linear axes only).
     pub equal_aspect: bool,
 }
 
