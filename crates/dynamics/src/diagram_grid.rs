@@ -15,7 +15,7 @@
 use crate::diagram::{state_diagram, DiagramCell, DiagramOptions};
 use crate::error::DynamicsError;
 use crate::figures::diagram_figures;
-use janus_plot::PlotError;
+use janus_plot::{Picture, PlotError};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -64,8 +64,8 @@ impl DiagramGrid {
         .collect()
     }
 
-    /// The picture of `cells` on this grid ([`diagram_png`]).
-    pub fn png(&self, cells: &[DiagramCell]) -> Result<Vec<u8>, PlotError> {
+    /// The picture of `cells` on this grid, PNG and SVG ([`diagram_png`]).
+    pub fn png(&self, cells: &[DiagramCell]) -> Result<Picture, PlotError> {
         diagram_png(cells, self.n, self.chi, self.u0, self.alpha, self.beta)
     }
 }
@@ -100,7 +100,7 @@ pub fn diagram_cells(
 }
 
 /// The picture of a state diagram: the three panels of `cells` on an `n` x `n` grid over the `alpha`
-/// and `beta` ranges, titled `chi=.. U0=..`, each axis one unit beyond its range.
+/// and `beta` ranges, titled `chi=.. U0=..`, each axis one unit beyond its range; PNG and SVG.
 pub fn diagram_png(
     cells: &[DiagramCell],
     n: usize,
@@ -108,11 +108,11 @@ pub fn diagram_png(
     u0: f64,
     alpha: (f64, f64),
     beta: (f64, f64),
-) -> Result<Vec<u8>, PlotError> {
+) -> Result<Picture, PlotError> {
     let mut figs = diagram_figures(cells, n, &format!("chi={chi} U0={u0}"));
     for f in &mut figs {
         f.x.range = Some((alpha.0 - 1.0, alpha.1 + 1.0));
         f.y.range = Some((beta.0 - 1.0, beta.1 + 1.0));
     }
-    janus_plot::render_panels_png(&figs, 3, 560, 520)
+    janus_plot::render_panels(&figs, 3, 560, 520)
 }

@@ -131,13 +131,13 @@ pub fn read_diagram_csv(text: &str) -> Result<Vec<DiagramCell>, DiagramReadError
     Ok(cells)
 }
 
-/// The picture of a merged diagram from its `diagram.csv` and the shards' settings
+/// The picture (PNG and SVG) of a merged diagram from its `diagram.csv` and the shards' settings
 /// ([`crate::DiagramGrid::settings`]: `n`, `chi`, `u0`, `alpha_min`, `alpha_max`, `beta_min`,
 /// `beta_max` are used).
 pub fn diagram_png_from_csv(
     csv: &str,
     settings: &BTreeMap<String, String>,
-) -> Result<Vec<u8>, DiagramReadError> {
+) -> Result<janus_plot::Picture, DiagramReadError> {
     let get = |key: &'static str| -> Result<f64, DiagramReadError> {
         let value = settings
             .get(key)

@@ -1,6 +1,7 @@
 //! The outputs of the dynamics commands, built from their data (the CLI writes and prints them): a
-//! trajectory's CSV ([`crate::Trajectory::to_csv`]), picture (800 x 800) and end summary; a phase
-//! portrait's CSV ([`crate::Portrait::to_csv`]), picture (900 x 700) and fixed-point table; the
+//! trajectory's CSV ([`crate::Trajectory::to_csv`]), picture (800 x 800, PNG and SVG) and end summary;
+//! a phase portrait's CSV ([`crate::Portrait::to_csv`]), picture (900 x 700, PNG and SVG) and
+//! fixed-point table; the
 //! fixed points as JSON records ([`FixedPointRecord`]).
 //!
 //! Tested by: `crates/dynamics/tests/commands/mod.rs` (`a_trajectory_run_writes_its_samples_and_summary`,
@@ -25,6 +26,8 @@ pub struct TrajectoryFiles {
     pub csv: String,
     /// `trajectory.png`.
     pub png: Vec<u8>,
+    /// `trajectory.svg` (the same drawing).
+    pub svg: String,
 }
 
 impl TrajectoryFiles {
@@ -59,11 +62,12 @@ pub fn trajectory_files(
 ) -> Result<TrajectoryFiles, DynamicsError> {
     let trajectory = integrate(field, State::from_r_phi_theta(r0, phi0, theta0), opts)?;
     let csv = trajectory.to_csv();
-    let png = janus_plot::render_png(&trajectory_figure(&[&trajectory], title), 800, 800)?;
+    let pic = janus_plot::render(&trajectory_figure(&[&trajectory], title), 800, 800)?;
     Ok(TrajectoryFiles {
         trajectory,
         csv,
-        png,
+        png: pic.png,
+        svg: pic.svg,
     })
 }
 
@@ -76,6 +80,8 @@ pub struct PortraitFiles {
     pub csv: String,
     /// `portrait.png`.
     pub png: Vec<u8>,
+    /// `portrait.svg` (the same drawing).
+    pub svg: String,
     /// The fixed points as a table ([`fixed_point_table`]).
     pub table: String,
 }
@@ -88,12 +94,13 @@ pub fn portrait_files(
 ) -> Result<PortraitFiles, DynamicsError> {
     let portrait = phase_portrait(field, grid)?;
     let csv = portrait.to_csv();
-    let png = janus_plot::render_png(&portrait_figure(&portrait, grid, title), 900, 700)?;
+    let pic = janus_plot::render(&portrait_figure(&portrait, grid, title), 900, 700)?;
     let table = fixed_point_table(&portrait.points);
     Ok(PortraitFiles {
         portrait,
         csv,
-        png,
+        png: pic.png,
+        svg: pic.svg,
         table,
     })
 }

@@ -240,7 +240,12 @@ pub(crate) fn draw_figure<DB: DrawingBackend>(
                 let plot = chart.plotting_area();
                 let (px, py) = plot.get_pixel_range();
                 let spec = chart.as_coord_spec();
-                let inside = te[0] >= xr.0 && te[cx] <= xr.1 && tn[0] >= yr.0 && tn[cy] <= yr.1;
+                // Inside the frame to round-off (edges computed as lo + (hi - lo) k / n).
+                let (ex, ey) = (1e-9 * (xr.1 - xr.0), 1e-9 * (yr.1 - yr.0));
+                let inside = te[0] >= xr.0 - ex
+                    && te[cx] <= xr.1 + ex
+                    && tn[0] >= yr.0 - ey
+                    && tn[cy] <= yr.1 + ey;
                 let image = if rasters.mode == RasterMode::Cells
                     && inside
                     && uniform(&te)

@@ -8,12 +8,12 @@
 //! cargo run --release -p janus-scene --example spheroid_trap -- --aspect 2 --out docs/figures [--n 160] [--force]
 //! ```
 //!
-//! Writes `spheroid_trap_A<aspect>.png` (refuses to overwrite without `--force`) and prints R*, the
+//! Writes `spheroid_trap_A<aspect>.png` and `.svg` (refuses to overwrite without `--force`) and prints R*, the
 //! velocities at R* by both Stokes routes and the timings.
 
 use janus_core::{JanusParams, PlanarVelocity};
 use janus_particle::{AxisymmetricStokesJanus, FieldFrame, SpheroidFields};
-use janus_plot::render_panels_png;
+use janus_plot::render_panels;
 use janus_scene::compute::{GridField, PointStatus, SceneResult, StageTimes, VelocityReport};
 use janus_scene::output::{figure_with, ParticleOutline};
 use janus_scene::Scene;
@@ -52,8 +52,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Err(format!("--n must lie in 16..=1000, got {n}").into());
     }
     let file = out.join(format!("spheroid_trap_A{aspect}.png"));
-    if file.exists() && !force {
-        return Err(format!("{} exists (use --force to overwrite)", file.display()).into());
+    let svg_file = file.with_extension("svg");
+    if let Some(f) = [&file, &svg_file]
+        .into_iter()
+        .find(|f| f.exists() && !force)
+    {
+        return Err(format!("{} exists (use --force to overwrite)", f.display()).into());
     }
     let t0 = Instant::now();
     let janus = AxisymmetricStokesJanus::spheroid(aspect, CHI)?;
@@ -175,9 +179,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     // At the trap U_R = 0: no direction-of-motion arrow.
     let fig = figure_with(&res, outline, (0.0, 0.0)).ok_or("no grid")?;
-    let png = render_panels_png(&[fig], 1, 900, 900)?;
+    let pic = render_panels(&[fig], 1, 900, 900)?;
     std::fs::create_dir_all(&out)?;
-    std::fs::write(&file, png)?;
-    println!("wrote {}", file.display());
+    std::fs::write(&file, pic.png)?;
+    std::fs::write(&svg_file, pic.svg)?;
+    println!("wrote {} and {}", file.display(), svg_file.display());
     Ok(())
 }

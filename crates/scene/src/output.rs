@@ -9,7 +9,9 @@ use janus_core::csv_table::{records_to_string, ExpDigits, Fixed, Shortest};
 use janus_core::{MarkdownTable, PlanarVelocity};
 use janus_mesh::Cap;
 use janus_particle::{JanusShape, Source};
-use janus_plot::{render_panels_png, Arrow, Axis, ColorMap, Figure, Layer, Marker, PlotError, Rgb};
+use janus_plot::{
+    render_panels, Arrow, Axis, ColorMap, Figure, Layer, Marker, Picture, PlotError, Rgb,
+};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -767,8 +769,8 @@ fn streamlines(g: &GridField, u: &[[f64; 3]]) -> (Vec<Vec<(f64, f64)>>, Vec<Arro
     (lines, heads)
 }
 
-/// Render one or more scene figures side by side (one row) to PNG.
-pub fn figures_png(results: &[&SceneResult], panel: u32) -> Result<Vec<u8>, PlotError> {
+/// Render one or more scene figures side by side (one row) to PNG and SVG (one drawing).
+pub fn figures_png(results: &[&SceneResult], panel: u32) -> Result<Picture, PlotError> {
     let figs: Vec<Figure> = results.iter().filter_map(|r| figure(r)).collect();
     if figs.is_empty() {
         return Err(PlotError::BadSize {
@@ -777,7 +779,7 @@ pub fn figures_png(results: &[&SceneResult], panel: u32) -> Result<Vec<u8>, Plot
         });
     }
     let cols = figs.len();
-    render_panels_png(&figs, cols, panel, panel)
+    render_panels(&figs, cols, panel, panel)
 }
 
 /// The number output files write for an element's cap: 0 emitting, 1 absorbing.

@@ -2,8 +2,9 @@
 //! the caller to put where it checked they may go.
 //!
 //! For a scene named `STEM`: `STEM.md` (the [`summary`], and with the free-space panel the summary of
-//! the free-space counterpart under `## Free-space counterpart`), `STEM.csv`/`.vtk`/`.png` with a grid
-//! (the PNG beside the free-space counterpart when asked and the scene has a singularity),
+//! the free-space counterpart under `## Free-space counterpart`), `STEM.csv`/`.vtk`/`.png`/`.svg` with a
+//! grid (the figure, PNG and SVG from one drawing, beside the free-space counterpart when asked and the
+//! scene has a singularity),
 //! `STEM.surface.csv/.vtk` and `STEM.points.csv/.vtk` when the scene asks for them. A figure of `n`
 //! panels of `p x p` pixels holds [`FIGURE_BYTES_PER_PIXEL`]` * n * p^2` bytes while it is drawn and
 //! encoded ([`figure_memory_bytes`]).
@@ -14,12 +15,13 @@ use crate::output::{
     figures_png, grid_csv, grid_vtk, points_csv, points_vtk, summary, surface_csv, surface_vtk,
 };
 use crate::{run, Scene, SceneError, SceneResult};
-use janus_plot::PlotError;
+use janus_plot::{Picture, PlotError};
 use thiserror::Error;
 
-/// Bytes per pixel of a figure while it is drawn and encoded: the RGB buffer and the PNG encoder's
-/// copy of it.
-pub const FIGURE_BYTES_PER_PIXEL: u64 = 6;
+/// Bytes per pixel of a figure while it is drawn and encoded, at most: for the PNG the RGB buffer
+/// and the encoder's copy (3 + 3); for the SVG the PNG held (3), a heat map's image if sampled per
+/// canvas pixel (3), its PNG (3), that PNG in base64 in the document (4) and the finished copy (4).
+pub const FIGURE_BYTES_PER_PIXEL: u64 = 17;
 
 /// Bytes of the largest figure of `panels` panels of `panel x panel` pixels.
 pub fn figure_memory_bytes(panel: u32, panels: usize) -> u64 {
@@ -64,8 +66,8 @@ pub struct RenderedScene {
     pub result: SceneResult,
     /// `STEM.md`.
     pub summary: String,
-    /// The grid's CSV and VTK, and its PNG.
-    pub grid: Option<(TablePair, Vec<u8>)>,
+    /// The grid's CSV and VTK, and its figure (PNG and SVG).
+    pub grid: Option<(TablePair, Picture)>,
     /// The surface fields.
     pub surface: Option<TablePair>,
     /// The points.

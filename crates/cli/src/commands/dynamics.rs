@@ -24,13 +24,15 @@ use std::process::ExitCode;
 /// Dynamics subcommands.
 #[derive(Debug, Subcommand)]
 pub enum DynamicsCommand {
-    /// Integrate one trajectory (paper Eq. 1); writes DIR/trajectory.csv and DIR/trajectory.png.
+    /// Integrate one trajectory (paper Eq. 1); writes DIR/trajectory.csv, DIR/trajectory.png and
+    /// DIR/trajectory.svg.
     Trajectory(trajectory::TrajectoryArgs),
     /// Find stationary and orbiting fixed points with their Jacobian eigenvalues and type.
     FixedPoints(fixed_points::FixedPointArgs),
-    /// (R, Theta) phase portrait: DIR/portrait.csv and DIR/portrait.png.
+    /// (R, Theta) phase portrait: DIR/portrait.csv, DIR/portrait.png and DIR/portrait.svg.
     Portrait(portrait::PortraitArgs),
-    /// Fixed-point state diagram over (alpha, beta): DIR/diagram.csv and DIR/diagram.png.
+    /// Fixed-point state diagram over (alpha, beta): DIR/diagram.csv, DIR/diagram.png and
+    /// DIR/diagram.svg.
     Diagram(diagram::DiagramArgs),
 }
 

@@ -1,11 +1,12 @@
 //! `janus field SCENE.toml --out DIR`: flow and concentration fields around the particle.
 //!
 //! Writes into DIR, named after the scene file's stem: `STEM.csv` (grid), `STEM.vtk` (VTK legacy
-//! structured points), `STEM.png` (the figure; beside its free-space counterpart when the scene sets
-//! `outputs.free_space_panel`), `STEM.points.csv` and `STEM.points.vtk` (the scene's `[outputs.points]`)
-//! and `STEM.md` (velocities by every route, the series check, timings).
+//! structured points), `STEM.png` and `STEM.svg` (the figure, one drawing in both formats; beside its
+//! free-space counterpart when the scene sets `outputs.free_space_panel`), `STEM.points.csv` and
+//! `STEM.points.vtk` (the scene's `[outputs.points]`) and `STEM.md` (velocities by every route, the
+//! series check, timings).
 //! A velocities-only scene writes only `STEM.md`. Several scenes may be given; `--combined NAME` also
-//! writes `NAME.png` with their main panels side by side. Every output path of a scene is checked before
+//! writes `NAME.png` and `NAME.svg` with their main panels side by side. Every output path of a scene is checked before
 //! it is computed; existing files are kept unless `--force`. `janus bem flow` shares this code
 //! ([`run_and_write`]). The run, the files' contents and the figures' panel count and memory are
 //! `janus_scene::rendered`'s; this module parses, checks the paths and writes.
@@ -28,7 +29,8 @@ pub struct FieldArgs {
     /// stems must differ.
     #[arg(required = true, num_args = 1..)]
     pub scenes: Vec<PathBuf>,
-    /// Also write NAME.png with the main panel of every scene side by side (e.g. Fig. 2's three betas).
+    /// Also write NAME.png and NAME.svg with the main panel of every scene side by side (e.g. Fig. 2's
+    /// three betas).
     #[arg(long, value_name = "NAME")]
     pub combined: Option<String>,
     #[command(flatten)]
@@ -68,17 +70,19 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     }
     let combined = match &args.combined {
         Some(name) if scenes.iter().any(|s| s.scene.grid.is_some()) => {
-            let file = format!("{name}.png");
             if let Some(s) = scenes
                 .iter()
-                .find(|s| s.scene.grid.is_some() && file == s.png_name())
+                .find(|s| s.scene.grid.is_some() && s.stem == *name)
             {
                 bail!(
                     "--combined {name} would overwrite the figure of scene {}",
                     s.path.display()
                 );
             }
-            Some(dir.file(&file)?)
+            Some([
+                dir.file(&format!("{name}.png"))?,
+                dir.file(&format!("{name}.svg"))?,
+            ])
         }
         _ => None,
     };
@@ -86,11 +90,16 @@ pub fn run(args: FieldArgs) -> Result<ExitCode> {
     for (s, files) in scenes.iter().zip(&planned) {
         mains.push(run_and_write(&s.scene, files, &write)?);
     }
-    if let Some(file) = combined {
+    if let Some([png, svg]) = combined {
         let panels: Vec<&SceneResult> = mains.iter().filter(|r| r.grid.is_some()).collect();
-        let png = figures_png(&panels, args.out.panel)?;
-        file.write(&png)?;
-        outln!("wrote {}", file.path().display());
+        let pic = figures_png(&panels, args.out.panel)?;
+        png.write(&pic.png)?;
+        svg.write(pic.svg.as_bytes())?;
+        outln!(
+            "wrote {} and {}",
+            png.path().display(),
+            svg.path().display()
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -131,18 +140,14 @@ impl SceneFile {
             scene,
         })
     }
-
-    fn png_name(&self) -> String {
-        format!("{}.png", self.stem)
-    }
 }
 
-/// The checked output files of one scene, named after its stem: `STEM.csv/.vtk/.png` (grid),
+/// The checked output files of one scene, named after its stem: `STEM.csv/.vtk/.png/.svg` (grid),
 /// `STEM.points.csv/.vtk`, `STEM.surface.csv/.vtk` and `STEM.md`.
 pub(crate) struct SceneOutputs {
     md: OutputFile,
-    /// The grid's CSV and VTK, and its PNG.
-    grid: Option<([OutputFile; 2], OutputFile)>,
+    /// The grid's CSV and VTK, and its PNG and SVG.
+    grid: Option<([OutputFile; 2], [OutputFile; 2])>,
     points: Option<[OutputFile; 2]>,
     surface: Option<[OutputFile; 2]>,
 }
@@ -157,7 +162,7 @@ impl SceneOutputs {
         Ok(Self {
             md: file("md")?,
             grid: match scene.grid {
-                Some(_) => Some(([file("csv")?, file("vtk")?], file("png")?)),
+                Some(_) => Some(([file("csv")?, file("vtk")?], [file("png")?, file("svg")?])),
                 None => None,
             },
             points: scene.points.as_ref().map(|_| pair("points")).transpose()?,
@@ -186,9 +191,10 @@ pub(crate) fn run_and_write(
     options: &RenderOptions,
 ) -> Result<SceneResult> {
     let r = render(scene, *options)?;
-    if let (Some((pair, png)), Some((pair_files, png_file))) = (&r.grid, &files.grid) {
+    if let (Some((pair, pic)), Some((pair_files, [png, svg]))) = (&r.grid, &files.grid) {
         write_pair(pair_files, pair)?;
-        png_file.write(png)?;
+        png.write(&pic.png)?;
+        svg.write(pic.svg.as_bytes())?;
     }
     if let (Some(pair), Some(pair_files)) = (&r.surface, &files.surface) {
         write_pair(pair_files, pair)?;

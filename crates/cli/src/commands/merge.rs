@@ -4,7 +4,7 @@
 //!
 //! Every record and every file is read and verified, and every output joined, before `--out` is
 //! created: a refused merge writes nothing. The outputs are the record's files (a CSV joined by row,
-//! `results.json` of `validate` by element) and, for `dynamics diagram`, `diagram.png` drawn again
+//! `results.json` of `validate` by element) and, for `dynamics diagram`, `diagram.png` and `diagram.svg` drawn again
 //! from the merged `diagram.csv`. The merge exits 1 when any shard exited 1 (failed rows, a
 //! disagreement), as the unsharded run would.
 //!
@@ -73,8 +73,9 @@ pub fn run(args: MergeArgs) -> Result<ExitCode> {
             .find(|(n, _)| n == "diagram.csv")
             .and_then(|(_, t)| std::str::from_utf8(t).ok())
             .context("the diagram shards lack diagram.csv")?;
-        let png = crate::commands::dynamics::diagram_png_from_csv(csv, &m0.settings)?;
-        outputs.push(("diagram.png".into(), png));
+        let pic = crate::commands::dynamics::diagram_png_from_csv(csv, &m0.settings)?;
+        outputs.push(("diagram.png".into(), pic.png));
+        outputs.push(("diagram.svg".into(), pic.svg.into_bytes()));
     }
     let dir = args.out.create()?;
     let files = dir.files(outputs.iter().map(|(n, _)| n.as_str()))?;

@@ -44,7 +44,7 @@ fn field_writes_the_outputs_and_refuses_to_overwrite() {
     let d = dir.path();
     std::fs::write(d.join("s.toml"), &*SCENE).unwrap();
     assert_eq!(field(d, &["s.toml"], &[]).0, Some(0));
-    for ext in ["csv", "vtk", "png", "md"] {
+    for ext in ["csv", "vtk", "png", "svg", "md"] {
         assert!(d.join("out").join(format!("s.{ext}")).exists(), "{ext}");
     }
     let (code, e) = field(d, &["s.toml"], &[]);
@@ -57,7 +57,7 @@ fn field_writes_the_outputs_and_refuses_to_overwrite() {
         &["--force", "--combined", "both"],
     );
     assert_eq!(code, Some(0), "{e}");
-    assert!(d.join("out/both.png").exists());
+    assert!(d.join("out/both.png").exists() && d.join("out/both.svg").exists());
     // A velocities-only scene writes only the summary.
     std::fs::write(
         d.join("v.toml"),
@@ -164,6 +164,7 @@ fn bem_flow_writes_grid_and_points_and_refuses_to_overwrite() {
         "s.csv",
         "s.vtk",
         "s.png",
+        "s.svg",
         "s.md",
         "s.points.csv",
         "s.points.vtk",

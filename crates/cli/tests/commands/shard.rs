@@ -294,7 +294,7 @@ fn dynamics_diagram_shards_merge_to_the_same_csv_and_picture() {
     ];
     let (whole, merged) = run_sharded(d, &base, "all");
     assert_eq!((whole, merged), (Some(0), Some(0)));
-    for f in ["diagram.csv", "diagram.png"] {
+    for f in ["diagram.csv", "diagram.png", "diagram.svg"] {
         assert_eq!(
             std::fs::read(d.join("merged").join(f)).unwrap(),
             std::fs::read(d.join("all").join(f)).unwrap(),

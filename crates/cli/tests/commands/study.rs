@@ -138,7 +138,12 @@ fn study_all_quick_writes_each_study_into_its_folder() {
     for (study, files) in [
         (
             "truncation",
-            &["truncation.csv", "truncation.md", "truncation.png"][..],
+            &[
+                "truncation.csv",
+                "truncation.md",
+                "truncation.png",
+                "truncation.svg",
+            ][..],
         ),
         ("mesh-table", &["mesh_table.md"]),
         ("series-tables", &["series_tables.md"]),

@@ -30,7 +30,7 @@ use crate::diagram::{diagram_csv, state_diagram, DiagramCell, DiagramOptions};
 use crate::error::DynamicsError;
 use crate::figures;
 use janus_core::MarkdownTable;
-use janus_plot::{Figure, PlotError};
+use janus_plot::{Figure, Picture, PlotError};
 use serde::Serialize;
 
 /// How a claim of the paper fares against our computation (the suite's one [`janus_core::Verdict`]):
@@ -85,7 +85,7 @@ pub(crate) fn max_residual(pts: &[crate::fixed_points::FixedPoint]) -> Option<f6
         .reduce(f64::max)
 }
 
-/// The panels of a report figure and their layout as a PNG.
+/// The panels of a report figure and their layout (PNG and SVG).
 #[derive(Debug, Clone)]
 pub enum Panels {
     /// One panel of this size in pixels ([`janus_plot::render_png`]).
@@ -151,21 +151,27 @@ impl ReportFigure {
         }
     }
 
-    /// The PNG bytes.
-    pub fn render_png(&self) -> Result<Vec<u8>, PlotError> {
+    /// The PNG bytes and the SVG document, one drawing.
+    pub fn render(&self) -> Result<Picture, PlotError> {
         match &self.panels {
             Panels::One {
                 figure,
                 width,
                 height,
-            } => janus_plot::render_png(figure, *width, *height),
+            } => janus_plot::render(figure, *width, *height),
             Panels::Grid {
                 figures,
                 columns,
                 panel_width,
                 panel_height,
-            } => janus_plot::render_panels_png(figures, *columns, *panel_width, *panel_height),
+            } => janus_plot::render_panels(figures, *columns, *panel_width, *panel_height),
         }
+    }
+
+    /// The SVG's file name: [`ReportFigure::file`] with the extension `svg`.
+    pub fn svg_file(&self) -> String {
+        let stem = self.file.strip_suffix(".png").unwrap_or(&self.file);
+        format!("{stem}.svg")
     }
 }
 

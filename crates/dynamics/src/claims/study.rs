@@ -53,7 +53,8 @@ pub enum ClaimsStudyError {
     },
 }
 
-/// The files of [`paper_claims`] known before it runs (the figures' PNGs follow them).
+/// The files of [`paper_claims`] known before it runs (the figures' PNGs, each with its SVG, follow
+/// them).
 pub const PAPER_CLAIMS_FILES: [&str; 2] = ["diagram.csv", "report.md"];
 
 /// The quick size of [`paper_claims`]: a 5 x 5 state diagram and no BEM confirmation.
@@ -62,7 +63,8 @@ pub const PAPER_CLAIMS_QUICK: ReportOptions = ReportOptions {
     bem: false,
 };
 
-/// The claims report: `diagram.csv`, `report.md`, then every figure's PNG; prints where the report is.
+/// The claims report: `diagram.csv`, `report.md`, then every figure's PNG and SVG; prints where the
+/// report is.
 pub fn paper_claims(opts: &ReportOptions) -> Result<StudyOutput, ClaimsStudyError> {
     let rep = dynamics_report(opts)?;
     let mut out = StudyOutput::new(format!(
@@ -73,11 +75,11 @@ pub fn paper_claims(opts: &ReportOptions) -> Result<StudyOutput, ClaimsStudyErro
     .with(PAPER_CLAIMS_FILES[0], rep.diagram_csv())
     .with(PAPER_CLAIMS_FILES[1], rep.markdown.as_str());
     for fig in &rep.figures {
-        let png = fig.render_png().map_err(|source| ClaimsStudyError::Plot {
+        let pic = fig.render().map_err(|source| ClaimsStudyError::Plot {
             file: fig.file.clone(),
             source,
         })?;
-        out = out.with(&fig.file, png);
+        out = out.with(&fig.file, pic.png).with(&fig.svg_file(), pic.svg);
     }
     Ok(out)
 }

@@ -250,10 +250,15 @@ impl Study {
     /// The files the study writes, in order.
     pub fn files(&self) -> &'static [&'static str] {
         match self {
-            Study::Truncation => &["truncation.csv", "truncation.md", "truncation.png"],
+            Study::Truncation => &[
+                "truncation.csv",
+                "truncation.md",
+                "truncation.png",
+                "truncation.svg",
+            ],
             Study::HardCases => &["hard_cases.csv", "hard_cases.txt"],
-            Study::Speed { .. } => &["speed.csv", "speed.md", "speed.png"],
-            Study::Mesh { .. } => &["mesh.csv", "mesh.md", "mesh.png"],
+            Study::Speed { .. } => &["speed.csv", "speed.md", "speed.png", "speed.svg"],
+            Study::Mesh { .. } => &["mesh.csv", "mesh.md", "mesh.png", "mesh.svg"],
             Study::FlowRim(_) => &["flow_rim.csv", "flow_rim.md"],
             Study::MeshTable { .. } => &["mesh_table.md"],
             Study::RefineScan { .. } => &["refine_scan.md"],
@@ -276,13 +281,14 @@ impl Study {
         let files = self.files();
         let md = |md: String| StudyOutput::markdown(files[0], md);
         let plot = |figs: &[janus_plot::Figure], cols: usize, w: u32, h: u32| {
-            janus_plot::render_panels_png(figs, cols, w, h).map_err(fail(name))
+            janus_plot::render_panels(figs, cols, w, h).map_err(fail(name))
         };
-        let plotted = |csv: String, text: String, png: Vec<u8>| {
+        let plotted = |csv: String, text: String, pic: janus_plot::Picture| {
             StudyOutput::new(text.clone())
                 .with(files[0], csv)
                 .with(files[1], text)
-                .with(files[2], png)
+                .with(files[2], pic.png)
+                .with(files[3], pic.svg)
         };
         Ok(match self {
             Study::Truncation => {

@@ -1,7 +1,7 @@
 //! `janus dynamics diagram`: the fixed-point state diagram over (alpha, beta)
 //! ([`janus_dynamics::DiagramGrid`]). `--shard K/N` computes the grid cells i (0-based, betas outer,
 //! alphas inner) with i % N == K - 1 ([`janus_dynamics::diagram_cells`]) and writes `diagram.csv` and
-//! `shard.json` (no picture: `janus merge` draws `diagram.png` from the merged cells,
+//! `shard.json` (no picture: `janus merge` draws `diagram.png` and `diagram.svg` from the merged cells,
 //! [`diagram_png_from_csv`]). Each cell is the same computation as in the whole grid, so the merged
 //! files equal the unsharded ones byte for byte.
 
@@ -48,9 +48,12 @@ pub struct DiagramArgs {
     shard: ShardArg,
 }
 
-/// The picture of a merged diagram, from its `diagram.csv` and the shards' settings
+/// The picture (PNG and SVG) of a merged diagram, from its `diagram.csv` and the shards' settings
 /// ([`janus_dynamics::diagram_png_from_csv`]).
-pub fn diagram_png_from_csv(csv: &str, s: &BTreeMap<String, String>) -> Result<Vec<u8>> {
+pub fn diagram_png_from_csv(
+    csv: &str,
+    s: &BTreeMap<String, String>,
+) -> Result<janus_plot::Picture> {
     Ok(janus_dynamics::diagram_png_from_csv(csv, s)?)
 }
 
@@ -84,10 +87,12 @@ pub fn run(a: DiagramArgs) -> Result<ExitCode> {
     };
     let opts = grid.options()?;
     let Some(shard) = shard else {
-        let [csv, png] = a.out.files(["diagram.csv", "diagram.png"])?;
+        let [csv, png, svg] = a.out.files(["diagram.csv", "diagram.png", "diagram.svg"])?;
         let cells = state_diagram(&opts)?;
         csv.write(diagram_csv(&cells).as_bytes())?;
-        png.write(&grid.png(&cells)?)?;
+        let pic = grid.png(&cells)?;
+        png.write(&pic.png)?;
+        svg.write(pic.svg.as_bytes())?;
         let dir = a.out.out.display();
         outln!("{} grid points written to {dir}", cells.len());
         return Ok(ExitCode::SUCCESS);

@@ -50,10 +50,13 @@ pub fn run(a: PortraitArgs) -> Result<ExitCode> {
     a.memory.check(&what, grid.memory_bytes())?;
     let spec = a.p.spec()?;
     let field = spec.field()?;
-    let [csv, png] = a.out.files(["portrait.csv", "portrait.png"])?;
+    let [csv, png, svg] = a
+        .out
+        .files(["portrait.csv", "portrait.png", "portrait.svg"])?;
     let run = portrait_files(field.as_ref(), &grid, &spec.title())?;
     csv.write(run.csv.as_bytes())?;
     png.write(&run.png)?;
+    svg.write(run.svg.as_bytes())?;
     outln!("{}", run.table);
     Ok(ExitCode::SUCCESS)
 }

@@ -101,11 +101,14 @@ pub fn run(a: TrajectoryArgs) -> Result<ExitCode> {
     check_start_clear_of(spec.shape, a.r0, a.theta0, a.contact_margin).map_err(in_options)?;
     let field = spec.field()?;
     check_start_in(field.as_ref(), a.r0, a.theta0, &opts).map_err(in_options)?;
-    let [csv, png] = a.out.files(["trajectory.csv", "trajectory.png"])?;
+    let [csv, png, svg] = a
+        .out
+        .files(["trajectory.csv", "trajectory.png", "trajectory.svg"])?;
     let start = (a.r0, a.phi0, a.theta0);
     let run = trajectory_files(field.as_ref(), start, &opts, &spec.title())?;
     csv.write(run.csv.as_bytes())?;
     png.write(&run.png)?;
+    svg.write(run.svg.as_bytes())?;
     outln!("{}", run.summary().trim_end_matches('\n'));
     Ok(ExitCode::SUCCESS)
 }
