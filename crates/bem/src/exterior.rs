@@ -223,6 +223,47 @@ impl ExteriorNeumann {
     pub fn solve(&self, data: &NeumannData) -> Result<Solution, BemError> {
         let t0 = Instant::now();
         let b = self.rhs(data)?;
+        self.solve_rhs(b, t0)
+    }
+
+    /// Solve for `w = u - S` where `S` is a known part of `u` (e.g. a rim's singular part,
+    /// [`crate::rim::RimSubtraction`]) given by its nodal values `known_nodal` and the double layer of its
+    /// interpolation remainder at the nodes, `known_remainder = (K (S - I_h S))(x_i)`: the right-hand side
+    /// is `-V g - A S_h + known_remainder`, the known part's residual subtracted exactly. `u` is then
+    /// `w` plus `S` (not its interpolant). Errors on lengths other than the number of nodes or
+    /// non-finite entries.
+    pub fn solve_with_known(
+        &self,
+        data: &NeumannData,
+        known_nodal: &[f64],
+        known_remainder: &[f64],
+    ) -> Result<Solution, BemError> {
+        let t0 = Instant::now();
+        let n = self.space.n_dofs();
+        for (what, v) in [
+            ("known nodal values", known_nodal),
+            ("known remainder", known_remainder),
+        ] {
+            if v.len() != n {
+                return Err(BemError::Length {
+                    what,
+                    expected: n,
+                    actual: v.len(),
+                });
+            }
+            if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(BemError::NonFinite { what, index, value });
+            }
+        }
+        let mut b = self.rhs(data)?;
+        let a_s = matvec(&self.a, known_nodal);
+        for ((bi, asi), ri) in b.iter_mut().zip(&a_s).zip(known_remainder) {
+            *bi += ri - asi;
+        }
+        self.solve_rhs(b, t0)
+    }
+
+    fn solve_rhs(&self, b: Vec<f64>, t0: Instant) -> Result<Solution, BemError> {
         let (u, iterations) = match (&self.lu, self.solver) {
             (Some(lu), _) => (lu.solve(&b)?, 0),
             (None, SolverKind::Gmres(opts)) => {

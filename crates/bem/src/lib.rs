@@ -33,6 +33,7 @@ pub mod field;
 pub mod integrate;
 pub mod kernel;
 pub mod quadrature;
+pub mod rim;
 pub mod solver;
 pub mod space;
 

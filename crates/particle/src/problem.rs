@@ -13,6 +13,7 @@ use janus_bem::field::{
     RecoveredGradient, RecoveryOptions,
 };
 use janus_bem::integrate::QuadratureOptions;
+use janus_bem::rim::{RimCurve, RimSingular, RimSubtraction};
 use janus_bem::{BoundarySpace, ExteriorNeumann, NeumannData, Order, SolverKind};
 use janus_core::JanusParams;
 pub use janus_core::Singularity;
@@ -70,6 +71,12 @@ pub struct MeshSpec {
     /// singularity part. `false`: the flux enters the mesh's solve as per-cap constants (the rim
     /// singularity then limits the accuracy to order ~2 in the rim edge length).
     pub flux_on_meridian: bool,
+    /// Rim-conforming mesh with the cap flux on the mesh only (default `false`): the rim's known
+    /// singular part `S = (Dg/pi)[sigma ln|sigma| + (kappa_g/4) sigma^2 ln|sigma|] c(sigma)`
+    /// ([`janus_bem::rim`], `Dg = g_A - g_E = 2/(1 - chi)`, `kappa_g` the rim's geodesic curvature)
+    /// is subtracted from the mesh's own solve and added exactly wherever `C` is evaluated: the 3D
+    /// method alone, nothing from the meridian. Ignored when [`MeshSpec::flux_on_meridian`] is set.
+    pub rim_subtraction: bool,
 }
 
 impl MeshSpec {
@@ -88,6 +95,7 @@ impl MeshSpec {
             exact_sphere: true,
             conforming: true,
             flux_on_meridian: true,
+            rim_subtraction: false,
         }
     }
     /// A plain icosphere with caps by element centroid instead of the rim-conforming mesh.
@@ -99,6 +107,14 @@ impl MeshSpec {
     /// ([`MeshSpec::flux_on_meridian`]).
     pub fn flux_on_mesh(mut self) -> Self {
         self.flux_on_meridian = false;
+        self.rim_subtraction = false;
+        self
+    }
+    /// The cap flux in the mesh's own solve with the rim's singular part subtracted
+    /// ([`MeshSpec::rim_subtraction`]): the triangulated method alone.
+    pub fn rim_subtracted(mut self) -> Self {
+        self.flux_on_meridian = false;
+        self.rim_subtraction = true;
         self
     }
     /// Set the element order.
@@ -186,6 +202,8 @@ pub struct JanusBem {
     sphere: bool,
     /// The cap-flux part solved on the meridian ([`MeshSpec::flux_on_meridian`]), if used.
     flux: Option<Arc<CapFlux>>,
+    /// The rim's known singular part subtracted in the mesh's own solve ([`MeshSpec::rim_subtraction`]).
+    rim_part: Option<Arc<RimSubtraction>>,
     /// A general body's closed surface ([`JanusBem::from_mesh`]): a singularity must lie outside it
     /// ([`janus_mesh::check_in_fluid`], its winding number), not merely at `R > 1`.
     body: Option<TriMesh>,
@@ -404,6 +422,8 @@ impl JanusBem {
         let mut bem = Self::assemble(chi, space, rim, spec, None)?;
         if spec.conforming && spec.flux_on_meridian {
             bem.flux = Some(CapFlux::for_balance(chi)?);
+        } else if spec.conforming && spec.rim_subtraction {
+            bem.rim_part = Some(Arc::new(rim_subtraction(bem.op.space(), chi)?));
         }
         Ok(bem)
     }
@@ -453,6 +473,7 @@ impl JanusBem {
             sphere: body.is_none(),
             body,
             flux: None,
+            rim_part: None,
         })
     }
 
@@ -531,7 +552,11 @@ impl JanusBem {
         if !flux {
             data.group = vec![0.0, 0.0];
         }
-        let sol = self.op.solve(&data)?;
+        let rim = if flux { self.rim_part.as_deref() } else { None };
+        let sol = match rim {
+            Some(r) => self.op.solve_with_known(&data, r.nodal(), r.remainder())?,
+            None => self.op.solve(&data)?,
+        };
         Ok(JanusSolution {
             bem: self,
             sing,
@@ -543,6 +568,7 @@ impl JanusBem {
             solve_s: sol.solve_s,
             recovered: OnceLock::new(),
             flux: if flux { self.flux.as_deref() } else { None },
+            rim,
         })
     }
 
@@ -550,6 +576,27 @@ impl JanusBem {
     pub fn cap_flux(&self) -> Option<&CapFlux> {
         self.flux.as_deref()
     }
+
+    /// The rim's subtracted singular part, if this mesh uses it ([`MeshSpec::rim_subtraction`]).
+    pub fn rim_subtraction(&self) -> Option<&RimSubtraction> {
+        self.rim_part.as_deref()
+    }
+}
+
+/// The cutoff radii (emitting side, absorbing side) of the rim's singular part on the Janus sphere of
+/// balance `chi`: 0.8 of the chord from the rim to each cap's pole, at most 1.2.
+pub fn rim_cutoff_radius(chi: f64) -> [f64; 2] {
+    let t = (-chi).acos();
+    let chord = |w: f64| (1.6 * (0.5 * w).sin()).min(1.2);
+    [chord(t), chord(std::f64::consts::PI - t)]
+}
+
+/// The rim subtraction of a Janus space (groups 0 emitting, 1 absorbing): the `+` side is the
+/// absorbing cap, `Dg = g_A - g_E = (1 + chi)/(1 - chi) + 1 = 2/(1 - chi)`.
+fn rim_subtraction(space: &BoundarySpace, chi: f64) -> Result<RimSubtraction, ParticleError> {
+    let curve = RimCurve::between_groups(space, 1)?;
+    let singular = RimSingular::new(curve, 2.0 / (1.0 - chi), rim_cutoff_radius(chi))?;
+    Ok(RimSubtraction::new(space, singular)?)
 }
 
 /// One surface sample for L2 norms: weight, point (global frame, on the unit sphere), cap, BEM values.
@@ -599,6 +646,8 @@ pub struct JanusSolution<'a> {
     pub(crate) recovered: OnceLock<Result<RecoveredGradient, Arc<janus_bem::BemError>>>,
     /// The cap-flux part added exactly (`None`: in `u` already, or no flux).
     pub(crate) flux: Option<&'a CapFlux>,
+    /// The rim's singular part added exactly (`None`: not subtracted, or no flux).
+    pub(crate) rim: Option<&'a RimSubtraction>,
 }
 
 /// Which surface gradient of the Laplace solution a slip uses.
@@ -634,6 +683,42 @@ impl JanusSolution<'_> {
                 mesh: self.bem.chi,
             })
         }
+    }
+
+    /// The parts of `C` added exactly beside `u` and `alpha C_sin` (the meridian's cap flux or the rim's
+    /// singular part) at the surface point `at` with unit normal `n` on the cap `emitting` picks: value
+    /// and surface gradient (at the rim itself evaluated `1e-12` from it).
+    pub(crate) fn known_part(
+        &self,
+        at: &Vector3<f64>,
+        n: &Vector3<f64>,
+        emitting: bool,
+    ) -> (f64, Vector3<f64>) {
+        if let Some(f) = self.flux {
+            return f.at(&at.normalize(), emitting);
+        }
+        if let Some(r) = self.rim {
+            return r.singular().value_and_gradient(self.bem.op.space(), at, n);
+        }
+        (0.0, Vector3::zeros())
+    }
+
+    /// The known parts of `C` at exterior points (see [`Self::known_part`]).
+    fn known_exterior(&self, points: &[Vector3<f64>]) -> Result<Vec<f64>, ParticleError> {
+        if let Some(f) = self.flux {
+            return Ok(points.iter().map(|x| f.exterior(x)).collect());
+        }
+        if let Some(r) = self.rim {
+            let s = self.bem.op.space();
+            let zero = NeumannData::nodal(vec![0.0; s.n_dofs()]);
+            let interp = exterior_values(s, r.nodal(), &zero, points)?;
+            return Ok(interp
+                .iter()
+                .zip(points)
+                .map(|(c, x)| c + r.remainder_at(x))
+                .collect());
+        }
+        Ok(vec![0.0; points.len()])
     }
 
     fn alpha_c_sin(&self, x: &Vector3<f64>) -> (f64, Vector3<f64>) {
@@ -681,11 +766,9 @@ impl JanusSolution<'_> {
             (m.normal(), m.x)
         };
         let (mut cs, mut gs) = self.alpha_c_sin(&at);
-        if let Some(f) = self.flux {
-            let (cf, gf) = f.at(&at, element_cap(s, e) == Cap::Emitting);
-            cs += cf;
-            gs += gf;
-        }
+        let (cf, gf) = self.known_part(&at, &n, element_cap(s, e) == Cap::Emitting);
+        cs += cf;
+        gs += gf;
         let c = cs + surface_value(s, &self.u, e, xi, eta);
         let gs_t = gs - n * n.dot(&gs);
         let raw = surface_gradient(s, &self.u, e, xi, eta);
@@ -794,10 +877,12 @@ impl JanusSolution<'_> {
             }
         }
         let cp = exterior_values(self.bem.op.space(), &self.u, &self.data, &xs)?;
+        let known = self.known_exterior(&xs)?;
         Ok(cp
             .iter()
             .zip(&xs)
-            .map(|(c, x)| c + self.alpha_c_sin(x).0 + self.flux.map_or(0.0, |f| f.exterior(x)))
+            .zip(&known)
+            .map(|((c, x), k)| c + self.alpha_c_sin(x).0 + k)
             .collect())
     }
 
@@ -825,10 +910,12 @@ impl JanusSolution<'_> {
             }
         }
         let cp = exterior_values(self.bem.op.space(), &self.u, &self.data, points)?;
+        let known = self.known_exterior(points)?;
         Ok(cp
             .iter()
             .zip(points)
-            .map(|(c, x)| c + self.alpha_c_sin(x).0 + self.flux.map_or(0.0, |f| f.exterior(x)))
+            .zip(&known)
+            .map(|((c, x), k)| c + self.alpha_c_sin(x).0 + k)
             .collect())
     }
 
@@ -846,7 +933,7 @@ impl JanusSolution<'_> {
             let emitting = inc
                 .first()
                 .is_none_or(|&(e, _)| element_cap(s, e) == Cap::Emitting);
-            let flux = self.flux.map_or(0.0, |f| f.at(&at.normalize(), emitting).0);
+            let flux = self.known_part(&at, &Vector3::zeros(), emitting).0;
             let c = self.u[j] + self.alpha_c_sin(&at).0 + flux;
             let (mut grad, mut slip) = (Vector3::zeros(), Vector3::zeros());
             let mut caps = [false; 2];

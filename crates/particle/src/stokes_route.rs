@@ -340,9 +340,9 @@ impl StokesRoute {
             for (&j, &phi) in dofs.iter().zip(&p.c_shape).take(nb) {
                 c += sol.u[j] * phi;
             }
-            if let Some(f) = sol.flux {
-                c += f.at(&at.normalize(), groups[p.element] == 0).0;
-            }
+            c += sol
+                .known_part(&at, &at.normalize(), groups[p.element] == 0)
+                .0;
             let b = if groups[p.element] == 0 { 1.0 } else { beta };
             for k in 0..6 {
                 rhs[k] += -2.0 * b * c * p.weight[k];

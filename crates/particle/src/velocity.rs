@@ -22,6 +22,10 @@
 //! smooth singularity part only, and the cap-flux part's velocity is added from its meridian solution
 //! ([`crate::CapFlux::velocity`]).
 //!
+//! With the rim's singular part subtracted ([`crate::MeshSpec::rim_subtraction`]) `C'` on the mesh is
+//! `C' - S`, and `int_cap 2 S n dS` is added by the rim-graded rule of [`janus_bem::rim`] (`S` is zero
+//! on the rim, so the rim integrals take nothing from it).
+//!
 //! Tested by: the root `tests/bem/cases.rs` (`case_matrix_matches_the_series`,
 //! `chi_zero_velocities_at_r2_and_near_contact`, `non_conforming_mesh_is_much_less_accurate`),
 //! `tests/stokes/janus.rs` (the Stokes route against Eq. 3 on the same concentration).
@@ -154,6 +158,12 @@ impl JanusSolution<'_> {
                 }
             }
             s_cap[space.groups()[e].min(1)] += acc * 2.0;
+        }
+        if let Some(r) = self.rim {
+            // S vanishes on the rim, so only the cap integrals take it (by its graded rule).
+            for (g, sc) in s_cap.iter_mut().enumerate() {
+                *sc += r.normal_moment(Some(g)) * 2.0;
+            }
         }
         // Rim integrals R_t, R_nu along the emitting elements' rim edges.
         let g = gauss_legendre_unit(8);

@@ -3,4 +3,5 @@
 
 mod batch_table;
 mod field_seam;
+mod rim;
 mod seam;

@@ -16,7 +16,8 @@
 //! The cap-flux part of the concentration ([`CapFluxSource`]) is an explicit setting: by default it is
 //! solved on the meridian and added exactly ([`crate::MeshSpec::flux_on_meridian`]: the rim's `s ln s`
 //! resolved there), which exists for the sphere only; [`CapFluxSource::Mesh`] solves it on the 3D mesh
-//! with the rest, the 3D method on its own.
+//! with the rest, the 3D method on its own, and [`CapFluxSource::Rim`] too, with the rim's known
+//! singular part subtracted ([`janus_bem::rim`]).
 //!
 //! Error: every configuration is solved at `level` and (for `level > 1`) at `level - 1`; the error is the
 //! Richardson estimate `|fine - coarse| / (2^p - 1)` with `p` = [`RICHARDSON_ORDER`], the largest over
@@ -56,6 +57,9 @@ pub enum CapFluxSource {
     /// Solved on the 3D mesh with the singular part, as per-cap constants: the triangulated method
     /// alone.
     Mesh,
+    /// Solved on the 3D mesh with the rim's known singular part subtracted and added exactly
+    /// ([`crate::MeshSpec::rim_subtraction`], [`janus_bem::rim`]): the triangulated method alone.
+    Rim,
 }
 
 /// The discretization of the 3D mesh routes.
@@ -170,8 +174,10 @@ impl MeshSolver {
             spec.grading = self.options.grading;
             (spec, false)
         };
-        if self.options.cap_flux == CapFluxSource::Mesh {
-            spec = spec.flux_on_mesh();
+        match self.options.cap_flux {
+            CapFluxSource::Mesh => spec = spec.flux_on_mesh(),
+            CapFluxSource::Rim => spec = spec.rim_subtracted(),
+            CapFluxSource::Meridian => {}
         }
         let key = (level, local.then(|| (F64Key::new(r), F64Key::new(theta))));
         self.meshes
