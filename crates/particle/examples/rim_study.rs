@@ -3,18 +3,57 @@
 //! singular part subtracted ([`janus_particle::MeshSpec::rim_subtraction`]). Rim grading 2, levels
 //! given on the command line (default 1 2 3); `order` is the observed order in the rim edge length.
 //!
-//! Run: `cargo run -p janus-particle --example rim_study -- 1 2 3` (2 shared cores: about a minute
+//! `near` instead of levels: Eq. 3 at R/a = 1.2 through the seam (level 3, grading 2, near-contact
+//! mesh), the rim subtraction against the meridian's cap flux.
+//!
+//! Run: `cargo run -p janus-particle --example rim_study -- 1 2 3` (or `-- near`) (2 shared cores: about a minute
 //! per level-3 column).
 
 use janus_core::{JanusParams, Singularity};
-use janus_particle::{velocity_error, JanusBem, MeshSpec};
+use janus_particle::{
+    velocity_error, CapFluxSource, Configuration, JanusBem, MeshRouteOptions, MeshSolver, MeshSpec,
+    Route, VelocitySolver,
+};
 use janus_series::concentration::surface_field;
 use janus_series::{JanusBalance, Truncation};
 use std::time::Instant;
 
 const CHIS: [f64; 5] = [-0.9, -0.5, 0.0, 0.3, 0.8];
 
+/// `near`: Eq. 3 through the seam at R/a = 1.2 (level 3, grading 2, near-contact mesh), the rim
+/// subtraction against the meridian's cap flux, both against the series.
+fn near() -> Result<(), Box<dyn std::error::Error>> {
+    println!("| chi | Theta | alpha | beta | rim error | meridian error |");
+    println!("|---|---|---|---|---|---|");
+    for &(chi, theta, alpha, beta) in &[(0.8, 1.0, 1.5, -2.0), (-0.9, 2.2, -3.0, 4.0)] {
+        let params = JanusParams::new(chi, beta, 1.0)?;
+        let config = Configuration::particle(chi, beta, 1.0)?.at(alpha, 1.2, theta)?;
+        let sing = Singularity {
+            alpha,
+            r: 1.2,
+            theta,
+        };
+        let mut errs = Vec::new();
+        for cap_flux in [CapFluxSource::Rim, CapFluxSource::Meridian] {
+            let options = MeshRouteOptions {
+                cap_flux,
+                ..MeshRouteOptions::default()
+            };
+            let v = MeshSolver::new(Route::Eq3, chi, options)?.velocity_value(&config)?;
+            errs.push(velocity_error(&params, sing, &v)?.1);
+        }
+        println!(
+            "| {chi} | {theta} | {alpha} | {beta} | {:.2e} | {:.2e} |",
+            errs[0], errs[1]
+        );
+    }
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    if std::env::args().nth(1).as_deref() == Some("near") {
+        return near();
+    }
     let levels: Vec<u32> = std::env::args()
         .skip(1)
         .map(|a| a.parse())
