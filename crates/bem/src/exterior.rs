@@ -26,7 +26,8 @@
 //!
 //! Tested by: `crates/bem/tests/bem/exact.rs` (`neumann_data_p_l_gives_minus_p_l_over_l_plus_1`: the
 //! eigen-relation above; `uniform_flux_sphere_has_c_equal_one_over_r`: a group constant;
-//! `gmres_matches_lu_and_reports_its_residual`).
+//! `gmres_matches_lu_and_reports_its_residual`); [`ExteriorNeumann::solve_with_known`] by
+//! `crates/particle/tests/rim/mod.rs` (the rim's singular part on the free Janus sphere).
 
 use crate::assembly::assemble;
 use crate::error::BemError;

@@ -40,9 +40,10 @@
 //! neighbours (exact on a circle), interpolated quadratically along a segment.
 //!
 //! Tested by: this module's tests (the cutoff, the profile's derivative, the curve of a sphere's
-//! latitude: `sigma`, conormal, `kappa_g`); `crates/bem/tests/bem/rim.rs` (the graded rule against
-//! the exact integral of a log-singular function over a flat strip; the subtraction on the Janus
-//! sphere against the Legendre series, which fails without it).
+//! latitude: `sigma`, conormal, `kappa_g`); `crates/bem/tests/bem/rim.rs` (the graded rule's cap
+//! moments of `S` against an independent polar-angle quadrature on random Janus spheres; typed errors);
+//! `crates/particle/tests/rim/mod.rs` (the subtraction on the free Janus sphere against the Legendre
+//! series, with tolerances the plain mesh misses by 10 to 100 times).
 
 use crate::error::BemError;
 use crate::quadrature::{gauss_legendre_unit, triangle_degree5};
