@@ -4,4 +4,5 @@
 mod all_modes;
 mod batch_table;
 mod field_seam;
+mod rim;
 mod seam;

@@ -5,3 +5,4 @@ mod axisymmetric_modes;
 mod axisymmetric_stokes;
 mod axisymmetric_stokes_field;
 mod exact;
+mod rim;
