@@ -30,6 +30,7 @@ pub mod element;
 pub mod error;
 pub mod exterior;
 pub mod field;
+pub mod hmatrix;
 pub mod integrate;
 pub mod kernel;
 pub mod quadrature;
@@ -43,7 +44,7 @@ pub use integrate::{element_moments, PreparedElement, QuadratureOptions, TargetL
 pub use kernel::{
     Kernel, KernelValue, LaplaceDoubleLayer, LaplaceKernel, LaplaceSingleLayer, Source, Target,
 };
-pub use solver::{DenseLu, GmresOptions};
+pub use solver::{DenseLu, GmresOptions, LinearOperator};
 pub use space::BoundarySpace;
 pub mod axisymmetric;
 pub mod stokes;

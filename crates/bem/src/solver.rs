@@ -1,15 +1,83 @@
 //! Linear solvers: dense LU (faer, partial pivoting), factored once and reused for every right-hand
 //! side, and restarted GMRES with the final relative residual reported (non-convergence is an error).
 //!
+//! Operators are seen through [`LinearOperator`] (`y = A x` for one vector or a block of columns, and
+//! the dimensions): the dense matrix implements it, and so does the hierarchical matrix of
+//! [`crate::hmatrix`]. [`gmres_operator`] runs GMRES on any operator with an optional preconditioner
+//! `M ~ A^-1`, also a [`LinearOperator`], applied on the right: GMRES minimises `|b - A M z|` over the
+//! Krylov space of `A M` and returns `x = M z`, so the reported residual is that of the original system.
+//!
 //! GMRES(m): Arnoldi with modified Gram-Schmidt and Givens rotations (Saad and Schultz 1986); the
 //! residual `|b - A x| / |b|` is recomputed explicitly at every restart and at the end.
 //!
 //! Tested by: this module's tests (`lu_and_gmres_agree_with_the_residual_bound`,
-//! `gmres_reports_non_convergence_with_its_residual`).
+//! `gmres_reports_non_convergence_with_its_residual`,
+//! `preconditioned_gmres_on_the_operator_trait_matches_lu_in_fewer_iterations`,
+//! `the_dense_block_apply_equals_column_by_column`,
+//! `gmres_operator_refuses_a_right_hand_side_of_the_wrong_length`).
 
 use crate::error::BemError;
 use faer::linalg::solvers::{PartialPivLu, Solve};
-use faer::Mat;
+use faer::{Accum, Mat, MatMut, MatRef, Par};
+
+/// A linear map `A: R^ncols -> R^nrows`, applied to a vector or to a block of vectors.
+///
+/// Implementations may assume the lengths are right (`x.len() == ncols()`, `y.len() == nrows()`);
+/// the checked entry points ([`apply_checked`], [`gmres_operator`]) verify them first.
+pub trait LinearOperator: Sync {
+    /// Rows of `A` (length of `y`).
+    fn nrows(&self) -> usize;
+    /// Columns of `A` (length of `x`).
+    fn ncols(&self) -> usize;
+    /// `y = A x` (`y` overwritten).
+    fn apply(&self, x: &[f64], y: &mut [f64]);
+    /// `Y = A X` for the columns of `x` (`y` overwritten); column by column unless overridden.
+    fn apply_block(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+        let mut xc = vec![0.0; self.ncols()];
+        let mut yc = vec![0.0; self.nrows()];
+        for j in 0..x.ncols() {
+            for (i, v) in xc.iter_mut().enumerate() {
+                *v = x[(i, j)];
+            }
+            self.apply(&xc, &mut yc);
+            for (i, v) in yc.iter().enumerate() {
+                y[(i, j)] = *v;
+            }
+        }
+    }
+}
+
+/// `A x` with the length of `x` checked.
+pub fn apply_checked(op: &dyn LinearOperator, x: &[f64]) -> Result<Vec<f64>, BemError> {
+    if x.len() != op.ncols() {
+        return Err(BemError::Length {
+            what: "operator argument",
+            expected: op.ncols(),
+            actual: x.len(),
+        });
+    }
+    let mut y = vec![0.0; op.nrows()];
+    op.apply(x, &mut y);
+    Ok(y)
+}
+
+/// The dense matrix as an operator (faer's parallel matrix products).
+impl LinearOperator for Mat<f64> {
+    fn nrows(&self) -> usize {
+        Mat::nrows(self)
+    }
+    fn ncols(&self) -> usize {
+        Mat::ncols(self)
+    }
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        let xm = MatRef::from_column_major_slice(x, x.len(), 1);
+        let ym = MatMut::from_column_major_slice_mut(y, Mat::nrows(self), 1);
+        faer::linalg::matmul::matmul(ym, Accum::Replace, self, xm, 1.0, Par::rayon(0));
+    }
+    fn apply_block(&self, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+        faer::linalg::matmul::matmul(y, Accum::Replace, self, x, 1.0, Par::rayon(0));
+    }
+}
 
 /// A dense LU factorization `P A = L U`.
 #[derive(Debug)]
@@ -134,6 +202,85 @@ pub fn gmres(
     b: &[f64],
     opts: &GmresOptions,
 ) -> Result<GmresSolution, BemError> {
+    gmres_core(&apply, None, b, opts)
+}
+
+/// Solve `A x = b` by restarted GMRES on the operator `a`, with the optional right preconditioner
+/// `m ~ A^-1` (see the module doc). The residual reported is `|b - A x| / |b|`.
+pub fn gmres_operator(
+    a: &dyn LinearOperator,
+    preconditioner: Option<&dyn LinearOperator>,
+    b: &[f64],
+    opts: &GmresOptions,
+) -> Result<GmresSolution, BemError> {
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(BemError::Length {
+            what: "operator columns",
+            expected: n,
+            actual: a.ncols(),
+        });
+    }
+    if b.len() != n {
+        return Err(BemError::Length {
+            what: "right-hand side",
+            expected: n,
+            actual: b.len(),
+        });
+    }
+    if let Some(m) = preconditioner {
+        for (what, len) in [
+            ("preconditioner rows", m.nrows()),
+            ("preconditioner columns", m.ncols()),
+        ] {
+            if len != n {
+                return Err(BemError::Length {
+                    what,
+                    expected: n,
+                    actual: len,
+                });
+            }
+        }
+    }
+    if let Some(index) = b.iter().position(|v| !v.is_finite()) {
+        return Err(BemError::NonFinite {
+            what: "right-hand side",
+            index,
+            value: b[index],
+        });
+    }
+    let apply = |x: &[f64]| {
+        let mut y = vec![0.0; n];
+        a.apply(x, &mut y);
+        y
+    };
+    let precondition = preconditioner.map(|m| {
+        move |x: &[f64]| {
+            let mut y = vec![0.0; n];
+            m.apply(x, &mut y);
+            y
+        }
+    });
+    gmres_core(
+        &apply,
+        precondition
+            .as_ref()
+            .map(|p| p as &dyn Fn(&[f64]) -> Vec<f64>),
+        b,
+        opts,
+    )
+}
+
+/// A vector map `x -> A x`.
+type VectorMap<'a> = &'a dyn Fn(&[f64]) -> Vec<f64>;
+
+/// Right-preconditioned restarted GMRES: minimise `|b - A (x0 + M z)|` over each cycle's Krylov space.
+fn gmres_core(
+    apply: VectorMap<'_>,
+    precondition: Option<VectorMap<'_>>,
+    b: &[f64],
+    opts: &GmresOptions,
+) -> Result<GmresSolution, BemError> {
     let n = b.len();
     let bnorm = norm(b);
     let mut x = vec![0.0; n];
@@ -162,7 +309,10 @@ pub fn gmres(
         g[0] = beta;
         let mut k_used = 0;
         for k in 0..m {
-            let mut w = apply(&v[k]);
+            let mut w = match precondition {
+                Some(p) => apply(&p(&v[k])),
+                None => apply(&v[k]),
+            };
             for (j, vj) in v.iter().enumerate() {
                 let hjk: f64 = w.iter().zip(vj).map(|(a, b)| a * b).sum();
                 h[j][k] = hjk;
@@ -199,10 +349,18 @@ pub fn gmres(
             let s: f64 = ((i + 1)..k_used).map(|j| h[i][j] * y[j]).sum();
             y[i] = (g[i] - s) / h[i][i];
         }
+        let mut dz = vec![0.0; n];
         for (j, yj) in y.iter().enumerate() {
-            for (xi, vi) in x.iter_mut().zip(&v[j]) {
-                *xi += yj * vi;
+            for (zi, vi) in dz.iter_mut().zip(&v[j]) {
+                *zi += yj * vi;
             }
+        }
+        let dx = match precondition {
+            Some(p) => p(&dz),
+            None => dz,
+        };
+        for (xi, di) in x.iter_mut().zip(&dx) {
+            *xi += di;
         }
     }
     if residual > opts.tolerance {
@@ -261,5 +419,97 @@ mod tests {
             Err(BemError::NotConverged { residual, .. }) => assert!(residual > 1e-14),
             other => panic!("expected NotConverged, got {other:?}"),
         }
+    }
+
+    /// Jacobi (the inverse diagonal) as an operator, for the preconditioner hook.
+    struct InverseDiagonal(Vec<f64>);
+    impl LinearOperator for InverseDiagonal {
+        fn nrows(&self) -> usize {
+            self.0.len()
+        }
+        fn ncols(&self) -> usize {
+            self.0.len()
+        }
+        fn apply(&self, x: &[f64], y: &mut [f64]) {
+            for ((yi, xi), di) in y.iter_mut().zip(x).zip(&self.0) {
+                *yi = xi / di;
+            }
+        }
+    }
+
+    #[test]
+    fn preconditioned_gmres_on_the_operator_trait_matches_lu_in_fewer_iterations() {
+        // A badly scaled diagonal (1 to 1e4) with a small smooth coupling: Jacobi removes the scaling.
+        let n = 120;
+        let a = Mat::from_fn(n, n, |i, j| {
+            let d = 10f64.powf(4.0 * i as f64 / n as f64);
+            if i == j {
+                d
+            } else {
+                0.2 * d / (1.0 + (i as f64 - j as f64).powi(2))
+            }
+        });
+        let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.71).cos()).collect();
+        let x = DenseLu::new(&a).unwrap().solve(&b).unwrap();
+        let opts = GmresOptions {
+            tolerance: 1e-12,
+            restart: 200,
+            max_iterations: 400,
+        };
+        let plain = gmres_operator(&a, None, &b, &opts).unwrap();
+        let jacobi = InverseDiagonal((0..n).map(|i| a[(i, i)]).collect());
+        let pre = gmres_operator(&a, Some(&jacobi), &b, &opts).unwrap();
+        for s in [&plain, &pre] {
+            let r: Vec<f64> = matvec(&a, &s.x)
+                .iter()
+                .zip(&b)
+                .map(|(a, b)| a - b)
+                .collect();
+            assert!(norm(&r) <= 1e-12 * norm(&b) * 1.0001, "{}", s.residual);
+            let diff: Vec<f64> = s.x.iter().zip(&x).map(|(a, b)| a - b).collect();
+            // Condition number about 1e4: the solution error is at most cond * residual.
+            assert!(norm(&diff) < 1e-8 * norm(&x));
+        }
+        assert!(
+            pre.iterations * 2 < plain.iterations,
+            "{} vs {}",
+            pre.iterations,
+            plain.iterations
+        );
+    }
+
+    #[test]
+    fn the_dense_block_apply_equals_column_by_column() {
+        let a = test_matrix(37);
+        let x = Mat::from_fn(37, 3, |i, j| ((i * 7 + j * 3) as f64).sin());
+        let mut y = Mat::zeros(37, 3);
+        a.apply_block(x.as_ref(), y.as_mut());
+        for j in 0..3 {
+            let xc: Vec<f64> = (0..37).map(|i| x[(i, j)]).collect();
+            let yc = apply_checked(&a, &xc).unwrap();
+            for i in 0..37 {
+                assert!((y[(i, j)] - yc[i]).abs() < 1e-14 * (1.0 + yc[i].abs()));
+            }
+        }
+        assert!(apply_checked(&a, &[1.0; 5]).is_err());
+    }
+
+    #[test]
+    fn gmres_operator_refuses_a_right_hand_side_of_the_wrong_length() {
+        let a = test_matrix(10);
+        match gmres_operator(&a, None, &[1.0; 9], &GmresOptions::default()) {
+            Err(BemError::Length {
+                expected: 10,
+                actual: 9,
+                ..
+            }) => {}
+            other => panic!("expected a length error, got {other:?}"),
+        }
+        let mut b = vec![1.0; 10];
+        b[3] = f64::NAN;
+        assert!(matches!(
+            gmres_operator(&a, None, &b, &GmresOptions::default()),
+            Err(BemError::NonFinite { index: 3, .. })
+        ));
     }
 }

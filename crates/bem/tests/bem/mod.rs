@@ -4,3 +4,4 @@ mod axisymmetric;
 mod axisymmetric_stokes;
 mod axisymmetric_stokes_field;
 mod exact;
+mod hmatrix;
