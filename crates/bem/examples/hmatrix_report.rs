@@ -112,7 +112,7 @@ fn main() {
             .fold(0.0, f64::max);
         let (sv, kv) = (h.single_layer().stats(), h.double_layer().stats());
         let far_entries = (sv.far.dense_entries + sv.far.low_rank_entries) as f64;
-        let compression = far_entries / (n as f64 * 7.0 * h.space().elements().len() as f64);
+        let compression = far_entries / (n as f64 * n as f64);
         let rss = peak_rss_bytes();
         let mb = |b: u64| b as f64 / 1e6;
         println!(

@@ -13,18 +13,21 @@
 //! per point), and `C` is sparse (the elements within `far_ratio` bounding radii of each node). `K`
 //! is a point-kernel matrix with closed-form entries, so ACA builds its far blocks from entries that
 //! cost one kernel evaluation each; `C` is computed once with the crate's own near, singular and
-//! adaptive rules. The product is `y = K (W x) + C x`; group-constant data (`A 1_g`, exact) use the
-//! same split with `W 1_g` and the group sums of `C`.
+//! adaptive rules. Each block of `K` is multiplied by its rows of `W` as soon as ACA has built it
+//! ([`HMatrix::new_folded`]), so `K W` is stored block by block with node columns (about 1.5 times
+//! fewer numbers than `K`) and `K` never is; the product is `y = (K W) x + C x`. Group-constant data
+//! (`A 1_g`, exact) use the same split: `K (W 1_g)`, accumulated while the blocks are built, plus the
+//! group sums of `C`.
 //!
 //! Accuracy: `A - (H W + C) = (K - H) W`, of relative size about [`HOptions::tolerance`].
-//! Cost: `7 n_e` columns of `K` (about `3.5 n` for P2), `C` about `400` entries per row for the
-//! default quadrature options.
+//! Cost: `7 n_e` columns of `K` (about `3.5 n` for P2) enter ACA; `C` holds about 375 entries per
+//! row for the default quadrature options (measured on the icosphere).
 //!
 //! Tested by: `crates/bem/tests/bem/hmatrix.rs` (`h_matvec_matches_the_dense_single_and_double_layer`,
 //! `exact_entries_equal_the_dense_assembly`).
 
 use super::{cluster::ClusterTree, SECONDS_PER_KERNEL_EVALUATION};
-use super::{HBudget, HEstimate, HMatrix, HMatrixError, HOptions, HStats, HStructure};
+use super::{HBudget, HEstimate, HMatrix, HMatrixError, HOptions, HStats, HStructure, SparseRows};
 use crate::integrate::{element_moments, NodeSingularRules, OffRule, TargetLocation};
 use crate::kernel::{Kernel, Source, Target};
 use crate::solver::LinearOperator;
@@ -93,13 +96,9 @@ pub struct CollocationStats {
 pub struct CollocationOperator {
     n: usize,
     far: HMatrix,
-    /// Per regular point: its element and `w_q N_a(y_q)` for the element's local nodes.
-    point_element: Vec<u32>,
-    point_weights: Vec<[f64; 6]>,
-    elements: Vec<[usize; 6]>,
-    groups: Vec<usize>,
     n_groups: usize,
-    nodes_per_element: usize,
+    /// `group_far[g]`: `H W 1_g`, the far part of the group column.
+    group_far: Vec<Vec<f64>>,
     row_start: Vec<usize>,
     near_cols: Vec<u32>,
     near_vals: Vec<f64>,
@@ -137,6 +136,28 @@ fn points(space: &BoundarySpace) -> Points {
     }
 }
 
+/// `W`: row `q` (a regular point of element `e`) holds `w_q N_a(y_q)` in column `dof(e, a)`.
+fn weights(space: &BoundarySpace) -> SparseRows {
+    let nb = space.order().nodes();
+    let mut w = SparseRows {
+        ncols: space.n_dofs(),
+        row_start: vec![0],
+        cols: Vec::new(),
+        vals: Vec::new(),
+    };
+    for (e, elem) in space.prepared().iter().enumerate() {
+        let dofs = &space.elements()[e];
+        for q in elem.regular_points() {
+            for a in 0..nb {
+                w.cols.push(dofs[a] as u32);
+                w.vals.push(q.w * q.n[a]);
+            }
+            w.row_start.push(w.cols.len());
+        }
+    }
+    w
+}
+
 /// Call `near(e)` for every element whose rule for node `x` is not the regular one.
 fn near_elements(
     space: &BoundarySpace,
@@ -162,16 +183,18 @@ impl CollocationOperator {
     ) -> Result<CollocationEstimate, HMatrixError> {
         let p = points(space);
         let structure = HStructure::new(&p.nodes, &p.quad, opts)?;
-        Ok(Self::estimate_with(space, &p, &structure, opts))
+        let w = weights(space);
+        Ok(Self::estimate_with(space, &p, &structure, &w, opts))
     }
 
     fn estimate_with(
         space: &BoundarySpace,
         p: &Points,
         structure: &HStructure,
+        w: &SparseRows,
         opts: &HOptions,
     ) -> CollocationEstimate {
-        let far = structure.estimate(opts);
+        let far = structure.estimate_folded(opts, w);
         let etree = ClusterTree::new(&p.centres, 16);
         let near_pairs: u64 = p
             .nodes
@@ -196,8 +219,8 @@ impl CollocationOperator {
         let quad_points = p.quad.len() as u64;
         let bytes = far.bytes()
             + near_entries * BYTES_PER_NEAR_ENTRY
-            + quad_points * (8 * 6 + 4 + 2 * 24)
-            + n * (8 * (1 + space.n_groups() as u64) + 24);
+            + quad_points * (2 * 24)
+            + n * (8 * (1 + 2 * space.n_groups() as u64) + 24);
         CollocationEstimate {
             unknowns: space.n_dofs(),
             far,
@@ -219,7 +242,8 @@ impl CollocationOperator {
         let t0 = Instant::now();
         let p = points(space);
         let structure = HStructure::new(&p.nodes, &p.quad, opts)?;
-        let est = Self::estimate_with(space, &p, &structure, opts);
+        let w = weights(space);
+        let est = Self::estimate_with(space, &p, &structure, &w, opts);
         est.check(budget)?;
         let n = space.n_dofs();
         let targets: Vec<Target> = (0..n)
@@ -235,25 +259,32 @@ impl CollocationOperator {
             .collect();
         let entry = |i: usize, q: usize| kernel.eval(&targets[i], &sources[q]);
         let near_budget = est.bytes - est.far.bytes();
-        let far = HMatrix::new(
+        // W 1_g over the regular points: the probes whose products give the exact group columns.
+        let probes: Vec<Vec<f64>> = (0..space.n_groups())
+            .map(|g| {
+                space
+                    .prepared()
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(e, elem)| {
+                        let on = space.groups()[e] == g;
+                        elem.regular_points()
+                            .iter()
+                            .map(move |q| if on { q.w } else { 0.0 })
+                    })
+                    .collect()
+            })
+            .collect();
+        let (far, group_far) = HMatrix::new_folded(
             &structure,
             &entry,
             opts,
             budget.max_bytes.saturating_sub(near_budget),
+            &w,
+            &probes,
         )?;
+        drop(w);
         let nb = space.order().nodes();
-        let mut point_element = Vec::with_capacity(sources.len());
-        let mut point_weights = Vec::with_capacity(sources.len());
-        for (e, elem) in space.prepared().iter().enumerate() {
-            for q in elem.regular_points() {
-                point_element.push(e as u32);
-                let mut w = [0.0; 6];
-                for a in 0..nb {
-                    w[a] = q.w * q.n[a];
-                }
-                point_weights.push(w);
-            }
-        }
         // The near correction, row by row.
         let etree = ClusterTree::new(&p.centres, 16);
         let rules = NodeSingularRules::new(space.order(), space.quadrature());
@@ -336,17 +367,12 @@ impl CollocationOperator {
         let far_stats = far.stats();
         let bytes = far_stats.bytes()
             + near_cols.len() as u64 * BYTES_PER_NEAR_ENTRY
-            + point_weights.len() as u64 * (8 * 6 + 4)
-            + (n as u64) * 8 * (2 + ng as u64);
+            + (n as u64) * 8 * (1 + 2 * ng as u64);
         Ok(Self {
             n,
             far,
-            point_element,
-            point_weights,
-            elements: space.elements().to_vec(),
-            groups: space.groups().to_vec(),
             n_groups: ng,
-            nodes_per_element: nb,
+            group_far,
             row_start,
             near_cols,
             near_vals,
@@ -371,33 +397,13 @@ impl CollocationOperator {
         &self.leaves
     }
 
-    fn weighted(&self, local: impl Fn(usize) -> [f64; 6] + Sync) -> Vec<f64> {
-        let nb = self.nodes_per_element;
-        self.point_element
-            .par_iter()
-            .zip(&self.point_weights)
-            .map(|(&e, w)| {
-                let u = local(e as usize);
-                (0..nb).map(|a| w[a] * u[a]).sum()
-            })
-            .collect()
-    }
-
     /// `A 1_g`: the operator applied to the indicator of element group `g` (exact for data constant on
     /// the group), or `None` for a group the space does not have.
     pub fn group_column(&self, g: usize) -> Option<Vec<f64>> {
         if g >= self.n_groups {
             return None;
         }
-        let t = self.weighted(|e| {
-            if self.groups[e] == g {
-                [1.0; 6]
-            } else {
-                [0.0; 6]
-            }
-        });
-        let mut y = vec![0.0; self.n];
-        self.far.apply(&t, &mut y);
+        let mut y = self.group_far[g].clone();
         for (yi, c) in y.iter_mut().zip(&self.group_near[g]) {
             *yi += c;
         }
@@ -413,15 +419,7 @@ impl LinearOperator for CollocationOperator {
         self.n
     }
     fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let t = self.weighted(|e| {
-            let d = &self.elements[e];
-            let mut u = [0.0; 6];
-            for a in 0..self.nodes_per_element {
-                u[a] = x[d[a]];
-            }
-            u
-        });
-        self.far.apply(&t, y);
+        self.far.apply(x, y);
         y.par_iter_mut().enumerate().for_each(|(i, yi)| {
             let (s, e) = (self.row_start[i], self.row_start[i + 1]);
             let mut acc = 0.0;

@@ -7,7 +7,8 @@
 //! QR/SVD recompression), this module ([`HMatrix`]: assembly in parallel over blocks and the parallel
 //! matrix-vector product), and [`collocation`] (the collocation operators of [`crate::space`] as
 //! `K W + C`: the point kernel between collocation nodes and regular quadrature points, compressed
-//! here, times the sparse weight matrix `W`, plus the sparse near-field correction `C`) with
+//! here block by block together with the sparse weight matrix `W` ([`HMatrix::new_folded`]), plus
+//! the sparse near-field correction `C`) with
 //! [`neumann`] (the exterior Neumann problem solved by preconditioned GMRES on them).
 //!
 //! Accuracy: every admissible block `B` is approximated to `|B - U V^T|_F <= tol |B|_F` (ACA's
@@ -173,6 +174,46 @@ impl HEstimate {
     }
 }
 
+/// A sparse matrix by rows (CSR): row `r` holds `vals[k]` in column `cols[k]` for
+/// `k in row_start[r]..row_start[r + 1]`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SparseRows {
+    /// Columns of the matrix.
+    pub ncols: usize,
+    /// Row offsets (length rows + 1).
+    pub row_start: Vec<usize>,
+    /// Column of each entry.
+    pub cols: Vec<u32>,
+    /// Value of each entry.
+    pub vals: Vec<f64>,
+}
+
+impl SparseRows {
+    /// Rows.
+    pub fn nrows(&self) -> usize {
+        self.row_start.len().saturating_sub(1)
+    }
+    /// The entries `(column, value)` of row `r`.
+    pub fn row(&self, r: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let (a, b) = (self.row_start[r], self.row_start[r + 1]);
+        self.cols[a..b]
+            .iter()
+            .zip(&self.vals[a..b])
+            .map(|(&c, &v)| (c as usize, v))
+    }
+}
+
+/// The columns of `fold` that the rows `order[start..end]` reach, sorted.
+fn folded_columns(fold: &SparseRows, rows: &[usize]) -> Vec<u32> {
+    let mut c: Vec<u32> = rows
+        .iter()
+        .flat_map(|&q| fold.row(q).map(|(j, _)| j as u32))
+        .collect();
+    c.sort_unstable();
+    c.dedup();
+    c
+}
+
 /// Measured facts of a built H-matrix.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HStats {
@@ -210,7 +251,9 @@ enum BlockData {
 #[derive(Debug, Clone)]
 struct Block {
     rows: (usize, usize),
+    /// A range of the column tree order, or (folded) the original column indices.
     cols: (usize, usize),
+    col_index: Option<Vec<u32>>,
     data: BlockData,
 }
 
@@ -222,6 +265,7 @@ pub struct HMatrix {
     row_order: Vec<usize>,
     col_order: Vec<usize>,
     blocks: Vec<Block>,
+    folded: bool,
     stats: HStats,
 }
 
@@ -252,6 +296,30 @@ impl HStructure {
 
     /// The estimate of [`HEstimate`] for this structure.
     pub fn estimate(&self, opts: &HOptions) -> HEstimate {
+        self.estimate_with(opts, None)
+    }
+
+    /// The estimate for the product `H W` stored folded ([`HMatrix::new_folded`]): the column side of
+    /// every block counts the columns of `W` its points reach.
+    pub fn estimate_folded(&self, opts: &HOptions, fold: &SparseRows) -> HEstimate {
+        self.estimate_with(opts, Some(fold))
+    }
+
+    fn estimate_with(&self, opts: &HOptions, fold: Option<&SparseRows>) -> HEstimate {
+        let reach: Vec<u64> = match fold {
+            Some(w) => self
+                .cols
+                .clusters()
+                .par_iter()
+                .map(|c| folded_columns(w, &self.cols.order()[c.start..c.end]).len() as u64)
+                .collect(),
+            None => self
+                .cols
+                .clusters()
+                .iter()
+                .map(|c| c.len() as u64)
+                .collect(),
+        };
         let mut e = HEstimate {
             dense_entries: 0,
             low_rank_entries: 0,
@@ -262,12 +330,13 @@ impl HStructure {
                 self.rows.cluster(b.row).len() as u64,
                 self.cols.cluster(b.col).len() as u64,
             );
+            let stored = reach[b.col];
             if b.admissible {
                 let k = (opts.rank_estimate as u64).min(m.min(n));
-                e.low_rank_entries += k * (m + n);
+                e.low_rank_entries += k * (m + stored);
                 e.kernel_evaluations += (k + 1) * (m + n);
             } else {
-                e.dense_entries += m * n;
+                e.dense_entries += m * stored;
                 e.kernel_evaluations += m * n;
             }
         }
@@ -285,9 +354,57 @@ impl HMatrix {
         opts: &HOptions,
         max_bytes: u64,
     ) -> Result<Self, HMatrixError> {
+        Self::build(structure, entry, opts, max_bytes, None, &[]).map(|(h, _)| h)
+    }
+
+    /// Build `H W` for the sparse `W` (`H`'s columns are `W`'s rows), each block multiplied by `W`
+    /// as soon as it is built, so that `H` itself is never stored: a dense block `D` becomes `D W_s`,
+    /// a low-rank block `U V^T` becomes `U (W_s^T V)^T`, with `W_s` the rows of `W` of the block's
+    /// column cluster (restricted to the columns they reach). The products `H p` of the `probes`
+    /// (vectors over `H`'s columns) are accumulated on the way and returned beside the matrix.
+    pub fn new_folded(
+        structure: &HStructure,
+        entry: &(dyn Fn(usize, usize) -> f64 + Sync),
+        opts: &HOptions,
+        max_bytes: u64,
+        fold: &SparseRows,
+        probes: &[Vec<f64>],
+    ) -> Result<(Self, Vec<Vec<f64>>), HMatrixError> {
+        if fold.nrows() != structure.cols.len() {
+            return Err(BemError::Length {
+                what: "rows of the folded sparse matrix",
+                expected: structure.cols.len(),
+                actual: fold.nrows(),
+            }
+            .into());
+        }
+        for p in probes {
+            if p.len() != structure.cols.len() {
+                return Err(BemError::Length {
+                    what: "probe vector",
+                    expected: structure.cols.len(),
+                    actual: p.len(),
+                }
+                .into());
+            }
+        }
+        Self::build(structure, entry, opts, max_bytes, Some(fold), probes)
+    }
+
+    fn build(
+        structure: &HStructure,
+        entry: &(dyn Fn(usize, usize) -> f64 + Sync),
+        opts: &HOptions,
+        max_bytes: u64,
+        fold: Option<&SparseRows>,
+        probes: &[Vec<f64>],
+    ) -> Result<(Self, Vec<Vec<f64>>), HMatrixError> {
         opts.check()?;
-        let (nrows, ncols) = (structure.rows.len(), structure.cols.len());
-        let est = structure.estimate(opts);
+        let (nrows, ncols) = (
+            structure.rows.len(),
+            fold.map_or(structure.cols.len(), |w| w.ncols),
+        );
+        let est = structure.estimate_with(opts, fold);
         if est.bytes() > max_bytes {
             return Err(HMatrixError::TooLarge {
                 unknowns: nrows,
@@ -300,7 +417,7 @@ impl HMatrix {
         let col_order = structure.cols.order().to_vec();
         let counted = AtomicU64::new(0);
         let over = AtomicBool::new(false);
-        let blocks: Vec<Option<Block>> = structure
+        let built: Vec<Option<(Block, Vec<Vec<f64>>)>> = structure
             .leaves
             .par_iter()
             .map(|b| {
@@ -316,10 +433,43 @@ impl HMatrix {
                 } else {
                     None
                 };
-                let data = match low {
+                let mut data = match low {
                     Some(lr) => BlockData::LowRank(lr),
                     None => BlockData::Dense(Mat::from_fn(m, n, local)),
                 };
+                // Probe products on the unfolded block.
+                let probe_out: Vec<Vec<f64>> = probes
+                    .iter()
+                    .map(|p| {
+                        let x = Mat::from_fn(n, 1, |c, _| p[col_order[s.start + c]]);
+                        let y = match &data {
+                            BlockData::Dense(d) => d * &x,
+                            BlockData::LowRank(lr) => &lr.u * (lr.v.transpose() * &x),
+                        };
+                        (0..m).map(|a| y[(a, 0)]).collect()
+                    })
+                    .collect();
+                let mut col_index = None;
+                if let Some(w) = fold {
+                    let pts = &col_order[s.start..s.end];
+                    let reach = folded_columns(w, pts);
+                    let mut ws = Mat::<f64>::zeros(n, reach.len());
+                    for (c, &q) in pts.iter().enumerate() {
+                        for (j, v) in w.row(q) {
+                            if let Ok(k) = reach.binary_search(&(j as u32)) {
+                                ws[(c, k)] += v;
+                            }
+                        }
+                    }
+                    data = match data {
+                        BlockData::Dense(d) => BlockData::Dense(&d * &ws),
+                        BlockData::LowRank(lr) => BlockData::LowRank(LowRank {
+                            v: ws.transpose() * &lr.v,
+                            u: lr.u,
+                        }),
+                    };
+                    col_index = Some(reach);
+                }
                 let len = match &data {
                     BlockData::Dense(d) => d.nrows() * d.ncols(),
                     BlockData::LowRank(lr) => lr.len(),
@@ -327,11 +477,15 @@ impl HMatrix {
                 if counted.fetch_add(8 * len, Ordering::Relaxed) + 8 * len > max_bytes {
                     over.store(true, Ordering::Relaxed);
                 }
-                Some(Block {
-                    rows: (t.start, t.end),
-                    cols: (s.start, s.end),
-                    data,
-                })
+                Some((
+                    Block {
+                        rows: (t.start, t.end),
+                        cols: (s.start, s.end),
+                        col_index,
+                        data,
+                    },
+                    probe_out,
+                ))
             })
             .collect();
         if over.load(Ordering::Relaxed) {
@@ -342,7 +496,16 @@ impl HMatrix {
                 limit: max_bytes,
             });
         }
-        let blocks: Vec<Block> = blocks.into_iter().flatten().collect();
+        let mut probe_results = vec![vec![0.0; nrows]; probes.len()];
+        let mut blocks = Vec::with_capacity(built.len());
+        for (block, outs) in built.into_iter().flatten() {
+            for (res, out) in probe_results.iter_mut().zip(outs) {
+                for (a, v) in out.into_iter().enumerate() {
+                    res[row_order[block.rows.0 + a]] += v;
+                }
+            }
+            blocks.push(block);
+        }
         let mut stats = HStats::default();
         let mut rank_sum = 0usize;
         for b in &blocks {
@@ -360,14 +523,18 @@ impl HMatrix {
             }
         }
         stats.mean_rank = rank_sum as f64 / stats.low_rank_blocks.max(1) as f64;
-        Ok(Self {
-            nrows,
-            ncols,
-            row_order,
-            col_order,
-            blocks,
-            stats,
-        })
+        Ok((
+            Self {
+                nrows,
+                ncols,
+                row_order,
+                col_order,
+                blocks,
+                folded: fold.is_some(),
+                stats,
+            },
+            probe_results,
+        ))
     }
 
     /// Measured sizes and ranks.
@@ -375,7 +542,8 @@ impl HMatrix {
         self.stats
     }
 
-    /// `y += H x` in tree order (`xp`, `yp` permuted), for `ncol` columns stored column-major.
+    /// `H x` with the rows in tree order, for `ncol` columns stored column-major; `xp` is in the
+    /// column tree order, or for a folded matrix in the original order.
     fn apply_permuted(&self, xp: &[f64], ncol: usize) -> Vec<f64> {
         let (nr, nc) = (self.nrows, self.ncols);
         self.blocks
@@ -385,8 +553,20 @@ impl HMatrix {
                 |mut acc, b| {
                     let (r0, r1) = b.rows;
                     let (c0, c1) = b.cols;
-                    let x =
-                        MatRef::from_column_major_slice_with_stride(&xp[c0..], c1 - c0, ncol, nc);
+                    let gathered;
+                    let x = match &b.col_index {
+                        Some(idx) => {
+                            gathered =
+                                Mat::from_fn(idx.len(), ncol, |k, c| xp[c * nc + idx[k] as usize]);
+                            gathered.as_ref()
+                        }
+                        None => MatRef::from_column_major_slice_with_stride(
+                            &xp[c0..],
+                            c1 - c0,
+                            ncol,
+                            nc,
+                        ),
+                    };
                     let y = MatMut::from_column_major_slice_with_stride_mut(
                         &mut acc[r0..],
                         r1 - r0,
@@ -434,8 +614,12 @@ impl LinearOperator for HMatrix {
         self.ncols
     }
     fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let xp: Vec<f64> = self.col_order.iter().map(|&j| x[j]).collect();
-        let yp = self.apply_permuted(&xp, 1);
+        let yp = if self.folded {
+            self.apply_permuted(x, 1)
+        } else {
+            let xp: Vec<f64> = self.col_order.iter().map(|&j| x[j]).collect();
+            self.apply_permuted(&xp, 1)
+        };
         for (k, &i) in self.row_order.iter().enumerate() {
             y[i] = yp[k];
         }
@@ -444,8 +628,14 @@ impl LinearOperator for HMatrix {
         let ncol = x.ncols();
         let mut xp = vec![0.0; self.ncols * ncol];
         for c in 0..ncol {
-            for (k, &j) in self.col_order.iter().enumerate() {
-                xp[c * self.ncols + k] = x[(j, c)];
+            if self.folded {
+                for k in 0..self.ncols {
+                    xp[c * self.ncols + k] = x[(k, c)];
+                }
+            } else {
+                for (k, &j) in self.col_order.iter().enumerate() {
+                    xp[c * self.ncols + k] = x[(j, c)];
+                }
             }
         }
         let yp = self.apply_permuted(&xp, ncol);

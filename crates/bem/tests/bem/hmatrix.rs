@@ -80,10 +80,11 @@ fn h_matvec_matches_the_dense_single_and_double_layer() {
             }
             .unwrap();
             let stats = h.stats();
-            // The far part is compressed: fewer entries than the dense n x 7 n_e point matrix
-            // (measured 0.74 at this size and tolerance; the ratio falls as n grows).
+            // The far part, stored folded (`K W` block by block), holds fewer entries than the
+            // n x 7 n_e point matrix (measured 0.49 at this size and tolerance; 1.7 times the dense
+            // n x n here, the ratio falling as n grows).
             assert!(
-                stats.far.compression(n, 7 * s.elements().len()) < 0.8,
+                stats.far.compression(n, 7 * s.elements().len()) < 0.6,
                 "{name} {stats:?}"
             );
             let mut worst: f64 = 0.0;
