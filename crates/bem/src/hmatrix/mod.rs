@@ -3,7 +3,7 @@
 //!
 //! The phases, one module each: [`cluster`] (the cluster tree of each point set by bounding-box
 //! bisection), [`block`] (the block tree under strong admissibility `min(diam) <= eta dist`),
-//! [`aca`] (adaptive cross approximation of each admissible block to a relative tolerance, with
+//! [`mod@aca`] (adaptive cross approximation of each admissible block to a relative tolerance, with
 //! QR/SVD recompression), this module ([`HMatrix`]: assembly in parallel over blocks and the parallel
 //! matrix-vector product), and [`collocation`] (the collocation operators of [`crate::space`] as
 //! `K W + C`: the point kernel between collocation nodes and regular quadrature points, compressed
@@ -16,7 +16,7 @@
 //! product's relative error is of order `tol` times the ratio of `|A|_F |x|` to `|A x|`.
 //!
 //! Memory and time are estimated from the block tree before anything is allocated
-//! ([`HMatrix::estimate`]), and a size beyond [`HBudget`] is refused with [`HMatrixError::TooLarge`]
+//! ([`HStructure::estimate`]), and a size beyond [`HBudget`] is refused with [`HMatrixError::TooLarge`]
 //! or [`HMatrixError::TooSlow`]; the bytes are counted again while the blocks are built, so a rank
 //! the estimate underrated still stops at the limit.
 //!
