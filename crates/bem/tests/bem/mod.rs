@@ -5,4 +5,5 @@ mod axisymmetric_modes;
 mod axisymmetric_stokes;
 mod axisymmetric_stokes_field;
 mod exact;
+mod hmatrix;
 mod rim;
