@@ -7,3 +7,11 @@
 //! pair `(R, Theta)` is itself a Markov process; its backward Kolmogorov and Fokker-Planck equations
 //! give the mean first-passage time and the stationary density that the Langevin ensembles are
 //! checked against. The model, its generator and its accuracy are stated in `docs/brownian.md`.
+
+pub mod drift;
+pub mod error;
+pub mod model;
+
+pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
+pub use error::BrownianError;
+pub use model::{BrownianModel, Diffusion};

@@ -1,0 +1,64 @@
+use janus_brownian::{BrownianError, BrownianModel, Drift, SelfPropulsion, SolverDrift, ZeroDrift};
+use janus_particle::{Configuration, SeriesSolver, VelocitySolver};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
+
+#[test]
+fn the_series_drift_is_the_seam_value() {
+    // Random particles and positions over R in [1.01, 20], Theta in [0, pi]: the drift is the
+    // seam's series value to the last bit.
+    let mut rng = ChaCha8Rng::seed_from_u64(25);
+    for _ in 0..40 {
+        let chi = rng.random_range(-0.9..0.9);
+        let beta = rng.random_range(-1.0..2.0);
+        let alpha = rng.random_range(-3.0..3.0);
+        let u0 = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+        let r = rng.random_range(1.01..20.0);
+        let theta = rng.random_range(0.0..std::f64::consts::PI);
+        let model = BrownianModel::new(chi, beta, alpha, u0, 10.0).unwrap();
+        let drift = SolverDrift::series(&model).unwrap();
+        let solver = SeriesSolver::new(chi).unwrap();
+        let config = Configuration::particle(chi, beta, u0)
+            .unwrap()
+            .at(alpha, r, theta)
+            .unwrap();
+        let want = solver.velocity_value(&config).unwrap();
+        assert_eq!(drift.velocity(r, theta).unwrap(), want);
+    }
+}
+
+#[test]
+fn the_drift_clamps_below_r_min() {
+    let model = BrownianModel::new(0.0, 0.5, 2.0, 1.0, 10.0).unwrap();
+    let drift = SolverDrift::series(&model).unwrap();
+    let at_min = drift.velocity(1.01, 0.7).unwrap();
+    for r in [0.5, 1.0, 1.005, 1.01] {
+        assert_eq!(drift.velocity(r, 0.7).unwrap(), at_min, "r = {r}");
+    }
+    assert_ne!(drift.velocity(1.02, 0.7).unwrap(), at_min);
+    let low = SolverDrift::series(&model)
+        .unwrap()
+        .with_r_min(1.005)
+        .unwrap();
+    assert_ne!(low.velocity(1.0, 0.7).unwrap(), at_min);
+    assert!(SolverDrift::series(&model)
+        .unwrap()
+        .with_r_min(1.0)
+        .is_err());
+    let other = Arc::new(SeriesSolver::new(0.3).unwrap());
+    assert!(matches!(
+        SolverDrift::new(other, &model),
+        Err(BrownianError::ChiMismatch { .. })
+    ));
+}
+
+#[test]
+fn self_propulsion_points_along_the_axis() {
+    let drift = SelfPropulsion::new(-2.0).unwrap();
+    let v = drift.velocity(3.0, std::f64::consts::FRAC_PI_2).unwrap();
+    assert!((v.u_r).abs() < 1e-15 && v.u_phi == -2.0 && v.omega_z == 0.0);
+    let z = ZeroDrift.velocity(1.5, 1.0).unwrap();
+    assert_eq!((z.u_r, z.u_phi, z.omega_z), (0.0, 0.0, 0.0));
+    assert!(SelfPropulsion::new(f64::NAN).is_err());
+}
