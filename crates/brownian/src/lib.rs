@@ -15,3 +15,11 @@ pub mod model;
 pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
 pub use error::BrownianError;
 pub use model::{BrownianModel, Diffusion};
+pub mod ensemble;
+pub mod integrator;
+
+pub use ensemble::{
+    EnsembleOptions, EnsembleRun, EnsembleStats, HistogramSpec, MeanEstimate, Start, TimeSample,
+    WalkerRecord, WalkerSet,
+};
+pub use integrator::{Domain, Integrator, ParticleState, Scheme, StepOutcome};
