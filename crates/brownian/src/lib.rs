@@ -9,17 +9,16 @@
 //! checked against. The model, its generator and its accuracy are stated in `docs/brownian.md`.
 
 pub mod drift;
+pub mod ensemble;
 pub mod error;
+pub mod integrator;
 pub mod model;
 
 pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
-pub use error::BrownianError;
-pub use model::{BrownianModel, Diffusion};
-pub mod ensemble;
-pub mod integrator;
-
 pub use ensemble::{
     EnsembleOptions, EnsembleRun, EnsembleStats, HistogramSpec, MeanEstimate, Start, TimeSample,
     WalkerRecord, WalkerSet,
 };
+pub use error::BrownianError;
 pub use integrator::{Domain, Integrator, ParticleState, Scheme, StepOutcome};
+pub use model::{BrownianModel, Diffusion};
