@@ -265,9 +265,15 @@ impl EnsembleOptions {
         self.steps / self.sample_every
     }
 
+    /// The steps of the whole ensemble, `walkers * steps` (saturating): the work a caller checks
+    /// against its time limit (each step is one drift call with Euler, two with Heun).
+    pub fn total_steps(&self) -> u64 {
+        self.walkers.saturating_mul(self.steps)
+    }
+
     /// The bytes the records of `n` walkers take at most.
     pub fn record_bytes(&self, n: u64) -> u64 {
-        let per_walker = 64 + 16 * self.samples();
+        let per_walker = self.samples().saturating_mul(16).saturating_add(64);
         n.saturating_mul(per_walker)
     }
 }

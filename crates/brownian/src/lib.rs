@@ -13,6 +13,7 @@ pub mod ensemble;
 pub mod error;
 pub mod integrator;
 pub mod model;
+pub mod trajectory;
 
 pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
 pub use ensemble::{
@@ -22,3 +23,4 @@ pub use ensemble::{
 pub use error::BrownianError;
 pub use integrator::{Domain, Integrator, ParticleState, Scheme, StepOutcome};
 pub use model::{BrownianModel, Diffusion};
+pub use trajectory::{trajectory, Trajectory, TrajectoryPoint};

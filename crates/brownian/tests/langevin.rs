@@ -8,4 +8,5 @@ mod langevin {
     pub mod ensemble;
     pub mod integrator;
     pub mod model;
+    pub mod trajectory;
 }

@@ -209,6 +209,12 @@ fn the_ensemble_checks_its_arguments() {
         EnsembleRun::run(&integ, &big, &WalkerSet::All),
         Err(BrownianError::TooLarge { .. })
     ));
+    let huge = EnsembleOptions::new(1 << 40, 1, u64::MAX, 1, start).unwrap();
+    assert_eq!(huge.total_steps(), u64::MAX);
+    assert!(matches!(
+        EnsembleRun::run(&integ, &huge, &WalkerSet::All),
+        Err(BrownianError::TooLarge { .. })
+    ));
     for text in ["0/3", "4/3", "a/b", "3", ""] {
         assert!(WalkerSet::parse(text).is_err(), "{text}");
     }
