@@ -38,6 +38,37 @@ pub struct Trajectory {
     pub exit_step: Option<u64>,
 }
 
+/// One CSV row of a trajectory: `t,r,theta,x,y,z,dx,dy,dz`.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+struct TrajectoryRow {
+    t: f64,
+    r: f64,
+    theta: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+    dx: f64,
+    dy: f64,
+    dz: f64,
+}
+
+impl Trajectory {
+    /// The points as a CSV table with the header `t,r,theta,x,y,z,dx,dy,dz`.
+    pub fn csv(&self) -> String {
+        janus_core::csv_table::records_to_string(self.points.iter().map(|p| TrajectoryRow {
+            t: p.t,
+            r: p.r,
+            theta: p.theta,
+            x: p.x[0],
+            y: p.x[1],
+            z: p.x[2],
+            dx: p.d[0],
+            dy: p.d[1],
+            dz: p.d[2],
+        }))
+    }
+}
+
 /// Integrate `steps` steps (>= 1) from `start`, keeping every `every`-th state (`1 <= every <=
 /// steps`, at most [`MAX_POINTS`] points), drawing from stream 0 of `seed`.
 pub fn trajectory<D: Drift>(

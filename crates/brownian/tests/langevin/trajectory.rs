@@ -50,6 +50,21 @@ fn a_trajectory_is_walker_zero() {
             .all(|p| p.r >= 1.0 && p.theta >= 0.0 && p.theta <= 3.2));
     }
     assert!(found_exit, "no path reached R_out: the exit is not checked");
+    let path = trajectory(
+        &integ,
+        ParticleState::from_polar(r0, theta0).unwrap(),
+        seed,
+        10,
+        5,
+    )
+    .unwrap();
+    let csv = path.csv();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "t,r,theta,x,y,z,dx,dy,dz");
+    assert_eq!(lines.len(), path.points.len() + 1);
+    let cells: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
+    assert_eq!(cells[..2], [0.0, r0]);
+    assert!((cells[2] - theta0).abs() < 1e-15);
 }
 
 #[test]
