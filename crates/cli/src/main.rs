@@ -69,6 +69,9 @@ enum Command {
     /// Trajectories, fixed points, phase portraits and state diagrams (paper Eq. 1, Figs. 3-6).
     #[command(subcommand)]
     Dynamics(commands::dynamics::DynamicsCommand),
+    /// A noisy particle next to the source: Langevin trajectories and ensembles.
+    #[command(subcommand)]
+    Brownian(commands::brownian::BrownianCommand),
     /// Studies: truncation accuracy, hard cases (CSV, markdown and PNG into a folder).
     #[command(subcommand)]
     Study(commands::study::StudyCommand),
@@ -90,6 +93,7 @@ fn main() -> ExitCode {
         Command::Mesh(cmd) => commands::mesh::run(cmd),
         Command::Bem(cmd) => commands::bem::run(cmd),
         Command::Dynamics(cmd) => commands::dynamics::run(cmd),
+        Command::Brownian(cmd) => commands::brownian::run(cmd),
         Command::Study(cmd) => commands::study::run(cmd),
         Command::Validate(args) => commands::validate::run(args),
         Command::Field(args) => commands::field::run(args),

@@ -2,6 +2,7 @@
 
 pub mod bem;
 pub mod bem_flow;
+pub mod brownian;
 pub mod dynamics;
 pub mod field;
 pub mod merge;

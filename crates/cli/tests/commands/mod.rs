@@ -1,6 +1,7 @@
 //! Subcommands run end to end.
 
 mod bem;
+mod brownian;
 mod checks_first;
 mod concurrent;
 mod field;
