@@ -8,6 +8,22 @@
 //! give the mean first-passage time and the stationary density that the Langevin ensembles are
 //! checked against. The model, its generator and its accuracy are stated in `docs/brownian.md`.
 
+pub mod drift;
+pub mod ensemble;
+pub mod error;
+pub mod integrator;
 pub mod kolmogorov;
+pub mod model;
 pub mod stationary;
+pub mod trajectory;
 pub mod velocity_table;
+
+pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
+pub use ensemble::{
+    EnsembleOptions, EnsembleRun, EnsembleStats, HistogramSpec, MeanEstimate, Start, TimeSample,
+    WalkerRecord, WalkerSet,
+};
+pub use error::BrownianError;
+pub use integrator::{Domain, Integrator, ParticleState, Scheme, StepOutcome};
+pub use model::{BrownianModel, Diffusion};
+pub use trajectory::{trajectory, Trajectory, TrajectoryPoint};
