@@ -15,14 +15,19 @@
 //!   budget is not certified (and the series is not defined at `R <= 1`), so within `r_min - 1` of
 //!   contact the drift is the one at `r_min` with the same Theta (a frozen-velocity layer, settable
 //!   down to any `r_min > 1`).
+//! - [`VelocityTable`]: the certified Chebyshev table of one particle (`velocity_table.rs`, error
+//!   bound <= 1e-9 of the row scale, ~1 us per value against ~5 us for the series), frozen below its
+//!   own `r_min` in the same way.
 //! - [`ZeroDrift`]: no velocity (pure diffusion).
 //! - [`SelfPropulsion`]: `U = u0 d-hat`, `Omega = 0`: the free active Brownian particle.
 //!
 //! Tested by: `crates/brownian/tests/langevin/drift.rs` (`the_series_drift_is_the_seam_value`,
-//! `the_drift_clamps_below_r_min`, `self_propulsion_points_along_the_axis`).
+//! `the_drift_clamps_below_r_min`, `self_propulsion_points_along_the_axis`,
+//! `the_table_drift_is_the_series_drift`).
 
 use crate::error::{finite, BrownianError};
 use crate::model::BrownianModel;
+use crate::velocity_table::VelocityTable;
 use janus_core::PlanarVelocity;
 use janus_particle::{Configuration, SeriesSolver, VelocitySolver};
 use std::ops::Deref;
@@ -120,6 +125,14 @@ where
         let config = self.particle.at(self.alpha, r.max(self.r_min), theta)?;
         let v = self.solver.velocity_value(&config)?;
         checked(v, r, theta)
+    }
+}
+
+impl Drift for VelocityTable {
+    fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, BrownianError> {
+        let r_min = self.options().r_min;
+        let [u_r, u_phi, omega_z] = VelocityTable::velocity(self, r.max(r_min), theta)?.velocity;
+        checked(PlanarVelocity::new(u_r, u_phi, omega_z), r, theta)
     }
 }
 

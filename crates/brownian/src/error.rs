@@ -41,6 +41,9 @@ pub enum BrownianError {
         /// The solver's chi.
         solver: f64,
     },
+    /// The certified velocity table refused a point.
+    #[error(transparent)]
+    VelocityTable(#[from] crate::velocity_table::VelocityTableError),
     /// The drift returned a non-finite velocity.
     #[error("the drift is not finite at R = {r}, Theta = {theta}")]
     NonFiniteDrift {

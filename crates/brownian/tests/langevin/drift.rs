@@ -62,3 +62,34 @@ fn self_propulsion_points_along_the_axis() {
     assert_eq!((z.u_r, z.u_phi, z.omega_z), (0.0, 0.0, 0.0));
     assert!(SelfPropulsion::new(f64::NAN).is_err());
 }
+
+#[test]
+fn the_table_drift_is_the_series_drift() {
+    // The certified table as a drift: within its bound of the series drift (both frozen below
+    // R = 1.01) over random positions of one particle, the bound itself below 1e-9 of the scale.
+    let model = BrownianModel::new(0.4, -0.5, 2.0, 1.0, 10.0).unwrap();
+    let series = SolverDrift::series(&model).unwrap();
+    let table = janus_brownian::velocity_table::VelocityTable::build(
+        0.4,
+        -0.5,
+        2.0,
+        1.0,
+        janus_brownian::velocity_table::TableOptions::default(),
+    )
+    .unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(26);
+    for _ in 0..200 {
+        let r = 1.0 + 10f64.powf(rng.random_range(-3.0..2.0));
+        let theta = rng.random_range(0.0..std::f64::consts::PI);
+        let want = series.velocity(r, theta).unwrap();
+        let got = Drift::velocity(&table, r, theta).unwrap();
+        let scale = want.u_r.abs().max(want.u_phi.abs()).max(want.omega_z.abs()).max(0.01);
+        for (g, w) in [
+            (got.u_r, want.u_r),
+            (got.u_phi, want.u_phi),
+            (got.omega_z, want.omega_z),
+        ] {
+            assert!((g - w).abs() <= 1e-9 * scale, "R = {r}, Theta = {theta}: {g} vs {w}");
+        }
+    }
+}
