@@ -74,7 +74,8 @@ pub enum StudyCommand {
     /// The Laplace BEM's concentration on lines approaching the surface against the series, level 2
     /// (--quick: 1) (docs/fields.md).
     ConcentrationLines(QuickArgs),
-    /// The 3D mesh routes alone (the cap flux in the 3D mesh's own solve) on a random box of 200
+    /// The 3D mesh routes alone (the cap flux in the 3D mesh's own solve, --cap-flux mesh|rim) on a
+    /// random box of 200
     /// configurations (--quick: 6, Eq. 3 at level 2) against the axisymmetric route
     /// (docs/bem-laplace.md).
     MeshBox(MeshBoxArgs),
@@ -219,6 +220,7 @@ fn validate_study(cmd: &StudyCommand) -> Result<(&OutputFolder, Study)> {
             if let Some(routes) = &a.routes {
                 opts.routes = routes.iter().map(|&r| r.into()).collect();
             }
+            opts.cap_flux = a.cap_flux.into();
             (&a.out.out, Study::MeshBox(opts))
         }
         C::FreeRimGrading(a) => {

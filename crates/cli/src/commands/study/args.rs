@@ -242,6 +242,29 @@ pub struct MeshBoxArgs {
     /// The mesh routes, comma-separated (default: eq3,resistance,full; --quick: eq3).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub routes: Option<Vec<MeshBoxRoute>>,
+    /// Where the 3D mesh takes the cap flux from: `mesh` (per-cap constants in the mesh's solve) or
+    /// `rim` (the rim's known singular part subtracted, the rest on the mesh); both are the 3D method
+    /// alone.
+    #[arg(long, value_enum, default_value = "mesh")]
+    pub cap_flux: MeshBoxCapFlux,
+}
+
+/// The cap-flux source of `mesh-box` (the triangulated method alone; the meridian is not offered).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MeshBoxCapFlux {
+    /// Per-cap constants solved with the singular part on the 3D mesh.
+    Mesh,
+    /// The rim's known singular part subtracted and added exactly, the remainder on the 3D mesh.
+    Rim,
+}
+
+impl From<MeshBoxCapFlux> for janus_particle::CapFluxSource {
+    fn from(c: MeshBoxCapFlux) -> Self {
+        match c {
+            MeshBoxCapFlux::Mesh => Self::Mesh,
+            MeshBoxCapFlux::Rim => Self::Rim,
+        }
+    }
 }
 
 /// A 3D mesh route of `mesh-box`.
