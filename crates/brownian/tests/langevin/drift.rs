@@ -83,13 +83,21 @@ fn the_table_drift_is_the_series_drift() {
         let theta = rng.random_range(0.0..std::f64::consts::PI);
         let want = series.velocity(r, theta).unwrap();
         let got = Drift::velocity(&table, r, theta).unwrap();
-        let scale = want.u_r.abs().max(want.u_phi.abs()).max(want.omega_z.abs()).max(0.01);
+        let scale = want
+            .u_r
+            .abs()
+            .max(want.u_phi.abs())
+            .max(want.omega_z.abs())
+            .max(0.01);
         for (g, w) in [
             (got.u_r, want.u_r),
             (got.u_phi, want.u_phi),
             (got.omega_z, want.omega_z),
         ] {
-            assert!((g - w).abs() <= 1e-9 * scale, "R = {r}, Theta = {theta}: {g} vs {w}");
+            assert!(
+                (g - w).abs() <= 1e-9 * scale,
+                "R = {r}, Theta = {theta}: {g} vs {w}"
+            );
         }
     }
 }
