@@ -18,16 +18,23 @@
 //! - [`VelocityTable`]: the certified Chebyshev table of one particle (`velocity_table.rs`, error
 //!   bound <= 1e-9 of the row scale, ~1 us per value against ~5 us for the series), frozen below its
 //!   own `r_min` in the same way.
+//! - [`JanusDrift`]: the model's particle by the series or by its table, chosen at run time (the
+//!   command line's `--drift series|table`).
+//! - [`Planar`]: any [`Drift`] as the Fokker-Planck side's [`PlanarDrift`], the same velocities
+//!   (frozen below `r_min` as the drift is), so that the backward Kolmogorov and Fokker-Planck
+//!   solves and the Langevin ensemble see one model down to contact.
 //! - [`ZeroDrift`]: no velocity (pure diffusion).
 //! - [`SelfPropulsion`]: `U = u0 d-hat`, `Omega = 0`: the free active Brownian particle.
 //!
 //! Tested by: `crates/brownian/tests/langevin/drift.rs` (`the_series_drift_is_the_seam_value`,
 //! `the_drift_clamps_below_r_min`, `self_propulsion_points_along_the_axis`,
-//! `the_table_drift_is_the_series_drift`).
+//! `the_table_drift_is_the_series_drift` (also through [`JanusDrift::table`] and [`Planar`]),
+//! `the_janus_drift_is_its_parts`).
 
 use crate::error::{finite, BrownianError};
+use crate::kolmogorov::{DriftFailure, PlanarDrift};
 use crate::model::BrownianModel;
-use crate::velocity_table::VelocityTable;
+use crate::velocity_table::{TableOptions, VelocityTable};
 use janus_core::PlanarVelocity;
 use janus_particle::{Configuration, SeriesSolver, VelocitySolver};
 use std::ops::Deref;
@@ -133,6 +140,60 @@ impl Drift for VelocityTable {
         let r_min = self.options().r_min;
         let [u_r, u_phi, omega_z] = VelocityTable::velocity(self, r.max(r_min), theta)?.velocity;
         checked(PlanarVelocity::new(u_r, u_phi, omega_z), r, theta)
+    }
+}
+
+/// The model's particle driven by the analytic series or by its certified table (both frozen below
+/// their `r_min`, 1.01 by default): the choice of the command line's `--drift`.
+#[derive(Debug, Clone)]
+pub enum JanusDrift {
+    /// The series at its default truncation ([`SolverDrift::series`]).
+    Series(SolverDrift<Arc<SeriesSolver>>),
+    /// The certified Chebyshev table ([`VelocityTable`]).
+    Table(Arc<VelocityTable>),
+}
+
+impl JanusDrift {
+    /// The series drift of the model's particle.
+    pub fn series(model: &BrownianModel) -> Result<Self, BrownianError> {
+        Ok(Self::Series(SolverDrift::series(model)?))
+    }
+
+    /// The table of the model's particle, built with `options` (about 11 s at the default on 2
+    /// cores: 46 080 series calls).
+    pub fn table(model: &BrownianModel, options: TableOptions) -> Result<Self, BrownianError> {
+        let p = model.params();
+        let table = VelocityTable::build(p.chi(), p.beta(), model.alpha(), p.u0(), options)?;
+        Ok(Self::Table(Arc::new(table)))
+    }
+
+    /// `"series"` or `"table"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Series(_) => "series",
+            Self::Table(_) => "table",
+        }
+    }
+}
+
+impl Drift for JanusDrift {
+    fn velocity(&self, r: f64, theta: f64) -> Result<PlanarVelocity, BrownianError> {
+        match self {
+            Self::Series(d) => d.velocity(r, theta),
+            Self::Table(t) => Drift::velocity(&**t, r, theta),
+        }
+    }
+}
+
+/// A Langevin [`Drift`] as the Fokker-Planck side's [`PlanarDrift`]: `(U_R, U_phi, Omega_z)` at
+/// `(R, Theta)`, the same numbers (frozen below the drift's `r_min`, so defined down to contact).
+#[derive(Debug, Clone, Copy)]
+pub struct Planar<D>(pub D);
+
+impl<D: Drift> PlanarDrift for Planar<D> {
+    fn planar_velocity(&self, r: f64, theta: f64) -> Result<[f64; 3], DriftFailure> {
+        let v = self.0.velocity(r, theta)?;
+        Ok([v.u_r, v.u_phi, v.omega_z])
     }
 }
 

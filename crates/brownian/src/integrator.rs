@@ -198,6 +198,11 @@ impl<D: Drift> Integrator<D> {
         self.dt
     }
 
+    /// The drift.
+    pub fn drift(&self) -> &D {
+        &self.drift
+    }
+
     /// The domain.
     pub fn domain(&self) -> Domain {
         self.domain

@@ -18,7 +18,9 @@ pub mod stationary;
 pub mod trajectory;
 pub mod velocity_table;
 
-pub use drift::{Drift, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R};
+pub use drift::{
+    Drift, JanusDrift, Planar, SelfPropulsion, SolverDrift, ZeroDrift, CERTIFIED_MIN_R,
+};
 pub use ensemble::{
     EnsembleOptions, EnsembleRun, EnsembleStats, HistogramSpec, MeanEstimate, Start, TimeSample,
     WalkerRecord, WalkerSet,

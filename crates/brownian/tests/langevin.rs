@@ -4,6 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] functions
 
 mod langevin {
+    pub mod agreement;
     pub mod drift;
     pub mod ensemble;
     pub mod integrator;

@@ -1,4 +1,7 @@
-use janus_brownian::{BrownianError, BrownianModel, Drift, SelfPropulsion, SolverDrift, ZeroDrift};
+use janus_brownian::kolmogorov::PlanarDrift;
+use janus_brownian::{
+    BrownianError, BrownianModel, Drift, JanusDrift, Planar, SelfPropulsion, SolverDrift, ZeroDrift,
+};
 use janus_particle::{Configuration, SeriesSolver, VelocitySolver};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -69,27 +72,58 @@ fn the_table_drift_is_the_series_drift() {
     // R = 1.01) over random positions of one particle, the bound itself below 1e-9 of the scale.
     let model = BrownianModel::new(0.4, -0.5, 2.0, 1.0, 10.0).unwrap();
     let series = SolverDrift::series(&model).unwrap();
-    let table = janus_brownian::velocity_table::VelocityTable::build(
-        0.4,
-        -0.5,
-        2.0,
-        1.0,
+    let table = JanusDrift::table(
+        &model,
         janus_brownian::velocity_table::TableOptions::default(),
     )
     .unwrap();
+    assert_eq!(table.name(), "table");
     let mut rng = ChaCha8Rng::seed_from_u64(26);
     for _ in 0..200 {
         let r = 1.0 + 10f64.powf(rng.random_range(-3.0..2.0));
         let theta = rng.random_range(0.0..std::f64::consts::PI);
         let want = series.velocity(r, theta).unwrap();
-        let got = Drift::velocity(&table, r, theta).unwrap();
-        let scale = want.u_r.abs().max(want.u_phi.abs()).max(want.omega_z.abs()).max(0.01);
+        let got = table.velocity(r, theta).unwrap();
+        let planar = Planar(&table).planar_velocity(r, theta).unwrap();
+        assert_eq!(planar, [got.u_r, got.u_phi, got.omega_z]);
+        let scale = want
+            .u_r
+            .abs()
+            .max(want.u_phi.abs())
+            .max(want.omega_z.abs())
+            .max(0.01);
         for (g, w) in [
             (got.u_r, want.u_r),
             (got.u_phi, want.u_phi),
             (got.omega_z, want.omega_z),
         ] {
-            assert!((g - w).abs() <= 1e-9 * scale, "R = {r}, Theta = {theta}: {g} vs {w}");
+            assert!(
+                (g - w).abs() <= 1e-9 * scale,
+                "R = {r}, Theta = {theta}: {g} vs {w}"
+            );
         }
     }
+}
+
+#[test]
+fn the_janus_drift_is_its_parts() {
+    // The series choice is the series drift to the last bit, frozen below 1.01 as it is, and the
+    // planar view gives the same three numbers down to contact.
+    let model = BrownianModel::new(-0.3, 1.5, -2.0, -1.0, 3.0).unwrap();
+    let series = SolverDrift::series(&model).unwrap();
+    let janus = JanusDrift::series(&model).unwrap();
+    assert_eq!(janus.name(), "series");
+    let mut rng = ChaCha8Rng::seed_from_u64(27);
+    for _ in 0..40 {
+        let r = rng.random_range(1.0..6.0);
+        let theta = rng.random_range(0.0..std::f64::consts::PI);
+        let want = series.velocity(r, theta).unwrap();
+        assert_eq!(janus.velocity(r, theta).unwrap(), want);
+        let planar = Planar(&janus).planar_velocity(r, theta).unwrap();
+        assert_eq!(planar, [want.u_r, want.u_phi, want.omega_z]);
+    }
+    assert_eq!(
+        janus.velocity(1.0, 2.0).unwrap(),
+        series.velocity(1.01, 2.0).unwrap()
+    );
 }
