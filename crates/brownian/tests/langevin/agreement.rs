@@ -84,15 +84,15 @@ fn check(name: &str, c: &Case, max_relative_stderr: f64) {
 #[test]
 fn the_ensemble_mfpt_is_the_kolmogorov_tau_in_the_fig7a_trap() {
     // Fig. 5c/7a: chi = 0, beta = 10, alpha = -10, U0 = 1 (stable node R = 3.861, Theta = pi),
-    // Pe = 1, from the node to R_out = 5 (a nearer exit than the figure's 8: a cheaper run).
+    // Pe = 1, from the node to the figure's R_out = 8 (tau = 9.68).
     let c = Case {
         particle: [0.0, 10.0, -10.0, 1.0],
         pe: 1.0,
         r0: 3.861,
         theta0: std::f64::consts::PI,
-        r_out: 5.0,
+        r_out: 8.0,
         walkers: 4000,
-        dt: 5e-3,
+        dt: 1e-2,
         degree: 12,
     };
     check("Fig. 7a trap, Pe = 1", &c, 0.03);
@@ -100,11 +100,11 @@ fn the_ensemble_mfpt_is_the_kolmogorov_tau_in_the_fig7a_trap() {
 
 #[test]
 fn the_ensemble_mfpt_is_the_kolmogorov_tau_for_an_unbalanced_particle() {
-    // chi = 0.4 (the rim off the equator), beta = -0.5, alpha = 2, U0 = 1 at Pe = 2, from R0 = 2,
-    // Theta0 = 1 to R_out = 4: the drift in R and in Theta both matter.
+    // chi = 0.4 (the rim off the equator), beta = -0.5, alpha = 2, U0 = 1 at Pe = 1, from R0 = 2,
+    // Theta0 = 1 to R_out = 4: tau = 2.74, 43 % above free diffusion's 1.92 (the drift matters).
     let c = Case {
         particle: [0.4, -0.5, 2.0, 1.0],
-        pe: 2.0,
+        pe: 1.0,
         r0: 2.0,
         theta0: 1.0,
         r_out: 4.0,
@@ -112,5 +112,5 @@ fn the_ensemble_mfpt_is_the_kolmogorov_tau_for_an_unbalanced_particle() {
         dt: 5e-3,
         degree: 12,
     };
-    check("chi = 0.4, Pe = 2", &c, 0.03);
+    check("chi = 0.4, Pe = 1", &c, 0.03);
 }
