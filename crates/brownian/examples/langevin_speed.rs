@@ -1,12 +1,13 @@
-//! Steps per second of the Langevin integrator, one thread: the zero drift, self-propulsion and
-//! the series drift (Heun: two velocity calls per step; Euler: one), next to a source with a
-//! reflecting contact and an absorbing sphere.
+//! Steps per second of the Langevin integrator, one thread: the zero drift, self-propulsion, the
+//! series drift and the certified table's drift (Heun: two velocity calls per step; Euler: one),
+//! next to a source with a reflecting contact and an absorbing sphere; and the table's build time.
 //!
 //! Run: `cargo run -p janus-brownian --example langevin_speed` (the dev profile is opt-level 3).
 
+use janus_brownian::velocity_table::TableOptions;
 use janus_brownian::{
-    BrownianError, BrownianModel, Diffusion, Domain, Drift, Integrator, ParticleState, Scheme,
-    SelfPropulsion, SolverDrift, StepOutcome, ZeroDrift,
+    BrownianError, BrownianModel, Diffusion, Domain, Drift, Integrator, JanusDrift, ParticleState,
+    Scheme, SelfPropulsion, SolverDrift, StepOutcome, ZeroDrift,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -60,6 +61,13 @@ fn cpu_seconds() -> f64 {
 fn main() -> Result<(), BrownianError> {
     let model = BrownianModel::new(0.3, 0.5, 1.5, -1.0, 20.0)?;
     let diffusion = model.diffusion();
+    let (t0, c0) = (Instant::now(), cpu_seconds());
+    let table = JanusDrift::table(&model, TableOptions::default())?;
+    println!(
+        "table build (chi 0.3, beta 0.5, alpha 1.5): {:.1} s wall, {:.1} s CPU (all threads)",
+        t0.elapsed().as_secs_f64(),
+        cpu_seconds() - c0
+    );
     for scheme in [Scheme::Euler, Scheme::Heun] {
         rate("zero drift", ZeroDrift, diffusion, scheme, 10_000_000)?;
         rate(
@@ -75,6 +83,13 @@ fn main() -> Result<(), BrownianError> {
             diffusion,
             scheme,
             100_000,
+        )?;
+        rate(
+            "table (chi 0.3, beta 0.5, alpha 1.5)",
+            &table,
+            diffusion,
+            scheme,
+            2_000_000,
         )?;
     }
     Ok(())
