@@ -277,3 +277,55 @@ fn brownian_stationary_writes_its_csv_once() {
         radial
     );
 }
+
+#[test]
+fn brownian_auto_drift_takes_the_table_for_a_long_run() {
+    // 300 walkers x 10^6 Heun steps by the time limit: 6 10^8 velocity calls by the estimate, above
+    // the break-even 3 10^6 per thread on up to 200 threads, so `auto` builds the table (the walkers
+    // escape within t = 1, so the run itself is short), and the
+    // numbers are the library's run with the table to the last bit.
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = vec!["brownian", "ensemble", "--walkers", "300", "--json"];
+    args.extend(with(&PARTICLE, "--t-max", "10000"));
+    let o = janus(dir.path(), &args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["drift"], "table");
+    let model = BrownianModel::new(0.2, 0.5, 1.5, -1.0, 5.0).unwrap();
+    let table = janus_brownian::JanusDrift::table(
+        &model,
+        janus_brownian::velocity_table::TableOptions::default(),
+    )
+    .unwrap();
+    let integ = Integrator::new(
+        table,
+        model.diffusion(),
+        0.01,
+        Scheme::Heun,
+        Domain::source(Some(2.5)).unwrap(),
+    )
+    .unwrap();
+    let start = Start::Point {
+        r0: 2.0,
+        theta0: 0.5,
+    };
+    let options = EnsembleOptions::new(300, 7, 1_000_000, 1_000_000, start).unwrap();
+    let run = EnsembleRun::run(&integ, &options, &WalkerSet::All).unwrap();
+    let s = EnsembleStats::new(&run).unwrap();
+    assert_eq!(s.escaped, 300);
+    let mfpt = s.mfpt.unwrap();
+    assert_eq!(
+        v["mfpt_mean"].as_f64().unwrap().to_bits(),
+        mfpt.mean.to_bits()
+    );
+    assert_eq!(
+        v["mfpt_stderr"].as_f64().unwrap().to_bits(),
+        mfpt.stderr.to_bits()
+    );
+    // The short run of the first test takes the series.
+    let mut args = vec!["brownian", "ensemble", "--walkers", "300", "--json"];
+    args.extend(PARTICLE);
+    let o = janus(dir.path(), &args);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["drift"], "series");
+}
