@@ -368,6 +368,15 @@ impl EnsembleRun {
                 });
             }
         }
+        if let Some(r_wall) = domain.r_wall() {
+            if hi > r_wall {
+                return Err(BrownianError::InvalidParameter {
+                    name: "r0",
+                    value: hi,
+                    reason: "must be <= the reflecting outer radius",
+                });
+            }
+        }
         let range = set.range(options.walkers);
         let bytes = options.record_bytes(range.end - range.start);
         if bytes > options.record_limit {

@@ -35,12 +35,16 @@
 //!   (D_t dt))` that the path crossed between them (one uniform drawn from the walker's stream,
 //!   only where that probability exceeds e^-40). Without the bridge, monitoring at the grid times
 //!   overestimates exit times by O(sqrt(dt)); with it the error is O(dt) (Gobet, Stoch. Proc.
-//!   Appl. 87, 2000).
+//!   Appl. 87, 2000);
+//! - or a reflecting outer sphere `R = R_wall` ([`Domain::shell`], the domain of the stationary
+//!   density): a step that ends at `R > R_wall` is mirrored to `2 R_wall - R` (then at contact, if
+//!   below 1), the Heun predictor too.
 //!
 //! Tested by: `crates/brownian/tests/langevin/integrator.rs` (`rotation_alone_decorrelates_as_exp_minus_2_dr_t`,
 //! `the_free_active_particle_has_the_exact_msd`, `a_step_preserves_the_norm_and_reflects_at_contact`,
-//! `the_integrator_checks_its_arguments`) and `crates/brownian/tests/langevin/ensemble.rs`
-//! (`pure_diffusion_mfpt_is_the_closed_form`).
+//! `the_integrator_checks_its_arguments`), `crates/brownian/tests/langevin/ensemble.rs`
+//! (`pure_diffusion_mfpt_is_the_closed_form`) and `crates/brownian/tests/langevin/agreement.rs`
+//! (`the_occupancy_is_the_stationary_density`: the outer wall).
 
 use crate::drift::Drift;
 use crate::error::{positive, BrownianError};
@@ -95,11 +99,12 @@ pub enum Scheme {
 }
 
 /// Where a walker lives: a reflecting contact sphere `R = 1` (or none) and an absorbing sphere
-/// `R = R_out` (or none).
+/// `R = R_out` or a reflecting one `R = R_wall` (or neither).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Domain {
     contact: bool,
     r_out: Option<f64>,
+    r_wall: Option<f64>,
 }
 
 impl Domain {
@@ -108,6 +113,7 @@ impl Domain {
         Self {
             contact: false,
             r_out: None,
+            r_wall: None,
         }
     }
 
@@ -126,7 +132,31 @@ impl Domain {
         Ok(Self {
             contact: true,
             r_out,
+            r_wall: None,
         })
+    }
+
+    /// Between two reflecting spheres: contact `R = 1` and `r_wall` (finite, > 1): a step ending
+    /// at `R > r_wall` is mirrored to `2 r_wall - R` (the domain of the stationary density,
+    /// `crate::stationary`).
+    pub fn shell(r_wall: f64) -> Result<Self, BrownianError> {
+        if !(r_wall.is_finite() && r_wall > 1.0) {
+            return Err(BrownianError::InvalidParameter {
+                name: "r_wall",
+                value: r_wall,
+                reason: "must be finite and > 1",
+            });
+        }
+        Ok(Self {
+            contact: true,
+            r_out: None,
+            r_wall: Some(r_wall),
+        })
+    }
+
+    /// The reflecting outer radius, if any.
+    pub fn r_wall(&self) -> Option<f64> {
+        self.r_wall
     }
 
     /// Whether contact `R = 1` reflects.
@@ -283,8 +313,20 @@ impl<D: Drift> Integrator<D> {
         Ok((u, w))
     }
 
-    /// `x` mirrored to `R = 2 - R` when the contact wall reflects and `R < 1`.
+    /// `x` mirrored to `R = 2 - R` when the contact wall reflects and `R < 1`, and to
+    /// `2 r_wall - R` when an outer wall reflects and `R > r_wall`.
     fn reflected(&self, x: Vec3) -> Vec3 {
+        let x = match self.domain.r_wall {
+            Some(w) => {
+                let r = norm(x);
+                if r > w {
+                    scale(x, (2.0 * w - r) / r)
+                } else {
+                    x
+                }
+            }
+            None => x,
+        };
         if !self.domain.contact {
             return x;
         }
