@@ -18,7 +18,7 @@
 //!   `density.csv` (`r,theta,density,density_err`) and `radial.csv` (`r,radial_density,radial_err`).
 //!
 //! `--drift auto|series|table` (default `auto`): the series (about 5 us per velocity call) or the
-//! certified table (about 1 us per call after a build of about 12 s); `auto` takes the table when
+//! certified table (0.3 us per call measured, after a build of 2-12 s); `auto` takes the table when
 //! the run's estimated velocity calls per thread make it the cheaper one (above about 3 10^6 calls per
 //! thread), else the series. Both are frozen below R = 1.01, so every command sees one model down to
 //! contact.
@@ -42,11 +42,12 @@ use std::process::ExitCode;
 /// machines away from contact, up to 70 us at R / a in 1.01-1.1).
 const SECONDS_PER_CALL: f64 = 5e-6;
 
-/// Seconds per table velocity call assumed by the time limit (measured 0.8-1.1 us on a loaded
-/// machine, `docs/brownian.md`).
+/// Seconds per table velocity call assumed by the time limit, with the step's own cost (measured
+/// 0.28 us per call and 0.2-0.3 us per step, one thread, `docs/brownian.md` "Speed").
 const TABLE_SECONDS_PER_CALL: f64 = 1e-6;
 
-/// Seconds to build the table (measured 11 s on 2 busy cores: 46 080 series calls).
+/// Seconds to build the table, an upper estimate (measured 1.7-4.7 s on 2 cores under load, 11 s on
+/// busier ones: 46 080 series calls).
 const TABLE_BUILD_SECONDS: f64 = 12.0;
 
 /// Flops per second assumed for the dense LU of the Fokker-Planck solves (faer, one core, pessimistic).
@@ -81,7 +82,7 @@ pub enum DriftArg {
     Auto,
     /// The analytic series (about 5 us per call).
     Series,
-    /// The certified Chebyshev table (about 1 us per call, built first in about 12 s).
+    /// The certified Chebyshev table (0.3 us per call measured, built first in 2-12 s).
     Table,
 }
 
