@@ -36,11 +36,16 @@
 //! difference by 10-100x away from the rim; within 0.1 of it the two cuts' errors are comparable, the
 //! fine one measured at up to 1.7 times the difference).
 //!
+//! The source part depends on the body's shape and the singularity's position only: one
+//! [`AllModesJanus::source`] serves the fields of every `chi` and `alpha` at that position
+//! ([`AllModesJanus::field`], the same numbers as [`AllModesJanus::solve`]); `janus bem concentration`
+//! (its default `--method axisymmetric`, [`crate::batch`]) keeps the last one.
+//!
 //! Accuracy and cost: docs/fields.md, "Every azimuthal mode".
 //!
 //! Tested by: `crates/particle/tests/all_modes/mod.rs` (`surface_concentration_matches_the_series_
 //! over_a_random_box`: against SI Eq. A9, with too few modes failing; `spheroid_point_source_matches_
-//! the_separable_image`; `bad_inputs_are_typed_errors`), `crates/bem/tests/bem/axisymmetric_modes.rs`
+//! the_separable_image`; `bad_inputs_are_typed_errors`; `a_shared_source_gives_the_solved_field`), `crates/bem/tests/bem/axisymmetric_modes.rs`
 //! (the solver against the sphere's closed forms).
 
 use crate::error::ParticleError;
@@ -184,6 +189,10 @@ impl AllModesJanus {
     pub fn setup_s(&self) -> f64 {
         self.setup_s
     }
+    /// Unknowns of the cap-flux part's fine cut (mode 0).
+    pub fn flux_unknowns(&self) -> usize {
+        self.flux[1].op.panels().len()
+    }
 
     /// `C'_flux` and `dC'_flux/dt` at `t` on both cuts (coarse, fine); `emitting` picks the side at
     /// the rim.
@@ -245,7 +254,60 @@ impl AllModesJanus {
         theta: f64,
         opts: &AllModesOptions,
     ) -> Result<AllModesField<'_>, ParticleError> {
-        for (name, value) in [("alpha", alpha), ("r", r), ("theta", theta)] {
+        check_finite("alpha", alpha)?;
+        let source = self.source_at(r, theta, opts, alpha != 0.0)?;
+        Ok(AllModesField {
+            janus: self,
+            frame: Frame::new(theta),
+            alpha,
+            source: SourceRef::Owned(source),
+        })
+    }
+
+    /// The unit point source's part at distance `r` and orientation `theta`, every mode on both cuts
+    /// (module doc): it depends on the body's shape and the singularity's position only, not on `chi`
+    /// or `alpha`, so that one solve serves every field of that position ([`AllModesJanus::field`]).
+    pub fn source(
+        &self,
+        r: f64,
+        theta: f64,
+        opts: &AllModesOptions,
+    ) -> Result<AllModesSource, ParticleError> {
+        self.source_at(r, theta, opts, true)
+    }
+
+    /// The field of strength `alpha` on `source` (solved by [`AllModesJanus::source`] on a body of
+    /// the same shape, any balance).
+    pub fn field<'a>(
+        &'a self,
+        alpha: f64,
+        source: &'a AllModesSource,
+    ) -> Result<AllModesField<'a>, ParticleError> {
+        check_finite("alpha", alpha)?;
+        if source.meridian != self.meridian {
+            return Err(ParticleError::InvalidParameter {
+                name: "source body's c",
+                value: source.meridian.c(),
+                reason: "the source was solved on a body of another shape",
+            });
+        }
+        Ok(AllModesField {
+            janus: self,
+            frame: Frame::new(source.theta),
+            alpha,
+            source: SourceRef::Borrowed(source),
+        })
+    }
+
+    /// The source part; its modes solved only if `solve_modes` (else the field of `alpha = 0`).
+    fn source_at(
+        &self,
+        r: f64,
+        theta: f64,
+        opts: &AllModesOptions,
+        solve_modes: bool,
+    ) -> Result<AllModesSource, ParticleError> {
+        for (name, value) in [("r", r), ("theta", theta)] {
             if !value.is_finite() {
                 return Err(ParticleError::InvalidParameter {
                     name,
@@ -279,10 +341,10 @@ impl AllModesJanus {
             });
         }
         let t0 = Instant::now();
-        let (modes, eta_min) = if alpha == 0.0 {
-            (0, f64::INFINITY)
-        } else {
+        let (modes, eta_min) = if solve_modes {
             self.mode_count(source, opts)?
+        } else {
+            (0, f64::INFINITY)
         };
         // Grading toward the foot: the smallest panel about half the gap (in t).
         let gap_t = gap / self.meridian.speed(t_foot);
@@ -302,17 +364,16 @@ impl AllModesJanus {
             ..fine
         };
         let mut cuts = Vec::with_capacity(2);
-        if alpha != 0.0 {
+        if solve_modes {
             for o in [coarse, fine] {
                 let op = AllModesNeumann::new(self.meridian, Panels::new(&[t_break], &o)?, modes)?;
                 let sol = op.point_source(source)?;
                 cuts.push((op, sol));
             }
         }
-        Ok(AllModesField {
-            janus: self,
-            frame: Frame::new(theta),
-            alpha,
+        Ok(AllModesSource {
+            meridian: self.meridian,
+            theta,
             modes,
             eta_min,
             gap,
@@ -381,18 +442,55 @@ impl AllModesJanus {
     }
 }
 
+fn check_finite(name: &'static str, value: f64) -> Result<f64, ParticleError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ParticleError::InvalidParameter {
+            name,
+            value,
+            reason: "must be finite",
+        })
+    }
+}
+
+/// The unit point source's part at one position, every mode on both cuts ([`AllModesJanus::source`]).
+#[derive(Debug)]
+pub struct AllModesSource {
+    meridian: Meridian,
+    theta: f64,
+    modes: usize,
+    eta_min: f64,
+    gap: f64,
+    /// Coarse, fine (empty for the field of `alpha = 0` of [`AllModesJanus::solve`]).
+    cuts: Vec<(AllModesNeumann, ModeSolutions)>,
+    solve_s: f64,
+}
+
+/// A field's source part, its own or shared.
+#[derive(Debug)]
+enum SourceRef<'a> {
+    Owned(AllModesSource),
+    Borrowed(&'a AllModesSource),
+}
+
+impl std::ops::Deref for SourceRef<'_> {
+    type Target = AllModesSource;
+    fn deref(&self) -> &AllModesSource {
+        match self {
+            SourceRef::Owned(s) => s,
+            SourceRef::Borrowed(s) => s,
+        }
+    }
+}
+
 /// One configuration solved for every mode (module doc).
 #[derive(Debug)]
 pub struct AllModesField<'a> {
     janus: &'a AllModesJanus,
     frame: Frame,
     alpha: f64,
-    modes: usize,
-    eta_min: f64,
-    gap: f64,
-    /// Coarse, fine (empty for `alpha = 0`).
-    cuts: Vec<(AllModesNeumann, ModeSolutions)>,
-    solve_s: f64,
+    source: SourceRef<'a>,
 }
 
 /// The surface concentration and its gradient at one point, with their errors.
@@ -409,8 +507,8 @@ pub struct AllModesSurface {
     pub discretization: f64,
 }
 
-impl AllModesField<'_> {
-    /// The highest mode `M` summed.
+impl AllModesSource {
+    /// The highest mode `M` solved.
     pub fn modes(&self) -> usize {
         self.modes
     }
@@ -426,9 +524,32 @@ impl AllModesField<'_> {
     pub fn solve_s(&self) -> f64 {
         self.solve_s
     }
-    /// Unknowns per mode of the fine cut (0 without a singularity).
+    /// Unknowns per mode of the fine cut (0 without the modes).
     pub fn unknowns(&self) -> usize {
         self.cuts.last().map_or(0, |(op, _)| op.panels().len())
+    }
+}
+
+impl AllModesField<'_> {
+    /// The highest mode `M` summed.
+    pub fn modes(&self) -> usize {
+        self.source.modes()
+    }
+    /// The slowest decay rate `eta_min` of the source's modes on the surface.
+    pub fn decay_rate(&self) -> f64 {
+        self.source.decay_rate()
+    }
+    /// The singularity's distance to the surface.
+    pub fn gap(&self) -> f64 {
+        self.source.gap()
+    }
+    /// Seconds to assemble, factor and solve every mode on both cuts.
+    pub fn solve_s(&self) -> f64 {
+        self.source.solve_s()
+    }
+    /// Unknowns per mode of the fine cut (0 without a singularity).
+    pub fn unknowns(&self) -> usize {
+        self.source.unknowns()
     }
 
     /// `C` and `grad_s C` at the surface point `(t, phi)` (module doc: `t = theta_s` on the sphere)
@@ -455,8 +576,9 @@ impl AllModesField<'_> {
         let emitting = t <= j.t_rim;
         let flux = j.flux_at(tc, emitting);
         let psi = phi - PI;
-        let q = (-self.eta_min).exp();
-        let tail = if self.eta_min.is_finite() {
+        let src = &*self.source;
+        let q = (-src.eta_min).exp();
+        let tail = if src.eta_min.is_finite() {
             q / (1.0 - q)
         } else {
             0.0
@@ -465,7 +587,7 @@ impl AllModesField<'_> {
         let mut truncation = 0.0;
         for (k, v) in vals.iter_mut().enumerate() {
             let (mut c, mut dt, mut dphi) = (flux[k].0, flux[k].1, 0.0);
-            if let Some((op, sol)) = self.cuts.get(k) {
+            if let Some((op, sol)) = src.cuts.get(k) {
                 let s = op.sum(sol, tc, psi);
                 c += self.alpha * s.value;
                 dt += self.alpha * s.d_t;
@@ -495,7 +617,7 @@ impl AllModesField<'_> {
             grad: Estimate::estimated(
                 gf,
                 3.0 * grad_disc
-                    + truncation * (self.modes as f64 / rho.max(1e-3) + 1.0 / self.gap)
+                    + truncation * (src.modes as f64 / rho.max(1e-3) + 1.0 / src.gap)
                     + floor * gf.amax(),
             ),
             truncation,

@@ -14,7 +14,8 @@
 //! Meshes (curved P2, exact sphere geometry, rim grading [`BatchOptions::grading`]) are built, assembled
 //! and factored once and kept for every later case that needs them, keyed by the bits of `chi` and the
 //! level; a concentration mesh or a velocity solver whose set-up failed is remembered and its error
-//! shared by the cases that need it ([`BatchError::Shared`]). Concentration cases use the plain mesh of the level. Velocity cases with
+//! shared by the cases that need it ([`BatchError::Shared`]). Concentration cases of
+//! [`ConcentrationMethod::Mesh`] use the plain mesh of the level. Velocity cases with
 //! `R >= 1.5` use the same plain mesh; a near-contact case (`R < 1.5`) gets the mesh one level coarser
 //! refined toward the surface point nearest the singularity ([`NearContact::Batch`]), cached per
 //! `(chi, R, Theta)`. The Stokes routes factor their problem once per Laplace mesh, on a Janus mesh one
@@ -25,9 +26,20 @@
 //! over the three components). `time_s` is the wall-clock time of the row: the solves and evaluations,
 //! plus the meshes, assemblies and factorizations the row was the first to need.
 //!
+//! Concentration method ([`BatchOptions::method`], [`ConcentrationMethod`]): by default every
+//! azimuthal mode on the meridian ([`AllModesJanus`]: the sphere or the spheroid, surface points only;
+//! the cap-flux part set up once per `chi` and kept, every row's point source solved for its modes
+//! `0..=M`; `err_est` the solver's estimate of the row (three times the difference of two cuts, plus the
+//! mode truncation and a rounding floor of `1e-14 |C|`), `dof` the fine cuts' unknowns over every mode
+//! `(M + 1) n_source + n_flux`); or, [`ConcentrationMethod::Mesh`], the 3D mesh below (the sphere,
+//! surface and exterior points). An exterior point asked of the axisymmetric method is refused
+//! ([`BatchError::ExteriorPoint`]). On the spheroid `theta_s` is the meridian parameter `t` of the
+//! surface point `(b sin t cos phi_s, b sin t sin phi_s, c cos t)` ([`crate::all_modes`]).
+//!
 //! Shape ([`BatchOptions::shape`]): the unit sphere, or the equal-volume Janus spheroid
 //! ([`crate::SpheroidJanus`]), on the axisymmetric route only (one set-up of two cuts per
-//! `(A, chi)`, `err_est` their difference plus a rounding floor, `dof` the fine cut's unknowns).
+//! `(A, chi)`, `err_est` their difference plus a rounding floor, `dof` the fine cut's unknowns) and the
+//! concentration's axisymmetric method.
 //!
 //! Velocity cases go through the solver seam ([`crate::seam`]): one [`VelocitySolver`] per chi, built
 //! on first use ([`velocity_solver_with`]; the 3D mesh routes are [`crate::MeshSolver`], whose module
@@ -45,6 +57,7 @@
 pub mod request;
 pub mod table;
 
+use crate::all_modes::{AllModesJanus, AllModesOptions, AllModesSource};
 use crate::error::ParticleError;
 use crate::frame::Frame;
 use crate::seam::{
@@ -88,11 +101,24 @@ pub struct BatchOptions {
     pub shape: JanusShape,
     /// Where the 3D mesh routes solve the cap flux (default: on the meridian).
     pub cap_flux: CapFluxSource,
+    /// How concentration cases are solved (default: every azimuthal mode on the meridian).
+    pub method: ConcentrationMethod,
+}
+
+/// How the concentration cases of a batch are solved (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ConcentrationMethod {
+    /// Every azimuthal mode on the meridian ([`AllModesJanus`]): the sphere or the spheroid, surface
+    /// points only, about 1e-12 against the series.
+    #[default]
+    Axisymmetric,
+    /// The 3D curved-P2 mesh at `level` and `level - 1`: the sphere, surface and exterior points.
+    Mesh,
 }
 
 impl Default for BatchOptions {
-    /// Level 3, grading 2, the axisymmetric route, the sphere, the mesh routes' cap flux on the meridian:
-    /// `janus bem`'s defaults.
+    /// Level 3, grading 2, the axisymmetric route, the sphere, the mesh routes' cap flux on the meridian,
+    /// the concentration's axisymmetric method: `janus bem`'s defaults.
     fn default() -> Self {
         Self {
             level: 3,
@@ -100,6 +126,7 @@ impl Default for BatchOptions {
             route: Route::Axisymmetric,
             shape: JanusShape::Sphere,
             cap_flux: CapFluxSource::Meridian,
+            method: ConcentrationMethod::Axisymmetric,
         }
     }
 }
@@ -209,6 +236,16 @@ pub enum BatchError {
     /// The particle parameters of a full-route case break the contract.
     #[error(transparent)]
     Params(#[from] ParamError),
+    /// An exterior point (`r_p != 1`) asked of the axisymmetric concentration method, which gives
+    /// surface values only.
+    #[error(
+        "r_p = {r_p}: the axisymmetric method gives surface values only (r_p = 1); exterior points \
+         need --method mesh (the sphere)"
+    )]
+    ExteriorPoint {
+        /// The radius given.
+        r_p: f64,
+    },
 }
 
 /// The key of a cached mesh: `chi` and level, and `(R, Theta)` for a near-contact mesh (bit patterns).
@@ -225,6 +262,11 @@ pub struct BemBatch {
     options: BatchOptions,
     meshes: KeyedCache<MeshKey, Result<JanusBem, Arc<ParticleError>>>,
     solvers: KeyedCache<F64Key, Result<Box<dyn VelocitySolver>, Arc<ParticleError>>>,
+    /// The concentration's all-modes solvers, per chi.
+    modes: KeyedCache<F64Key, Result<AllModesJanus, Arc<ParticleError>>>,
+    /// The last point source solved for every mode, keyed by `(R, Theta)` (the same for every chi and
+    /// alpha).
+    last_source: Option<((F64Key, F64Key), AllModesSource)>,
 }
 
 /// The levels of a case: the fine one, and the coarse one for the Richardson estimate.
@@ -308,6 +350,8 @@ impl BemBatch {
             options,
             meshes: KeyedCache::new(),
             solvers: KeyedCache::new(),
+            modes: KeyedCache::new(),
+            last_source: None,
         })
     }
 
@@ -316,8 +360,11 @@ impl BemBatch {
         self.options
     }
 
-    /// The concentration of one case.
+    /// The concentration of one case, by the batch's [`ConcentrationMethod`].
     pub fn concentration(&mut self, case: &ConcentrationCase) -> Result<BatchRow<f64>, BatchError> {
+        if self.options.method == ConcentrationMethod::Axisymmetric {
+            return self.concentration_all_modes(case);
+        }
         if let JanusShape::Spheroid { aspect } = self.options.shape {
             return Err(BatchError::SpheroidUnsupported {
                 aspect,
@@ -347,6 +394,54 @@ impl BemBatch {
         }))
     }
 
+    /// The concentration of one surface case on the all-modes solver of its chi (set up on first use
+    /// and kept); `err_est` the solver's estimate (module doc).
+    fn concentration_all_modes(
+        &mut self,
+        case: &ConcentrationCase,
+    ) -> Result<BatchRow<f64>, BatchError> {
+        let t0 = Instant::now();
+        if case.r_p != 1.0 {
+            return Err(BatchError::ExteriorPoint { r_p: case.r_p });
+        }
+        let shape = self.options.shape;
+        let chi = F64Key::new(case.chi);
+        let janus = self
+            .modes
+            .get_or_insert_with(chi, || {
+                match shape {
+                    JanusShape::Sphere => AllModesJanus::sphere(chi.value()),
+                    JanusShape::Spheroid { aspect } => AllModesJanus::spheroid(aspect, chi.value()),
+                }
+                .map_err(Arc::new)
+            })
+            .as_ref()
+            .map_err(|e| BatchError::Shared(Arc::clone(e)))?;
+        let Singularity { alpha, r, theta } = case.singularity;
+        let opts = AllModesOptions::default();
+        let key = (F64Key::new(r), F64Key::new(theta));
+        let field = if alpha == 0.0 {
+            janus.solve(alpha, r, theta, &opts)?
+        } else {
+            let source = match &mut self.last_source {
+                Some((k, source)) if *k == key => source,
+                slot => {
+                    // The old source is dropped before the new one is solved.
+                    *slot = None;
+                    &mut slot.insert((key, janus.source(r, theta, &opts)?)).1
+                }
+            };
+            janus.field(alpha, source)?
+        };
+        let surface = field.surface(case.theta_s, case.phi_s)?;
+        Ok(BatchRow {
+            value: surface.c.value,
+            dof: (field.modes() + 1) * field.unknowns() + janus.flux_unknowns(),
+            time_s: t0.elapsed().as_secs_f64(),
+            err_est: Some(surface.c.error),
+        })
+    }
+
     /// The velocity of one case, by the batch's route on the solver of the case's chi (set up on
     /// first use and kept: [`velocity_solver_with`]).
     pub fn velocity(
@@ -361,6 +456,7 @@ impl BemBatch {
             route,
             shape,
             cap_flux,
+            ..
         } = self.options;
         if let JanusShape::Spheroid { aspect } = shape {
             if route != Route::Axisymmetric {
@@ -392,6 +488,15 @@ impl BemBatch {
             time_s: t0.elapsed().as_secs_f64(),
             err_est: error.is_finite().then_some(error),
         })
+    }
+
+    /// Estimated bytes of the dense matrices one concentration case of the axisymmetric method holds
+    /// at `R >= 1.5`: the cap-flux part's two cuts (three matrices each, at most 1000 unknowns) and
+    /// the point source's two cuts, a matrix and its LU for each of the 65 modes of 256 unknowns
+    /// (docs/fields.md: `R/a = 1.5` off the axis; nearer contact takes more, up to 2 GiB a cut).
+    pub fn all_modes_memory_estimate() -> u64 {
+        let (modes, n) = (65u64, 256u64);
+        2 * laplace_bytes(1000) + 2 * 2 * modes * 8 * n * n
     }
 
     /// Estimated bytes of the dense matrices one case of balance `chi` holds away from contact: the

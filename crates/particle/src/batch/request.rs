@@ -3,18 +3,21 @@
 //! into [`BatchOptions`], before any mesh is built.
 //!
 //! Defaults: the 3D mesh routes' level 3 and grading 2 ([`BatchOptions::default`], the seam's
-//! [`crate::MeshRouteOptions::default`]); the concentration batch solves on the Eq. 3 meshes. Checks, in
-//! order: a level or grading on the velocity's axisymmetric route (which has no mesh) is refused; an
-//! aspect without the spheroid, the spheroid without an aspect, the spheroid off the velocity's
-//! axisymmetric route and an aspect outside [`ASPECT_RANGE`] are refused; then [`BemBatch::new`]'s
-//! checks of the level and grading. The errors name the settings by their `janus bem` flags. The plan
+//! [`crate::MeshRouteOptions::default`]); the concentration batch by the axisymmetric method (every
+//! azimuthal mode on the meridian, [`ConcentrationMethod::Axisymmetric`]), or with
+//! [`ConcentrationMethod::Mesh`] on the Eq. 3 meshes. Checks, in order: a method for the velocity is
+//! refused; a level or grading on the velocity's axisymmetric route or the concentration's axisymmetric
+//! method (which have no mesh) is refused; an aspect without the spheroid, the spheroid without an
+//! aspect, the spheroid off the velocity's axisymmetric route or the concentration's axisymmetric
+//! method and an aspect outside [`ASPECT_RANGE`] are refused; then [`BemBatch::new`]'s checks of the
+//! level and grading. The errors name the settings by their `janus bem` flags. The plan
 //! carries the memory the batch's rows hold ([`BemBatch::row_memory_estimate`]) so that the caller
 //! can refuse it before any work, and the settings that change the batch's numbers (for a shard's
 //! record).
 //!
 //! Tested by: `crates/particle/tests/batch_table/mod.rs` (`a_request_is_checked_and_completed_before_any_work`).
 
-use super::{BatchError, BatchOptions, BemBatch};
+use super::{BatchError, BatchOptions, BemBatch, ConcentrationMethod};
 use crate::error::ParticleError;
 use crate::seam::{JanusShape, Route, ASPECT_RANGE};
 use thiserror::Error;
@@ -37,8 +40,11 @@ pub struct BatchRequest {
     pub level: Option<u32>,
     /// Rim grading of the 3D mesh (default 2).
     pub grading: Option<f64>,
-    /// The velocity route (the concentration batch solves on the Eq. 3 meshes whatever it says).
+    /// The velocity route (the concentration batch ignores it).
     pub route: Route,
+    /// The concentration method (default [`ConcentrationMethod::Axisymmetric`]; `None` for the
+    /// velocity).
+    pub method: Option<ConcentrationMethod>,
     /// Whether the particle is the equal-volume spheroid of `aspect` (else the unit sphere).
     pub spheroid: bool,
     /// The spheroid's aspect ratio `c / b`.
@@ -55,8 +61,9 @@ pub struct BatchPlan {
     /// What the memory is for, naming the setting that sets it.
     pub memory_what: String,
     /// The settings that change the numbers: `level`, `grading` (`-` on the axisymmetric velocity
-    /// route), `route` (`-` for the concentration) and `shape` (`sphere` or `spheroid A`).
-    pub settings: [(&'static str, String); 4],
+    /// route and the concentration's axisymmetric method), `route` (`-` for the concentration), `shape`
+    /// (`sphere` or `spheroid A`) and `method` (`-` for the velocity).
+    pub settings: [(&'static str, String); 5],
 }
 
 /// A request whose settings contradict each other, or a batch that cannot be set up.
@@ -68,6 +75,15 @@ pub enum RequestError {
          axisymmetric route has no mesh (its accuracy is in err_est)"
     )]
     MeshOptionsWithoutMesh,
+    /// A mesh level or grading on the concentration's axisymmetric method.
+    #[error(
+        "--level and --grading set the 3D mesh of --method mesh; the default axisymmetric method has \
+         no mesh (its accuracy is in err_est)"
+    )]
+    MeshOptionsWithoutMeshMethod,
+    /// A concentration method asked of the velocity.
+    #[error("--method is for `bem concentration`; `bem velocity` chooses its solver with --route")]
+    MethodForVelocity,
     /// An aspect ratio for the sphere.
     #[error(
         "--aspect {aspect} sets the spheroid of --shape spheroid; the default shape is the sphere"
@@ -79,10 +95,10 @@ pub enum RequestError {
     /// The spheroid without its aspect ratio.
     #[error("--shape spheroid needs --aspect (c/b in [1/4, 4])")]
     SpheroidWithoutAspect,
-    /// The spheroid asked of the concentration or of a 3D mesh route.
+    /// The spheroid asked of a 3D mesh route or the concentration's mesh method.
     #[error(
-        "--shape spheroid is for `bem velocity` on the axisymmetric route (the 3D mesh routes and \
-         the concentration batch are sphere-only)"
+        "--shape spheroid is for `bem velocity` on the axisymmetric route and `bem concentration` by \
+         the axisymmetric method (the 3D mesh routes and --method mesh are sphere-only)"
     )]
     SpheroidRoute,
     /// An aspect ratio outside [`ASPECT_RANGE`] (or not a number).
@@ -103,10 +119,22 @@ impl BatchRequest {
     /// Check the request and complete it with the defaults (module doc); nothing is built.
     pub fn plan(&self) -> Result<BatchPlan, RequestError> {
         let velocity = self.quantity == Quantity::Velocity;
-        let axisymmetric = velocity && self.route == Route::Axisymmetric;
-        if axisymmetric && (self.level.is_some() || self.grading.is_some()) {
-            return Err(RequestError::MeshOptionsWithoutMesh);
+        if velocity && self.method.is_some() {
+            return Err(RequestError::MethodForVelocity);
         }
+        let method = self.method.unwrap_or_default();
+        let mesh_options = self.level.is_some() || self.grading.is_some();
+        let axisymmetric = if velocity {
+            if self.route == Route::Axisymmetric && mesh_options {
+                return Err(RequestError::MeshOptionsWithoutMesh);
+            }
+            self.route == Route::Axisymmetric
+        } else {
+            if method == ConcentrationMethod::Axisymmetric && mesh_options {
+                return Err(RequestError::MeshOptionsWithoutMeshMethod);
+            }
+            method == ConcentrationMethod::Axisymmetric
+        };
         let shape = match (self.spheroid, self.aspect) {
             (false, None) => JanusShape::Sphere,
             (false, Some(aspect)) => return Err(RequestError::AspectWithoutSpheroid { aspect }),
@@ -128,10 +156,20 @@ impl BatchRequest {
             grading,
             route: if velocity { self.route } else { Route::Eq3 },
             shape,
+            method,
             ..defaults
         })?;
-        let memory_bytes = batch.row_memory_estimate(0.0)?;
+        let all_modes = !velocity && axisymmetric;
+        let memory_bytes = if all_modes {
+            BemBatch::all_modes_memory_estimate()
+        } else {
+            batch.row_memory_estimate(0.0)?
+        };
         let memory_what = match shape {
+            _ if all_modes => {
+                "the axisymmetric method (its dense meridian operators of every azimuthal mode)"
+                    .to_string()
+            }
             JanusShape::Spheroid { .. } => {
                 "the spheroid's axisymmetric route (its dense meridian Stokes operators)"
                     .to_string()
@@ -158,6 +196,11 @@ impl BatchRequest {
             JanusShape::Sphere => "sphere".to_string(),
             JanusShape::Spheroid { aspect } => format!("spheroid {aspect}"),
         };
+        let method_name = match (velocity, method) {
+            (true, _) => "-",
+            (false, ConcentrationMethod::Axisymmetric) => "axisymmetric",
+            (false, ConcentrationMethod::Mesh) => "mesh",
+        };
         Ok(BatchPlan {
             batch,
             memory_bytes,
@@ -167,6 +210,7 @@ impl BatchRequest {
                 ("grading", grading_name),
                 ("route", route_name),
                 ("shape", shape_name),
+                ("method", method_name.to_string()),
             ],
         })
     }

@@ -198,3 +198,39 @@ fn bad_inputs_are_typed_errors() {
         .iter()
         .all(|v| v.is_finite()));
 }
+
+#[test]
+fn a_shared_source_gives_the_solved_field() {
+    // One source solve serves every chi and alpha: the field of `solve` (the same operations, to
+    // rounding); a source of another shape is refused.
+    let opts = AllModesOptions::default();
+    let a = AllModesJanus::sphere(0.3).unwrap();
+    let b = AllModesJanus::sphere(-0.4).unwrap();
+    let source = a.source(2.5, 1.1, &opts).unwrap();
+    for (janus, alpha) in [(&a, 1.5), (&b, -0.7)] {
+        let shared = janus.field(alpha, &source).unwrap();
+        let own = janus.solve(alpha, 2.5, 1.1, &opts).unwrap();
+        assert_eq!(shared.modes(), own.modes());
+        for (t, phi) in [(0.4, 0.2), (1.9, 4.0), (janus.rim() + 0.01, 2.0)] {
+            let (x, y) = (
+                shared.surface(t, phi).unwrap(),
+                own.surface(t, phi).unwrap(),
+            );
+            assert!(
+                (x.c.value - y.c.value).abs() <= 1e-14 * y.c.value.abs(),
+                "{x:?} {y:?}"
+            );
+            assert!(
+                (x.c.error - y.c.error).abs() <= 1e-6 * y.c.error,
+                "{x:?} {y:?}"
+            );
+        }
+    }
+    let spheroid = AllModesJanus::spheroid(2.0, 0.3).unwrap();
+    let e = spheroid.field(1.0, &source).unwrap_err();
+    assert!(
+        matches!(e, janus_particle::ParticleError::InvalidParameter { .. }),
+        "{e}"
+    );
+    assert!(a.field(f64::NAN, &source).is_err());
+}

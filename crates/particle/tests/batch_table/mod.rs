@@ -1,13 +1,17 @@
 //! The BEM batch's request and table (`janus_particle::batch::{request, table}`): every route's rows
 //! against the series at converged truncation (the spheroid's against the separable reference of
-//! `janus-exact`), failing rows reported by index, the request's checks before any work.
+//! `janus-exact`), the concentration by both methods, failing rows reported by index, the request's
+//! checks before any work.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use janus_core::csv_table::BatchTable;
 use janus_particle::batch::request::{BatchPlan, BatchRequest, Quantity, RequestError};
 use janus_particle::batch::table::{concentration_table, velocity_table, RowIssue};
-use janus_particle::batch::BatchError;
+use janus_particle::batch::{BatchError, ConcentrationMethod};
 use janus_particle::{ParticleError, Route};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::PI;
 
 /// The series velocity of particle `[chi, beta, u0]` for the singularity `(alpha, r, theta)`.
 fn series_velocity(p: [f64; 3], alpha: f64, r: f64, theta: f64) -> janus_series::SeriesVelocity {
@@ -28,8 +32,21 @@ fn request(
         level,
         grading: None,
         route,
+        method: None,
         spheroid: aspect.is_some(),
         aspect,
+    }
+}
+
+/// A concentration request by `method` (the sphere, or the spheroid of `aspect`).
+fn concentration_request(
+    method: ConcentrationMethod,
+    level: Option<u32>,
+    aspect: Option<f64>,
+) -> BatchRequest {
+    BatchRequest {
+        method: Some(method),
+        ..request(Quantity::Concentration, Route::Axisymmetric, level, aspect)
     }
 }
 
@@ -163,7 +180,7 @@ fn stokes_route_rows_match_the_series() {
 
 #[test]
 fn concentration_rows_at_surface_and_exterior_points_match_the_series() {
-    let p = request(Quantity::Concentration, Route::Axisymmetric, Some(2), None)
+    let p = concentration_request(ConcentrationMethod::Mesh, Some(2), None)
         .plan()
         .unwrap();
     let mut batch = p.batch;
@@ -227,15 +244,45 @@ fn a_request_is_checked_and_completed_before_any_work() {
     assert_eq!(p.settings[1], ("grading", "2".to_string()));
     assert_eq!(p.settings[2], ("route", "Eq3".to_string()));
     assert_eq!(p.settings[3], ("shape", "sphere".to_string()));
+    assert_eq!(p.settings[4], ("method", "-".to_string()));
     let p = plan(Route::Axisymmetric, None, Some(2.0));
     assert_eq!(p.settings[0].1, "-");
     assert_eq!(p.settings[3].1, "spheroid 2");
-    // The concentration solves on the Eq. 3 meshes whatever the route.
-    let c = request(Quantity::Concentration, Route::Axisymmetric, Some(1), None)
+    // The concentration's mesh method solves on the Eq. 3 meshes whatever the route.
+    let c = concentration_request(ConcentrationMethod::Mesh, Some(1), None)
         .plan()
         .unwrap();
     assert_eq!(c.batch.options().route, Route::Eq3);
+    assert_eq!(c.batch.options().method, ConcentrationMethod::Mesh);
     assert_eq!(c.settings[2].1, "-");
+    assert_eq!(c.settings[4].1, "mesh");
+    // Its default is the axisymmetric method, for the sphere and the spheroid, without a mesh level.
+    for aspect in [None, Some(0.5)] {
+        let c = request(Quantity::Concentration, Route::Eq3, None, aspect)
+            .plan()
+            .unwrap();
+        assert_eq!(c.batch.options().method, ConcentrationMethod::Axisymmetric);
+        assert_eq!(
+            (&*c.settings[0].1, &*c.settings[1].1, &*c.settings[4].1),
+            ("-", "-", "axisymmetric")
+        );
+        assert!(c.memory_what.contains("axisymmetric method"));
+    }
+    let e = request(Quantity::Concentration, Route::Eq3, Some(2), None)
+        .plan()
+        .unwrap_err();
+    assert!(
+        matches!(e, RequestError::MeshOptionsWithoutMeshMethod),
+        "{e}"
+    );
+    assert!(e.to_string().contains("--method mesh"), "{e}");
+    let e = BatchRequest {
+        method: Some(ConcentrationMethod::Mesh),
+        ..request(Quantity::Velocity, Route::Axisymmetric, None, None)
+    }
+    .plan()
+    .unwrap_err();
+    assert!(matches!(e, RequestError::MethodForVelocity), "{e}");
     // Level 5: the dense matrices of levels 5 and 4 are counted, not built.
     let t0 = std::time::Instant::now();
     let big = plan(Route::Eq3, Some(5), None);
@@ -252,6 +299,7 @@ fn a_request_is_checked_and_completed_before_any_work() {
             level,
             grading: None,
             route,
+            method: None,
             spheroid,
             aspect,
         }
@@ -276,14 +324,14 @@ fn a_request_is_checked_and_completed_before_any_work() {
         assert!(matches!(e, RequestError::Aspect { .. }), "{e}");
         assert!(e.to_string().contains("[1/4, 4]"), "{e}");
     }
-    for (quantity, route) in [
-        (v, Route::Eq3),
-        (Quantity::Concentration, Route::Axisymmetric),
-    ] {
-        let e = bad(quantity, route, None, true, Some(2.0));
-        assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
-        assert!(e.to_string().contains("bem velocity"), "{e}");
-    }
+    let e = bad(v, Route::Eq3, None, true, Some(2.0));
+    assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
+    assert!(e.to_string().contains("bem velocity"), "{e}");
+    let e = concentration_request(ConcentrationMethod::Mesh, None, Some(2.0))
+        .plan()
+        .unwrap_err();
+    assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
+    assert!(e.to_string().contains("--method mesh"), "{e}");
     let e = BatchRequest {
         grading: Some(9.0),
         ..request(v, Route::Eq3, Some(1), None)
@@ -291,4 +339,180 @@ fn a_request_is_checked_and_completed_before_any_work() {
     .plan()
     .unwrap_err();
     assert!(matches!(e, RequestError::Batch(BatchError::Grading { grading }) if grading == 9.0));
+}
+
+/// The concentration table of `rows` (surface points, no `r_p` column) and its data lines' cells.
+fn concentrations(plan: BatchPlan, rows: &[[f64; 6]]) -> (BatchTable<RowIssue>, Vec<Vec<String>>) {
+    let mut batch = plan.batch;
+    let t = concentration_table(&mut batch, rows, false).unwrap();
+    let mut lines = t.csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("chi,alpha,r,theta,theta_s,phi_s,c,err_bound,dof,time_s,err_est")
+    );
+    let cells = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (t, cells)
+}
+
+/// The series' surface concentration (SI Eq. A9, closed forms: error below 1e-13 of |C|).
+fn series_surface_c(row: [f64; 6]) -> f64 {
+    let [chi, alpha, r, theta, theta_s, phi_s] = row;
+    janus_series::concentration::surface_field(
+        janus_series::JanusBalance::new(chi).unwrap(),
+        janus_core::Singularity { alpha, r, theta },
+        theta_s,
+        phi_s,
+        janus_series::Truncation::default(),
+    )
+    .unwrap()
+    .c
+    .value
+}
+
+#[test]
+fn axisymmetric_concentration_rows_match_the_series_off_the_axis() {
+    // The default method on the sphere: random chi, alpha, off-axis Theta, R/a = 1.2 and random in
+    // [1.2, 6], surface points at random and 0.01 either side of the rim. 1e-10 relative (the mesh
+    // method's error at level 3 is ~1e-4), and err_est covers the error.
+    let mut rng = ChaCha8Rng::seed_from_u64(24);
+    let mut rows = Vec::new();
+    for case in 0..4 {
+        let chi = -0.8 + 1.6 * rng.random::<f64>();
+        let alpha = -2.0 + 4.0 * rng.random::<f64>();
+        let r = if case < 2 {
+            1.2
+        } else {
+            1.2 * 5f64.powf(rng.random::<f64>())
+        };
+        let theta = 0.2 + (PI - 0.4) * rng.random::<f64>();
+        let rim = (-chi).acos();
+        for theta_s in [rim - 0.01, rim + 0.01, PI * rng.random::<f64>()] {
+            rows.push([
+                chi,
+                alpha,
+                r,
+                theta,
+                theta_s,
+                2.0 * PI * rng.random::<f64>(),
+            ]);
+        }
+    }
+    let p = request(Quantity::Concentration, Route::Axisymmetric, None, None)
+        .plan()
+        .unwrap();
+    let (t, lines) = concentrations(p, &rows);
+    assert!(t.issues.is_empty(), "{:?}", t.issues);
+    let mut worst = 0.0f64;
+    for (cells, row) in lines.iter().zip(&rows) {
+        let want = series_surface_c(*row);
+        let got = number(&cells[6]);
+        let est = number(&cells[10]);
+        let err = (got - want).abs();
+        assert!(want.abs() > 1e-2, "{row:?}: C = {want} too small to test");
+        println!(
+            "{row:?}: C {want:.12} error {:.1e} err_est {est:.1e} dof {} time {} s",
+            err / want.abs(),
+            cells[8],
+            cells[9]
+        );
+        assert!(err < 1e-10 * want.abs(), "{row:?}: {got} vs {want}");
+        assert!(
+            err <= est + 1e-13 * want.abs(),
+            "{row:?}: err_est {est} < {err}"
+        );
+        assert!(est < 1e-9 * want.abs(), "{row:?}: err_est {est}");
+        assert_eq!(cells[7], "");
+        assert!(number(&cells[8]) > 0.0);
+        worst = worst.max(err / want.abs());
+    }
+    println!("worst relative error {worst:.2e}");
+}
+
+#[test]
+fn axisymmetric_concentration_rows_on_the_spheroid_match_the_separable_reference() {
+    // The equal-volume spheroids of aspect 1/2 and 2: alpha times the source's separable Neumann image
+    // plus the cap flux's separable series (janus-exact), theta_s the meridian parameter t.
+    let mut rng = ChaCha8Rng::seed_from_u64(2424);
+    for aspect in [0.5f64, 2.0] {
+        let chi = -0.5 + rng.random::<f64>();
+        let (b, c) = (aspect.powf(-1.0 / 3.0), aspect.powf(2.0 / 3.0));
+        let r = 1.3 * b.max(c);
+        let theta = 0.3 + 2.5 * rng.random::<f64>();
+        let alpha = 1.0 + rng.random::<f64>();
+        let rows: Vec<[f64; 6]> = (0..3)
+            .map(|_| {
+                [
+                    chi,
+                    alpha,
+                    r,
+                    theta,
+                    PI * rng.random::<f64>(),
+                    2.0 * PI * rng.random::<f64>(),
+                ]
+            })
+            .collect();
+        let p = request(
+            Quantity::Concentration,
+            Route::Axisymmetric,
+            None,
+            Some(aspect),
+        )
+        .plan()
+        .unwrap();
+        let (t, lines) = concentrations(p, &rows);
+        assert!(t.issues.is_empty(), "{:?}", t.issues);
+        let source = nalgebra::Vector3::new(-r * theta.sin().abs(), 0.0, -r * theta.cos());
+        let image =
+            janus_exact::point_source_spheroid::PointSourceSpheroid::new(aspect, source).unwrap();
+        let flux = janus_exact::janus_spheroid::JanusSpheroid::new(aspect, chi).unwrap();
+        for (cells, row) in lines.iter().zip(&rows) {
+            let (ts, ps) = (row[4], row[5]);
+            let cap = flux.surface_concentration(ts.cos()).unwrap();
+            let want = alpha * image.surface(ts.cos(), ps).unwrap().c + cap.value;
+            let got = number(&cells[6]);
+            let err = (got - want).abs();
+            println!(
+                "aspect {aspect} {row:?}: C {want:.12} error {err:.1e} (reference {:.1e}) err_est {}",
+                cap.error, cells[10]
+            );
+            assert!(
+                err < 1e-9 * want.abs() + 2.0 * cap.error,
+                "aspect {aspect} {row:?}: {got} vs {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn axisymmetric_concentration_refuses_exterior_points_and_bad_rows() {
+    let p = request(Quantity::Concentration, Route::Axisymmetric, None, None)
+        .plan()
+        .unwrap();
+    let mut batch = p.batch;
+    let rows = [
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.5],
+        [0.2, 1.0, f64::NAN, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 0.9, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 2.0, 0.9, 4.0, 0.3, 1.0],
+        [1.5, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
+    ];
+    let t = concentration_table(&mut batch, &rows, true).unwrap();
+    assert_eq!(t.written, [5]);
+    let issue = |i: usize| {
+        let (k, e) = &t.issues.iter().find(|(k, _)| *k == i).unwrap();
+        assert_eq!(*k, i);
+        e.to_string()
+    };
+    assert!(matches!(
+        t.issues[0].1,
+        RowIssue::Batch(BatchError::ExteriorPoint { r_p }) if r_p == 1.5
+    ));
+    assert!(issue(0).contains("--method mesh"), "{}", issue(0));
+    for (i, want) in [(1, "NaN"), (2, "0.9"), (3, "4"), (4, "1.5")] {
+        let e = issue(i);
+        assert!(e.contains(want), "row {i}: {e}");
+    }
 }
