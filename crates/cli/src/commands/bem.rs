@@ -14,9 +14,15 @@
 //! no rigorous bound.
 //!
 //! - concentration: in `chi,alpha,r,theta,theta_s,phi_s` (optional `r_p` for exterior points), out adds
-//!   `c,err_bound,dof,time_s,err_est`. One mesh per chi (exact sphere geometry, P2, graded toward the
-//!   rim by `--grading`, default 2), factored once for all rows with that chi; surface values from the
-//!   recovered local fits.
+//!   `c,err_bound,dof,time_s,err_est`. `--method axisymmetric` (default): every azimuthal mode on the
+//!   meridian (`janus_particle::all_modes::AllModesJanus`: the sphere or, with `--shape spheroid
+//!   --aspect A`, the spheroid, `theta_s` then the meridian parameter; the cap-flux part once per chi,
+//!   the point source's modes per row; surface points only, an `r_p != 1` row fails; `err_est` the
+//!   solver's estimate: three times the difference from a coarser cut plus the mode truncation; `dof`
+//!   the unknowns over every mode; no `--level` or `--grading`). `--method mesh`: one mesh per chi
+//!   (exact sphere geometry, P2, graded toward the rim by `--grading`, default 2), factored once for all
+//!   rows with that chi; surface values from the recovered local fits, exterior points by the
+//!   representation formula; the sphere only.
 //! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms,dof,time_s,
 //!   err_est`. `--route axisymmetric` (default): the sphere's reciprocal-theorem velocities in adjoint
 //!   form on the axisymmetric solver (`janus_particle::AxisymmetricJanus`: the rim resolved on the
@@ -52,14 +58,16 @@ use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use janus_particle::batch::request::{BatchRequest, Quantity};
 use janus_particle::batch::table::{concentration_table, velocity_table};
+use janus_particle::batch::ConcentrationMethod;
 use janus_series::batch::{concentration_columns, EXTERIOR_COLUMN, VELOCITY_COLUMNS};
 use std::process::ExitCode;
 
 /// BEM subcommands.
 #[derive(Debug, Subcommand)]
 pub enum BemCommand {
-    /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM).
-    Concentration(BatchArgs),
+    /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM): by default every azimuthal
+    /// mode on the meridian (sphere or spheroid, surface points), or `--method mesh` (the 3D mesh).
+    Concentration(ConcentrationArgs),
     /// U_R, U_phi, Omega_z from the BEM slip (Eq. 3, or the Stokes BEM with --route), for a CSV of cases.
     Velocity(BatchArgs),
     /// Flow and concentration of a scene on its plane grid and at points (CSV with columns x,y,z in the
@@ -75,13 +83,13 @@ pub struct BatchArgs {
     #[command(flatten)]
     pub files: BatchFiles,
     /// Mesh level of the 3D BEM (ring-generator level; DOF about 2000 at level 3, 8000 at level 4;
-    /// default 3). Not for the axisymmetric velocity route, which has no mesh level.
+    /// default 3). Not for the axisymmetric velocity route or concentration method, which have no mesh.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=5))]
     pub level: Option<u32>,
     /// Rim grading of the ring mesh (edge length away from the rim over edge length on the rim; 1 is
     /// uniform). The concentration is log-singular at the rim (the flux jumps there); grading 2 cuts
     /// the velocity error of a Janus particle about 4x for 1.3x the DOF (docs/bem-stokes.md). Default 2;
-    /// not for the axisymmetric velocity route.
+    /// not for the axisymmetric velocity route or concentration method.
     #[arg(long)]
     pub grading: Option<f64>,
     #[command(flatten)]
@@ -95,6 +103,40 @@ pub struct BatchArgs {
     pub shape: ShapeOptions,
     #[command(flatten)]
     pub shard: ShardArg,
+}
+
+/// Arguments of `bem concentration`: the batch's and the method.
+#[derive(Debug, Args)]
+pub struct ConcentrationArgs {
+    #[command(flatten)]
+    pub batch: BatchArgs,
+    /// How the concentration is solved: `axisymmetric` (default; the sphere and the spheroid) or
+    /// `mesh` (the sphere).
+    #[arg(long, value_enum)]
+    pub method: Option<Method>,
+}
+
+/// How `bem concentration` solves the Laplace problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Method {
+    /// Every azimuthal mode m = 0..M of the point source on the meridian (graded Gauss panels toward
+    /// the singularity's foot and the rim) plus the cap flux's mode 0: the sphere or the spheroid,
+    /// surface points only (r_p = 1), about 1e-12 against the series; no --level or --grading;
+    /// err_est three times the difference from a coarser cut plus the mode truncation, dof the
+    /// unknowns over every mode (docs/fields.md, "Every azimuthal mode").
+    Axisymmetric,
+    /// The 3D curved-P2 Laplace BEM at --level and --level - 1 (the sphere; surface and exterior
+    /// points); err_est the Richardson estimate.
+    Mesh,
+}
+
+impl Method {
+    fn concentration_method(self) -> ConcentrationMethod {
+        match self {
+            Method::Axisymmetric => ConcentrationMethod::Axisymmetric,
+            Method::Mesh => ConcentrationMethod::Mesh,
+        }
+    }
 }
 
 /// How the velocities are obtained from the Laplace solution.
@@ -133,21 +175,34 @@ impl Route {
 /// Run a BEM subcommand.
 pub fn run(cmd: BemCommand) -> Result<ExitCode> {
     match cmd {
-        BemCommand::Concentration(a) => batch(&a, Quantity::Concentration),
-        BemCommand::Velocity(a) => batch(&a, Quantity::Velocity),
+        BemCommand::Concentration(a) => batch(
+            &a.batch,
+            Quantity::Concentration,
+            Some(
+                a.method
+                    .unwrap_or(Method::Axisymmetric)
+                    .concentration_method(),
+            ),
+        ),
+        BemCommand::Velocity(a) => batch(&a, Quantity::Velocity, None),
         BemCommand::Flow(a) => crate::commands::bem_flow::run(&a),
     }
 }
 
 /// Run a batch: the request checked and its memory allowed, then the output checked and the input
 /// read, before any work; then the library's table written.
-fn batch(args: &BatchArgs, quantity: Quantity) -> Result<ExitCode> {
+fn batch(
+    args: &BatchArgs,
+    quantity: Quantity,
+    method: Option<ConcentrationMethod>,
+) -> Result<ExitCode> {
     let velocity = quantity == Quantity::Velocity;
     let plan = BatchRequest {
         quantity,
         level: args.level,
         grading: args.grading,
         route: args.route.velocity_route(),
+        method,
         spheroid: args.shape.is_spheroid(),
         aspect: args.shape.aspect,
     }

@@ -1,6 +1,7 @@
 //! `janus bem concentration|velocity`: the command's checks before any work (contradicting settings,
-//! the memory limit, an existing output) and its exit codes. The rows' numbers are the library's
-//! (`crates/particle/tests/batch_table/mod.rs`).
+//! the memory limit, an existing output) and its exit codes; the concentration's default method (every
+//! azimuthal mode on the meridian) against the series end to end, and what each method refuses. The
+//! other rows' numbers are the library's (`crates/particle/tests/batch_table/mod.rs`).
 
 use super::janus;
 use std::path::Path;
@@ -52,8 +53,23 @@ fn contradicting_settings_are_refused_before_any_output() {
         ),
         (
             "concentration",
-            &["--shape", "spheroid", "--aspect", "2"][..],
-            "bem velocity",
+            &["--method", "mesh", "--shape", "spheroid", "--aspect", "2"][..],
+            "--method mesh are sphere-only",
+        ),
+        (
+            "concentration",
+            &["--level", "2"][..],
+            "--level and --grading set the 3D mesh of --method mesh",
+        ),
+        (
+            "concentration",
+            &["--grading", "3"][..],
+            "--level and --grading set the 3D mesh of --method mesh",
+        ),
+        (
+            "concentration",
+            &["--method", "stl"][..],
+            "invalid value 'stl'",
         ),
         (
             "velocity",
@@ -73,12 +89,13 @@ fn a_level_beyond_the_memory_limit_is_refused_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("in.csv"), VELOCITY).unwrap();
     let t0 = std::time::Instant::now();
-    for kind in ["velocity", "concentration"] {
+    for (kind, method) in [("velocity", "--route"), ("concentration", "--method")] {
+        let value = if kind == "velocity" { "eq3" } else { "mesh" };
         let o = bem(
             dir.path(),
             kind,
             "out.csv",
-            &["--route", "eq3", "--level", "5"],
+            &[method, value, "--level", "5"],
         );
         let e = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{e}");
@@ -139,4 +156,172 @@ fn bad_rows_are_reported_by_line_and_the_good_ones_written() {
         ["line 5:", "line 3:", "line 4:", "3 row(s"],
         "{e}"
     );
+}
+
+/// `chi,alpha,r,theta,theta_s,phi_s` rows at random off-axis configurations: R/a = 1.2 with points 0.01
+/// either side of the rim, and a random R/a in [1.2, 6] with a random point.
+fn off_axis_rows() -> Vec<[f64; 6]> {
+    use rand::{Rng, SeedableRng};
+    use std::f64::consts::PI;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2400);
+    let mut rows = Vec::new();
+    for case in 0..2 {
+        let chi = -0.8 + 1.6 * rng.random::<f64>();
+        let alpha = -2.0 + 4.0 * rng.random::<f64>();
+        let r = if case == 0 {
+            1.2
+        } else {
+            1.2 * 5f64.powf(rng.random::<f64>())
+        };
+        let theta = 0.2 + (PI - 0.4) * rng.random::<f64>();
+        let rim = (-chi).acos();
+        let points = if case == 0 {
+            vec![rim - 0.01, rim + 0.01]
+        } else {
+            vec![PI * rng.random::<f64>()]
+        };
+        for theta_s in points {
+            rows.push([
+                chi,
+                alpha,
+                r,
+                theta,
+                theta_s,
+                2.0 * PI * rng.random::<f64>(),
+            ]);
+        }
+    }
+    rows
+}
+
+/// The series' surface concentration (SI Eq. A9, closed forms: below 1e-13 of |C|).
+fn series_surface_c([chi, alpha, r, theta, theta_s, phi_s]: [f64; 6]) -> f64 {
+    janus_series::concentration::surface_field(
+        janus_series::JanusBalance::new(chi).unwrap(),
+        janus_core::Singularity { alpha, r, theta },
+        theta_s,
+        phi_s,
+        janus_series::Truncation::default(),
+    )
+    .unwrap()
+    .c
+    .value
+}
+
+/// The data lines of a CSV, split into cells.
+fn cells(text: &str) -> Vec<Vec<String>> {
+    text.lines()
+        .skip(1)
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect()
+}
+
+#[test]
+fn concentration_by_default_matches_the_series_off_the_axis() {
+    let dir = tempfile::tempdir().unwrap();
+    let rows = off_axis_rows();
+    let mut input = String::from("chi,alpha,r,theta,theta_s,phi_s\n");
+    for r in &rows {
+        let line: Vec<String> = r.iter().map(|v| format!("{v:e}")).collect();
+        input.push_str(&line.join(","));
+        input.push('\n');
+    }
+    std::fs::write(dir.path().join("in.csv"), &input).unwrap();
+    let o = bem(dir.path(), "concentration", "out.csv", &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
+    assert!(text.starts_with("chi,alpha,r,theta,theta_s,phi_s,c,err_bound,dof,time_s,err_est\n"));
+    let got = cells(&text);
+    assert_eq!(got.len(), rows.len(), "{text}");
+    for (c, row) in got.iter().zip(&rows) {
+        let want = series_surface_c(*row);
+        let value: f64 = c[6].parse().unwrap();
+        let est: f64 = c[10].parse().unwrap();
+        let err = (value - want).abs();
+        println!(
+            "{row:?}: C {want:.12} error {err:.1e} err_est {est:.1e} time {} s",
+            c[9]
+        );
+        // 1e-10 relative: the mesh method's error (~1e-3 at level 1) and a wrong mode sum miss it.
+        assert!(want.abs() > 1e-2, "{row:?}: C = {want} too small to test");
+        assert!(err < 1e-10 * want.abs(), "{row:?}: {value} vs {want}");
+        assert!(
+            est >= err && est < 1e-9 * want.abs(),
+            "{row:?}: err_est {est}"
+        );
+    }
+    // `--method mesh` is the 3D mesh as before: Richardson err_est (empty at level 1), percent-level
+    // error, and never overwrites the output without --force.
+    let o = bem(
+        dir.path(),
+        "concentration",
+        "out.csv",
+        &["--method", "mesh"],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    let o = bem(
+        dir.path(),
+        "concentration",
+        "mesh.csv",
+        &["--method", "mesh", "--level", "1"],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mesh = cells(&std::fs::read_to_string(dir.path().join("mesh.csv")).unwrap());
+    for (c, row) in mesh.iter().zip(&rows) {
+        let want = series_surface_c(*row);
+        let value: f64 = c[6].parse().unwrap();
+        assert!(
+            (value - want).abs() < 5e-2 * want.abs(),
+            "{row:?}: {value} vs {want}"
+        );
+        assert_eq!(c[10], "");
+    }
+}
+
+#[test]
+fn each_concentration_method_refuses_what_it_cannot_do() {
+    let dir = tempfile::tempdir().unwrap();
+    // The default method: an exterior point and a NaN are reported by line, the surface row written.
+    std::fs::write(
+        dir.path().join("in.csv"),
+        "chi,alpha,r,theta,theta_s,phi_s,r_p\n0.2,1,2,0.9,0.5,0.3,1.5\n0.2,1,NaN,0.9,0.5,0.3,1\n\
+         0.2,1,2,0.9,0.5,0.3,1\n",
+    )
+    .unwrap();
+    let o = bem(dir.path(), "concentration", "out.csv", &[]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("line 2") && e.contains("r_p = 1.5") && e.contains("--method mesh"),
+        "{e}"
+    );
+    assert!(e.contains("line 3") && e.contains("NaN"), "{e}");
+    let text = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
+    assert_eq!(text.lines().count(), 2, "{text}");
+    // The mesh method takes the exterior point (sphere only).
+    let o = bem(
+        dir.path(),
+        "concentration",
+        "mesh.csv",
+        &["--method", "mesh", "--level", "1"],
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = std::fs::read_to_string(dir.path().join("mesh.csv")).unwrap();
+    assert_eq!(text.lines().count(), 3, "{text}");
+    // The spheroid by the default method; a singularity inside it is a row error naming r.
+    std::fs::write(
+        dir.path().join("in.csv"),
+        "chi,alpha,r,theta,theta_s,phi_s\n0.2,1,2.5,0.9,0.5,0.3\n0.2,1,1.5,0,0.5,0.3\n",
+    )
+    .unwrap();
+    let o = bem(
+        dir.path(),
+        "concentration",
+        "spheroid.csv",
+        &["--shape", "spheroid", "--aspect", "2"],
+    );
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("line 3") && e.contains("r = 1.5"), "{e}");
 }

@@ -48,6 +48,8 @@ fn oversized_runs_are_refused_at_once() {
             &[
                 "bem",
                 "concentration",
+                "--method",
+                "mesh",
                 "--level",
                 "5",
                 "--cases",

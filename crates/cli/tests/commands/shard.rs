@@ -190,7 +190,16 @@ fn bem_velocity_and_concentration_shards_merge_but_for_the_time_column() {
     .unwrap();
     let (whole, merged) = run_sharded(
         &c,
-        &["bem", "concentration", "--level", "1", "--cases", "c.csv"],
+        &[
+            "bem",
+            "concentration",
+            "--method",
+            "mesh",
+            "--level",
+            "1",
+            "--cases",
+            "c.csv",
+        ],
         "all.csv",
     );
     assert_eq!((whole, merged), (Some(0), Some(0)));
