@@ -121,7 +121,9 @@ pub struct ConcentrationArgs {
 pub enum Method {
     /// Every azimuthal mode m = 0..M of the point source on the meridian (graded Gauss panels toward
     /// the singularity's foot and the rim) plus the cap flux's mode 0: the sphere or the spheroid,
-    /// surface points only (r_p = 1), about 1e-12 against the series; no --level or --grading;
+    /// surface points only (r_p = 1; on the spheroid theta_s is the meridian parameter t of the point
+    /// (b sin t cos phi_s, b sin t sin phi_s, c cos t)), about 1e-12 against the series; no --level or
+    /// --grading;
     /// err_est three times the difference from a coarser cut plus the mode truncation, dof the
     /// unknowns over every mode (docs/fields.md, "Every azimuthal mode").
     Axisymmetric,
