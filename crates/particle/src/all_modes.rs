@@ -22,7 +22,9 @@
 //! `t` is the meridian parameter of [`Meridian`] (the polar angle `theta_s` on the sphere; the point
 //! `(b sin t cos phi, b sin t sin phi, c cos t)` on the spheroid), `phi` the azimuth `phi_s` about d-hat
 //! from the half-plane of R-hat (the series' convention). The surface gradient is
-//! `grad_s C = e_t (dC/dt) / |x_t| + e_phi (dC/dphi) / rho`, returned in the global frame.
+//! `grad_s C = e_t (dC/dt) / |x_t| + e_phi (dC/dphi) / rho`, returned in the global frame. Within
+//! `1e-9` of a pole the sums are taken `1e-9` off the axis (where `1 / rho` is finite) and the value
+//! carried back to the pole by its `t`-derivative (else an error of `1e-9 |grad_s C|`).
 //!
 //! Mode count: on the surface the source's modes decay like `e^(-m eta)`, `cosh eta = 1 + d^2 / (2 rho
 //! rho_s)` (`d` the meridian distance to the singularity), slowest at `eta_min` near the foot (about the
@@ -608,8 +610,13 @@ impl AllModesField<'_> {
                 .to_global(&(e_t * (dt / speed) + e_phi * (dphi / rho)))
         };
         let (gc, gf) = (grad_of(vals[0]), grad_of(vals[1]));
-        let c = vals[1].0;
-        let discretization = (vals[1].0 - vals[0].0).abs();
+        // At the poles (`t` within 1e-9 of 0 or pi) the sums are taken at `tc`, off the axis where
+        // `1 / rho` is finite; the value is carried back to `t` to first order (else an error of
+        // `|grad C| 1e-9`).
+        let shift = t - tc;
+        let [c0, c1] = [vals[0], vals[1]].map(|(c, dt, _)| c + shift * dt);
+        let c = c1;
+        let discretization = (c1 - c0).abs();
         let grad_disc = (gf - gc).amax();
         let floor = 1e-14;
         Ok(AllModesSurface {

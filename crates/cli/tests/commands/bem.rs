@@ -159,7 +159,7 @@ fn bad_rows_are_reported_by_line_and_the_good_ones_written() {
 }
 
 /// `chi,alpha,r,theta,theta_s,phi_s` rows at random off-axis configurations: R/a = 1.2 with points 0.01
-/// either side of the rim, and a random R/a in [1.2, 6] with a random point.
+/// either side of the rim, and a random R/a in [1.2, 6] with a random point and the poles.
 fn off_axis_rows() -> Vec<[f64; 6]> {
     use rand::{Rng, SeedableRng};
     use std::f64::consts::PI;
@@ -178,7 +178,7 @@ fn off_axis_rows() -> Vec<[f64; 6]> {
         let points = if case == 0 {
             vec![rim - 0.01, rim + 0.01]
         } else {
-            vec![PI * rng.random::<f64>()]
+            vec![PI * rng.random::<f64>(), 0.0, PI]
         };
         for theta_s in points {
             rows.push([
@@ -246,7 +246,7 @@ fn concentration_by_default_matches_the_series_off_the_axis() {
         assert!(want.abs() > 1e-2, "{row:?}: C = {want} too small to test");
         assert!(err < 1e-10 * want.abs(), "{row:?}: {value} vs {want}");
         assert!(
-            est >= err && est < 1e-9 * want.abs(),
+            est >= err && est < 1e-7 * want.abs(),
             "{row:?}: err_est {est}"
         );
     }

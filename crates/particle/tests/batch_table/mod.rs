@@ -374,7 +374,7 @@ fn series_surface_c(row: [f64; 6]) -> f64 {
 #[test]
 fn axisymmetric_concentration_rows_match_the_series_off_the_axis() {
     // The default method on the sphere: random chi, alpha, off-axis Theta, R/a = 1.2 and random in
-    // [1.2, 6], surface points at random and 0.01 either side of the rim. 1e-10 relative (the mesh
+    // [1.2, 6], surface points at random, 0.01 either side of the rim and at a pole. 1e-10 relative (the mesh
     // method's error at level 3 is ~1e-4), and err_est covers the error.
     let mut rng = ChaCha8Rng::seed_from_u64(24);
     let mut rows = Vec::new();
@@ -388,7 +388,9 @@ fn axisymmetric_concentration_rows_match_the_series_off_the_axis() {
         };
         let theta = 0.2 + (PI - 0.4) * rng.random::<f64>();
         let rim = (-chi).acos();
-        for theta_s in [rim - 0.01, rim + 0.01, PI * rng.random::<f64>()] {
+        // The poles too (where the sums are taken 1e-9 off the axis).
+        let pole = if case % 2 == 0 { 0.0 } else { PI };
+        for theta_s in [rim - 0.01, rim + 0.01, PI * rng.random::<f64>(), pole] {
             rows.push([
                 chi,
                 alpha,
@@ -422,7 +424,9 @@ fn axisymmetric_concentration_rows_match_the_series_off_the_axis() {
             err <= est + 1e-13 * want.abs(),
             "{row:?}: err_est {est} < {err}"
         );
-        assert!(est < 1e-9 * want.abs(), "{row:?}: err_est {est}");
+        // Not absurd either (largest between the pole and a foot near it, the coarse cut's error
+        // there: measured 1.3e-8 of |C| at 5e-12 of error).
+        assert!(est < 1e-7 * want.abs(), "{row:?}: err_est {est}");
         assert_eq!(cells[7], "");
         assert!(number(&cells[8]) > 0.0);
         worst = worst.max(err / want.abs());
