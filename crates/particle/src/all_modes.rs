@@ -38,6 +38,11 @@
 //! difference by 10-100x away from the rim; within 0.1 of it the two cuts' errors are comparable, the
 //! fine one measured at up to 1.7 times the difference).
 //!
+//! Exterior points ([`AllModesField::exterior`]): the representation formula, the source's total field
+//! `1/|x - x_s| + sum_m D_m[u_m](x) cos(m psi)` ([`AllModesNeumann::exterior`], the double layer of every
+//! mode, its panels bisected toward the point) plus the cap flux's `K u' - V g` on its cuts; the error
+//! three times the cuts' difference plus the truncation of the last two modes' terms and the floor.
+//!
 //! The source part depends on the body's shape and the singularity's position only: one
 //! [`AllModesJanus::source`] serves the fields of every `chi` and `alpha` at that position
 //! ([`AllModesJanus::field`], the same numbers as [`AllModesJanus::solve`]); `janus bem concentration`
@@ -47,7 +52,8 @@
 //!
 //! Tested by: `crates/particle/tests/all_modes/mod.rs` (`surface_concentration_matches_the_series_
 //! over_a_random_box`: against SI Eq. A9, with too few modes failing; `spheroid_point_source_matches_
-//! the_separable_image`; `bad_inputs_are_typed_errors`; `a_shared_source_gives_the_solved_field`), `crates/bem/tests/bem/axisymmetric_modes.rs`
+//! the_separable_image`; `bad_inputs_are_typed_errors`; `a_shared_source_gives_the_solved_field`;
+//! `exterior_concentration_matches_the_series`: r_p from 1.01 to 5 to 1e-10), `crates/bem/tests/bem/axisymmetric_modes.rs`
 //! (the solver against the sphere's closed forms).
 
 use crate::error::ParticleError;
@@ -376,6 +382,7 @@ impl AllModesJanus {
         Ok(AllModesSource {
             meridian: self.meridian,
             theta,
+            position: source,
             modes,
             eta_min,
             gap,
@@ -461,6 +468,8 @@ fn check_finite(name: &'static str, value: f64) -> Result<f64, ParticleError> {
 pub struct AllModesSource {
     meridian: Meridian,
     theta: f64,
+    /// `(rho_s, z_s)`.
+    position: [f64; 2],
     modes: usize,
     eta_min: f64,
     gap: f64,
@@ -552,6 +561,69 @@ impl AllModesField<'_> {
     /// Unknowns per mode of the fine cut (0 without a singularity).
     pub fn unknowns(&self) -> usize {
         self.source.unknowns()
+    }
+
+    /// `C` at the exterior point of cylindrical coordinates `(rho, z)` about d-hat and azimuth `phi`
+    /// (as for [`Self::surface`]), with its error (three times the cuts' difference plus the mode
+    /// truncation and the `1e-14 |C|` floor): the representation formula of every mode
+    /// ([`AllModesNeumann::exterior`]) and of the cap flux ([`AxisymmetricNeumann::exterior`]). A point
+    /// on or inside the body is refused.
+    pub fn exterior(&self, rho: f64, z: f64, phi: f64) -> Result<Estimate<f64>, ParticleError> {
+        for (name, value) in [("rho", rho), ("z", z), ("phi", phi)] {
+            check_finite(name, value)?;
+        }
+        let j = self.janus;
+        let (b, c) = (j.meridian.b(), j.meridian.c());
+        if (rho / b).powi(2) + (z / c).powi(2) <= 1.0 + 1e-12 {
+            return Err(ParticleError::InvalidParameter {
+                name: "exterior point's (rho/b)^2 + (z/c)^2",
+                value: (rho / b).powi(2) + (z / c).powi(2),
+                reason: "the point must lie outside the particle",
+            });
+        }
+        let x = [rho.abs(), z];
+        let src = &*self.source;
+        let psi = phi - PI;
+        let q = (-src.eta_min).exp();
+        let tail = if src.eta_min.is_finite() {
+            q / (1.0 - q)
+        } else {
+            0.0
+        };
+        let mut vals = [0.0; 2];
+        let mut truncation = 0.0;
+        for (k, v) in vals.iter_mut().enumerate() {
+            let cut = &j.flux[k];
+            *v = cut.op.exterior(&cut.sol, x);
+            if let Some((op, sol)) = src.cuts.get(k) {
+                if self.alpha != 0.0 {
+                    let [rs, zs] = src.position;
+                    let inc = 1.0
+                        / (rho * rho + rs * rs - 2.0 * x[0] * rs * psi.cos() + (z - zs).powi(2))
+                            .sqrt();
+                    let d = op.exterior(sol, x);
+                    let sum: f64 = d
+                        .iter()
+                        .enumerate()
+                        .map(|(m, dm)| dm * (m as f64 * psi).cos())
+                        .sum();
+                    *v += self.alpha * (inc + sum);
+                    let n = d.len();
+                    truncation = self.alpha.abs()
+                        * d[n.saturating_sub(2)..]
+                            .iter()
+                            .map(|v| v.abs())
+                            .sum::<f64>()
+                        * tail;
+                }
+            }
+        }
+        let value = vals[1];
+        let discretization = (vals[1] - vals[0]).abs();
+        Ok(Estimate::estimated(
+            value,
+            3.0 * discretization + truncation + 1e-14 * value.abs(),
+        ))
     }
 
     /// `C` and `grad_s C` at the surface point `(t, phi)` (module doc: `t = theta_s` on the sphere)

@@ -27,14 +27,16 @@
 //! plus the meshes, assemblies and factorizations the row was the first to need.
 //!
 //! Concentration method ([`BatchOptions::method`], [`ConcentrationMethod`]): by default every
-//! azimuthal mode on the meridian ([`AllModesJanus`]: the sphere or the spheroid, surface points only;
-//! the cap-flux part set up once per `chi` and kept, every row's point source solved for its modes
-//! `0..=M`; `err_est` the solver's estimate of the row (three times the difference of two cuts, plus the
-//! mode truncation and a rounding floor of `1e-14 |C|`), `dof` the fine cuts' unknowns over every mode
-//! `(M + 1) n_source + n_flux`); or, [`ConcentrationMethod::Mesh`], the 3D mesh below (the sphere,
-//! surface and exterior points). An exterior point asked of the axisymmetric method is refused
-//! ([`BatchError::ExteriorPoint`]). On the spheroid `theta_s` is the meridian parameter `t` of the
-//! surface point `(b sin t cos phi_s, b sin t sin phi_s, c cos t)` ([`crate::all_modes`]).
+//! azimuthal mode on the meridian ([`AllModesJanus`]: the sphere or the spheroid, surface points and,
+//! by the representation formula of every mode, exterior points; the cap-flux part set up once per
+//! `chi` and kept, the point source's modes solved once per `(R, Theta)` and kept for the following rows
+//! of that position (any chi or alpha); `err_est` the solver's estimate of the row (three times the
+//! difference of two cuts, plus the mode truncation and a rounding floor of `1e-14 |C|`), `dof` the fine
+//! cuts' unknowns over every mode `(M + 1) n_source + n_flux`); or, [`ConcentrationMethod::Mesh`], the
+//! 3D mesh below (the sphere). On the spheroid a surface point's `theta_s` is the meridian parameter `t`
+//! of `(b sin t cos phi_s, b sin t sin phi_s, c cos t)` ([`crate::all_modes`]); an exterior point
+//! (`r_p != 1`) is `r_p (sin theta_s cos phi_s, sin theta_s sin phi_s, cos theta_s)` on either body
+//! (mesh frame), and must lie outside it.
 //!
 //! Shape ([`BatchOptions::shape`]): the unit sphere, or the equal-volume Janus spheroid
 //! ([`crate::SpheroidJanus`]), on the axisymmetric route only (one set-up of two cuts per
@@ -108,8 +110,8 @@ pub struct BatchOptions {
 /// How the concentration cases of a batch are solved (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ConcentrationMethod {
-    /// Every azimuthal mode on the meridian ([`AllModesJanus`]): the sphere or the spheroid, surface
-    /// points only, about 1e-12 against the series.
+    /// Every azimuthal mode on the meridian ([`AllModesJanus`]): the sphere or the spheroid, surface and
+    /// exterior points, about 1e-12 against the series.
     #[default]
     Axisymmetric,
     /// The 3D curved-P2 mesh at `level` and `level - 1`: the sphere, surface and exterior points.
@@ -236,16 +238,6 @@ pub enum BatchError {
     /// The particle parameters of a full-route case break the contract.
     #[error(transparent)]
     Params(#[from] ParamError),
-    /// An exterior point (`r_p != 1`) asked of the axisymmetric concentration method, which gives
-    /// surface values only.
-    #[error(
-        "r_p = {r_p}: the axisymmetric method gives surface values only (r_p = 1); exterior points \
-         need --method mesh (the sphere)"
-    )]
-    ExteriorPoint {
-        /// The radius given.
-        r_p: f64,
-    },
 }
 
 /// The key of a cached mesh: `chi` and level, and `(R, Theta)` for a near-contact mesh (bit patterns).
@@ -394,16 +386,13 @@ impl BemBatch {
         }))
     }
 
-    /// The concentration of one surface case on the all-modes solver of its chi (set up on first use
-    /// and kept); `err_est` the solver's estimate (module doc).
+    /// The concentration of one case on the all-modes solver of its chi (set up on first use and
+    /// kept); `err_est` the solver's estimate (module doc).
     fn concentration_all_modes(
         &mut self,
         case: &ConcentrationCase,
     ) -> Result<BatchRow<f64>, BatchError> {
         let t0 = Instant::now();
-        if case.r_p != 1.0 {
-            return Err(BatchError::ExteriorPoint { r_p: case.r_p });
-        }
         let shape = self.options.shape;
         let chi = F64Key::new(case.chi);
         let janus = self
@@ -433,12 +422,27 @@ impl BemBatch {
             };
             janus.field(alpha, source)?
         };
-        let surface = field.surface(case.theta_s, case.phi_s)?;
+        let c = if case.r_p == 1.0 {
+            field.surface(case.theta_s, case.phi_s)?.c
+        } else {
+            for (name, value) in [("r_p", case.r_p), ("theta_s", case.theta_s)] {
+                if !value.is_finite() {
+                    return Err(ParticleError::InvalidParameter {
+                        name,
+                        value,
+                        reason: "must be finite",
+                    }
+                    .into());
+                }
+            }
+            let (s, z) = case.theta_s.sin_cos();
+            field.exterior(case.r_p * s, case.r_p * z, case.phi_s)?
+        };
         Ok(BatchRow {
-            value: surface.c.value,
+            value: c.value,
             dof: (field.modes() + 1) * field.unknowns() + janus.flux_unknowns(),
             time_s: t0.elapsed().as_secs_f64(),
-            err_est: Some(surface.c.error),
+            err_est: Some(c.error),
         })
     }
 

@@ -29,7 +29,9 @@
 //!
 //! Tested by: `crates/bem/tests/bem/axisymmetric_modes.rs` (`sphere_harmonics_of_every_order`: data
 //! `P_l^m` give `-P_l^m / (l + 1)` for m up to 12; `point_source_matches_the_neumann_image_off_the_axis`:
-//! against the closed form of `janus_exact::point_source`; `graded_rule_matches_the_bisection_reference`).
+//! against the closed form of `janus_exact::point_source`; `graded_rule_matches_the_bisection_reference`);
+//! the exterior double layer ([`AllModesNeumann::exterior`]) by `crates/particle/tests/all_modes/mod.rs`
+//! (`exterior_concentration_matches_the_series`).
 
 use super::meridian::Meridian;
 use super::panels::Panels;
@@ -418,6 +420,49 @@ impl AllModesNeumann {
     /// body, every mode (module doc).
     pub fn point_source(&self, source: [f64; 2]) -> Result<ModeSolutions, BemError> {
         self.solve(&self.point_source_data(source)?)
+    }
+
+    /// The double layer of every mode of `sol` at the exterior point `x = (rho, z)`:
+    /// `D_m = int K_m(x; y) u_m(y) rho_y ds_y`, the kernel of the integral equation (module doc) at a
+    /// target off the surface, so that the total field of [`Self::point_source`] there is
+    /// `1/|x - x_s| + sum_m D_m cos(m psi)`. Each panel is bisected toward `x` until every piece is
+    /// at least its chord-length from it (at most `2^-40` of the panel), then 16-point Gauss on the
+    /// pieces with the panel's Lagrange interpolant of `u_m`. The caller checks that `x` is outside.
+    pub fn exterior(&self, sol: &ModeSolutions, x: [f64; 2]) -> Vec<f64> {
+        let modes = sol.u.len().min(self.max_mode + 1);
+        let mut out = vec![0.0; modes];
+        let np = self.panels.order();
+        let leaf = gauss_legendre_unit(16);
+        let mut g = vec![0.0; self.max_mode + 1];
+        let mut k = vec![0.0; self.max_mode + 1];
+        let mut val = vec![0.0; np];
+        let mut scratch = RingScratch::default();
+        let mut stack = Vec::new();
+        for (p, &[t0, t1]) in self.panels.bounds().iter().enumerate() {
+            stack.push((t0, t1, 0u32));
+            while let Some((a, b, depth)) = stack.pop() {
+                if depth < 40 && !self.is_far(x, a, b) {
+                    let m = 0.5 * (a + b);
+                    stack.push((a, m, depth + 1));
+                    stack.push((m, b, depth + 1));
+                    continue;
+                }
+                for &(s, w) in &leaf {
+                    let t = a + (b - a) * s;
+                    let y = self.meridian.point(t);
+                    let pair = RingPair::new(x, y, self.meridian.normal(t));
+                    ring_kernels_all_in(self.max_mode, &pair, &mut g, &mut k, &mut scratch);
+                    let jw = w * (b - a) * y[0] * self.meridian.speed(t);
+                    self.panels.basis_values(p, t, &mut val);
+                    for (m, o) in out.iter_mut().enumerate() {
+                        let local = &sol.u[m][p * np..(p + 1) * np];
+                        let um: f64 = local.iter().zip(&val).map(|(a, b)| a * b).sum();
+                        *o += k[m] * jw * um;
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// `sum_m u_m(t) cos(m psi)` with its `t` and `psi` derivatives, from the panel containing `t`

@@ -16,10 +16,12 @@
 //! - concentration: in `chi,alpha,r,theta,theta_s,phi_s` (optional `r_p` for exterior points), out adds
 //!   `c,err_bound,dof,time_s,err_est`. `--method axisymmetric` (default): every azimuthal mode on the
 //!   meridian (`janus_particle::all_modes::AllModesJanus`: the sphere or, with `--shape spheroid
-//!   --aspect A`, the spheroid, `theta_s` then the meridian parameter; the cap-flux part once per chi,
-//!   the point source's modes per row; surface points only, an `r_p != 1` row fails; `err_est` the
-//!   solver's estimate: three times the difference from a coarser cut plus the mode truncation; `dof`
-//!   the unknowns over every mode; no `--level` or `--grading`). `--method mesh`: one mesh per chi
+//!   --aspect A`, the spheroid, a surface point's `theta_s` then the meridian parameter; the cap-flux
+//!   part once per chi, the point source's modes once per `(r, theta)` and kept for the following rows;
+//!   exterior points, `r_p (sin theta_s cos phi_s, sin theta_s sin phi_s, cos theta_s)` outside the body,
+//!   by the representation formula of every mode; `err_est` the solver's estimate: three times the
+//!   difference from a coarser cut plus the mode truncation; `dof` the unknowns over every mode; no
+//!   `--level` or `--grading`). `--method mesh`: one mesh per chi
 //!   (exact sphere geometry, P2, graded toward the rim by `--grading`, default 2), factored once for all
 //!   rows with that chi; surface values from the recovered local fits, exterior points by the
 //!   representation formula; the sphere only.
@@ -66,7 +68,7 @@ use std::process::ExitCode;
 #[derive(Debug, Subcommand)]
 pub enum BemCommand {
     /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM): by default every azimuthal
-    /// mode on the meridian (sphere or spheroid, surface points), or `--method mesh` (the 3D mesh).
+    /// mode on the meridian (sphere or spheroid, surface and exterior points), or `--method mesh` (the 3D mesh, sphere only).
     Concentration(ConcentrationArgs),
     /// U_R, U_phi, Omega_z from the BEM slip (Eq. 3, or the Stokes BEM with --route), for a CSV of cases.
     Velocity(BatchArgs),
@@ -120,12 +122,12 @@ pub struct ConcentrationArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Method {
     /// Every azimuthal mode m = 0..M of the point source on the meridian (graded Gauss panels toward
-    /// the singularity's foot and the rim) plus the cap flux's mode 0: the sphere or the spheroid,
-    /// surface points only (r_p = 1; on the spheroid theta_s is the meridian parameter t of the point
-    /// (b sin t cos phi_s, b sin t sin phi_s, c cos t)), about 1e-12 against the series; no --level or
-    /// --grading;
-    /// err_est three times the difference from a coarser cut plus the mode truncation, dof the
-    /// unknowns over every mode (docs/fields.md, "Every azimuthal mode").
+    /// the singularity's foot and the rim) plus the cap flux's mode 0: the sphere or the spheroid
+    /// (on the spheroid a surface point's theta_s is the meridian parameter t of (b sin t cos phi_s,
+    /// b sin t sin phi_s, c cos t)), surface and exterior points, about 1e-12 against the series; one
+    /// solve per (r, theta), kept for the following rows; no --level or --grading; err_est three times
+    /// the difference from a coarser cut plus the mode truncation, dof the unknowns over every mode
+    /// (docs/fields.md, "Every azimuthal mode").
     Axisymmetric,
     /// The 3D curved-P2 Laplace BEM at --level and --level - 1 (the sphere; surface and exterior
     /// points); err_est the Richardson estimate.

@@ -282,24 +282,44 @@ fn concentration_by_default_matches_the_series_off_the_axis() {
 #[test]
 fn each_concentration_method_refuses_what_it_cannot_do() {
     let dir = tempfile::tempdir().unwrap();
-    // The default method: an exterior point and a NaN are reported by line, the surface row written.
+    // The default method: an exterior point against the series, a NaN and a point inside the particle
+    // reported by line, the good rows written.
     std::fs::write(
         dir.path().join("in.csv"),
         "chi,alpha,r,theta,theta_s,phi_s,r_p\n0.2,1,2,0.9,0.5,0.3,1.5\n0.2,1,NaN,0.9,0.5,0.3,1\n\
-         0.2,1,2,0.9,0.5,0.3,1\n",
+         0.2,1,2,0.9,0.5,0.3,1\n0.2,1,2,0.9,0.5,0.3,0.8\n",
     )
     .unwrap();
     let o = bem(dir.path(), "concentration", "out.csv", &[]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("line 3") && e.contains("r = NaN"), "{e}");
     assert!(
-        e.contains("line 2") && e.contains("r_p = 1.5") && e.contains("--method mesh"),
+        e.contains("line 5") && e.contains("outside the particle"),
         "{e}"
     );
-    assert!(e.contains("line 3") && e.contains("NaN"), "{e}");
     let text = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
-    assert_eq!(text.lines().count(), 2, "{text}");
-    // The mesh method takes the exterior point (sphere only).
+    let got = cells(&text);
+    assert_eq!(got.len(), 2, "{text}");
+    let want = janus_series::concentration::concentration(
+        janus_series::JanusBalance::new(0.2).unwrap(),
+        janus_core::Singularity {
+            alpha: 1.0,
+            r: 2.0,
+            theta: 0.9,
+        },
+        janus_series::FieldPoint {
+            r_p: 1.5,
+            theta_s: 0.5,
+            phi_s: 0.3,
+        },
+        janus_series::Truncation::default(),
+    )
+    .unwrap()
+    .value;
+    let c: f64 = got[0][7].parse().unwrap();
+    assert!((c - want).abs() < 1e-10 * want.abs(), "{c} vs {want}");
+    // The mesh method takes the same rows (sphere only).
     let o = bem(
         dir.path(),
         "concentration",
@@ -308,7 +328,7 @@ fn each_concentration_method_refuses_what_it_cannot_do() {
     );
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let text = std::fs::read_to_string(dir.path().join("mesh.csv")).unwrap();
-    assert_eq!(text.lines().count(), 3, "{text}");
+    assert_eq!(cells(&text).len(), 2, "{text}");
     // The spheroid by the default method; a singularity inside it is a row error naming r.
     std::fs::write(
         dir.path().join("in.csv"),

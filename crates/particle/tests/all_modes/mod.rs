@@ -234,3 +234,63 @@ fn a_shared_source_gives_the_solved_field() {
     );
     assert!(a.field(f64::NAN, &source).is_err());
 }
+
+#[test]
+fn exterior_concentration_matches_the_series() {
+    // Exterior points at r_p from 1.01 to 5 (random directions, a pole among them), off-axis
+    // singularities at R/a = 1.2 and 3: against SI Eq. A9 to 1e-10 relative, the estimate covering
+    // the error; a point inside is refused.
+    let mut rng = ChaCha8Rng::seed_from_u64(2425);
+    let opts = AllModesOptions::default();
+    let mut worst = 0.0f64;
+    for r in [1.2, 3.0] {
+        let chi = -0.6 + 1.2 * rng.random::<f64>();
+        let janus = AllModesJanus::sphere(chi).unwrap();
+        let (alpha, theta) = (
+            -2.0 + 4.0 * rng.random::<f64>(),
+            0.3 + 2.5 * rng.random::<f64>(),
+        );
+        let field = janus.solve(alpha, r, theta, &opts).unwrap();
+        for (k, r_p) in [1.01, 1.05, 1.2, 2.0, 5.0].into_iter().enumerate() {
+            let ts = if k == 2 {
+                0.0
+            } else {
+                PI * rng.random::<f64>()
+            };
+            let ps = 2.0 * PI * rng.random::<f64>();
+            let got = field.exterior(r_p * ts.sin(), r_p * ts.cos(), ps).unwrap();
+            let want = janus_series::concentration::concentration(
+                JanusBalance::new(chi).unwrap(),
+                Singularity { alpha, r, theta },
+                janus_series::FieldPoint {
+                    r_p,
+                    theta_s: ts,
+                    phi_s: ps,
+                },
+                Truncation::default(),
+            )
+            .unwrap()
+            .value;
+            let err = (got.value - want).abs();
+            println!(
+                "R {r} r_p {r_p} theta_s {ts:.3}: C {want:.12} error {:.1e} estimate {:.1e}",
+                err / want.abs(),
+                got.error
+            );
+            assert!(
+                err < 1e-10 * want.abs(),
+                "R {r} r_p {r_p}: {} vs {want}",
+                got.value
+            );
+            assert!(
+                err <= got.error + 1e-13 * want.abs(),
+                "R {r} r_p {r_p}: estimate {}",
+                got.error
+            );
+            worst = worst.max(err / want.abs());
+        }
+        assert!(field.exterior(0.5, 0.5, 0.0).is_err());
+        assert!(field.exterior(1.5, f64::NAN, 0.0).is_err());
+    }
+    println!("worst {worst:.2e}");
+}

@@ -486,36 +486,104 @@ fn axisymmetric_concentration_rows_on_the_spheroid_match_the_separable_reference
                 "aspect {aspect} {row:?}: {got} vs {want}"
             );
         }
+        // Exterior points r_p (sin theta_s cos phi_s, sin theta_s sin phi_s, cos theta_s), outside
+        // the body: the exterior series of both references.
+        let r_p = 1.1 * b.max(c);
+        let ext: Vec<[f64; 7]> = rows
+            .iter()
+            .map(|&[chi, alpha, r, theta, ts, ps]| [chi, alpha, r, theta, ts, ps, r_p])
+            .collect();
+        let mut batch = request(
+            Quantity::Concentration,
+            Route::Axisymmetric,
+            None,
+            Some(aspect),
+        )
+        .plan()
+        .unwrap()
+        .batch;
+        let t = concentration_table(&mut batch, &ext, true).unwrap();
+        assert!(t.issues.is_empty(), "{:?}", t.issues);
+        for (line, row) in t.csv.lines().skip(1).zip(&ext) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let (ts, ps) = (row[4], row[5]);
+            let x =
+                r_p * nalgebra::Vector3::new(ts.sin() * ps.cos(), ts.sin() * ps.sin(), ts.cos());
+            let want =
+                alpha * image.concentration(&x).unwrap().value + flux.concentration(&x).unwrap();
+            let got = number(cells[7]);
+            let err = (got - want).abs();
+            println!(
+                "aspect {aspect} exterior {row:?}: C {want:.12} error {err:.1e} err_est {}",
+                cells[11]
+            );
+            assert!(
+                err < 1e-10 * want.abs(),
+                "aspect {aspect} {row:?}: {got} vs {want}"
+            );
+        }
     }
 }
 
 #[test]
-fn axisymmetric_concentration_refuses_exterior_points_and_bad_rows() {
+fn axisymmetric_concentration_rows_at_exterior_points_and_bad_rows() {
+    // Exterior points (r_p != 1) by the representation formula of every mode, against the series to
+    // 1e-10 relative (measured 1e-14); the surface row of the same file alike; bad rows named.
     let p = request(Quantity::Concentration, Route::Axisymmetric, None, None)
         .plan()
         .unwrap();
     let mut batch = p.batch;
     let rows = [
         [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.5],
+        [0.2, 1.0, 2.0, 0.9, 2.5, 4.0, 1.02],
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
         [0.2, 1.0, f64::NAN, 0.9, 0.5, 0.3, 1.0],
         [0.2, 1.0, 0.9, 0.9, 0.5, 0.3, 1.0],
         [0.2, 1.0, 2.0, 0.9, 4.0, 0.3, 1.0],
         [1.5, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
-        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 0.9],
+        [0.2, 1.0, 2.0, 0.9, f64::NAN, 0.3, 1.5],
     ];
     let t = concentration_table(&mut batch, &rows, true).unwrap();
-    assert_eq!(t.written, [5]);
+    assert_eq!(t.written, [0, 1, 2]);
+    let b = janus_series::JanusBalance::new(0.2).unwrap();
+    for (line, row) in t.csv.lines().skip(1).zip(&rows) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let c = number(cells[7]);
+        let est = number(cells[11]);
+        let want = janus_series::concentration::concentration(
+            b,
+            janus_core::Singularity {
+                alpha: row[1],
+                r: row[2],
+                theta: row[3],
+            },
+            janus_series::FieldPoint {
+                r_p: row[6],
+                theta_s: row[4],
+                phi_s: row[5],
+            },
+            janus_series::Truncation::default(),
+        )
+        .unwrap()
+        .value;
+        let err = (c - want).abs();
+        println!("{row:?}: C {want:.12} error {err:.1e} err_est {est:.1e}");
+        assert!(err < 1e-10 * want.abs(), "{row:?}: {c} vs {want}");
+        assert!(err <= est + 1e-13 * want.abs(), "{row:?}: err_est {est}");
+    }
     let issue = |i: usize| {
-        let (k, e) = &t.issues.iter().find(|(k, _)| *k == i).unwrap();
-        assert_eq!(*k, i);
+        let (_, e) = t.issues.iter().find(|(k, _)| *k == i).unwrap();
         e.to_string()
     };
-    assert!(matches!(
-        t.issues[0].1,
-        RowIssue::Batch(BatchError::ExteriorPoint { r_p }) if r_p == 1.5
-    ));
-    assert!(issue(0).contains("--method mesh"), "{}", issue(0));
-    for (i, want) in [(1, "NaN"), (2, "0.9"), (3, "4"), (4, "1.5")] {
+    for (i, want) in [
+        (3, "r = NaN"),
+        (4, "r = 0.9"),
+        (5, "theta_s = 4"),
+        (6, "chi = 1.5"),
+        (7, "outside the particle"),
+        (8, "theta_s = NaN"),
+    ] {
         let e = issue(i);
         assert!(e.contains(want), "row {i}: {e}");
     }
