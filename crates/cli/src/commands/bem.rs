@@ -68,7 +68,7 @@ use std::process::ExitCode;
 #[derive(Debug, Subcommand)]
 pub enum BemCommand {
     /// Surface (or exterior) concentration for a CSV of cases (Laplace BEM): by default every azimuthal
-    /// mode on the meridian (sphere or spheroid, surface and exterior points), or `--method mesh` (the 3D mesh, sphere only).
+    /// mode on the meridian (sphere or spheroid), or `--method mesh` (the 3D mesh, sphere only).
     Concentration(ConcentrationArgs),
     /// U_R, U_phi, Omega_z from the BEM slip (Eq. 3, or the Stokes BEM with --route), for a CSV of cases.
     Velocity(BatchArgs),
