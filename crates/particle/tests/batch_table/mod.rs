@@ -1,13 +1,17 @@
 //! The BEM batch's request and table (`janus_particle::batch::{request, table}`): every route's rows
 //! against the series at converged truncation (the spheroid's against the separable reference of
-//! `janus-exact`), failing rows reported by index, the request's checks before any work.
+//! `janus-exact`), the concentration by both methods, failing rows reported by index, the request's
+//! checks before any work.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use janus_core::csv_table::BatchTable;
 use janus_particle::batch::request::{BatchPlan, BatchRequest, Quantity, RequestError};
 use janus_particle::batch::table::{concentration_table, velocity_table, RowIssue};
-use janus_particle::batch::BatchError;
+use janus_particle::batch::{BatchError, ConcentrationMethod};
 use janus_particle::{ParticleError, Route};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::PI;
 
 /// The series velocity of particle `[chi, beta, u0]` for the singularity `(alpha, r, theta)`.
 fn series_velocity(p: [f64; 3], alpha: f64, r: f64, theta: f64) -> janus_series::SeriesVelocity {
@@ -28,8 +32,21 @@ fn request(
         level,
         grading: None,
         route,
+        method: None,
         spheroid: aspect.is_some(),
         aspect,
+    }
+}
+
+/// A concentration request by `method` (the sphere, or the spheroid of `aspect`).
+fn concentration_request(
+    method: ConcentrationMethod,
+    level: Option<u32>,
+    aspect: Option<f64>,
+) -> BatchRequest {
+    BatchRequest {
+        method: Some(method),
+        ..request(Quantity::Concentration, Route::Axisymmetric, level, aspect)
     }
 }
 
@@ -163,7 +180,7 @@ fn stokes_route_rows_match_the_series() {
 
 #[test]
 fn concentration_rows_at_surface_and_exterior_points_match_the_series() {
-    let p = request(Quantity::Concentration, Route::Axisymmetric, Some(2), None)
+    let p = concentration_request(ConcentrationMethod::Mesh, Some(2), None)
         .plan()
         .unwrap();
     let mut batch = p.batch;
@@ -227,15 +244,45 @@ fn a_request_is_checked_and_completed_before_any_work() {
     assert_eq!(p.settings[1], ("grading", "2".to_string()));
     assert_eq!(p.settings[2], ("route", "Eq3".to_string()));
     assert_eq!(p.settings[3], ("shape", "sphere".to_string()));
+    assert_eq!(p.settings[4], ("method", "-".to_string()));
     let p = plan(Route::Axisymmetric, None, Some(2.0));
     assert_eq!(p.settings[0].1, "-");
     assert_eq!(p.settings[3].1, "spheroid 2");
-    // The concentration solves on the Eq. 3 meshes whatever the route.
-    let c = request(Quantity::Concentration, Route::Axisymmetric, Some(1), None)
+    // The concentration's mesh method solves on the Eq. 3 meshes whatever the route.
+    let c = concentration_request(ConcentrationMethod::Mesh, Some(1), None)
         .plan()
         .unwrap();
     assert_eq!(c.batch.options().route, Route::Eq3);
+    assert_eq!(c.batch.options().method, ConcentrationMethod::Mesh);
     assert_eq!(c.settings[2].1, "-");
+    assert_eq!(c.settings[4].1, "mesh");
+    // Its default is the axisymmetric method, for the sphere and the spheroid, without a mesh level.
+    for aspect in [None, Some(0.5)] {
+        let c = request(Quantity::Concentration, Route::Eq3, None, aspect)
+            .plan()
+            .unwrap();
+        assert_eq!(c.batch.options().method, ConcentrationMethod::Axisymmetric);
+        assert_eq!(
+            (&*c.settings[0].1, &*c.settings[1].1, &*c.settings[4].1),
+            ("-", "-", "axisymmetric")
+        );
+        assert!(c.memory_what.contains("axisymmetric method"));
+    }
+    let e = request(Quantity::Concentration, Route::Eq3, Some(2), None)
+        .plan()
+        .unwrap_err();
+    assert!(
+        matches!(e, RequestError::MeshOptionsWithoutMeshMethod),
+        "{e}"
+    );
+    assert!(e.to_string().contains("--method mesh"), "{e}");
+    let e = BatchRequest {
+        method: Some(ConcentrationMethod::Mesh),
+        ..request(Quantity::Velocity, Route::Axisymmetric, None, None)
+    }
+    .plan()
+    .unwrap_err();
+    assert!(matches!(e, RequestError::MethodForVelocity), "{e}");
     // Level 5: the dense matrices of levels 5 and 4 are counted, not built.
     let t0 = std::time::Instant::now();
     let big = plan(Route::Eq3, Some(5), None);
@@ -252,6 +299,7 @@ fn a_request_is_checked_and_completed_before_any_work() {
             level,
             grading: None,
             route,
+            method: None,
             spheroid,
             aspect,
         }
@@ -276,14 +324,14 @@ fn a_request_is_checked_and_completed_before_any_work() {
         assert!(matches!(e, RequestError::Aspect { .. }), "{e}");
         assert!(e.to_string().contains("[1/4, 4]"), "{e}");
     }
-    for (quantity, route) in [
-        (v, Route::Eq3),
-        (Quantity::Concentration, Route::Axisymmetric),
-    ] {
-        let e = bad(quantity, route, None, true, Some(2.0));
-        assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
-        assert!(e.to_string().contains("bem velocity"), "{e}");
-    }
+    let e = bad(v, Route::Eq3, None, true, Some(2.0));
+    assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
+    assert!(e.to_string().contains("bem velocity"), "{e}");
+    let e = concentration_request(ConcentrationMethod::Mesh, None, Some(2.0))
+        .plan()
+        .unwrap_err();
+    assert!(matches!(e, RequestError::SpheroidRoute), "{e}");
+    assert!(e.to_string().contains("--method mesh"), "{e}");
     let e = BatchRequest {
         grading: Some(9.0),
         ..request(v, Route::Eq3, Some(1), None)
@@ -291,4 +339,252 @@ fn a_request_is_checked_and_completed_before_any_work() {
     .plan()
     .unwrap_err();
     assert!(matches!(e, RequestError::Batch(BatchError::Grading { grading }) if grading == 9.0));
+}
+
+/// The concentration table of `rows` (surface points, no `r_p` column) and its data lines' cells.
+fn concentrations(plan: BatchPlan, rows: &[[f64; 6]]) -> (BatchTable<RowIssue>, Vec<Vec<String>>) {
+    let mut batch = plan.batch;
+    let t = concentration_table(&mut batch, rows, false).unwrap();
+    let mut lines = t.csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("chi,alpha,r,theta,theta_s,phi_s,c,err_bound,dof,time_s,err_est")
+    );
+    let cells = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (t, cells)
+}
+
+/// The series' surface concentration (SI Eq. A9, closed forms: error below 1e-13 of |C|).
+fn series_surface_c(row: [f64; 6]) -> f64 {
+    let [chi, alpha, r, theta, theta_s, phi_s] = row;
+    janus_series::concentration::surface_field(
+        janus_series::JanusBalance::new(chi).unwrap(),
+        janus_core::Singularity { alpha, r, theta },
+        theta_s,
+        phi_s,
+        janus_series::Truncation::default(),
+    )
+    .unwrap()
+    .c
+    .value
+}
+
+#[test]
+fn axisymmetric_concentration_rows_match_the_series_off_the_axis() {
+    // The default method on the sphere: random chi, alpha, off-axis Theta, R/a = 1.2 and random in
+    // [1.2, 6], surface points at random, 0.01 either side of the rim and at a pole. 1e-10 relative (the mesh
+    // method's error at level 3 is ~1e-4), and err_est covers the error.
+    let mut rng = ChaCha8Rng::seed_from_u64(24);
+    let mut rows = Vec::new();
+    for case in 0..4 {
+        let chi = -0.8 + 1.6 * rng.random::<f64>();
+        let alpha = -2.0 + 4.0 * rng.random::<f64>();
+        let r = if case < 2 {
+            1.2
+        } else {
+            1.2 * 5f64.powf(rng.random::<f64>())
+        };
+        let theta = 0.2 + (PI - 0.4) * rng.random::<f64>();
+        let rim = (-chi).acos();
+        // The poles too (where the sums are taken 1e-9 off the axis).
+        let pole = if case % 2 == 0 { 0.0 } else { PI };
+        for theta_s in [rim - 0.01, rim + 0.01, PI * rng.random::<f64>(), pole] {
+            rows.push([
+                chi,
+                alpha,
+                r,
+                theta,
+                theta_s,
+                2.0 * PI * rng.random::<f64>(),
+            ]);
+        }
+    }
+    let p = request(Quantity::Concentration, Route::Axisymmetric, None, None)
+        .plan()
+        .unwrap();
+    let (t, lines) = concentrations(p, &rows);
+    assert!(t.issues.is_empty(), "{:?}", t.issues);
+    let mut worst = 0.0f64;
+    for (cells, row) in lines.iter().zip(&rows) {
+        let want = series_surface_c(*row);
+        let got = number(&cells[6]);
+        let est = number(&cells[10]);
+        let err = (got - want).abs();
+        assert!(want.abs() > 1e-2, "{row:?}: C = {want} too small to test");
+        println!(
+            "{row:?}: C {want:.12} error {:.1e} err_est {est:.1e} dof {} time {} s",
+            err / want.abs(),
+            cells[8],
+            cells[9]
+        );
+        assert!(err < 1e-10 * want.abs(), "{row:?}: {got} vs {want}");
+        assert!(
+            err <= est + 1e-13 * want.abs(),
+            "{row:?}: err_est {est} < {err}"
+        );
+        // Not absurd either (largest between the pole and a foot near it, the coarse cut's error
+        // there: measured 1.3e-8 of |C| at 5e-12 of error).
+        assert!(est < 1e-7 * want.abs(), "{row:?}: err_est {est}");
+        assert_eq!(cells[7], "");
+        assert!(number(&cells[8]) > 0.0);
+        worst = worst.max(err / want.abs());
+    }
+    println!("worst relative error {worst:.2e}");
+}
+
+#[test]
+fn axisymmetric_concentration_rows_on_the_spheroid_match_the_separable_reference() {
+    // The equal-volume spheroids of aspect 1/2 and 2: alpha times the source's separable Neumann image
+    // plus the cap flux's separable series (janus-exact), theta_s the meridian parameter t.
+    let mut rng = ChaCha8Rng::seed_from_u64(2424);
+    for aspect in [0.5f64, 2.0] {
+        let chi = -0.5 + rng.random::<f64>();
+        let (b, c) = (aspect.powf(-1.0 / 3.0), aspect.powf(2.0 / 3.0));
+        let r = 1.3 * b.max(c);
+        let theta = 0.3 + 2.5 * rng.random::<f64>();
+        let alpha = 1.0 + rng.random::<f64>();
+        let rows: Vec<[f64; 6]> = (0..3)
+            .map(|_| {
+                [
+                    chi,
+                    alpha,
+                    r,
+                    theta,
+                    PI * rng.random::<f64>(),
+                    2.0 * PI * rng.random::<f64>(),
+                ]
+            })
+            .collect();
+        let p = request(
+            Quantity::Concentration,
+            Route::Axisymmetric,
+            None,
+            Some(aspect),
+        )
+        .plan()
+        .unwrap();
+        let (t, lines) = concentrations(p, &rows);
+        assert!(t.issues.is_empty(), "{:?}", t.issues);
+        let source = nalgebra::Vector3::new(-r * theta.sin().abs(), 0.0, -r * theta.cos());
+        let image =
+            janus_exact::point_source_spheroid::PointSourceSpheroid::new(aspect, source).unwrap();
+        let flux = janus_exact::janus_spheroid::JanusSpheroid::new(aspect, chi).unwrap();
+        for (cells, row) in lines.iter().zip(&rows) {
+            let (ts, ps) = (row[4], row[5]);
+            let cap = flux.surface_concentration(ts.cos()).unwrap();
+            let want = alpha * image.surface(ts.cos(), ps).unwrap().c + cap.value;
+            let got = number(&cells[6]);
+            let err = (got - want).abs();
+            println!(
+                "aspect {aspect} {row:?}: C {want:.12} error {err:.1e} (reference {:.1e}) err_est {}",
+                cap.error, cells[10]
+            );
+            assert!(
+                err < 1e-9 * want.abs() + 2.0 * cap.error,
+                "aspect {aspect} {row:?}: {got} vs {want}"
+            );
+        }
+        // Exterior points r_p (sin theta_s cos phi_s, sin theta_s sin phi_s, cos theta_s), outside
+        // the body: the exterior series of both references.
+        let r_p = 1.1 * b.max(c);
+        let ext: Vec<[f64; 7]> = rows
+            .iter()
+            .map(|&[chi, alpha, r, theta, ts, ps]| [chi, alpha, r, theta, ts, ps, r_p])
+            .collect();
+        let mut batch = request(
+            Quantity::Concentration,
+            Route::Axisymmetric,
+            None,
+            Some(aspect),
+        )
+        .plan()
+        .unwrap()
+        .batch;
+        let t = concentration_table(&mut batch, &ext, true).unwrap();
+        assert!(t.issues.is_empty(), "{:?}", t.issues);
+        for (line, row) in t.csv.lines().skip(1).zip(&ext) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let (ts, ps) = (row[4], row[5]);
+            let x =
+                r_p * nalgebra::Vector3::new(ts.sin() * ps.cos(), ts.sin() * ps.sin(), ts.cos());
+            let want =
+                alpha * image.concentration(&x).unwrap().value + flux.concentration(&x).unwrap();
+            let got = number(cells[7]);
+            let err = (got - want).abs();
+            println!(
+                "aspect {aspect} exterior {row:?}: C {want:.12} error {err:.1e} err_est {}",
+                cells[11]
+            );
+            assert!(
+                err < 1e-10 * want.abs(),
+                "aspect {aspect} {row:?}: {got} vs {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn axisymmetric_concentration_rows_at_exterior_points_and_bad_rows() {
+    // Exterior points (r_p != 1) by the representation formula of every mode, against the series to
+    // 1e-10 relative (measured 1e-14); the surface row of the same file alike; bad rows named.
+    let p = request(Quantity::Concentration, Route::Axisymmetric, None, None)
+        .plan()
+        .unwrap();
+    let mut batch = p.batch;
+    let rows = [
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.5],
+        [0.2, 1.0, 2.0, 0.9, 2.5, 4.0, 1.02],
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, f64::NAN, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 0.9, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 2.0, 0.9, 4.0, 0.3, 1.0],
+        [1.5, 1.0, 2.0, 0.9, 0.5, 0.3, 1.0],
+        [0.2, 1.0, 2.0, 0.9, 0.5, 0.3, 0.9],
+        [0.2, 1.0, 2.0, 0.9, f64::NAN, 0.3, 1.5],
+    ];
+    let t = concentration_table(&mut batch, &rows, true).unwrap();
+    assert_eq!(t.written, [0, 1, 2]);
+    let b = janus_series::JanusBalance::new(0.2).unwrap();
+    for (line, row) in t.csv.lines().skip(1).zip(&rows) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let c = number(cells[7]);
+        let est = number(cells[11]);
+        let want = janus_series::concentration::concentration(
+            b,
+            janus_core::Singularity {
+                alpha: row[1],
+                r: row[2],
+                theta: row[3],
+            },
+            janus_series::FieldPoint {
+                r_p: row[6],
+                theta_s: row[4],
+                phi_s: row[5],
+            },
+            janus_series::Truncation::default(),
+        )
+        .unwrap()
+        .value;
+        let err = (c - want).abs();
+        println!("{row:?}: C {want:.12} error {err:.1e} err_est {est:.1e}");
+        assert!(err < 1e-10 * want.abs(), "{row:?}: {c} vs {want}");
+        assert!(err <= est + 1e-13 * want.abs(), "{row:?}: err_est {est}");
+    }
+    let issue = |i: usize| {
+        let (_, e) = t.issues.iter().find(|(k, _)| *k == i).unwrap();
+        e.to_string()
+    };
+    for (i, want) in [
+        (3, "r = NaN"),
+        (4, "r = 0.9"),
+        (5, "theta_s = 4"),
+        (6, "chi = 1.5"),
+        (7, "outside the particle"),
+        (8, "theta_s = NaN"),
+    ] {
+        let e = issue(i);
+        assert!(e.contains(want), "row {i}: {e}");
+    }
 }
