@@ -101,7 +101,8 @@ pub struct BatchOptions {
     pub route: Route,
     /// The particle's shape (the spheroid: velocity cases on the axisymmetric route only).
     pub shape: JanusShape,
-    /// Where the 3D mesh routes solve the cap flux (default: on the meridian).
+    /// Where the 3D mesh routes and the mesh method take the cap flux from (default: the rim
+    /// subtraction, the 3D method alone).
     pub cap_flux: CapFluxSource,
     /// How concentration cases are solved (default: every azimuthal mode on the meridian).
     pub method: ConcentrationMethod,
@@ -119,15 +120,15 @@ pub enum ConcentrationMethod {
 }
 
 impl Default for BatchOptions {
-    /// Level 3, grading 2, the axisymmetric route, the sphere, the mesh routes' cap flux on the meridian,
-    /// the concentration's axisymmetric method: `janus bem`'s defaults.
+    /// Level 3, grading 2, the axisymmetric route, the sphere, the mesh routes' cap flux by the rim
+    /// subtraction, the concentration's axisymmetric method: `janus bem`'s defaults.
     fn default() -> Self {
         Self {
             level: 3,
             grading: 2.0,
             route: Route::Axisymmetric,
             shape: JanusShape::Sphere,
-            cap_flux: CapFluxSource::Meridian,
+            cap_flux: CapFluxSource::Rim,
             method: ConcentrationMethod::Axisymmetric,
         }
     }
@@ -284,11 +285,11 @@ pub fn velocity_spec(level: u32, grading: f64, r: f64, theta: f64) -> (MeshSpec,
     (spec, local)
 }
 
-/// Mesh for a concentration case: the plain rim-graded mesh of `level`.
-pub fn concentration_spec(level: u32, grading: f64) -> MeshSpec {
+/// Mesh for a concentration case: the plain rim-graded mesh of `level`, the cap flux from `cap_flux`.
+pub fn concentration_spec(level: u32, grading: f64, cap_flux: CapFluxSource) -> MeshSpec {
     let mut spec = MeshSpec::new(level);
     spec.grading = grading;
-    spec
+    cap_flux.apply(spec)
 }
 
 /// The cached mesh `key`, built now if it is new.
@@ -371,7 +372,7 @@ impl BemBatch {
                 level,
                 near: None,
             };
-            let spec = concentration_spec(level, self.options.grading);
+            let spec = concentration_spec(level, self.options.grading, self.options.cap_flux);
             let bem = mesh(&mut self.meshes, key, &spec)?;
             let sol = bem.solve(case.singularity)?;
             let c = if case.r_p == 1.0 {
@@ -518,7 +519,7 @@ impl BemBatch {
         }
         let mut bytes = 0u64;
         for level in levels(self.options.level) {
-            let spec = concentration_spec(level, self.options.grading);
+            let spec = concentration_spec(level, self.options.grading, self.options.cap_flux);
             bytes = bytes.saturating_add(laplace_bytes(p2_dofs(chi, &spec)?));
             if self.options.route != Route::Eq3 {
                 let nodes = p2_dofs(chi, &MeshSpec::new(stokes_level(level)))?;
@@ -591,8 +592,8 @@ mod tests {
     #[test]
     fn the_dof_count_of_the_flat_mesh_is_the_assembled_one() {
         for (chi, spec) in [
-            (0.0, concentration_spec(1, 2.0)),
-            (0.3, concentration_spec(2, 1.0)),
+            (0.0, concentration_spec(1, 2.0, CapFluxSource::Meridian)),
+            (0.3, concentration_spec(2, 1.0, CapFluxSource::Rim)),
             (0.2, velocity_spec(2, 2.0, 1.2, 0.4).0),
         ] {
             let bem = JanusBem::new(chi, &spec).unwrap();

@@ -24,7 +24,10 @@
 //!   `--level` or `--grading`). `--method mesh`: one mesh per chi
 //!   (exact sphere geometry, P2, graded toward the rim by `--grading`, default 2), factored once for all
 //!   rows with that chi; surface values from the recovered local fits, exterior points by the
-//!   representation formula; the sphere only.
+//!   representation formula; the sphere only. The 3D mesh's cap flux (`--cap-flux`, velocity routes too):
+//!   `rim` (default) the rim's known singular part subtracted and added exactly (`janus_bem::rim`),
+//!   `mesh` per-cap constants on the mesh, `meridian` borrowed from the axisymmetric solver; the
+//!   first two are the 3D method alone.
 //! - velocity: in `chi,beta,alpha,u0,r,theta`, out adds `u_r,u_phi,omega_z,err_bound,terms,dof,time_s,
 //!   err_est`. `--route axisymmetric` (default): the sphere's reciprocal-theorem velocities in adjoint
 //!   form on the axisymmetric solver (`janus_particle::AxisymmetricJanus`: the rim resolved on the
@@ -94,6 +97,13 @@ pub struct BatchArgs {
     /// not for the axisymmetric velocity route or concentration method.
     #[arg(long)]
     pub grading: Option<f64>,
+    /// Where the 3D mesh takes the cap flux (the rim's log-singular part of the concentration) from:
+    /// `rim` (default: its known singular part subtracted and added exactly, the rest on the mesh),
+    /// `mesh` (per-cap constants solved on the mesh) or `meridian` (borrowed from the axisymmetric
+    /// solver: the sphere only). `rim` and `mesh` are the 3D method alone (docs/bem-laplace.md, "The 3D
+    /// routes on a random box"). Not for the axisymmetric route or method.
+    #[arg(long, value_enum)]
+    pub cap_flux: Option<CapFlux>,
     #[command(flatten)]
     pub memory: MemoryLimit,
     /// Velocity route: the axisymmetric adjoint route (default; the rim resolved on the meridian, no mesh
@@ -105,6 +115,27 @@ pub struct BatchArgs {
     pub shape: ShapeOptions,
     #[command(flatten)]
     pub shard: ShardArg,
+}
+
+/// The cap-flux source of the 3D mesh (`--cap-flux`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CapFlux {
+    /// The rim's known singular part subtracted and added exactly, the rest on the 3D mesh.
+    Rim,
+    /// Per-cap constants solved on the 3D mesh.
+    Mesh,
+    /// Borrowed from the axisymmetric solver on the meridian (the sphere only).
+    Meridian,
+}
+
+impl From<CapFlux> for janus_particle::CapFluxSource {
+    fn from(c: CapFlux) -> Self {
+        match c {
+            CapFlux::Rim => Self::Rim,
+            CapFlux::Mesh => Self::Mesh,
+            CapFlux::Meridian => Self::Meridian,
+        }
+    }
 }
 
 /// Arguments of `bem concentration`: the batch's and the method.
@@ -205,6 +236,7 @@ fn batch(
         quantity,
         level: args.level,
         grading: args.grading,
+        cap_flux: args.cap_flux.map(Into::into),
         route: args.route.velocity_route(),
         method,
         spheroid: args.shape.is_spheroid(),

@@ -24,8 +24,8 @@ fn contradicting_settings_are_refused_before_any_output() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("in.csv"), VELOCITY).unwrap();
     for (kind, extra, want) in [
-        ("velocity", &["--level", "2"][..], "--level and --grading"),
-        ("velocity", &["--grading", "2"][..], "--level and --grading"),
+        ("velocity", &["--level", "2"][..], "--level, --grading and --cap-flux"),
+        ("velocity", &["--grading", "2"][..], "--level, --grading and --cap-flux"),
         (
             "velocity",
             &["--shape", "spheroid"][..],
@@ -59,12 +59,27 @@ fn contradicting_settings_are_refused_before_any_output() {
         (
             "concentration",
             &["--level", "2"][..],
-            "--level and --grading set the 3D mesh of --method mesh",
+            "--level, --grading and --cap-flux set the 3D mesh of --method mesh",
         ),
         (
             "concentration",
             &["--grading", "3"][..],
-            "--level and --grading set the 3D mesh of --method mesh",
+            "--level, --grading and --cap-flux set the 3D mesh of --method mesh",
+        ),
+        (
+            "velocity",
+            &["--cap-flux", "rim"][..],
+            "--cap-flux set the 3D mesh of --route eq3",
+        ),
+        (
+            "concentration",
+            &["--cap-flux", "meridian"][..],
+            "--cap-flux set the 3D mesh of --method mesh",
+        ),
+        (
+            "velocity",
+            &["--route", "eq3", "--cap-flux", "exact"][..],
+            "invalid value 'exact'",
         ),
         (
             "concentration",

@@ -2,11 +2,11 @@
 //! and grading, the route and the shape, checked against each other and completed with the defaults
 //! into [`BatchOptions`], before any mesh is built.
 //!
-//! Defaults: the 3D mesh routes' level 3 and grading 2 ([`BatchOptions::default`], the seam's
-//! [`crate::MeshRouteOptions::default`]); the concentration batch by the axisymmetric method (every
+//! Defaults: the 3D mesh routes' level 3, grading 2 and the cap flux by the rim subtraction
+//! ([`BatchOptions::default`], the seam's [`crate::MeshRouteOptions::default`]: the 3D method alone); the concentration batch by the axisymmetric method (every
 //! azimuthal mode on the meridian, [`ConcentrationMethod::Axisymmetric`]), or with
 //! [`ConcentrationMethod::Mesh`] on the Eq. 3 meshes. Checks, in order: a method for the velocity is
-//! refused; a level or grading on the velocity's axisymmetric route or the concentration's axisymmetric
+//! refused; a level, grading or cap-flux source on the velocity's axisymmetric route or the concentration's axisymmetric
 //! method (which have no mesh) is refused; an aspect without the spheroid, the spheroid without an
 //! aspect, the spheroid off the velocity's axisymmetric route or the concentration's axisymmetric
 //! method and an aspect outside [`ASPECT_RANGE`] are refused; then [`BemBatch::new`]'s checks of the
@@ -19,7 +19,7 @@
 
 use super::{BatchError, BatchOptions, BemBatch, ConcentrationMethod};
 use crate::error::ParticleError;
-use crate::seam::{JanusShape, Route, ASPECT_RANGE};
+use crate::seam::{CapFluxSource, JanusShape, Route, ASPECT_RANGE};
 use thiserror::Error;
 
 /// What a batch computes.
@@ -40,6 +40,8 @@ pub struct BatchRequest {
     pub level: Option<u32>,
     /// Rim grading of the 3D mesh (default 2).
     pub grading: Option<f64>,
+    /// Where the 3D mesh takes the cap flux from (default [`CapFluxSource::Rim`]).
+    pub cap_flux: Option<CapFluxSource>,
     /// The velocity route (the concentration batch ignores it).
     pub route: Route,
     /// The concentration method (default [`ConcentrationMethod::Axisymmetric`]; `None` for the
@@ -62,8 +64,8 @@ pub struct BatchPlan {
     pub memory_what: String,
     /// The settings that change the numbers: `level`, `grading` (`-` on the axisymmetric velocity
     /// route and the concentration's axisymmetric method), `route` (`-` for the concentration), `shape`
-    /// (`sphere` or `spheroid A`) and `method` (`-` for the velocity).
-    pub settings: [(&'static str, String); 5],
+    /// (`sphere` or `spheroid A`), `method` (`-` for the velocity) and `cap_flux` (`-` without a mesh).
+    pub settings: [(&'static str, String); 6],
 }
 
 /// A request whose settings contradict each other, or a batch that cannot be set up.
@@ -71,14 +73,14 @@ pub struct BatchPlan {
 pub enum RequestError {
     /// A mesh level or grading on the velocity's axisymmetric route.
     #[error(
-        "--level and --grading set the 3D mesh of --route eq3, resistance or full; the default \
-         axisymmetric route has no mesh (its accuracy is in err_est)"
+        "--level, --grading and --cap-flux set the 3D mesh of --route eq3, resistance or full; the \
+         default axisymmetric route has no mesh (its accuracy is in err_est)"
     )]
     MeshOptionsWithoutMesh,
     /// A mesh level or grading on the concentration's axisymmetric method.
     #[error(
-        "--level and --grading set the 3D mesh of --method mesh; the default axisymmetric method has \
-         no mesh (its accuracy is in err_est)"
+        "--level, --grading and --cap-flux set the 3D mesh of --method mesh; the default \
+         axisymmetric method has no mesh (its accuracy is in err_est)"
     )]
     MeshOptionsWithoutMeshMethod,
     /// A concentration method asked of the velocity.
@@ -123,7 +125,8 @@ impl BatchRequest {
             return Err(RequestError::MethodForVelocity);
         }
         let method = self.method.unwrap_or_default();
-        let mesh_options = self.level.is_some() || self.grading.is_some();
+        let mesh_options =
+            self.level.is_some() || self.grading.is_some() || self.cap_flux.is_some();
         let axisymmetric = if velocity {
             if self.route == Route::Axisymmetric && mesh_options {
                 return Err(RequestError::MeshOptionsWithoutMesh);
@@ -157,7 +160,7 @@ impl BatchRequest {
             route: if velocity { self.route } else { Route::Eq3 },
             shape,
             method,
-            ..defaults
+            cap_flux: self.cap_flux.unwrap_or(defaults.cap_flux),
         })?;
         let all_modes = !velocity && axisymmetric;
         let memory_bytes = if all_modes {
@@ -182,10 +185,15 @@ impl BatchRequest {
                 level.saturating_sub(1).max(1)
             ),
         };
-        let (level_name, grading_name) = if axisymmetric {
-            ("-".to_string(), "-".to_string())
+        let (level_name, grading_name, cap_flux_name) = if axisymmetric {
+            ("-".to_string(), "-".to_string(), "-")
         } else {
-            (level.to_string(), grading.to_string())
+            let cap_flux = match batch.options().cap_flux {
+                CapFluxSource::Rim => "rim",
+                CapFluxSource::Mesh => "mesh",
+                CapFluxSource::Meridian => "meridian",
+            };
+            (level.to_string(), grading.to_string(), cap_flux)
         };
         let route_name = if velocity {
             format!("{:?}", self.route)
@@ -211,6 +219,7 @@ impl BatchRequest {
                 ("route", route_name),
                 ("shape", shape_name),
                 ("method", method_name.to_string()),
+                ("cap_flux", cap_flux_name.to_string()),
             ],
         })
     }

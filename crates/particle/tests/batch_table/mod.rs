@@ -31,6 +31,7 @@ fn request(
         quantity,
         level,
         grading: None,
+        cap_flux: None,
         route,
         method: None,
         spheroid: aspect.is_some(),
@@ -298,6 +299,7 @@ fn a_request_is_checked_and_completed_before_any_work() {
             quantity,
             level,
             grading: None,
+            cap_flux: None,
             route,
             method: None,
             spheroid,
@@ -311,6 +313,18 @@ fn a_request_is_checked_and_completed_before_any_work() {
         bad(v, Route::Axisymmetric, Some(2), false, None),
         RequestError::MeshOptionsWithoutMesh
     ));
+    let e = BatchRequest {
+        cap_flux: Some(janus_particle::CapFluxSource::Meridian),
+        ..request(v, Route::Axisymmetric, None, None)
+    }
+    .plan()
+    .unwrap_err();
+    assert!(matches!(e, RequestError::MeshOptionsWithoutMesh), "{e}");
+    assert!(e.to_string().contains("--cap-flux"), "{e}");
+    // The mesh routes' default cap flux is the rim subtraction (the 3D method alone), in the settings.
+    let p = plan(Route::Eq3, None, None);
+    assert_eq!(p.batch.options().cap_flux, janus_particle::CapFluxSource::Rim);
+    assert!(p.settings.contains(&("cap_flux", "rim".to_string())));
     assert!(matches!(
         bad(v, Route::Axisymmetric, None, false, Some(2.0)),
         RequestError::AspectWithoutSpheroid { aspect } if aspect == 2.0

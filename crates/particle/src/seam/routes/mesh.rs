@@ -13,11 +13,14 @@
 //! sphere geometry. Every mesh is built, assembled and factored on first use and kept for the life of
 //! the solver (a failed build is not kept: the next configuration that needs it tries again).
 //!
-//! The cap-flux part of the concentration ([`CapFluxSource`]) is an explicit setting: by default it is
-//! solved on the meridian and added exactly ([`crate::MeshSpec::flux_on_meridian`]: the rim's `s ln s`
-//! resolved there), which exists for the sphere only; [`CapFluxSource::Mesh`] solves it on the 3D mesh
-//! with the rest, the 3D method on its own, and [`CapFluxSource::Rim`] too, with the rim's known
-//! singular part subtracted ([`janus_bem::rim`]).
+//! The cap-flux part of the concentration ([`CapFluxSource`]) is an explicit setting. By default the 3D
+//! method stands alone: [`CapFluxSource::Rim`] solves it on the 3D mesh with the rim's known singular
+//! part subtracted and added exactly ([`janus_bem::rim`]); [`CapFluxSource::Mesh`] solves it on the 3D
+//! mesh as per-cap constants; [`CapFluxSource::Meridian`] borrows it from the meridian solver
+//! ([`crate::MeshSpec::flux_on_meridian`]: the rim's `s ln s` resolved there; bodies of revolution only),
+//! the explicit option. Over the seed-23 box of 200 configurations (`janus study mesh-box`,
+//! docs/bem-laplace.md) the rim subtraction's Eq. 3 has median 7.2e-6 and worst 1.1e-3 (near contact)
+//! against the plain mesh's 1.0e-4 and 2.0e-2, at 2.5 times the plain mesh's set-up.
 //!
 //! Error: every configuration is solved at `level` and (for `level > 1`) at `level - 1`; the error is the
 //! Richardson estimate `|fine - coarse| / (2^p - 1)` with `p` = [`RICHARDSON_ORDER`], the largest over
@@ -47,8 +50,9 @@ use std::sync::Arc;
 use std::time::Instant;
 
 /// Where a 3D mesh solver takes the cap-flux part of the concentration from. Each user states its
-/// default: [`MeshRouteOptions::default`] the meridian (as `janus bem velocity` runs its mesh
-/// routes), [`crate::SphereFieldOptions::new`] the mesh (the flow pipeline is tuned to it).
+/// default: [`MeshRouteOptions::default`] the rim subtraction (as `janus bem velocity` runs its mesh
+/// routes), [`MeshRouteOptions::uniform`] the meridian (the quick field of `janus dynamics --velocity
+/// bem`), [`crate::SphereFieldOptions::new`] the mesh (the flow pipeline is tuned to it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CapFluxSource {
     /// Solved on the meridian of the sphere, graded at the rim, and added exactly
@@ -60,6 +64,17 @@ pub enum CapFluxSource {
     /// Solved on the 3D mesh with the rim's known singular part subtracted and added exactly
     /// ([`crate::MeshSpec::rim_subtraction`], [`janus_bem::rim`]): the triangulated method alone.
     Rim,
+}
+
+impl CapFluxSource {
+    /// `spec` with its cap flux taken from this source.
+    pub fn apply(self, spec: crate::MeshSpec) -> crate::MeshSpec {
+        match self {
+            Self::Mesh => spec.flux_on_mesh(),
+            Self::Rim => spec.rim_subtracted(),
+            Self::Meridian => spec,
+        }
+    }
 }
 
 /// The discretization of the 3D mesh routes.
@@ -77,13 +92,13 @@ pub struct MeshRouteOptions {
 }
 
 impl Default for MeshRouteOptions {
-    /// Level 3, grading 2, the cap flux on the meridian, near-contact meshes refined: `janus bem
-    /// velocity`'s defaults.
+    /// Level 3, grading 2, the cap flux by the rim subtraction (the 3D method alone), near-contact
+    /// meshes refined: `janus bem velocity`'s defaults.
     fn default() -> Self {
         Self {
             level: 3,
             grading: 2.0,
-            cap_flux: CapFluxSource::Meridian,
+            cap_flux: CapFluxSource::Rim,
             refine_near_contact: true,
         }
     }
@@ -167,18 +182,14 @@ impl MeshSolver {
     /// `(r, theta)` only where the mesh is refined toward the singularity; `-0.0` is `+0.0`).
     fn mesh(&self, level: u32, r: f64, theta: f64) -> Result<Arc<MeshLevel>, ParticleError> {
         let (r, theta) = (F64Key::new(r).value(), F64Key::new(theta).value());
-        let (mut spec, local) = if self.options.refine_near_contact {
+        let (spec, local) = if self.options.refine_near_contact {
             velocity_spec(level, self.options.grading, r, theta)
         } else {
             let mut spec = MeshSpec::new(level);
             spec.grading = self.options.grading;
             (spec, false)
         };
-        match self.options.cap_flux {
-            CapFluxSource::Mesh => spec = spec.flux_on_mesh(),
-            CapFluxSource::Rim => spec = spec.rim_subtracted(),
-            CapFluxSource::Meridian => {}
-        }
+        let spec = self.options.cap_flux.apply(spec);
         let key = (level, local.then(|| (F64Key::new(r), F64Key::new(theta))));
         self.meshes
             .get_or_try_insert_with(key, || self.build_level(level, &spec))
