@@ -48,7 +48,7 @@
 //!
 //! Cost: the LU is `(2/3)(n_r n_l)^3` flops: 0.3 s at the default 40 x 32 on one core.
 //!
-//! Tested by: `crates/brownian/tests/kolmogorov.rs` (`free_diffusion_matches_the_closed_form`,
+//! Tested by: `crates/brownian/tests/fokker_planck/kolmogorov.rs` (`free_diffusion_matches_the_closed_form`,
 //! `radial_drift_matches_the_quadrature_formula`, `legendre_mode_matches_the_bessel_solution`,
 //! `manufactured_solution_with_angular_drift`, `bad_input_is_refused`).
 

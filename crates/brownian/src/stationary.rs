@@ -30,7 +30,7 @@
 //! Error estimate: the difference to the coarser resolution `(3 n_r / 4, 3 n_l / 4)` plus the rounding
 //! floor `10 eps n_r^2 max |rho_l|`.
 //!
-//! Tested by: `crates/brownian/tests/stationary.rs` (`pure_diffusion_is_uniform_in_the_volume`,
+//! Tested by: `crates/brownian/tests/fokker_planck/stationary.rs` (`pure_diffusion_is_uniform_in_the_volume`,
 //! `gradient_drift_gives_the_boltzmann_density`, `bad_input_is_refused`).
 
 use crate::kolmogorov::spectral::SpectralGrid;

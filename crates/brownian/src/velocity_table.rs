@@ -39,7 +39,7 @@
 //! where the series takes 185 us at R 1.01-1.1), against the series' 185 us near contact and 0.5 us
 //! at R > 10; `docs/brownian.md`, "Fokker-Planck".
 //!
-//! Tested by: `crates/brownian/tests/velocity_table.rs` (`table_agrees_with_the_series_over_the_box`:
+//! Tested by: `crates/brownian/tests/fokker_planck/velocity_table.rs` (`table_agrees_with_the_series_over_the_box`:
 //! the certified bound holds at every random sample, the error is below 1e-10 of the row scale;
 //! `parity_extends_the_table`, `bad_input_is_refused`).
 

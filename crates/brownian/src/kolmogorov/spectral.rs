@@ -11,7 +11,7 @@
 //!   Gauss-Legendre quadrature in `c = cos Theta` at `L + 8` interior nodes (never at the poles, where
 //!   the regularity of the expansion is built in).
 //!
-//! Tested by: `crates/brownian/tests/kolmogorov.rs` (every solver test runs through these matrices).
+//! Tested by: `crates/brownian/tests/fokker_planck/kolmogorov.rs` (every solver test runs through these matrices).
 
 use janus_core::quadrature::gauss_legendre;
 use std::f64::consts::PI;

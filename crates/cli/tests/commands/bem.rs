@@ -24,8 +24,16 @@ fn contradicting_settings_are_refused_before_any_output() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("in.csv"), VELOCITY).unwrap();
     for (kind, extra, want) in [
-        ("velocity", &["--level", "2"][..], "--level, --grading and --cap-flux"),
-        ("velocity", &["--grading", "2"][..], "--level, --grading and --cap-flux"),
+        (
+            "velocity",
+            &["--level", "2"][..],
+            "--level, --grading and --cap-flux",
+        ),
+        (
+            "velocity",
+            &["--grading", "2"][..],
+            "--level, --grading and --cap-flux",
+        ),
         (
             "velocity",
             &["--shape", "spheroid"][..],

@@ -323,7 +323,10 @@ fn a_request_is_checked_and_completed_before_any_work() {
     assert!(e.to_string().contains("--cap-flux"), "{e}");
     // The mesh routes' default cap flux is the rim subtraction (the 3D method alone), in the settings.
     let p = plan(Route::Eq3, None, None);
-    assert_eq!(p.batch.options().cap_flux, janus_particle::CapFluxSource::Rim);
+    assert_eq!(
+        p.batch.options().cap_flux,
+        janus_particle::CapFluxSource::Rim
+    );
     assert!(p.settings.contains(&("cap_flux", "rim".to_string())));
     assert!(matches!(
         bad(v, Route::Axisymmetric, None, false, Some(2.0)),

@@ -1,8 +1,6 @@
 //! The velocity table against the series (janus_series at tolerance 1e-14) over a random box: the
 //! certified bound holds at every sample, the error is below 1e-10 of the row scale at every sample.
 
-#![allow(clippy::unwrap_used)]
-
 use janus_brownian::velocity_table::{TableOptions, VelocityTable, VelocityTableError};
 use janus_series::{JanusParticle, SeriesOptions, Truncation};
 use rand::{Rng, SeedableRng};
