@@ -1,8 +1,9 @@
 """The Laplace boundary-element particle that keeps its factorization.
 
 ``Particle(chi, level=3, grading=2.0)`` meshes the sphere (rim-conforming, graded toward the rim,
-curved P2 elements with exact sphere geometry: the mesh ``janus bem velocity`` uses for a row with
-R >= 1.5 at the same ``--level`` and ``--grading``), assembles the exterior Neumann operator and factors
+curved P2 elements with exact sphere geometry: the mesh ``janus bem velocity --cap-flux meridian``
+uses for a row with R >= 1.5 at the same ``--level`` and ``--grading``; the cap flux is borrowed from
+the meridian solver, where the CLI's default subtracts the rim's singular part on the mesh), assembles the exterior Neumann operator and factors
 it once (seconds at level 3, about 2000 DOF). Each configuration (alpha, R, Theta) is then one
 right-hand side and one back substitution, the CLI's per-row cost: :meth:`Particle.velocity`,
 :meth:`Particle.concentration`, :meth:`Particle.slip`.

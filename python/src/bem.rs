@@ -1,8 +1,9 @@
 //! `janus_bem._native.bem`: the Laplace BEM particle that keeps its factorization.
 //!
 //! `Particle(chi, level, grading)` meshes, assembles and factors once ([`JanusBem::new`] on the mesh
-//! `janus bem velocity` uses for a row with R >= 1.5: `MeshSpec::new(level)` with the rim grading,
-//! curved P2 with exact sphere geometry, dense LU); every configuration (alpha, R, Theta) is then one
+//! `janus bem velocity --cap-flux meridian` uses for a row with R >= 1.5: `MeshSpec::new(level)` with
+//! the rim grading, the cap flux borrowed from the meridian solver, curved P2 with exact sphere
+//! geometry, dense LU; the CLI's default cap flux is the rim subtraction); every configuration (alpha, R, Theta) is then one
 //! right-hand side and one back substitution. `Particle.from_mesh(chi, vertices, triangles, caps)`
 //! takes any closed outward-oriented triangle mesh in the particle frame (flat P1, as a scene's STL
 //! particle; [`JanusBem::from_mesh`]).

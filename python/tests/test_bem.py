@@ -27,7 +27,7 @@ def test_velocity_equals_cli_level_1(p1, tmp_path, run_cli):
     cases.write_text("chi,beta,alpha,u0,r,theta\n" + "\n".join(",".join(map(repr, r)) for r in rows)
                      + "\n")
     out = tmp_path / "out.csv"
-    run_cli(["bem", "velocity", "--route", "eq3", "--level", "1", "--cases", str(cases), "--out", str(out)])
+    run_cli(["bem", "velocity", "--route", "eq3", "--level", "1", "--cap-flux", "meridian", "--cases", str(cases), "--out", str(out)])
     header, cells = read_csv(out)
     assert header[:9] == ["chi", "beta", "alpha", "u0", "r", "theta", "u_r", "u_phi", "omega_z"]
     dof_col = header.index("dof")
@@ -73,7 +73,8 @@ def test_concentration_equals_cli_exterior_points(p1, tmp_path, run_cli):
     cases.write_text("chi,alpha,r,theta,theta_s,phi_s,r_p\n" + "\n".join(
         f"0.3,{alpha!r},{r!r},{theta!r},{ts!r},{ps!r},{rp!r}" for rp, ts, ps in pts) + "\n")
     out = tmp_path / "out.csv"
-    run_cli(["bem", "concentration", "--level", "1", "--cases", str(cases), "--out", str(out)])
+    run_cli(["bem", "concentration", "--method", "mesh", "--level", "1", "--cap-flux", "meridian",
+             "--cases", str(cases), "--out", str(out)])
     header, cells = read_csv(out)
     want = np.array([float(row[header.index("c")]) for row in cells])
     xyz = np.array([global_point(rp, ts, ps, theta) for rp, ts, ps in pts])
