@@ -209,14 +209,7 @@ impl ExteriorNeumann {
     pub fn rhs(&self, data: &NeumannData) -> Result<Vec<f64>, BemError> {
         data.check(&self.space)?;
         let mut b = matvec(&self.v, &data.nodal);
-        for (g, col) in data.group.iter().zip(&self.v_groups) {
-            for (bi, ci) in b.iter_mut().zip(col) {
-                *bi += g * ci;
-            }
-        }
-        for bi in &mut b {
-            *bi = -*bi;
-        }
+        negated_with_groups(&mut b, &data.group, &self.v_groups);
         Ok(b)
     }
 
@@ -287,5 +280,18 @@ impl ExteriorNeumann {
             residual,
             solve_s: t0.elapsed().as_secs_f64(),
         })
+    }
+}
+
+/// `b <- -(b + sum_k g_k V 1_k)`: the right-hand side `-V g` from the single layer of the nodal data
+/// `b` and the per-group constant fluxes `g_k` (columns `V 1_k`).
+pub(crate) fn negated_with_groups(b: &mut [f64], group: &[f64], v_groups: &[Vec<f64>]) {
+    for (g, col) in group.iter().zip(v_groups) {
+        for (bi, ci) in b.iter_mut().zip(col) {
+            *bi += g * ci;
+        }
+    }
+    for bi in b.iter_mut() {
+        *bi = -*bi;
     }
 }

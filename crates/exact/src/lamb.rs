@@ -569,29 +569,8 @@ impl SurfaceExpansion {
                 let phi = k as f64 * dphi;
                 let (sp, cp) = phi.sin_cos();
                 let n = Vector3::new(st * cp, st * sp, ct);
-                let (theta_lab, phi_lab) = if rotated {
-                    let nl = frame * n;
-                    let p = nl.y.atan2(nl.x);
-                    (
-                        nl.z.clamp(-1.0, 1.0).acos(),
-                        if p < 0.0 { p + 2.0 * PI } else { p },
-                    )
-                } else {
-                    (theta, phi)
-                };
-                let u = u_s(theta_lab, phi_lab)?;
-                if !u.iter().all(|v| v.is_finite()) {
-                    return Err(LambError::NonFiniteVelocity {
-                        theta: theta_lab,
-                        phi: phi_lab,
-                        value: [u.x, u.y, u.z],
-                    }
-                    .into());
-                }
-                let u = frame.inverse() * u;
-                let et = Vector3::new(ct * cp, ct * sp, -st);
-                let ep = Vector3::new(-sp, cp, 0.0);
-                let (ur, ut, up) = (u.dot(&n), u.dot(&et), u.dot(&ep));
+                let lab = (!rotated).then_some((theta, phi));
+                let (u, [ur, ut, up]) = sample(&mut u_s, &frame, lab, n, ct, st, (sp, cp))?;
                 sum_u += u * (wj * dphi);
                 sum_nxu += n.cross(&u) * (wj * dphi);
                 sum_u2 += u.norm_squared() * wj * dphi;
@@ -632,25 +611,8 @@ impl SurfaceExpansion {
                     let phi = k as f64 * dphi;
                     let (sp, cp) = phi.sin_cos();
                     let n = Vector3::new(st * cp, st * sp, ct);
-                    let nl = frame * n;
-                    let pl = nl.y.atan2(nl.x);
-                    let (theta_lab, phi_lab) = (
-                        nl.z.clamp(-1.0, 1.0).acos(),
-                        if pl < 0.0 { pl + 2.0 * PI } else { pl },
-                    );
-                    let u = u_s(theta_lab, phi_lab)?;
-                    if !u.iter().all(|v| v.is_finite()) {
-                        return Err(LambError::NonFiniteVelocity {
-                            theta: theta_lab,
-                            phi: phi_lab,
-                            value: [u.x, u.y, u.z],
-                        }
-                        .into());
-                    }
-                    let u = frame.inverse() * u;
-                    let et = Vector3::new(ct * cp, ct * sp, -st);
-                    let ep = Vector3::new(-sp, cp, 0.0);
-                    f += Vector3::new(u.dot(&n), u.dot(&et), u.dot(&ep)) * dphi;
+                    let (_, c) = sample(&mut u_s, &frame, None, n, ct, st, (sp, cp))?;
+                    f += Vector3::from(c) * dphi;
                 }
                 let (p, sdp) = legendre_p_and_sin_dp(ct, st.max(f64::MIN_POSITIVE), l0);
                 for l in lmax + 1..=l0 {
@@ -1198,4 +1160,40 @@ impl LambFlow {
             pressure_gradient: self.frame * gp * self.mu,
         })
     }
+}
+
+/// The surface velocity at the unit normal `n = (st cp, st sp, ct)` of the projection frame: `u_s` at
+/// the lab angles (`lab`, or those of `frame * n`), checked finite, turned back into the projection
+/// frame, with its components along `(n, e_theta, e_phi)` there.
+#[allow(clippy::too_many_arguments)]
+fn sample<E: From<LambError>>(
+    u_s: &mut impl FnMut(f64, f64) -> Result<Vector3<f64>, E>,
+    frame: &Rotation3<f64>,
+    lab: Option<(f64, f64)>,
+    n: Vector3<f64>,
+    ct: f64,
+    st: f64,
+    (sp, cp): (f64, f64),
+) -> Result<(Vector3<f64>, [f64; 3]), E> {
+    let (theta_lab, phi_lab) = lab.unwrap_or_else(|| {
+        let nl = frame * n;
+        let p = nl.y.atan2(nl.x);
+        (
+            nl.z.clamp(-1.0, 1.0).acos(),
+            if p < 0.0 { p + 2.0 * PI } else { p },
+        )
+    });
+    let u = u_s(theta_lab, phi_lab)?;
+    if !u.iter().all(|v| v.is_finite()) {
+        return Err(LambError::NonFiniteVelocity {
+            theta: theta_lab,
+            phi: phi_lab,
+            value: [u.x, u.y, u.z],
+        }
+        .into());
+    }
+    let u = frame.inverse() * u;
+    let et = Vector3::new(ct * cp, ct * sp, -st);
+    let ep = Vector3::new(-sp, cp, 0.0);
+    Ok((u, [u.dot(&n), u.dot(&et), u.dot(&ep)]))
 }

@@ -51,6 +51,17 @@ impl Meridian {
         self.b == self.c
     }
 
+    /// Whether the piece `[t0, t1]` is far from the meridian point `x`: its midpoint at least its
+    /// chord length away (the switch from adaptive to plain quadrature of every meridian operator).
+    pub fn piece_is_far(&self, x: [f64; 2], t0: f64, t1: f64) -> bool {
+        let m = self.point(0.5 * (t0 + t1));
+        let a = self.point(t0);
+        let b = self.point(t1);
+        let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+        let d = ((x[0] - m[0]).powi(2) + (x[1] - m[1]).powi(2)).sqrt();
+        d >= len
+    }
+
     /// `(rho, z)` at `t`.
     pub fn point(&self, t: f64) -> [f64; 2] {
         let (s, c) = t.sin_cos();

@@ -220,7 +220,7 @@ impl AllModesNeumann {
         let x = self.points[i];
         for (p, &[t0, t1]) in self.panels.bounds().iter().enumerate() {
             let split = (t > t0 && t < t1).then_some(t);
-            if split.is_none() && self.is_far(x, t0, t1) {
+            if split.is_none() && self.meridian.piece_is_far(x, t0, t1) {
                 for j in p * np..(p + 1) * np {
                     let tj = self.panels.nodes()[j];
                     ring_kernels_all_in(
@@ -260,16 +260,6 @@ impl AllModesNeumann {
         }
     }
 
-    /// A piece `[t0, t1]` is far from `x` when its midpoint is at least its chord-length away.
-    fn is_far(&self, x: [f64; 2], t0: f64, t1: f64) -> bool {
-        let m = self.meridian.point(0.5 * (t0 + t1));
-        let a = self.meridian.point(t0);
-        let b = self.meridian.point(t1);
-        let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-        let d = ((x[0] - m[0]).powi(2) + (x[1] - m[1]).powi(2)).sqrt();
-        d >= len
-    }
-
     /// Product integration over the piece `[t0, t1]` of panel `p` (bisection toward the target).
     #[allow(clippy::too_many_arguments)]
     fn near(
@@ -293,36 +283,39 @@ impl AllModesNeumann {
             self.graded(tx, p, if t0 == tx { t1 } else { t0 }, row);
             return;
         }
-        if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
+        if depth < MAX_DEPTH && !self.meridian.piece_is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(tx, p, t0, tm, depth + 1, leaf, row);
             self.near(tx, p, tm, t1, depth + 1, leaf, row);
             return;
         }
-        let n = self.panels.len();
-        let np = self.panels.order();
-        let modes = self.max_mode + 1;
         for &(s, w) in leaf {
-            let t = t0 + (t1 - t0) * s;
-            let pair = self.pair(tx, t);
-            if pair.diff == [0.0, 0.0] {
-                continue;
-            }
-            ring_kernels_all_in(
-                self.max_mode,
-                &pair,
-                &mut row.g,
-                &mut row.gk,
-                &mut row.scratch,
-            );
-            let jw = w * (t1 - t0) * pair.rho_s * self.meridian.speed(t);
-            self.panels.basis_values(p, t, &mut row.val);
-            for (jl, l) in row.val.iter().enumerate() {
-                let j = p * np + jl;
-                let f = jw * l;
-                for m in 0..modes {
-                    row.k[m * n + j] += row.gk[m] * f;
-                }
+            self.add_point(tx, p, t0 + (t1 - t0) * s, w * (t1 - t0), row);
+        }
+    }
+
+    /// One quadrature point `t` of panel `p` with weight `weight` (in `t`) added to the row of the
+    /// target `tx`: `K_m(x; y(t)) rho ds/dt` times each basis function, every mode.
+    fn add_point(&self, tx: f64, p: usize, t: f64, weight: f64, row: &mut Row) {
+        let pair = self.pair(tx, t);
+        if pair.diff == [0.0, 0.0] {
+            return;
+        }
+        ring_kernels_all_in(
+            self.max_mode,
+            &pair,
+            &mut row.g,
+            &mut row.gk,
+            &mut row.scratch,
+        );
+        let (n, np) = (self.panels.len(), self.panels.order());
+        let jw = weight * pair.rho_s * self.meridian.speed(t);
+        self.panels.basis_values(p, t, &mut row.val);
+        for (jl, l) in row.val.iter().enumerate() {
+            let j = p * np + jl;
+            let f = jw * l;
+            for m in 0..=self.max_mode {
+                row.k[m * n + j] += row.gk[m] * f;
             }
         }
     }
@@ -330,34 +323,11 @@ impl AllModesNeumann {
     /// The graded rule on the piece from the target `tx` to `end` of panel `p` (`t' = tx + (end - tx)
     /// u^6`, [`NearRule::Graded`]).
     fn graded(&self, tx: f64, p: usize, end: f64, row: &mut Row) {
-        let n = self.panels.len();
-        let np = self.panels.order();
-        let modes = self.max_mode + 1;
         let w = end - tx;
         let pw = GRADING_POWER;
         for (u, wu) in gauss_legendre_unit(GRADED_POINTS) {
-            let t = tx + w * u.powi(pw);
-            let pair = self.pair(tx, t);
-            if pair.diff == [0.0, 0.0] {
-                continue;
-            }
-            ring_kernels_all_in(
-                self.max_mode,
-                &pair,
-                &mut row.g,
-                &mut row.gk,
-                &mut row.scratch,
-            );
             let dt = (w * f64::from(pw) * u.powi(pw - 1)).abs();
-            let jw = wu * dt * pair.rho_s * self.meridian.speed(t);
-            self.panels.basis_values(p, t, &mut row.val);
-            for (jl, l) in row.val.iter().enumerate() {
-                let j = p * np + jl;
-                let f = jw * l;
-                for m in 0..modes {
-                    row.k[m * n + j] += row.gk[m] * f;
-                }
-            }
+            self.add_point(tx, p, tx + w * u.powi(pw), wu * dt, row);
         }
     }
 
@@ -441,7 +411,7 @@ impl AllModesNeumann {
         for (p, &[t0, t1]) in self.panels.bounds().iter().enumerate() {
             stack.push((t0, t1, 0u32));
             while let Some((a, b, depth)) = stack.pop() {
-                if depth < 40 && !self.is_far(x, a, b) {
+                if depth < 40 && !self.meridian.piece_is_far(x, a, b) {
                     let m = 0.5 * (a + b);
                     stack.push((a, m, depth + 1));
                     stack.push((m, b, depth + 1));

@@ -199,7 +199,7 @@ impl AxisymmetricNeumann {
         let mut val = vec![0.0; np];
         for (p, &[t0, t1]) in self.panels.bounds().iter().enumerate() {
             let split = on_surface.filter(|&t| t > t0 && t < t1);
-            if split.is_none() && self.is_far(x, t0, t1) {
+            if split.is_none() && self.meridian.piece_is_far(x, t0, t1) {
                 for j in p * np..(p + 1) * np {
                     let pair = self.pair(x, on_surface, self.panels.nodes()[j]);
                     if let Some((gv, kv)) = ring_kernels(self.mode, &pair) {
@@ -238,16 +238,6 @@ impl AxisymmetricNeumann {
         }
     }
 
-    /// A piece `[t0, t1]` is far from `x` when its midpoint is at least its chord-length away.
-    fn is_far(&self, x: [f64; 2], t0: f64, t1: f64) -> bool {
-        let m = self.meridian.point(0.5 * (t0 + t1));
-        let a = self.meridian.point(t0);
-        let b = self.meridian.point(t1);
-        let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-        let d = ((x[0] - m[0]).powi(2) + (x[1] - m[1]).powi(2)).sqrt();
-        d >= len
-    }
-
     /// Product integration over the piece `[t0, t1]` of panel `p` (bisection toward the target).
     #[allow(clippy::too_many_arguments)]
     fn near(
@@ -273,7 +263,7 @@ impl AxisymmetricNeumann {
                 return;
             }
         }
-        if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
+        if depth < MAX_DEPTH && !self.meridian.piece_is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(x, on_surface, p, t0, tm, depth + 1, k, g, val);
             self.near(x, on_surface, p, tm, t1, depth + 1, k, g, val);

@@ -551,16 +551,6 @@ impl Quadrature<'_> {
         }
     }
 
-    /// A piece `[t0, t1]` is far from `x` when its midpoint is at least its chord-length away.
-    fn is_far(&self, x: [f64; 2], t0: f64, t1: f64) -> bool {
-        let m = self.mer.point(0.5 * (t0 + t1));
-        let a = self.mer.point(t0);
-        let b = self.mer.point(t1);
-        let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-        let d = ((x[0] - m[0]).powi(2) + (x[1] - m[1]).powi(2)).sqrt();
-        d >= len
-    }
-
     /// The row of 3x3 kernel blocks of the surface target `x` (parameter `tx`): per source node `j`,
     /// `sum_j S_j f_j = int S^m f rho s dt` and the same for `T^m`.
     fn row(&self, x: [f64; 2], tx: f64, out: &mut [Blocks]) {
@@ -568,7 +558,7 @@ impl Quadrature<'_> {
         let mut val = vec![0.0; np];
         for (p, &[t0, t1]) in self.panels.bounds().iter().enumerate() {
             let inside = tx > t0 && tx < t1;
-            if !inside && self.is_far(x, t0, t1) {
+            if !inside && self.mer.piece_is_far(x, t0, t1) {
                 for j in p * np..(p + 1) * np {
                     if let Some(k) =
                         stokes_ring_kernels(self.m, &self.pair(x, tx, self.panels.nodes()[j]))
@@ -601,7 +591,7 @@ impl Quadrature<'_> {
         out: &mut [Blocks],
         val: &mut [f64],
     ) {
-        if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
+        if depth < MAX_DEPTH && !self.mer.piece_is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(x, tx, p, t0, tm, depth + 1, out, val);
             self.near(x, tx, p, tm, t1, depth + 1, out, val);

@@ -211,24 +211,13 @@ impl FieldQuadrature<'_> {
         stokes_ring_kernels(self.op.mode(), &pair)
     }
 
-    /// A piece `[t0, t1]` is far from `x` when its midpoint is at least its chord length away.
-    fn is_far(&self, x: [f64; 2], t0: f64, t1: f64) -> bool {
-        let mer = self.op.meridian();
-        let m = mer.point(0.5 * (t0 + t1));
-        let a = mer.point(t0);
-        let b = mer.point(t1);
-        let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-        let d = ((x[0] - m[0]).powi(2) + (x[1] - m[1]).powi(2)).sqrt();
-        d >= len
-    }
-
     fn row(&self, x: [f64; 2], row: &mut StokesExteriorRow) {
         let panels = self.op.panels();
         let mer = self.op.meridian();
         let np = panels.order();
         let mut val = vec![0.0; np];
         for (p, &[t0, t1]) in panels.bounds().iter().enumerate() {
-            if self.is_far(x, t0, t1) {
+            if self.op.meridian().piece_is_far(x, t0, t1) {
                 for j in p * np..(p + 1) * np {
                     let t = panels.nodes()[j];
                     if let Some(k) = self.kernels(x, t) {
@@ -254,7 +243,7 @@ impl FieldQuadrature<'_> {
         row: &mut StokesExteriorRow,
         val: &mut [f64],
     ) {
-        if depth < MAX_DEPTH && !self.is_far(x, t0, t1) {
+        if depth < MAX_DEPTH && !self.op.meridian().piece_is_far(x, t0, t1) {
             let tm = 0.5 * (t0 + t1);
             self.near(x, p, t0, tm, depth + 1, row, val);
             self.near(x, p, tm, t1, depth + 1, row, val);

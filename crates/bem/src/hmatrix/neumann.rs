@@ -26,7 +26,7 @@
 use super::collocation::{exact_entry, CollocationEstimate, CollocationOperator};
 use super::{HBudget, HMatrixError, HOptions};
 use crate::error::BemError;
-use crate::exterior::{NeumannData, Solution};
+use crate::exterior::{negated_with_groups, NeumannData, Solution};
 use crate::integrate::NodeSingularRules;
 use crate::kernel::{LaplaceDoubleLayer, LaplaceSingleLayer};
 use crate::solver::{gmres_operator, GmresOptions, LinearOperator};
@@ -256,14 +256,7 @@ impl HExteriorNeumann {
         }
         let mut b = vec![0.0; n];
         self.single.apply(&data.nodal, &mut b);
-        for (g, col) in data.group.iter().zip(&self.v_groups) {
-            for (bi, ci) in b.iter_mut().zip(col) {
-                *bi += g * ci;
-            }
-        }
-        for bi in &mut b {
-            *bi = -*bi;
-        }
+        negated_with_groups(&mut b, &data.group, &self.v_groups);
         Ok(b)
     }
 

@@ -2,31 +2,16 @@
 //! drift (the 1D quadrature formula), a Legendre mode (modified spherical Bessel functions) and a
 //! manufactured solution with every drift term.
 
+use super::integrate;
 use janus_brownian::kolmogorov::{
     mean_first_passage, solve_backward, FokkerPlanckError, FokkerPlanckParams, Resolution,
 };
-use janus_core::quadrature::gauss_legendre;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
 
 fn zero(_: f64, _: f64) -> (f64, f64, f64) {
     (0.0, 0.0, 0.0)
-}
-
-/// `int_a^b f` by composite Gauss-Legendre (8 panels of 24 points).
-fn integrate(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let (x, w) = gauss_legendre(24);
-    let panels = 8;
-    let h = (b - a) / panels as f64;
-    let mut s = 0.0;
-    for p in 0..panels {
-        let lo = a + h * p as f64;
-        for (xi, wi) in x.iter().zip(&w) {
-            s += 0.5 * h * wi * f(lo + 0.5 * h * (xi + 1.0));
-        }
-    }
-    s
 }
 
 #[test]

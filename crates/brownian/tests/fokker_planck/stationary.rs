@@ -1,27 +1,12 @@
 //! The stationary Fokker-Planck solver against exact densities: uniform for pure diffusion, the
 //! Boltzmann density for a gradient drift.
 
+use super::integrate;
 use janus_brownian::kolmogorov::{FokkerPlanckError, FokkerPlanckParams, Resolution};
 use janus_brownian::stationary::stationary_density;
-use janus_core::quadrature::gauss_legendre;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
-
-/// `int_a^b f` by composite Gauss-Legendre (8 panels of 24 points).
-fn integrate(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let (x, w) = gauss_legendre(24);
-    let panels = 8;
-    let h = (b - a) / panels as f64;
-    let mut s = 0.0;
-    for p in 0..panels {
-        let lo = a + h * p as f64;
-        for (xi, wi) in x.iter().zip(&w) {
-            s += 0.5 * h * wi * f(lo + 0.5 * h * (xi + 1.0));
-        }
-    }
-    s
-}
 
 #[test]
 fn pure_diffusion_is_uniform_in_the_volume() {
